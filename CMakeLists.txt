@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(lblcheck VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LBLCHECK_BUILD_TESTS "Build the test suite" ON)
+option(LBLCHECK_BUILD_BENCH "Build the Google Benchmark executables" ON)
+option(LBLCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LBLCHECK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Every dependency comes from Debian's packages (see scripts/install-deps.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(PLplot MODULE REQUIRED)
+find_package(Threads REQUIRED)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
+
+add_library(lblcheck_asio INTERFACE)
+target_include_directories(lblcheck_asio SYSTEM INTERFACE ${ASIO_INCLUDE_DIR})
+target_compile_definitions(lblcheck_asio INTERFACE ASIO_STANDALONE ASIO_NO_DEPRECATED)
+target_link_libraries(lblcheck_asio INTERFACE Threads::Threads)
+
+add_library(lblcheck_fccp INTERFACE)
+target_include_directories(lblcheck_fccp SYSTEM INTERFACE ${FCCP_INCLUDE_DIR})
+target_link_libraries(lblcheck_fccp INTERFACE Threads::Threads)
+
+# Warnings and sanitizers are carried by this interface target so that every
+# lblcheck library and test gets the same flags.
+add_library(lblcheck_warnings INTERFACE)
+target_compile_options(lblcheck_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+if(LBLCHECK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/LblcheckTesting.cmake)
+
+# Libraries, lowest layer first; the dependency direction is documented in
+# docs/ARCHITECTURE.md. A folder joins the build once it has a CMakeLists.txt.
+set(LBLCHECK_LIBRARY_DIRS
+    include/lblcheck core scenarios oracle acoustics reports estimators transport sweep fuzz sim)
+foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(LBLCHECK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LBLCHECK_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(LBLCHECK_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/targets/CMakeLists.txt)
+  add_subdirectory(fuzz/targets)
+endif()

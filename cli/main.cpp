@@ -1,0 +1,56 @@
+// lblcheck: thin command-line layer over the libraries. Subcommands enrol
+// themselves (see command_registry.h); this file only parses and maps
+// exceptions to the exit-code contract of core/exit_codes.h.
+#include <algorithm>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+
+namespace lblcheck::cli {
+
+std::vector<CommandEntry>& command_registry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+
+namespace {
+int g_exit_code = kExitOk;
+}
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+
+}  // namespace lblcheck::cli
+
+int main(int argc, char** argv) {
+  using namespace lblcheck;
+  CLI::App app{
+      "lblcheck: verification and bug-hunting harness for LBL (long baseline acoustic) position "
+      "estimators.\nFrame: x east, y north, z depth down, metres; times in seconds.\n"
+      "Exit codes: 0 ran and found nothing wrong, 1 ran and found failures, 2 bad usage or bad "
+      "input, 3 internal error.",
+      "lblcheck"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("lblcheck ") + LBLCHECK_VERSION);
+  auto& registry = cli::command_registry();
+  std::sort(registry.begin(), registry.end(),
+            [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (const auto& entry : registry) entry.setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "lblcheck: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SetupError& e) {
+    std::cerr << "lblcheck: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "lblcheck: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return cli::exit_code();
+}

@@ -1,0 +1,23 @@
+// Parsing of command-line values with errors that name the option.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace lblcheck {
+
+// "X,Y,Z" in metres; finite values only. Throws InputError(option, ...).
+Vec3 parse_vec3(std::string_view text, const std::string& option);
+
+// Comma-separated doubles; `nan` (any case) is allowed when allow_nan is set
+// and means "no reply". Throws InputError(option, ...).
+std::vector<double> parse_double_list(std::string_view text, const std::string& option,
+                                      bool allow_nan);
+
+// One finite double. Throws InputError(option, ...).
+double parse_finite_double(std::string_view text, const std::string& option);
+
+}  // namespace lblcheck

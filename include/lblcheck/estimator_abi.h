@@ -1,0 +1,115 @@
+/*
+ * lblcheck estimator plugin ABI, version 1.
+ *
+ * A plugin is a shared library exporting ONE symbol:
+ *
+ *     const lblcheck_estimator_api* lblcheck_estimator_entry(uint32_t host_abi_version);
+ *
+ * It returns a pointer to a static table that starts with its own size and
+ * ABI version (so the host can refuse a mismatch with a message naming both
+ * versions) followed by function pointers. All buffers are owned by the
+ * caller: the plugin never allocates memory the host must free, and never
+ * keeps pointers into caller buffers past the call.
+ *
+ * Frame: x east, y north, z depth below the surface (positive down), metres.
+ * Times in seconds. A round-trip time that is NaN means "no reply".
+ *
+ * The same messages (config, ping, fix) travel over the wire protocol of
+ * docs/protocol.md for the out-of-process transports (isolated host process,
+ * exec:COMMAND, tcp://HOST:PORT). Plain C99: usable from C and C++.
+ */
+#ifndef LBLCHECK_ESTIMATOR_ABI_H
+#define LBLCHECK_ESTIMATOR_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LBLCHECK_ABI_VERSION 1u
+#define LBLCHECK_ENTRY_SYMBOL "lblcheck_estimator_entry"
+#define LBLCHECK_MAX_BEACONS 16
+#define LBLCHECK_REASON_LEN 128
+#define LBLCHECK_MAX_OPTIONS 32
+#define LBLCHECK_OPTION_LEN 128
+
+#if defined(_WIN32)
+#define LBLCHECK_EXPORT __declspec(dllexport)
+#else
+#define LBLCHECK_EXPORT __attribute__((visibility("default")))
+#endif
+
+typedef enum lblcheck_status {
+  LBLCHECK_OK = 0,            /* a valid fix */
+  LBLCHECK_NO_FIX = 1,        /* the estimator declines to fix (too few replies, no convergence) */
+  LBLCHECK_INVALID_INPUT = 2, /* the ping or config is unusable (NaN depth, negative time, ...) */
+  LBLCHECK_ERROR = 3          /* internal failure of the estimator */
+} lblcheck_status;
+
+typedef struct lblcheck_beacon {
+  double x_m, y_m, z_m;
+} lblcheck_beacon;
+
+typedef struct lblcheck_option {
+  char key[LBLCHECK_OPTION_LEN];
+  char value[LBLCHECK_OPTION_LEN];
+} lblcheck_option;
+
+typedef struct lblcheck_config {
+  uint32_t struct_size; /* sizeof(lblcheck_config) as the caller compiled it */
+  uint32_t num_beacons; /* 1..LBLCHECK_MAX_BEACONS */
+  lblcheck_beacon beacons[LBLCHECK_MAX_BEACONS];
+  double sound_speed_mps;
+  double turnaround_s;
+  uint64_t seed; /* for estimators with randomness: same seed, same answers */
+  uint32_t num_options;
+  lblcheck_option options[LBLCHECK_MAX_OPTIONS]; /* estimator-specific key=value settings */
+} lblcheck_config;
+
+typedef struct lblcheck_ping {
+  uint32_t struct_size;
+  uint32_t num_beacons; /* equals the config's */
+  double t_s;           /* ping time */
+  double twtt_s[LBLCHECK_MAX_BEACONS]; /* round-trip reply time per beacon; NaN = no reply */
+  int32_t has_depth;    /* nonzero: depth_m holds a depth-sensor reading */
+  double depth_m;
+  int32_t has_prior;    /* nonzero: prior_* holds a dead-reckoning position */
+  double prior_x_m, prior_y_m, prior_z_m;
+} lblcheck_ping;
+
+typedef struct lblcheck_fix {
+  uint32_t struct_size;
+  int32_t status; /* lblcheck_status */
+  int32_t valid;  /* nonzero: x/y/z hold a position */
+  double x_m, y_m, z_m;
+  int32_t has_covariance;
+  double covariance[9]; /* row-major 3x3, m^2 */
+  char reason[LBLCHECK_REASON_LEN]; /* NUL-terminated, human-readable */
+} lblcheck_fix;
+
+typedef struct lblcheck_estimator lblcheck_estimator; /* opaque instance */
+
+typedef struct lblcheck_estimator_api {
+  uint32_t struct_size; /* sizeof(lblcheck_estimator_api) */
+  uint32_t abi_version; /* LBLCHECK_ABI_VERSION the plugin was built against */
+  const char* name;     /* short name, e.g. "reference" */
+  const char* version;  /* the estimator's own version string */
+
+  /* Returns NULL on failure and writes a reason into error (caller-owned, error_len bytes). */
+  lblcheck_estimator* (*create)(const lblcheck_config* config, char* error, size_t error_len);
+  /* Forget all state: the next fix is a fresh start. */
+  void (*reset)(lblcheck_estimator* self);
+  /* Computes a fix for one ping into the caller-owned *out. Returns out->status. */
+  int32_t (*fix)(lblcheck_estimator* self, const lblcheck_ping* ping, lblcheck_fix* out);
+  void (*destroy)(lblcheck_estimator* self);
+} lblcheck_estimator_api;
+
+typedef const lblcheck_estimator_api* (*lblcheck_entry_fn)(uint32_t host_abi_version);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LBLCHECK_ESTIMATOR_ABI_H */

@@ -1,0 +1,59 @@
+// Figures, rendered with PLplot's Cairo driver to PNG. Callers describe a
+// figure as data; rendering is serialised internally (PLplot keeps global
+// state) and the PNG is written atomically.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lblcheck::reports {
+
+enum class SeriesStyle { kLine, kPoints, kCircles, kCrosses };
+
+struct Series {
+  std::string label;  // legend entry; empty = no legend entry
+  std::vector<double> x, y;
+  SeriesStyle style = SeriesStyle::kLine;
+  int colour = -1;  // index into the palette; -1 = next colour
+};
+
+struct RefLine {
+  double value = 0.0;
+  std::string label;
+};
+
+struct LinePlot {
+  std::string title, x_label, y_label;
+  std::vector<Series> series;
+  std::vector<RefLine> hlines;  // horizontal reference lines (trigger levels)
+  std::vector<RefLine> vlines;  // vertical reference lines (arrival times)
+  std::optional<double> x_min, x_max, y_min, y_max;  // default: fit the data
+  bool equal_aspect = false;                         // maps and trajectories
+  int width_px = 1100, height_px = 650;
+};
+
+enum class Palette { kSequential, kDiverging, kCategorical };
+
+// A scalar field on a regular grid, with a colour bar. values are row-major,
+// values[iy * nx + ix] at x = x0 + (ix + 0.5) (x1 - x0) / nx (cell-centred);
+// NaN cells are left blank.
+struct Heatmap {
+  std::string title, x_label = "x east (m)", y_label = "y north (m)", colourbar_label;
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+  int nx = 0, ny = 0;
+  std::vector<double> values;
+  std::optional<double> v_min, v_max;
+  bool log_scale = false;
+  Palette palette = Palette::kSequential;
+  // kCategorical: value k (integer) is drawn in colour k and labelled category_labels[k].
+  std::vector<std::string> category_labels;
+  std::vector<Series> overlays;  // beacons (kCircles), region outlines (kLine), paths
+  int width_px = 900, height_px = 800;
+};
+
+void render_line_plot(const LinePlot& plot, const std::filesystem::path& png_path);
+void render_heatmap(const Heatmap& map, const std::filesystem::path& png_path);
+
+}  // namespace lblcheck::reports

@@ -1,0 +1,94 @@
+// A scenario: everything a run needs to know about the world, loaded from a
+// YAML file (see docs/scenario-format.md) or the built-in `paper` scenario.
+// The physics parts (Waveguide, ToneBurst) are core types so that the
+// acoustic oracles need not know about files.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/waveguide.h"
+
+namespace lblcheck {
+
+// A rectangular grid of receiver (vehicle) positions, numbered column-wise
+// from the lower-left (index = ix * ny + iy), as in the paper's Figure 5.
+// Points are cell-centred when `cell_centred` is set (x = x0 + (ix + 0.5) dx),
+// otherwise they include both edges (x = x0 + ix (x1 - x0) / (nx - 1)).
+struct ReceiverGrid {
+  double x0_m = 0.0, y0_m = 0.0, x1_m = 100.0, y1_m = 100.0;
+  int nx = 10, ny = 8;
+  double depth_m = 10.0;
+  bool cell_centred = true;
+
+  int size() const { return nx * ny; }
+  Vec3 point(int index) const;  // index in [0, size())
+};
+
+// Gaussian Ray Tracing constants: W(q) = C exp(-a q^2).
+struct GrtParams {
+  double c_weight = 0.2841;
+  double a_per_rad2 = 2930.0;
+  double ray_spacing_deg = 0.0;  // 0 = derived from C and a (see acoustics/)
+  std::string fan = "uniform";   // "uniform" (declination-azimuth grid) or "equal-solid-angle"
+  double min_amplitude_fraction = 1e-6;
+};
+
+// Lawnmower mission for the HIL simulation (sim/).
+struct MissionSpec {
+  double x0_m = 10.0, y0_m = 10.0, x1_m = 90.0, y1_m = 90.0;  // area swept
+  double lane_spacing_m = 10.0;
+  double speed_mps = 1.5;
+  double depth_m = 10.0;
+  double ping_interval_s = 2.0;
+  double max_turn_rate_dps = 10.0;
+  double max_speed_mps = 2.5;
+};
+
+// One recorded ping: the reply times an estimator is given. A replay
+// scenario (a reproducer) holds one or more of these.
+struct PingRecord {
+  double t_s = 0.0;
+  std::vector<double> twtt_s;          // per beacon, NaN = no reply
+  std::optional<double> depth_m;       // depth-sensor reading, when the estimator gets one
+  std::optional<Vec3> prior_pos_end_m; // dead-reckoning prior, when given
+  std::optional<Vec3> true_pos_end_m;  // where the vehicle really was
+  std::string note;                    // why this ping is here (verdict, signature)
+};
+
+// Estimator named in the scenario, with its key=value options.
+struct EstimatorSpec {
+  std::string spec;  // builtin:NAME | path.so | exec:COMMAND | tcp://HOST:PORT ; empty = unset
+  std::map<std::string, std::string> options;
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string source;  // file path or "builtin:paper", for messages
+  Waveguide water;
+  std::vector<Beacon> beacons;
+  double turnaround_s = 0.0;
+  ToneBurst signal;
+  ReceiverGrid grid;
+  std::vector<double> trigger_levels{0.005, 0.01, 0.013};
+  int max_bounces = 10;
+  GrtParams grt;
+  std::optional<MissionSpec> mission;
+  EstimatorSpec estimator;
+  std::vector<PingRecord> pings;
+};
+
+// Loads and validates a scenario. `spec` is a file path, or `paper` for the
+// built-in paper scenario. Throws InputError naming file, line and field.
+Scenario load_scenario(const std::string& spec);
+// Parses YAML text; `source_name` is used in error messages.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+// Serialises a scenario back to YAML (round-trips through parse_scenario).
+std::string scenario_to_yaml(const Scenario& scenario);
+// The built-in paper scenario's YAML text (scenarios/paper.yaml, compiled in).
+const std::string& builtin_paper_yaml();
+
+}  // namespace lblcheck

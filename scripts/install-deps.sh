@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages lblcheck needs, only those that are missing.
+# Usage: scripts/install-deps.sh [--tests]   (--tests adds what only the test suite uses)
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libasio-dev libfccp-dev libplplot-dev plplot-driver-cairo
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+)
+if [[ "${1:-}" == "--tests" ]]; then
+  # clang + its runtime: the libFuzzer targets; chromium: the report page check.
+  packages+=(clang libclang-rt-14-dev chromium)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "lblcheck: installing missing packages: ${missing[*]}" >&2
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then
+  command -v sudo >/dev/null || { echo "lblcheck: need root (or sudo) to install: ${missing[*]}" >&2; exit 2; }
+  SUDO=sudo
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

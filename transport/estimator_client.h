@@ -1,0 +1,62 @@
+// The harness's view of an estimator under test, whatever the transport:
+// in-process (builtin or dlopen'ed plugin), isolated host process, exec:
+// subprocess, or tcp:// peer. Every transport gives the same FixOutcome for
+// the same pings; crashes and hangs of the estimator are outcomes (CRASH,
+// TIMEOUT), not exceptions, so a sweep records them and goes on.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/ping.h"
+
+namespace lblcheck {
+
+enum class FixKind {
+  kOk,            // valid fix
+  kNoFix,         // estimator declined (LBLCHECK_NO_FIX)
+  kInvalidInput,  // estimator refused the input (LBLCHECK_INVALID_INPUT)
+  kError,         // estimator reported an internal error (LBLCHECK_ERROR) or broke the contract
+  kCrash,         // the estimator process died (signal, abort, exit) on this ping
+  kTimeout,       // no answer within the per-fix deadline
+};
+
+const char* to_string(FixKind kind);
+
+struct FixOutcome {
+  FixKind kind = FixKind::kError;
+  bool valid = false;  // position holds a fix
+  Vec3 pos_end_m = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::optional<Eigen::Matrix3d> covariance_m2;
+  std::string reason;
+};
+
+struct EstimatorOptions {
+  std::map<std::string, std::string> options;  // key=value, passed to create()
+  uint64_t seed = 1;
+  double fix_timeout_s = 1.0;  // per-fix deadline for out-of-process transports
+  bool in_process = false;     // shared libraries: load into this process (speed, debugging)
+};
+
+class EstimatorClient {
+ public:
+  virtual ~EstimatorClient() = default;
+  // (Re)creates the estimator for this configuration. Throws SetupError when
+  // the estimator cannot be created at all (bad options, unreachable peer).
+  virtual void configure(const LblConfig& config) = 0;
+  virtual void reset() = 0;
+  virtual FixOutcome fix(const Ping& ping) = 0;
+  virtual std::string describe() const = 0;  // spec and estimator name/version
+};
+
+// Opens an estimator by spec: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT.
+// Throws SetupError with a clear message (missing file, missing symbol, ABI
+// version mismatch naming both versions, unreachable host).
+std::unique_ptr<EstimatorClient> open_estimator(const std::string& spec,
+                                                const EstimatorOptions& options);
+
+}  // namespace lblcheck
