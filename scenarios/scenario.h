@@ -52,11 +52,11 @@ struct MissionSpec {
 // scenario (a reproducer) holds one or more of these.
 struct PingRecord {
   double t_s = 0.0;
-  std::vector<double> twtt_s;          // per beacon, NaN = no reply
-  std::optional<double> depth_m;       // depth-sensor reading, when the estimator gets one
-  std::optional<Vec3> prior_pos_end_m; // dead-reckoning prior, when given
-  std::optional<Vec3> true_pos_end_m;  // where the vehicle really was
-  std::string note;                    // why this ping is here (verdict, signature)
+  std::vector<double> twtt_s;           // per beacon, NaN = no reply
+  std::optional<double> depth_m;        // depth-sensor reading, when the estimator gets one
+  std::optional<Vec3> prior_pos_end_m;  // dead-reckoning prior, when given
+  std::optional<Vec3> true_pos_end_m;   // where the vehicle really was
+  std::string note;                     // why this ping is here (verdict, signature)
 };
 
 // Estimator named in the scenario, with its key=value options.
@@ -81,11 +81,16 @@ struct Scenario {
   std::vector<PingRecord> pings;
 };
 
-// Loads and validates a scenario. `spec` is a file path, or `paper` for the
-// built-in paper scenario. Throws InputError naming file, line and field.
+// Loads and validates a scenario. `spec` is a file path, or `paper` (also
+// `builtin:paper`) for the built-in paper scenario. Throws InputError naming
+// file, line and field.
 Scenario load_scenario(const std::string& spec);
 // Parses YAML text; `source_name` is used in error messages.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+// Runs every range and consistency check of load_scenario on a scenario built
+// in code (a reproducer about to be written, say). Throws InputError naming
+// the source and field path.
+void validate_scenario(const Scenario& scenario);
 // Serialises a scenario back to YAML (round-trips through parse_scenario).
 std::string scenario_to_yaml(const Scenario& scenario);
 // The built-in paper scenario's YAML text (scenarios/paper.yaml, compiled in).

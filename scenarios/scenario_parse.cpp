@@ -1,0 +1,85 @@
+// parse_scenario: YAML text -> validated Scenario. The document's structure
+// is read section by section (scenario_reader.h), then checked as a whole
+// (scenario_validate.h) with the field positions recorded while reading.
+#include <yaml-cpp/yaml.h>
+
+#include "core/errors.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scenario_reader.h"
+#include "scenarios/scenario_validate.h"
+#include "scenarios/yaml_document.h"
+
+namespace lblcheck {
+namespace {
+
+Scenario read_document(YamlReader& reader, const LocatedNode& root) {
+  using namespace scenario_reader;
+  const auto fields =
+      reader.mapping(root, {"name", "water", "surface_reflection", "bottom_reflection", "beacons",
+                            "turnaround_s", "signal", "receiver_grid", "trigger_levels",
+                            "max_bounces", "grt", "mission", "estimator", "pings"});
+  Scenario s;
+  reader.optional_text(fields, "name", s.name);
+  s.water = read_water(
+      reader, reader.require(fields, root, "water", "water: {depth_m: 20, sound_speed_mps: 1535}"));
+  reader.optional_number(fields, "surface_reflection", s.water.surface_reflection);
+  reader.optional_number(fields, "bottom_reflection", s.water.bottom_reflection);
+  s.beacons = read_beacons(
+      reader,
+      reader.require(fields, root, "beacons", "beacons: [{id: B1, x_m: 0, y_m: 0, z_m: 10}, ...]"));
+  reader.optional_number(fields, "turnaround_s", s.turnaround_s);
+  if (const LocatedNode* at = YamlReader::find(fields, "signal")) {
+    s.signal = read_signal(reader, *at);
+  }
+  if (const LocatedNode* at = YamlReader::find(fields, "receiver_grid")) {
+    s.grid = read_receiver_grid(reader, *at);
+  }
+  if (const LocatedNode* at = YamlReader::find(fields, "trigger_levels")) {
+    s.trigger_levels = read_number_list(reader, *at);
+  }
+  reader.optional_integer(fields, "max_bounces", s.max_bounces);
+  if (const LocatedNode* at = YamlReader::find(fields, "grt")) {
+    s.grt = read_grt(reader, *at);
+  }
+  if (const LocatedNode* at = YamlReader::find(fields, "mission")) {
+    s.mission = read_mission(reader, *at);
+  }
+  if (const LocatedNode* at = YamlReader::find(fields, "estimator")) {
+    s.estimator = read_estimator(reader, *at);
+  }
+  if (const LocatedNode* at = YamlReader::find(fields, "pings")) {
+    s.pings = read_pings(reader, *at);
+  }
+  return s;
+}
+
+std::string where(const std::string& source, const YAML::Mark& mark) {
+  return FieldLocations::format(source, mark.line, mark.column);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node document = load_single_yaml_document(yaml_text, source_name);
+  if (document.IsNull()) {
+    throw InputError(source_name, "",
+                     "the scenario is empty; it needs at least 'water:' and 'beacons:' (see "
+                     "docs/scenario-format.md, or 'lblcheck scenario show --scenario paper')");
+  }
+  FieldLocations locations(source_name);
+  YamlReader reader(locations);
+  const YAML::Mark mark = document.Mark();
+  Scenario scenario;
+  try {
+    scenario = read_document(reader, LocatedNode{document, "", mark.line, mark.column});
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own refusals while walking the tree (an alias it cannot
+    // resolve, say) are still the input's fault.
+    throw InputError(where(source_name, e.mark), "", "unreadable YAML: " + e.msg);
+  }
+  scenario.source = source_name;
+  validate_scenario(scenario, locations);
+  return scenario;
+}
+
+}  // namespace lblcheck

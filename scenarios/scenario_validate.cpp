@@ -1,0 +1,240 @@
+#include "scenarios/scenario_validate.h"
+
+#include <cmath>
+#include <set>
+
+#include "core/errors.h"
+#include "scenarios/yaml_numbers.h"
+
+namespace lblcheck {
+namespace {
+
+std::string num(double value) {
+  return format_yaml_double(value);
+}
+
+std::string indexed(const std::string& list, size_t i, const std::string& field = "") {
+  return list + "[" + std::to_string(i) + "]" + (field.empty() ? "" : "." + field);
+}
+
+class Checker {
+ public:
+  explicit Checker(const FieldLocations& locations) : locations_(locations) {}
+
+  void require(bool ok, const std::string& path, const std::string& message) const {
+    if (!ok) {
+      throw InputError(locations_.where(path), path, message);
+    }
+  }
+  void finite(double value, const std::string& path) const {
+    if (!std::isfinite(value)) {
+      std::string message = "'";  // appended, not "'" + ...: GCC 12 warns falsely (-Wrestrict)
+      message += num(value);
+      message += "' is not allowed here: the value must be a finite number";
+      require(false, path, message);
+    }
+  }
+  void positive(double value, const std::string& path, const std::string& unit) const {
+    finite(value, path);
+    require(value > 0.0, path, "must be greater than 0 " + unit + ", got " + num(value));
+  }
+  void non_negative(double value, const std::string& path, const std::string& unit) const {
+    finite(value, path);
+    require(value >= 0.0, path, "must be 0 " + unit + " or more, got " + num(value));
+  }
+  // A depth inside the water column [0, water depth].
+  void in_water(double z_m, double water_depth_m, const std::string& path,
+                const std::string& what) const {
+    finite(z_m, path);
+    require(z_m >= 0.0, path,
+            what + " at depth " + num(z_m) +
+                " m is above the surface; depths are metres below "
+                "the surface, between 0 and the water depth " +
+                num(water_depth_m) + " m");
+    require(z_m <= water_depth_m, path,
+            what + " at depth " + num(z_m) + " m is below the bottom (water depth " +
+                num(water_depth_m) + " m); use a depth between 0 and " + num(water_depth_m));
+  }
+
+ private:
+  const FieldLocations& locations_;
+};
+
+void check_water(const Checker& check, const Scenario& s) {
+  check.positive(s.water.depth_m, "water.depth_m", "m");
+  const SoundSpeedProfile& profile = s.water.sound_speed;
+  check.require(!profile.speed_mps.empty() && profile.speed_mps.size() == profile.depth_m.size(),
+                "water.sound_speed_profile",
+                "the profile needs one depth_m per speed_mps and at least one sample");
+  if (profile.is_constant()) {
+    check.positive(profile.speed_mps[0], "water.sound_speed_mps", "m/s");
+  } else {
+    for (size_t i = 0; i < profile.speed_mps.size(); ++i) {
+      const std::string item = indexed("water.sound_speed_profile", i);
+      check.positive(profile.speed_mps[i], item + ".speed_mps", "m/s");
+      check.finite(profile.depth_m[i], item + ".depth_m");
+      if (i > 0) {  // (the message reads depth_m[i - 1]: only built when there is one)
+        check.require(profile.depth_m[i] > profile.depth_m[i - 1], item + ".depth_m",
+                      "profile depths must increase strictly from one sample to the next; " +
+                          num(profile.depth_m[i]) + " m follows " + num(profile.depth_m[i - 1]) +
+                          " m");
+      }
+    }
+    check.require(profile.depth_m.front() == 0.0,
+                  indexed("water.sound_speed_profile", 0, "depth_m"),
+                  "the profile must start at the surface: make the first depth_m 0, got " +
+                      num(profile.depth_m.front()));
+    check.require(profile.depth_m.back() >= s.water.depth_m,
+                  indexed("water.sound_speed_profile", profile.depth_m.size() - 1, "depth_m"),
+                  "the profile must reach the bottom: the last depth_m is " +
+                      num(profile.depth_m.back()) + " m but the water is " + num(s.water.depth_m) +
+                      " m deep; add a sample at depth_m: " + num(s.water.depth_m));
+  }
+  for (const auto& [path, value] : {std::pair{"surface_reflection", s.water.surface_reflection},
+                                    std::pair{"bottom_reflection", s.water.bottom_reflection}}) {
+    check.finite(value, path);
+    check.require(value >= -1.0 && value <= 1.0, path,
+                  "a reflection coefficient must lie between -1 and 1, got " + num(value));
+  }
+}
+
+void check_beacons(const Checker& check, const Scenario& s) {
+  check.require(!s.beacons.empty(), "beacons",
+                "a scenario needs at least one beacon; add '- {id: B1, x_m: 0, y_m: 0, z_m: 10}'");
+  std::set<std::string> ids;
+  for (size_t i = 0; i < s.beacons.size(); ++i) {
+    const Beacon& b = s.beacons[i];
+    check.require(!b.id.empty(), indexed("beacons", i, "id"), "a beacon id must not be empty");
+    check.require(ids.insert(b.id).second, indexed("beacons", i, "id"),
+                  "beacon id '" + b.id + "' is used twice; give each beacon its own id");
+    check.finite(b.pos_end_m.x(), indexed("beacons", i, "x_m"));
+    check.finite(b.pos_end_m.y(), indexed("beacons", i, "y_m"));
+    check.in_water(b.pos_end_m.z(), s.water.depth_m, indexed("beacons", i, "z_m"),
+                   "beacon '" + b.id + "'");
+  }
+  check.non_negative(s.turnaround_s, "turnaround_s", "s");
+}
+
+void check_signal(const Checker& check, const ToneBurst& t) {
+  check.positive(t.frequency_hz, "signal.frequency_hz", "Hz");
+  check.positive(t.duration_s, "signal.duration_s", "s");
+  check.require(t.ramp_cycles >= 0, "signal.ramp_cycles",
+                "must be 0 cycles or more, got " + std::to_string(t.ramp_cycles));
+  check.require(2.0 * t.ramp_cycles / t.frequency_hz <= t.duration_s, "signal.ramp_cycles",
+                "two ramps of " + std::to_string(t.ramp_cycles) + " cycles at " +
+                    num(t.frequency_hz) + " Hz last longer than duration_s " + num(t.duration_s) +
+                    "; use fewer ramp cycles or a longer burst");
+  check.positive(t.sample_rate_hz, "signal.sample_rate_hz", "Hz");
+  check.require(t.sample_rate_hz > 2.0 * t.frequency_hz, "signal.sample_rate_hz",
+                "must exceed twice frequency_hz (" + num(2.0 * t.frequency_hz) +
+                    " Hz) to sample the tone, got " + num(t.sample_rate_hz));
+  check.positive(t.source_level, "signal.source_level", "(Q)");
+  check.positive(t.receiver_sensitivity, "signal.receiver_sensitivity", "(R)");
+}
+
+void check_model(const Checker& check, const Scenario& s) {
+  const ReceiverGrid& g = s.grid;
+  check.require(g.nx >= 1, "receiver_grid.nx", "must be 1 or more, got " + std::to_string(g.nx));
+  check.require(g.ny >= 1, "receiver_grid.ny", "must be 1 or more, got " + std::to_string(g.ny));
+  check.require(static_cast<long long>(g.nx) * g.ny <= kMaxGridPoints, "receiver_grid",
+                "nx * ny must be at most " + std::to_string(kMaxGridPoints) + " points");
+  for (const auto& [path, value] :
+       {std::pair{"receiver_grid.x0_m", g.x0_m}, std::pair{"receiver_grid.y0_m", g.y0_m},
+        std::pair{"receiver_grid.x1_m", g.x1_m}, std::pair{"receiver_grid.y1_m", g.y1_m}}) {
+    check.finite(value, path);
+  }
+  check.require(g.x1_m >= g.x0_m, "receiver_grid.x1_m",
+                "x1_m (" + num(g.x1_m) + ") must not be less than x0_m (" + num(g.x0_m) + ")");
+  check.require(g.y1_m >= g.y0_m, "receiver_grid.y1_m",
+                "y1_m (" + num(g.y1_m) + ") must not be less than y0_m (" + num(g.y0_m) + ")");
+  check.in_water(g.depth_m, s.water.depth_m, "receiver_grid.depth_m", "the receiver grid");
+
+  check.require(!s.trigger_levels.empty(), "trigger_levels",
+                "give at least one trigger level, e.g. [0.005, 0.01, 0.013]");
+  for (size_t i = 0; i < s.trigger_levels.size(); ++i) {
+    check.positive(s.trigger_levels[i], indexed("trigger_levels", i), "(volts)");
+  }
+  check.require(s.max_bounces >= 0 && s.max_bounces <= kMaxBounces, "max_bounces",
+                "must be between 0 (direct path only) and " + std::to_string(kMaxBounces) +
+                    ", got " + std::to_string(s.max_bounces));
+
+  check.positive(s.grt.c_weight, "grt.c", "");
+  check.positive(s.grt.a_per_rad2, "grt.a", "per rad^2");
+  check.non_negative(s.grt.ray_spacing_deg, "grt.ray_spacing_deg", "degrees");
+  check.require(
+      s.grt.ray_spacing_deg < 90.0, "grt.ray_spacing_deg",
+      "must be below 90 degrees (0 = derived from c and a), got " + num(s.grt.ray_spacing_deg));
+  check.require(s.grt.fan == "uniform" || s.grt.fan == "equal-solid-angle", "grt.fan",
+                "must be 'uniform' or 'equal-solid-angle', got '" + s.grt.fan + "'");
+  check.non_negative(s.grt.min_amplitude_fraction, "grt.min_amplitude_fraction", "");
+  check.require(s.grt.min_amplitude_fraction < 1.0, "grt.min_amplitude_fraction",
+                "must be below 1 (a fraction of the strongest ray), got " +
+                    num(s.grt.min_amplitude_fraction));
+}
+
+void check_mission(const Checker& check, const Scenario& s) {
+  if (!s.mission) {
+    return;
+  }
+  const MissionSpec& m = *s.mission;
+  for (const auto& [path, value] :
+       {std::pair{"mission.x0_m", m.x0_m}, std::pair{"mission.y0_m", m.y0_m},
+        std::pair{"mission.x1_m", m.x1_m}, std::pair{"mission.y1_m", m.y1_m}}) {
+    check.finite(value, path);
+  }
+  check.require(m.x1_m >= m.x0_m, "mission.x1_m",
+                "x1_m (" + num(m.x1_m) + ") must not be less than x0_m (" + num(m.x0_m) + ")");
+  check.require(m.y1_m >= m.y0_m, "mission.y1_m",
+                "y1_m (" + num(m.y1_m) + ") must not be less than y0_m (" + num(m.y0_m) + ")");
+  check.positive(m.lane_spacing_m, "mission.lane_spacing_m", "m");
+  check.positive(m.speed_mps, "mission.speed_mps", "m/s");
+  check.positive(m.max_speed_mps, "mission.max_speed_mps", "m/s");
+  check.require(m.speed_mps <= m.max_speed_mps, "mission.speed_mps",
+                "speed_mps " + num(m.speed_mps) + " exceeds max_speed_mps " + num(m.max_speed_mps));
+  check.in_water(m.depth_m, s.water.depth_m, "mission.depth_m", "the mission");
+  check.positive(m.ping_interval_s, "mission.ping_interval_s", "s");
+  check.positive(m.max_turn_rate_dps, "mission.max_turn_rate_dps", "deg/s");
+}
+
+void check_pings(const Checker& check, const Scenario& s) {
+  for (const auto& [key, value] : s.estimator.options) {
+    check.require(!key.empty(), "estimator.options", "an option name must not be empty");
+  }
+  for (size_t i = 0; i < s.pings.size(); ++i) {
+    const PingRecord& p = s.pings[i];
+    check.finite(p.t_s, indexed("pings", i, "t_s"));
+    check.require(p.twtt_s.size() == s.beacons.size(), indexed("pings", i, "twtt_s"),
+                  "has " + std::to_string(p.twtt_s.size()) + " reply times but the scenario has " +
+                      std::to_string(s.beacons.size()) +
+                      " beacons; give one per beacon, in beacon order (null for no reply)");
+    if (p.depth_m) {
+      check.finite(*p.depth_m, indexed("pings", i, "depth_m"));
+    }
+    for (const auto& [field, pos] :
+         {std::pair{"prior_m", p.prior_pos_end_m}, std::pair{"true_m", p.true_pos_end_m}}) {
+      if (pos) {
+        check.require(pos->allFinite(), indexed("pings", i, field),
+                      "the position must be three finite numbers [x_m, y_m, z_m]");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void validate_scenario(const Scenario& scenario, const FieldLocations& locations) {
+  const Checker check(locations);
+  check_water(check, scenario);
+  check_beacons(check, scenario);
+  check_signal(check, scenario.signal);
+  check_model(check, scenario);
+  check_mission(check, scenario);
+  check_pings(check, scenario);
+}
+
+void validate_scenario(const Scenario& scenario) {
+  validate_scenario(scenario,
+                    FieldLocations(scenario.source.empty() ? scenario.name : scenario.source));
+}
+
+}  // namespace lblcheck

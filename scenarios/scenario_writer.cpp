@@ -1,0 +1,187 @@
+// scenario_to_yaml: every field written, defaults included, so the output is
+// a complete, self-describing scenario. Numbers use the shortest text that
+// reads back to the same double; all text fields are double-quoted so that an
+// id such as "null", "true" or "10" stays text when read back.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "scenarios/scenario.h"
+#include "scenarios/yaml_numbers.h"
+
+namespace lblcheck {
+namespace {
+
+struct Num {
+  double value;
+};
+YAML::Emitter& operator<<(YAML::Emitter& out, Num n) {
+  return out << format_yaml_double(n.value);
+}
+struct Text {
+  const std::string& value;
+};
+YAML::Emitter& operator<<(YAML::Emitter& out, Text t) {
+  return out << YAML::DoubleQuoted << t.value;
+}
+
+void emit_vec3(YAML::Emitter& out, const Vec3& v) {
+  out << YAML::Flow << YAML::BeginSeq << Num{v.x()} << Num{v.y()} << Num{v.z()} << YAML::EndSeq;
+}
+
+void emit_water(YAML::Emitter& out, const Waveguide& water) {
+  out << YAML::Key << "water" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "depth_m" << YAML::Value << Num{water.depth_m};
+  const SoundSpeedProfile& profile = water.sound_speed;
+  if (profile.is_constant()) {
+    out << YAML::Key << "sound_speed_mps" << YAML::Value << Num{profile.speed_mps.front()};
+  } else {
+    out << YAML::Key << "sound_speed_profile" << YAML::Value << YAML::BeginSeq;
+    for (size_t i = 0; i < profile.speed_mps.size(); ++i) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "depth_m" << YAML::Value
+          << Num{profile.depth_m[i]} << YAML::Key << "speed_mps" << YAML::Value
+          << Num{profile.speed_mps[i]} << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "surface_reflection" << YAML::Value << Num{water.surface_reflection};
+  out << YAML::Key << "bottom_reflection" << YAML::Value << Num{water.bottom_reflection};
+}
+
+void emit_beacons(YAML::Emitter& out, const std::vector<Beacon>& beacons) {
+  out << YAML::Key << "beacons" << YAML::Value << YAML::BeginSeq;
+  for (const Beacon& b : beacons) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << Text{b.id}
+        << YAML::Key << "x_m" << YAML::Value << Num{b.pos_end_m.x()} << YAML::Key << "y_m"
+        << YAML::Value << Num{b.pos_end_m.y()} << YAML::Key << "z_m" << YAML::Value
+        << Num{b.pos_end_m.z()} << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void emit_signal(YAML::Emitter& out, const ToneBurst& t) {
+  out << YAML::Key << "signal" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "frequency_hz" << YAML::Value << Num{t.frequency_hz};
+  out << YAML::Key << "duration_s" << YAML::Value << Num{t.duration_s};
+  out << YAML::Key << "ramp_cycles" << YAML::Value << t.ramp_cycles;
+  out << YAML::Key << "sample_rate_hz" << YAML::Value << Num{t.sample_rate_hz};
+  out << YAML::Key << "source_level" << YAML::Value << Num{t.source_level};
+  out << YAML::Key << "receiver_sensitivity" << YAML::Value << Num{t.receiver_sensitivity};
+  out << YAML::EndMap;
+}
+
+void emit_model(YAML::Emitter& out, const Scenario& s) {
+  const ReceiverGrid& g = s.grid;
+  out << YAML::Key << "receiver_grid" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "x0_m" << YAML::Value << Num{g.x0_m};
+  out << YAML::Key << "y0_m" << YAML::Value << Num{g.y0_m};
+  out << YAML::Key << "x1_m" << YAML::Value << Num{g.x1_m};
+  out << YAML::Key << "y1_m" << YAML::Value << Num{g.y1_m};
+  out << YAML::Key << "nx" << YAML::Value << g.nx;
+  out << YAML::Key << "ny" << YAML::Value << g.ny;
+  out << YAML::Key << "depth_m" << YAML::Value << Num{g.depth_m};
+  out << YAML::Key << "cell_centred" << YAML::Value << g.cell_centred;
+  out << YAML::EndMap;
+
+  out << YAML::Key << "trigger_levels" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double level : s.trigger_levels) {
+    out << Num{level};
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "max_bounces" << YAML::Value << s.max_bounces;
+
+  out << YAML::Key << "grt" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "c" << YAML::Value << Num{s.grt.c_weight};
+  out << YAML::Key << "a" << YAML::Value << Num{s.grt.a_per_rad2};
+  out << YAML::Key << "ray_spacing_deg" << YAML::Value << Num{s.grt.ray_spacing_deg};
+  out << YAML::Key << "fan" << YAML::Value << Text{s.grt.fan};
+  out << YAML::Key << "min_amplitude_fraction" << YAML::Value << Num{s.grt.min_amplitude_fraction};
+  out << YAML::EndMap;
+}
+
+void emit_mission(YAML::Emitter& out, const MissionSpec& m) {
+  out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "x0_m" << YAML::Value << Num{m.x0_m};
+  out << YAML::Key << "y0_m" << YAML::Value << Num{m.y0_m};
+  out << YAML::Key << "x1_m" << YAML::Value << Num{m.x1_m};
+  out << YAML::Key << "y1_m" << YAML::Value << Num{m.y1_m};
+  out << YAML::Key << "lane_spacing_m" << YAML::Value << Num{m.lane_spacing_m};
+  out << YAML::Key << "speed_mps" << YAML::Value << Num{m.speed_mps};
+  out << YAML::Key << "depth_m" << YAML::Value << Num{m.depth_m};
+  out << YAML::Key << "ping_interval_s" << YAML::Value << Num{m.ping_interval_s};
+  out << YAML::Key << "max_turn_rate_dps" << YAML::Value << Num{m.max_turn_rate_dps};
+  out << YAML::Key << "max_speed_mps" << YAML::Value << Num{m.max_speed_mps};
+  out << YAML::EndMap;
+}
+
+void emit_estimator(YAML::Emitter& out, const EstimatorSpec& e) {
+  out << YAML::Key << "estimator" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "spec" << YAML::Value << Text{e.spec};
+  out << YAML::Key << "options" << YAML::Value << YAML::BeginMap;
+  for (const auto& [key, value] : e.options) {
+    out << YAML::Key << Text{key} << YAML::Value << Text{value};
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+void emit_pings(YAML::Emitter& out, const std::vector<PingRecord>& pings) {
+  out << YAML::Key << "pings" << YAML::Value << YAML::BeginSeq;
+  for (const PingRecord& p : pings) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "t_s" << YAML::Value << Num{p.t_s};
+    out << YAML::Key << "twtt_s" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double twtt : p.twtt_s) {
+      if (std::isnan(twtt)) {
+        out << YAML::Null;  // no reply
+      } else {
+        out << Num{twtt};
+      }
+    }
+    out << YAML::EndSeq;
+    if (p.depth_m) {
+      out << YAML::Key << "depth_m" << YAML::Value << Num{*p.depth_m};
+    }
+    if (p.prior_pos_end_m) {
+      out << YAML::Key << "prior_m" << YAML::Value;
+      emit_vec3(out, *p.prior_pos_end_m);
+    }
+    if (p.true_pos_end_m) {
+      out << YAML::Key << "true_m" << YAML::Value;
+      emit_vec3(out, *p.true_pos_end_m);
+    }
+    if (!p.note.empty()) {
+      out << YAML::Key << "note" << YAML::Value << Text{p.note};
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << YAML::Comment("lblcheck scenario (format: docs/scenario-format.md)");
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << Text{s.name};
+  emit_water(out, s.water);
+  emit_beacons(out, s.beacons);
+  out << YAML::Key << "turnaround_s" << YAML::Value << Num{s.turnaround_s};
+  emit_signal(out, s.signal);
+  emit_model(out, s);
+  if (s.mission) {
+    emit_mission(out, *s.mission);
+  }
+  if (!s.estimator.spec.empty() || !s.estimator.options.empty()) {
+    emit_estimator(out, s.estimator);
+  }
+  if (!s.pings.empty()) {
+    emit_pings(out, s.pings);
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace lblcheck

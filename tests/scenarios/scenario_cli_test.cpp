@@ -1,0 +1,120 @@
+// `lblcheck scenario show|check` through the built binary: exit codes
+// (0 valid, 2 bad input), the error's file:line:column and field on stderr,
+// and YAML on stdout that reads back as the same scenario.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenarios/scenario.h"
+#include "tests/scenarios/scenario_compare.h"
+
+namespace lblcheck {
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout, then stderr when merged
+};
+
+// Runs `lblcheck ARGS` in the source root (as the tests' cwd is).
+RunResult run_cli(const std::string& args, bool merge_stderr = false) {
+  const std::string command =
+      std::string("'") + LBLCHECK_CLI + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    return result;
+  }
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    result.output.append(buffer.data(), n);
+  }
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST(ScenarioCli, CheckOfAValidFileExitsZeroAndPrintsItBack) {
+  const RunResult r = run_cli("scenario check tests/scenarios/data/replay_example.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Scenario printed = parse_scenario(r.output, "stdout");
+  const Scenario file = load_scenario("tests/scenarios/data/replay_example.yaml");
+  EXPECT_EQ(testing::scenario_differences(printed, file), "");
+  EXPECT_EQ(printed.pings.size(), 2u);
+}
+
+TEST(ScenarioCli, ShowPaperWorksFromAnyFolder) {
+  const std::string tmp = ::testing::TempDir();
+  const RunResult r = run_cli("scenario show --scenario paper", false);
+  ASSERT_EQ(r.exit_code, 0);
+  const std::string elsewhere =
+      "cd '" + tmp + "' && '" + LBLCHECK_CLI + "' scenario show --scenario paper";
+  FILE* pipe = popen(elsewhere.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    out.append(buffer.data(), n);
+  }
+  EXPECT_EQ(pclose(pipe), 0);
+  EXPECT_EQ(out, r.output);
+  EXPECT_EQ(testing::scenario_differences(parse_scenario(out, "stdout"), load_scenario("paper")),
+            "");
+}
+
+TEST(ScenarioCli, ShowWritesAFileWhenAsked) {
+  const std::filesystem::path out =
+      std::filesystem::path(::testing::TempDir()) / "lblcheck_scenario_show.yaml";
+  std::filesystem::remove(out);
+  const RunResult r = run_cli("scenario show --scenario builtin:paper -o '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(r.output.empty()) << r.output;
+  EXPECT_EQ(testing::scenario_differences(load_scenario(out.string()), load_scenario("paper")), "");
+  std::filesystem::remove(out);
+}
+
+TEST(ScenarioCli, QuietCheckPrintsNothing) {
+  const RunResult r = run_cli("scenario check -q scenarios/paper.yaml", true);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, "");
+}
+
+struct BadFile {
+  const char* file;
+  const char* location;  // expected "file:line:column" prefix on stderr
+  const char* field;
+};
+
+TEST(ScenarioCli, BadFilesExitTwoNamingFileLineAndField) {
+  const BadFile cases[] = {
+      {"bad_unknown_key.yaml", "bad_unknown_key.yaml:5:1", "field 'trigger_level'"},
+      {"bad_beacon_below_bottom.yaml", "bad_beacon_below_bottom.yaml:6:34",
+       "field 'beacons[2].z_m'"},
+      {"bad_twtt_count.yaml", "bad_twtt_count.yaml:7:14", "field 'pings[0].twtt_s'"},
+      {"bad_malformed.yaml", "bad_malformed.yaml:3:", "malformed YAML"},
+  };
+  for (const BadFile& c : cases) {
+    const RunResult r = run_cli(std::string("scenario check tests/scenarios/data/") + c.file, true);
+    EXPECT_EQ(r.exit_code, 2) << c.file << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string("tests/scenarios/data/") + c.location), std::string::npos)
+        << c.file << ": " << r.output;
+    EXPECT_NE(r.output.find(c.field), std::string::npos) << c.file << ": " << r.output;
+  }
+}
+
+TEST(ScenarioCli, MissingFileAndBadUsageExitTwo) {
+  EXPECT_EQ(run_cli("scenario check tests/scenarios/data/no_such_file.yaml").exit_code, 2);
+  EXPECT_EQ(run_cli("scenario show --scenario builtin:nonesuch").exit_code, 2);
+  EXPECT_EQ(run_cli("scenario").exit_code, 2);
+  EXPECT_EQ(run_cli("scenario check").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace lblcheck
