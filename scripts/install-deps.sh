@@ -10,8 +10,9 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
-  # clang + its runtime: the libFuzzer targets; chromium: the report page check.
-  packages+=(clang libclang-rt-14-dev chromium)
+  # clang + its runtime: the libFuzzer targets; chromium: the report page check;
+  # libpng: pixel-level checks of rendered figures.
+  packages+=(clang libclang-rt-14-dev chromium libpng-dev)
 fi
 
 missing=()
