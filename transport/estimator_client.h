@@ -10,7 +10,9 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/ping.h"
 
@@ -50,6 +52,16 @@ class EstimatorClient {
   virtual void configure(const LblConfig& config) = 0;
   virtual void reset() = 0;
   virtual FixOutcome fix(const Ping& ping) = 0;
+  // Fixes for many pings, in order. Out-of-process transports pipeline them
+  // (send many, then read) so a batch is not bound by one round trip per fix.
+  virtual std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) {
+    std::vector<FixOutcome> out;
+    out.reserve(pings.size());
+    for (const Ping& ping : pings) {
+      out.push_back(fix(ping));
+    }
+    return out;
+  }
   virtual std::string describe() const = 0;  // spec and estimator name/version
 };
 

@@ -1,0 +1,73 @@
+// builtin:reference — the correct, robust estimator of the harness (see
+// reference_solver.h for what it does and why), behind the C ABI.
+// Options: outlier_rms_m, range_sigma_m, max_iterations, max_range_m.
+#include <array>
+#include <cstring>
+#include <memory>
+
+#include "estimators/abi_adapter.h"
+#include "estimators/builtin_tables.h"
+#include "estimators/numeric_options.h"
+#include "estimators/reference_solver.h"
+
+namespace lblcheck::estimators {
+namespace {
+
+constexpr std::array<NumericOption, 4> kOptions{{
+    {"outlier_rms_m", 1.0, 0.0, 1e6},
+    {"range_sigma_m", 0.015, 0.0, 1e3},
+    {"max_iterations", 30.0, 1.0, 1000.0},
+    {"max_range_m", 100000.0, 1.0, 1e8},
+}};
+
+class ReferenceEstimator {
+ public:
+  static std::unique_ptr<ReferenceEstimator> create(const lblcheck_config& config,
+                                                    std::string& error) {
+    auto self = std::make_unique<ReferenceEstimator>();
+    std::array<double, kOptions.size()> values{};
+    error = parse_numeric_options(config, kOptions, values);
+    if (error.empty()) error = read_beacons(config, self->beacons_);
+    if (!error.empty()) return nullptr;
+    self->settings_.outlier_rms_m = values[0];
+    self->settings_.range_sigma_m = values[1];
+    self->settings_.max_iterations = static_cast<int>(values[2]);
+    self->settings_.max_range_m = values[3];
+    return self;
+  }
+
+  void reset() {}  // no state kept between pings: every fix is a fresh start
+
+  void fix(const lblcheck_ping& ping, lblcheck_fix& out) {
+    RangeSet ranges;
+    std::string reason;
+    if (read_ranges(beacons_, ping, settings_.max_range_m, ranges, reason) != LBLCHECK_OK) {
+      decline(out, LBLCHECK_INVALID_INPUT, reason);
+      return;
+    }
+    const ReferenceSolution solution = solve_reference(ranges, settings_);
+    if (solution.status != LBLCHECK_OK) {
+      decline(out, solution.status, solution.reason);
+      return;
+    }
+    accept(out, solution.pos_end_m, solution.reason);
+    out.has_covariance = 1;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out.covariance[3 * r + c] = solution.covariance_m2(r, c);
+  }
+
+ private:
+  BeaconArray beacons_;
+  ReferenceSettings settings_;
+};
+
+constexpr lblcheck_estimator_api kTable =
+    AbiAdapter<ReferenceEstimator>::table("reference", "1.0.0");
+
+}  // namespace
+
+const lblcheck_estimator_api* reference_estimator_api() {
+  return &kTable;
+}
+
+}  // namespace lblcheck::estimators

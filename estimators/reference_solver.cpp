@@ -1,0 +1,133 @@
+#include "estimators/reference_solver.h"
+
+#include <cstdio>
+
+#include "estimators/centred_problem.h"
+#include "estimators/gauss_newton.h"
+#include "estimators/linearised_start.h"
+
+namespace lblcheck::estimators {
+namespace {
+
+constexpr double kSurfaceToleranceM = 1e-6;
+
+std::string printf_reason(const char* fmt, double a, double b = 0.0) {
+  char text[LBLCHECK_REASON_LEN];
+  std::snprintf(text, sizeof(text), fmt, a, b);
+  return text;
+}
+
+// Picks one of two mirror roots (see the header for the rule). `note`
+// receives the reason a fix from this root carries.
+Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_local,
+                 const Vec3& b_local, std::string& note) {
+  if ((a_local - b_local).norm() < kCoincidentM) return a_local;  // vehicle in the beacon plane
+  const Vec3 a = p.to_end(a_local), b = p.to_end(b_local);
+  if (ranges.has_prior) {
+    note = "coplanar beacons without depth: took the root nearer the prior";
+    return (a - ranges.prior_end_m).norm() <= (b - ranges.prior_end_m).norm() ? a_local : b_local;
+  }
+  const bool a_in_water = a.z() >= -kSurfaceToleranceM, b_in_water = b.z() >= -kSurfaceToleranceM;
+  if (a_in_water != b_in_water) return a_in_water ? a_local : b_local;
+  note = "coplanar beacons without depth: took the shallower root (give depth or a prior)";
+  return a.z() <= b.z() ? a_local : b_local;
+}
+
+ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& settings) {
+  ReferenceSolution out;
+  if (ranges.count < 3) {
+    out.reason =
+        printf_reason(ranges.has_depth ? "%.0f replies: at least 3 are needed with the depth known"
+                                       : "%.0f replies: at least 3 are needed without a depth",
+                      ranges.count);
+    return out;
+  }
+  const CentredProblem problem = centre(ranges);
+  const LinearStart start =
+      ranges.has_depth ? linearised_start_2d(problem) : linearised_start_3d(problem);
+  if (start.kind == StartKind::kCollinear) {
+    out.reason = printf_reason(
+        "the %.0f replying beacons are collinear (%.2g m off their line): two mirror solutions",
+        ranges.count, start.spread_m);
+    return out;
+  }
+  std::string note;
+  Vec3 initial = start.pos_local_m;
+  if (start.kind == StartKind::kTwoRoots)
+    initial = choose_root(problem, ranges, start.pos_local_m, start.mirror_local_m, note);
+  GaussNewtonSettings gn;
+  gn.max_iterations = settings.max_iterations;
+  const GaussNewtonResult solved = gauss_newton(problem, initial, gn);
+  out.rms_m = solved.rms_m;
+  if (!solved.pos_local_m.allFinite()) {
+    out.status = LBLCHECK_ERROR;
+    out.reason = "solver produced a non-finite position";
+    return out;
+  }
+  out.status = LBLCHECK_OK;
+  out.pos_end_m = problem.to_end(solved.pos_local_m);
+  out.covariance_m2 = settings.range_sigma_m * settings.range_sigma_m * solved.normal_inverse;
+  out.reason = std::move(note);
+  return out;
+}
+
+// Leaving a reply out only helps when the rest still over-determine the fix
+// (2 unknowns with the depth, 3 without): otherwise any subset fits exactly.
+int replies_to_judge_a_subset(const RangeSet& ranges) {
+  return ranges.has_depth ? 3 : 4;
+}
+
+}  // namespace
+
+ReferenceSolution solve_reference(const RangeSet& ranges, const ReferenceSettings& settings) {
+  ReferenceSolution best = solve_once(ranges, settings);
+  if (best.status != LBLCHECK_OK || best.rms_m <= settings.outlier_rms_m) return best;
+  const double all_rms_m = best.rms_m;
+  if (ranges.count - 1 < replies_to_judge_a_subset(ranges)) {
+    ReferenceSolution declined;
+    declined.rms_m = all_rms_m;
+    declined.reason = printf_reason(
+        "ranges inconsistent: residual RMS %.3g m over %.3g m, too few replies to find the outlier",
+        all_rms_m, settings.outlier_rms_m);
+    return declined;
+  }
+  ReferenceSolution loo_best;
+  loo_best.rms_m = all_rms_m;
+  int left_out = -1, consistent_subsets = 0;
+  for (int k = 0; k < ranges.count; ++k) {
+    ReferenceSolution candidate = solve_once(without_reply(ranges, k), settings);
+    if (candidate.status != LBLCHECK_OK) continue;
+    if (candidate.rms_m <= settings.outlier_rms_m) ++consistent_subsets;
+    if (candidate.rms_m < loo_best.rms_m) {
+      loo_best = std::move(candidate);
+      left_out = k;
+    }
+  }
+  // The outlier must be identifiable: exactly one subset consistent. With
+  // two, small subsets hide errors (3 replies at a known depth leave one
+  // degree of freedom) and the "best" one may be metres off.
+  if (consistent_subsets > 1) {
+    ReferenceSolution declined;
+    declined.rms_m = all_rms_m;
+    declined.reason = printf_reason(
+        "ranges inconsistent: residual RMS %.3g m over %.3g m, outlier not identifiable", all_rms_m,
+        settings.outlier_rms_m);
+    return declined;
+  }
+  if (left_out < 0 || loo_best.rms_m > settings.outlier_rms_m) {
+    ReferenceSolution declined;
+    declined.rms_m = all_rms_m;
+    declined.reason = printf_reason(
+        "ranges inconsistent: residual RMS %.3g m over %.3g m, no single beacon explains it",
+        all_rms_m, settings.outlier_rms_m);
+    return declined;
+  }
+  loo_best.rejected_beacon = ranges.beacon[left_out];
+  char text[LBLCHECK_REASON_LEN];
+  std::snprintf(text, sizeof(text), "beacon %d rejected as an outlier (RMS %.3g m -> %.3g m)",
+                loo_best.rejected_beacon + 1, all_rms_m, loo_best.rms_m);
+  loo_best.reason = text;
+  return loo_best;
+}
+
+}  // namespace lblcheck::estimators

@@ -1,0 +1,15 @@
+add_subdirectory(broken)
+
+# The conformance battery, linked by the tests of every transport.
+add_library(lblcheck_conformance STATIC conformance_battery.cpp conformance_checks.cpp)
+target_link_libraries(lblcheck_conformance PUBLIC lblcheck_transport lblcheck_core GTest::gtest
+                                           PRIVATE lblcheck_warnings)
+
+lblcheck_add_test(NAME test_estimators
+    SOURCES test_builtin_registry.cpp test_numeric_options.cpp test_reference_estimator.cpp
+            test_reference_3d.cpp test_paper_like_estimator.cpp
+    LIBS lblcheck_estimators lblcheck_transport lblcheck_conformance)
+
+lblcheck_add_test(NAME test_conformance
+    SOURCES test_conformance_reference.cpp test_conformance_detects_defects.cpp
+    LIBS lblcheck_conformance lblcheck_test_plugins)

@@ -1,0 +1,91 @@
+// The battery finds each planted defect, in the check where it is planted,
+// and only there: run as functions against the broken estimators.
+#include <gtest/gtest.h>
+#include <sys/time.h>
+
+#include <csignal>
+#include <cstdlib>
+
+#include "lblcheck_test_plugins.h"
+#include "tests/estimators/conformance.h"
+
+namespace lblcheck {
+namespace {
+
+using conformance::failing_checks;
+using conformance::run_check;
+using Names = std::vector<std::string>;
+
+EstimatorOptions in_process() {
+  EstimatorOptions options;
+  options.in_process = true;
+  return options;
+}
+
+TEST(ConformanceDetectsDefects, PaperLikeFailsOnlyWhereItsCentralHoleIs) {
+  EXPECT_EQ(failing_checks("builtin:paper-like"),
+            (Names{"exact fix at the centre", "exact fix on a 2 m grid over the square",
+                   // with beacon 2 silent the hole moves to the centroid of 1, 3, 4
+                   "exact fix with one beacon silent"}));
+  const conformance::CheckResult centre =
+      run_check("exact fix at the centre", "builtin:paper-like");
+  EXPECT_NE(centre.detail.find("stalled"), std::string::npos) << centre.detail;
+}
+
+TEST(ConformanceDetectsDefects, NanOnDiagonalFailsOnTheDiagonalAsAContractViolation) {
+  EXPECT_EQ(failing_checks(test_plugins::kNanOnDiagonal, in_process()),
+            (Names{"exact fix at the centre", "exact fix near beacon 1", "exact fix near beacon 3",
+                   "exact fix on a 2 m grid over the square"}));
+  const conformance::CheckResult centre =
+      run_check("exact fix at the centre", test_plugins::kNanOnDiagonal, in_process());
+  EXPECT_NE(centre.detail.find("non-finite position"), std::string::npos) << centre.detail;
+}
+
+TEST(ConformanceDetectsDefects, MirrorPickFailsNorthOf70m) {
+  EXPECT_EQ(failing_checks(test_plugins::kMirrorPick, in_process()),
+            (Names{"exact fix near beacon 3", "exact fix near beacon 4",
+                   "exact fix on baseline 2-3", "exact fix on baseline 3-4",
+                   "exact fix on baseline 4-1", "exact fix outside the square",
+                   "exact fix at random points", "exact fix on a 2 m grid over the square",
+                   "translation by 500 km, 4000 km moves the fix with it"}));
+  const conformance::CheckResult beacon3 =
+      run_check("exact fix near beacon 3", test_plugins::kMirrorPick, in_process());
+  EXPECT_NE(beacon3.detail.find("OK at (99.500, -99.500"), std::string::npos) << beacon3.detail;
+}
+
+TEST(ConformanceDetectsDefects, HardcodedSoundSpeedPassesTheCentreAndFailsElsewhere) {
+  const Names failed = failing_checks(test_plugins::kHardcodedSoundSpeed, in_process());
+  Names expected;
+  for (const std::string& name : conformance::conformance_check_names())
+    if ((name.starts_with("exact fix") && name != "exact fix at the centre") ||
+        name == "translation by 500 km, 4000 km moves the fix with it" ||
+        name == "the configured sound speed is used" || name == "the turnaround delay is honoured")
+      expected.push_back(name);
+  EXPECT_EQ(failed, expected);
+}
+
+TEST(ConformanceDetectsDefects, CrashNearBeaconDiesNearBeacon1Only) {
+  EXPECT_TRUE(
+      run_check("exact fix near beacon 3", test_plugins::kCrashNearBeacon, in_process()).passed);
+  EXPECT_DEATH(run_check("exact fix near beacon 1", test_plugins::kCrashNearBeacon, in_process()),
+               "");
+}
+
+TEST(ConformanceDetectsDefects, HangInBoxHangsOnTheGridThatCrossesItsBox) {
+  EXPECT_TRUE(run_check("exact fix at the centre", test_plugins::kHangInBox, in_process()).passed);
+  // In-process a hang is forever: an alarm ends the child. (The isolated
+  // transport turns the same hang into a TIMEOUT outcome.)
+  EXPECT_EXIT(
+      {
+        itimerval alarm_in{};
+        alarm_in.it_value.tv_sec = 1;
+        setitimer(ITIMER_REAL, &alarm_in, nullptr);
+        run_check("exact fix on a 2 m grid over the square", test_plugins::kHangInBox,
+                  in_process());
+        std::exit(0);
+      },
+      ::testing::KilledBySignal(SIGALRM), "");
+}
+
+}  // namespace
+}  // namespace lblcheck

@@ -1,0 +1,160 @@
+#include "transport/abi_convert.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "core/errors.h"
+
+namespace lblcheck {
+namespace {
+
+void copy_option_text(const std::string& text, char (&buffer)[LBLCHECK_OPTION_LEN],
+                      const std::string& what) {
+  if (text.size() > LBLCHECK_OPTION_LEN - 1)
+    throw SetupError("estimator option " + what + " is " + std::to_string(text.size()) +
+                     " characters; the plugin ABI allows at most " +
+                     std::to_string(LBLCHECK_OPTION_LEN - 1));
+  std::memcpy(buffer, text.data(), text.size());
+  buffer[text.size()] = '\0';
+}
+
+std::string bounded(const char* text, size_t capacity) {
+  return std::string(text, strnlen(text, capacity));
+}
+
+FixOutcome violation(const std::string& what, const std::string& estimator_reason) {
+  FixOutcome out;
+  out.kind = FixKind::kError;
+  out.reason = "contract violation: " + what;
+  if (!estimator_reason.empty()) out.reason += " (estimator said: " + estimator_reason + ")";
+  return out;
+}
+
+}  // namespace
+
+lblcheck_config to_abi_config(const LblConfig& config, const EstimatorOptions& options) {
+  if (config.beacons.empty()) throw SetupError("the configuration has no beacons");
+  if (config.beacons.size() > LBLCHECK_MAX_BEACONS)
+    throw SetupError("the configuration has " + std::to_string(config.beacons.size()) +
+                     " beacons; the plugin ABI allows at most " +
+                     std::to_string(LBLCHECK_MAX_BEACONS));
+  if (options.options.size() > LBLCHECK_MAX_OPTIONS)
+    throw SetupError(std::to_string(options.options.size()) +
+                     " estimator options; the plugin ABI allows at most " +
+                     std::to_string(LBLCHECK_MAX_OPTIONS));
+  lblcheck_config out;
+  std::memset(&out, 0, sizeof(out));
+  out.struct_size = sizeof(out);
+  out.num_beacons = static_cast<uint32_t>(config.beacons.size());
+  for (size_t i = 0; i < config.beacons.size(); ++i) {
+    const Vec3& p = config.beacons[i].pos_end_m;
+    out.beacons[i] = lblcheck_beacon{p.x(), p.y(), p.z()};
+  }
+  out.sound_speed_mps = config.sound_speed_mps;
+  out.turnaround_s = config.turnaround_s;
+  out.seed = options.seed;
+  out.num_options = static_cast<uint32_t>(options.options.size());
+  size_t o = 0;
+  for (const auto& [key, value] : options.options) {
+    if (key.empty()) throw SetupError("an estimator option has an empty key");
+    copy_option_text(key, out.options[o].key, "key '" + key.substr(0, 40) + "'");
+    copy_option_text(value, out.options[o].value, "'" + key + "' value");
+    ++o;
+  }
+  return out;
+}
+
+AbiConfigContents from_abi_config(const lblcheck_config& config) {
+  AbiConfigContents out;
+  const uint32_t n = std::min<uint32_t>(config.num_beacons, LBLCHECK_MAX_BEACONS);
+  for (uint32_t i = 0; i < n; ++i) {
+    const lblcheck_beacon& b = config.beacons[i];
+    out.config.beacons.push_back(Beacon{std::to_string(i + 1), Vec3(b.x_m, b.y_m, b.z_m)});
+  }
+  out.config.sound_speed_mps = config.sound_speed_mps;
+  out.config.turnaround_s = config.turnaround_s;
+  out.seed = config.seed;
+  const uint32_t num_options = std::min<uint32_t>(config.num_options, LBLCHECK_MAX_OPTIONS);
+  for (uint32_t o = 0; o < num_options; ++o)
+    out.options[bounded(config.options[o].key, LBLCHECK_OPTION_LEN)] =
+        bounded(config.options[o].value, LBLCHECK_OPTION_LEN);
+  return out;
+}
+
+std::optional<std::string> to_abi_ping(const Ping& ping, uint32_t num_beacons, lblcheck_ping& out) {
+  if (ping.twtt_s.size() != num_beacons)
+    return "lblcheck: the ping has " + std::to_string(ping.twtt_s.size()) +
+           " reply times but the estimator was configured with " + std::to_string(num_beacons) +
+           " beacons";
+  out.struct_size = sizeof(out);
+  out.num_beacons = num_beacons;
+  out.t_s = ping.t_s;
+  for (uint32_t i = 0; i < num_beacons; ++i) out.twtt_s[i] = ping.twtt_s[i];
+  for (uint32_t i = num_beacons; i < LBLCHECK_MAX_BEACONS; ++i)
+    out.twtt_s[i] = std::numeric_limits<double>::quiet_NaN();
+  out.has_depth = ping.depth_m.has_value() ? 1 : 0;
+  out.depth_m = ping.depth_m.value_or(0.0);
+  out.has_prior = ping.prior_pos_end_m.has_value() ? 1 : 0;
+  const Vec3 prior = ping.prior_pos_end_m.value_or(Vec3::Zero());
+  out.prior_x_m = prior.x();
+  out.prior_y_m = prior.y();
+  out.prior_z_m = prior.z();
+  return std::nullopt;
+}
+
+Ping from_abi_ping(const lblcheck_ping& ping) {
+  Ping out;
+  out.t_s = ping.t_s;
+  const uint32_t n = std::min<uint32_t>(ping.num_beacons, LBLCHECK_MAX_BEACONS);
+  out.twtt_s.assign(ping.twtt_s, ping.twtt_s + n);
+  if (ping.has_depth) out.depth_m = ping.depth_m;
+  if (ping.has_prior) out.prior_pos_end_m = Vec3(ping.prior_x_m, ping.prior_y_m, ping.prior_z_m);
+  return out;
+}
+
+FixKind fix_kind_from_status(int32_t status) {
+  switch (status) {
+    case LBLCHECK_OK:
+      return FixKind::kOk;
+    case LBLCHECK_NO_FIX:
+      return FixKind::kNoFix;
+    case LBLCHECK_INVALID_INPUT:
+      return FixKind::kInvalidInput;
+    default:
+      return FixKind::kError;
+  }
+}
+
+FixOutcome from_abi_fix(const lblcheck_fix& fix) {
+  std::string reason = bounded(fix.reason, LBLCHECK_REASON_LEN);
+  if (fix.status < LBLCHECK_OK || fix.status > LBLCHECK_ERROR)
+    return violation("unknown status " + std::to_string(fix.status), reason);
+  const bool ok = fix.status == LBLCHECK_OK;
+  if (ok && !fix.valid) return violation("status OK without a position", reason);
+  if (!ok && fix.valid) return violation("a position with a status other than OK", reason);
+  FixOutcome out;
+  out.kind = fix_kind_from_status(fix.status);
+  out.reason = std::move(reason);
+  if (!ok) return out;
+  const Vec3 pos(fix.x_m, fix.y_m, fix.z_m);
+  if (!pos.allFinite()) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "a valid fix with a non-finite position (%g, %g, %g)",
+                  pos.x(), pos.y(), pos.z());
+    return violation(text, out.reason);
+  }
+  if (fix.has_covariance) {
+    const Eigen::Matrix3d cov =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix.covariance);
+    if (!cov.allFinite()) return violation("a non-finite covariance", out.reason);
+    out.covariance_m2 = cov;
+  }
+  out.valid = true;
+  out.pos_end_m = pos;
+  return out;
+}
+
+}  // namespace lblcheck
