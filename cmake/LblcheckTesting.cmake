@@ -1,5 +1,7 @@
 # lblcheck_add_test(NAME name SOURCES a.cpp ... LIBS lib ...)
 # One GoogleTest (+ RapidCheck) executable, registered with ctest test by test.
+# RapidCheck gets a fixed seed so that a ctest run is reproducible; run a test
+# binary by hand (without RC_PARAMS) to explore with a fresh random seed.
 # Tests run from the source root so they can open scenarios/... by path; the
 # built CLI's path is given to them as LBLCHECK_CLI (for end-to-end tests).
 if(LBLCHECK_BUILD_TESTS)
@@ -17,5 +19,6 @@ function(lblcheck_add_test)
       LBLCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       LBLCHECK_CLI="$<TARGET_FILE:lblcheck>")
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+                       DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=seed=20261213")
 endfunction()

@@ -1,0 +1,141 @@
+// solve_fix: input checks, geometry rank, closed-form start(s), Ceres
+// refinement, solution selection and diagnostics, in that order. Data
+// failures (no replies, degenerate geometry, no convergence) are statuses.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "oracle/multilateration_detail.h"
+
+namespace lblcheck {
+namespace {
+
+std::string format_dop(const char* name, double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%s %.3g", name, v);
+  return buf;
+}
+
+OracleFix too_few(OracleFix fix, std::string message) {
+  fix.termination = OracleTermination::kTooFewReplies;
+  fix.geometry = GeometryClass::kInsufficient;
+  fix.message = std::move(message);
+  return fix;
+}
+
+void fill_covariance(OracleFix& fix, const mlat::Dop& dop, mlat::RangeSolver& solver,
+                     const mlat::CentredProblem& problem, const Vec3& pos_c_m,
+                     const OracleOptions& options) {
+  const double sigma2 = problem.range_sigma_m * problem.range_sigma_m;
+  if (dop.singular) {
+    // Some coordinate is unobservable to first order here: it gets infinite
+    // variance (never a misleading zero), the others the pseudo-inverse.
+    fix.covariance_m2 = sigma2 * dop.g;
+    return;
+  }
+  if (options.covariance == CovarianceSource::kCeres) {
+    if (auto cov = solver.ceres_covariance_m2(pos_c_m)) {
+      fix.covariance_m2 = *cov;
+      return;
+    }
+    fix.message += "; ceres::Covariance failed, analytic covariance reported";
+  }
+  fix.covariance_m2 = sigma2 * dop.g;
+}
+
+}  // namespace
+
+OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options) {
+  OracleFix fix;
+  mlat::CentredProblem problem;
+  if (auto why = mlat::prepare_problem(config, ping, options, problem)) {
+    fix.termination = OracleTermination::kInvalidInput;
+    fix.message = "invalid input: " + *why;
+    return fix;
+  }
+  const int dims = problem.dims;
+  const int n = static_cast<int>(problem.beacons_c_m.size());
+  fix.replies_used = n;
+  fix.solved_dims = dims;
+  fix.range_sigma_m = problem.range_sigma_m;
+  fix.beacons_used = problem.beacon_index;
+  if (n < dims) {
+    return too_few(std::move(fix),
+                   "replies: " + std::to_string(n) + ", at least " + std::to_string(dims) +
+                       (dims == 2 ? " needed at known depth" : " needed without depth"));
+  }
+  const mlat::BeaconGeometry geometry =
+      mlat::analyse_geometry(problem, options.degenerate_tolerance);
+  if (geometry.rank < dims - 1) {
+    return too_few(std::move(fix), dims == 2 ? "replying beacons coincide horizontally: a circle "
+                                               "of solutions at this depth"
+                                             : "replying beacons collinear or coincident: a circle "
+                                               "of solutions");
+  }
+
+  mlat::RangeSolver solver(problem, options);
+  mlat::Candidates candidates;
+  const bool deficient = geometry.rank == dims - 1;
+  // Weak full-rank geometry is also solved from the mirror starts so that a
+  // local minimum on the wrong side is never taken silently.
+  const bool weak = !deficient && geometry.spread_ratio < options.weak_geometry_ratio;
+  const std::vector<Vec3> starts = mlat::closed_form_starts(problem, geometry, weak);
+  if (deficient) {
+    // Exact mirror symmetry: solve once, reflect for the other solution.
+    mlat::Refined plus = mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options);
+    mlat::Refined minus = plus;
+    minus.pos_c_m = mlat::mirror_about(plus.pos_c_m, geometry.weakest_direction());
+    minus.sum_sq_m2 = 0.0;
+    for (double r : mlat::range_residuals_m(problem, minus.pos_c_m)) minus.sum_sq_m2 += r * r;
+    minus.iterations = 0;
+    candidates.solutions = {plus, minus};
+  } else {
+    for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
+  }
+  std::optional<Vec3> prior_c_m;
+  if (ping.prior_pos_end_m) prior_c_m = *ping.prior_pos_end_m - problem.origin_end_m;
+  mlat::Selection selection =
+      mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
+  mlat::Dop dop =
+      mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);
+  if (!deficient && !weak && (dop.singular || dop.hdop > options.hdop_threshold)) {
+    // Far outside the array the geometry is weak although the beacons are
+    // not: try the mirror of the fix too.
+    const Vec3 mirror = mlat::mirror_about(candidates.solutions[selection.primary].pos_c_m,
+                                           geometry.weakest_direction());
+    candidates.solutions.push_back(solver.solve(mirror));
+    selection = mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
+    dop = mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);
+  }
+
+  const mlat::Refined& best = candidates.solutions[selection.primary];
+  fix.pos_end_m = best.pos_c_m + problem.origin_end_m;
+  if (selection.mirror)
+    fix.mirror_pos_end_m = candidates.solutions[*selection.mirror].pos_c_m + problem.origin_end_m;
+  fix.residuals_m = mlat::range_residuals_m(problem, best.pos_c_m);
+  const double sigma2 = problem.range_sigma_m * problem.range_sigma_m;
+  fix.chi2 = best.sum_sq_m2 / sigma2;
+  fix.dof = n - dims;
+  for (const auto& s : candidates.solutions) fix.iterations += s.iterations;
+  fix.hdop = dop.hdop;
+  fix.vdop = dop.vdop;
+  fix.gdop = dop.gdop;
+  fix.crb_horizontal_m = problem.range_sigma_m * dop.hdop;
+  fix.crb_position_m = problem.range_sigma_m * dop.gdop;
+  fix.geometry = mlat::classify(geometry, dims, selection, dop, options);
+
+  if (best.converged) {
+    fix.termination = OracleTermination::kConverged;
+    fix.usable = true;
+    fix.message =
+        std::string("converged: ") + to_string(fix.geometry) + ", " + format_dop("HDOP", dop.hdop);
+  } else {
+    fix.termination = OracleTermination::kNoConvergence;
+    fix.message = "no convergence: " + best.message;
+  }
+  if (!selection.why.empty()) fix.message += "; " + selection.why;
+  fill_covariance(fix, dop, solver, problem, best.pos_c_m, options);
+  return fix;
+}
+
+}  // namespace lblcheck

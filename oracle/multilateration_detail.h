@@ -1,0 +1,128 @@
+// Internal pieces of the multilateration oracle (oracle/multilateration.h),
+// one file each: input reduction, geometry rank and closed-form start, the
+// Ceres refinement, DOP/covariance diagnostics, solution selection.
+// Everything here works in a frame centred on the replying beacons so that
+// UTM-sized coordinates (500 km) do not cost precision.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "oracle/multilateration.h"
+
+namespace lblcheck::mlat {
+
+// The ping reduced to what the solver needs. Positions are END metres minus
+// origin_end_m. For dims == 2 every solution has z = depth_c_m.
+struct CentredProblem {
+  int dims = 3;
+  Vec3 origin_end_m = Vec3::Zero();  // centroid of the replying beacons
+  std::vector<Vec3> beacons_c_m;     // replying beacons, centred
+  std::vector<double> ranges_m;      // one-way range to each
+  std::vector<int> beacon_index;     // config index of each
+  double depth_c_m = 0.0;            // known depth minus origin z (dims == 2)
+  double range_sigma_m = 0.0;
+  double scale_m = 1.0;  // beacon spread + largest range: a length for tolerances
+};
+
+// Validates the ping and reduces it. Returns a message when the input is
+// invalid (termination kInvalidInput), std::nullopt when `out` is filled.
+std::optional<std::string> prepare_problem(const LblConfig& config, const Ping& ping,
+                                           const OracleOptions& options, CentredProblem& out);
+
+// Spread of the replying beacons in the solved coordinates (horizontal for
+// dims == 2). Directions are unit vectors in the centred frame (z = 0 in 2-D).
+struct BeaconGeometry {
+  int dims = 3;
+  int rank = 0;  // affine rank: number of non-degenerate directions
+  Eigen::Matrix3d directions = Eigen::Matrix3d::Zero();  // columns, largest spread first
+  Eigen::Vector3d spread_m2 = Eigen::Vector3d::Zero();   // eigenvalues of sum q q^T
+  double spread_ratio = 0.0;                  // sqrt(smallest / largest) over the solved dims
+  Eigen::Vector3d weakest_direction() const;  // normal of the best-fit line/plane
+};
+BeaconGeometry analyse_geometry(const CentredProblem& problem, double degenerate_tolerance);
+
+// Closed-form starts: the range equations minus their mean are linear in the
+// position; the degenerate direction (when rank == dims - 1) comes from the
+// mean equation as +-t, giving the two mirror starts. Full rank gives one
+// start, plus the two +-t starts along the weakest direction if multi_start.
+std::vector<Vec3> closed_form_starts(const CentredProblem& problem, const BeaconGeometry& geometry,
+                                     bool multi_start);
+
+// Reflection of a centred position across the beacons' best-fit line/plane
+// (through the centred origin) with unit normal `normal`.
+Vec3 mirror_about(const Vec3& pos_c_m, const Eigen::Vector3d& normal);
+
+struct Refined {
+  Vec3 pos_c_m = Vec3::Zero();
+  bool converged = false;
+  std::string message;     // Ceres' message when not converged
+  double sum_sq_m2 = 0.0;  // plain (not robustified) sum of squared range residuals
+  int iterations = 0;
+};
+
+// Ceres refinement; one object solves any number of starts of one problem and
+// then gives the ceres::Covariance at a chosen solution.
+class RangeSolver {
+ public:
+  RangeSolver(const CentredProblem& problem, const OracleOptions& options);
+  ~RangeSolver();
+  RangeSolver(const RangeSolver&) = delete;
+  RangeSolver& operator=(const RangeSolver&) = delete;
+
+  Refined solve(const Vec3& start_c_m);
+  // sigma_r^2-scaled covariance of the solved coordinates at pos_c_m (3x3, z
+  // zero in 2-D), or std::nullopt when Ceres finds it rank deficient.
+  std::optional<Eigen::Matrix3d> ceres_covariance_m2(const Vec3& pos_c_m);
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+// Degenerate geometry (rank == dims - 1): solves the mirror-symmetric problem
+// in (in-span coordinates, squared offset from the beacons' line/plane) and
+// returns the solution on the +normal side; its mirror is mirror_about(it).
+Refined solve_mirror_symmetric(const CentredProblem& problem, const BeaconGeometry& geometry,
+                               const Vec3& start_c_m, const OracleOptions& options);
+
+// Range residuals |pos - beacon| - range at a centred position.
+std::vector<double> range_residuals_m(const CentredProblem& problem, const Vec3& pos_c_m);
+
+// Analytic diagnostics at a centred position from the unit line-of-sight Jacobian.
+// When H^T H is singular at the point (e.g. on the beacon plane in 3-D) the
+// unobservable coordinates get infinite variance and the rest the
+// pseudo-inverse, so the paper's mid-water case still has a finite HDOP.
+struct Dop {
+  bool singular = false;  // H^T H not invertible at this point
+  double hdop = 0.0, vdop = 0.0, gdop = 0.0;
+  Eigen::Matrix3d g = Eigen::Matrix3d::Zero();  // (H^T H)^-1 (pseudo-inverse + inf) in 3x3
+};
+Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m);
+
+// The result of all starts, before it becomes an OracleFix.
+struct Candidates {
+  std::vector<Refined> solutions;  // one per start
+};
+
+// Which solution is the fix and which (if any) is its mirror.
+struct Selection {
+  int primary = 0;
+  std::optional<int> mirror;
+  bool ambiguous = false;
+  std::string why;  // for the message
+};
+// geometry-deficient (rank == dims - 1) problems are always ambiguous; with a
+// prior the primary is the solution nearer to it, else the lower cost, with a
+// deterministic orientation rule for exact ties.
+Selection select_solution(const CentredProblem& problem, const BeaconGeometry& geometry,
+                          const Candidates& candidates, const std::optional<Vec3>& prior_c_m,
+                          const OracleOptions& options);
+
+// Final class from geometry, selection and DOP.
+GeometryClass classify(const BeaconGeometry& geometry, int dims, const Selection& selection,
+                       const Dop& dop, const OracleOptions& options);
+
+}  // namespace lblcheck::mlat

@@ -1,0 +1,75 @@
+// Dilution of precision, analytic covariance and Cramer-Rao bound from the
+// unit line-of-sight Jacobian H (d range / d position). Analytic because it
+// is exact for Gaussian range noise and costs well under a microsecond.
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+#include "oracle/multilateration_detail.h"
+
+namespace lblcheck::mlat {
+namespace {
+
+Vec3 offset_to(const CentredProblem& problem, const Vec3& pos_c_m, size_t i) {
+  Vec3 d = pos_c_m - problem.beacons_c_m[i];
+  if (problem.dims == 2) d.z() = problem.depth_c_m - problem.beacons_c_m[i].z();
+  return d;
+}
+
+template <int D>
+Dop dop(const CentredProblem& problem, const Vec3& pos_c_m) {
+  using MatD = Eigen::Matrix<double, D, D>;
+  MatD hth = MatD::Zero();
+  for (size_t i = 0; i < problem.beacons_c_m.size(); ++i) {
+    const Vec3 d = offset_to(problem, pos_c_m, i);
+    const double dist_m = d.norm();
+    if (!(dist_m > 0.0)) continue;  // at a beacon: no direction, no information
+    const Eigen::Matrix<double, D, 1> h = d.head<D>() / dist_m;
+    hth += h * h.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<MatD> eig;
+  eig.computeDirect(hth);
+  const auto& lambda = eig.eigenvalues();  // ascending
+  // Below this reciprocal condition number the inverse is rounding noise.
+  constexpr double kMinRcond = 1e-12;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Dop out;
+  MatD g = MatD::Zero();
+  Eigen::Matrix<bool, D, 1> unobservable = Eigen::Matrix<bool, D, 1>::Constant(false);
+  for (int k = 0; k < D; ++k) {
+    const auto v = eig.eigenvectors().col(k);
+    if (lambda[D - 1] > 0.0 && lambda[k] > kMinRcond * lambda[D - 1]) {
+      g += v * v.transpose() / lambda[k];
+      continue;
+    }
+    out.singular = true;
+    for (int j = 0; j < D; ++j)
+      if (std::abs(v[j]) > 1e-6) unobservable[j] = true;
+  }
+  for (int j = 0; j < D; ++j) {
+    if (!unobservable[j]) continue;
+    g.row(j).setZero();
+    g.col(j).setZero();
+    g(j, j) = kInf;
+  }
+  out.g.topLeftCorner<D, D>() = g;
+  out.hdop = std::sqrt(g(0, 0) + g(1, 1));
+  out.vdop = D == 3 ? std::sqrt(out.g(2, 2)) : 0.0;
+  out.gdop = std::sqrt(g.trace());
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> range_residuals_m(const CentredProblem& problem, const Vec3& pos_c_m) {
+  std::vector<double> out(problem.beacons_c_m.size());
+  for (size_t i = 0; i < out.size(); ++i)
+    out[i] = offset_to(problem, pos_c_m, i).norm() - problem.ranges_m[i];
+  return out;
+}
+
+Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m) {
+  return problem.dims == 2 ? dop<2>(problem, pos_c_m) : dop<3>(problem, pos_c_m);
+}
+
+}  // namespace lblcheck::mlat
