@@ -3,6 +3,7 @@
 // scenario file format so that oracles depend on physics, not on YAML.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace lblcheck {
