@@ -1,0 +1,111 @@
+// `lblcheck replay FILE`: replays the pings of a scenario file (a sweep's or
+// a fuzz run's reproducer) against an estimator, judging each with the
+// oracle exactly as the sweep did. Exit 1 while any ping still fails, 0 once
+// the estimator is fixed.
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "scenarios/lbl_config.h"
+#include "scenarios/scenario.h"
+#include "sweep/replay.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct ReplayCliOptions {
+  std::string file;
+  std::string estimator;
+  std::vector<std::string> estimator_opts;
+  double fix_timeout_s = 1.0;
+  bool in_process = false;
+  uint64_t seed = 1;
+  sweep::ToleranceOptions tolerance;
+};
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void run(const ReplayCliOptions& o) {
+  const Scenario scenario = load_scenario(o.file);
+  const std::string spec = !o.estimator.empty() ? o.estimator : scenario.estimator.spec;
+  if (spec.empty()) {
+    throw InputError("--estimator", "the file names no estimator: give --estimator SPEC");
+  }
+  EstimatorOptions eo;
+  eo.options =
+      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{};
+  for (const std::string& kv : o.estimator_opts) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
+    }
+    eo.options[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  eo.seed = o.seed;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  eo.in_process = o.in_process;
+  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  auto client = open_estimator(spec, eo);
+  client->configure(make_lbl_config(scenario));
+  const sweep::ReplayResult result = sweep::replay_pings(scenario, *client, o.tolerance);
+  for (size_t i = 0; i < result.pings.size(); ++i) {
+    const auto& p = result.pings[i];
+    std::cout << "ping " << i + 1 << ": " << to_string(p.judgement.verdict);
+    if (p.judgement.attribution != sweep::Attribution::kNone) {
+      std::cout << " (" << to_string(p.judgement.attribution) << ")";
+    }
+    std::cout << "  estimator " << to_string(p.outcome.kind) << " err_m "
+              << number(p.judgement.est_err_m) << ", oracle err_m "
+              << number(p.judgement.oracle_err_m) << ", tolerance_m "
+              << number(p.judgement.tolerance_m) << (p.truth_recorded ? "" : " (vs oracle fix)");
+    if (!p.outcome.reason.empty()) std::cout << "; reason: " << p.outcome.reason;
+    if (!p.note.empty()) std::cout << "; recorded: " << p.note;
+    std::cout << "\n";
+  }
+  const int failing = result.failing();
+  std::cout << "replay: " << failing << " of " << result.pings.size() << " pings fail with " << spec
+            << "\n";
+  set_exit_code(failing > 0 ? kExitFailures : kExitOk);
+}
+
+void setup_replay(CLI::App& app) {
+  auto o = std::make_shared<ReplayCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Replay the recorded pings of a scenario file (a reproducer) against an estimator, judged "
+      "by the oracle as a sweep judges a cell. Exit 1 while a ping still fails, 0 once fixed.");
+  cmd->add_option("file", o->file, "scenario file with `pings:` (e.g. DIR/reproducers/R1.yaml)")
+      ->required();
+  cmd->add_option("--estimator", o->estimator,
+                  "builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT (default: the file's)");
+  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  cmd->add_option("--noise-sigma-s", o->tolerance.noise_sigma_s,
+                  "timing noise the pings were recorded with (s, 1 sigma); widens the tolerance")
+      ->capture_default_str();
+  cmd->add_option("--tolerance-m", o->tolerance.floor_m, "WRONG_FIX tolerance floor (m)")
+      ->capture_default_str();
+  cmd->add_option("--tolerance-k", o->tolerance.k_sigma, "multiple of the oracle's bound")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the estimator's create() seed")->capture_default_str();
+  cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
+  cmd->add_option("--fix-timeout-s", o->fix_timeout_s, "per-fix deadline (s)")
+      ->capture_default_str();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("replay", setup_replay);
+
+}  // namespace lblcheck::cli

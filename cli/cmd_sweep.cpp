@@ -1,0 +1,198 @@
+// `lblcheck sweep`: every vehicle position of a grid, one ping each to the
+// estimator under test and to the oracle; verdicts, attribution, failure
+// regions with reproducers, and the report folder (see sweep/report.h).
+// Exit 1 when an ESTIMATOR_DEFECT region is found.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "core/parse_values.h"
+#include "scenarios/scenario.h"
+#include "sweep/progress_bar.h"
+#include "sweep/regions.h"
+#include "sweep/report.h"
+#include "sweep/sweep_runner.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct SweepCliOptions {
+  std::string scenario = "paper";
+  std::string estimator;  // empty: the scenario's, else builtin:paper-like
+  std::vector<std::string> estimator_opts;
+  std::string area;
+  double fix_timeout_s = 1.0;
+  bool in_process = false;
+  bool no_depth = false;
+  uint64_t stop_after_cells = 0;  // test hook, 0 = off
+  std::string output_dir;
+  sweep::SweepOptions sweep;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) {
+  g_stop.store(true);
+}
+
+std::map<std::string, std::string> parse_estimator_opts(const std::vector<std::string>& opts,
+                                                        std::map<std::string, std::string> base) {
+  for (const std::string& kv : opts) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
+    }
+    base[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return base;
+}
+
+std::string identity(const EstimatorSpec& spec, double fix_timeout_s) {
+  std::string id = spec.spec;
+  for (const auto& [k, v] : spec.options) id += " " + k + "=" + v;
+  return id + " timeout=" + std::to_string(fix_timeout_s);
+}
+
+void run(SweepCliOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario);
+  EstimatorSpec estimator;
+  estimator.spec = !o.estimator.empty()               ? o.estimator
+                   : !scenario.estimator.spec.empty() ? scenario.estimator.spec
+                                                      : "builtin:paper-like";
+  estimator.options = parse_estimator_opts(
+      o.estimator_opts,
+      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{});
+  if (!o.area.empty()) {
+    const std::vector<double> a = parse_double_list(o.area, "--area", false);
+    if (a.size() != 4) throw InputError("--area", "expected X0,Y0,X1,Y1 (metres)");
+    o.sweep.area = std::array<double, 4>{a[0], a[1], a[2], a[3]};
+  }
+  o.sweep.give_depth = !o.no_depth;
+  if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
+  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  if (const std::string why = o.sweep.validate(); !why.empty()) throw InputError("sweep", why);
+
+  EstimatorOptions eo;
+  eo.options = estimator.options;
+  eo.seed = o.sweep.seed;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  eo.in_process = o.in_process;
+  const sweep::ClientFactory factory = [&] { return open_estimator(estimator.spec, eo); };
+
+  const std::filesystem::path dir = o.output_dir;
+  ensure_directory(dir);
+  sweep::ProgressBar bar(stderr);
+  sweep::SweepControl control;
+  control.stop = &g_stop;
+  control.on_progress = [&](const sweep::SweepProgress& p) { bar.update(p); };
+  g_stop = false;
+  struct sigaction action {
+  }, previous{};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  sweep::SweepResult result;
+  try {
+    result = sweep::run_sweep(scenario, o.sweep, factory, identity(estimator, o.fix_timeout_s),
+                              dir / "cells.partial", control);
+  } catch (...) {
+    sigaction(SIGINT, &previous, nullptr);
+    bar.finish();
+    throw;
+  }
+  sigaction(SIGINT, &previous, nullptr);
+  bar.finish();
+  if (!result.complete) {
+    std::cerr << "lblcheck sweep: stopped after " << result.cells.size() << " cells (saved in "
+              << (dir / "cells.partial").string()
+              << "); run the same command again with --resume to finish without recomputing them\n";
+    set_exit_code(kExitFailures);
+    return;
+  }
+  const std::vector<sweep::Region> regions = sweep::find_regions(result.grid, result.cells);
+  const sweep::SweepReportInputs inputs{scenario, o.sweep, estimator, result, regions};
+  sweep::write_sweep_report(dir, inputs);
+
+  size_t failing = 0;
+  for (const auto& c : result.cells) failing += c.failing();
+  std::cout << "sweep: " << result.cells.size() << " cells (" << result.resumed_cells
+            << " resumed), " << failing << " failing, " << regions.size() << " regions, "
+            << result.elapsed_s << " s\n";
+  for (const auto& r : regions) {
+    const auto& w = result.cells[r.worst_cell];
+    std::cout << "  " << r.name() << " " << to_string(r.attribution) << ": bbox_m [" << r.bbox_m[0]
+              << ", " << r.bbox_m[1] << ", " << r.bbox_m[2] << ", " << r.bbox_m[3] << "], area "
+              << r.area_m2 << " m2, worst " << to_string(w.verdict) << " at (" << w.x_m << ", "
+              << w.y_m << "), reproducer " << (dir / "reproducers" / (r.name() + ".yaml")).string()
+              << "\n";
+  }
+  std::cout << "report: " << (dir / "index.html").string() << "\n";
+  set_exit_code(sweep::has_estimator_defect(regions) ? kExitFailures : kExitOk);
+}
+
+void setup_sweep(CLI::App& app) {
+  auto o = std::make_shared<SweepCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Sweep a grid of vehicle positions: one ping per cell to the estimator and to the oracle, "
+      "verdicts (PASS NO_FIX WRONG_FIX CRASH TIMEOUT INVALID), attribution (ESTIMATOR_DEFECT "
+      "GEOMETRY_LIMIT SIGNAL), failure regions with reproducers, and a report folder "
+      "(index.html, cells.csv, regions.json, summary.json, junit.xml). Exit 1 when an "
+      "ESTIMATOR_DEFECT region is found.");
+  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
+      ->capture_default_str();
+  cmd->add_option("--estimator", o->estimator,
+                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT "
+                  "(default: the scenario's, else builtin:paper-like)");
+  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  cmd->add_option("--times", o->sweep.times, "reply times: exact | image | grt | table:FILE")
+      ->capture_default_str();
+  cmd->add_option("--trigger", o->sweep.trigger_level,
+                  "trigger level (volts) for image/grt times (default: the scenario's first)");
+  cmd->add_option("--noise-sigma-s", o->sweep.tolerance.noise_sigma_s,
+                  "one-way timing noise added per ping (seconds, 1 sigma)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->sweep.seed, "noise seed (also the estimator's create() seed)")
+      ->capture_default_str();
+  cmd->add_option("--spacing-m", o->sweep.spacing_m,
+                  "base grid spacing (m), adjusted to divide the area evenly")
+      ->capture_default_str();
+  cmd->add_option("--area", o->area,
+                  "X0,Y0,X1,Y1 (m) area to sweep (default: the beacons' bounding box)");
+  cmd->add_option("--refine-levels", o->sweep.refine_levels,
+                  "adaptive refinement levels: 3 x 3 splits where neighbouring verdicts differ")
+      ->capture_default_str();
+  cmd->add_option("--tolerance-m", o->sweep.tolerance.floor_m,
+                  "WRONG_FIX tolerance floor (m), plus k x the oracle's bound for the noise")
+      ->capture_default_str();
+  cmd->add_option("--tolerance-k", o->sweep.tolerance.k_sigma,
+                  "multiple k of the oracle's Cramer-Rao bound added to the tolerance")
+      ->capture_default_str();
+  cmd->add_flag("--no-depth", o->no_depth, "do not give the estimator the vehicle depth");
+  cmd->add_option("--threads", o->sweep.threads, "worker threads (0 = one per core)")
+      ->capture_default_str();
+  cmd->add_flag("--resume", o->sweep.resume,
+                "continue an interrupted sweep from DIR/cells.partial without recomputing cells");
+  cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
+  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
+                  "per-fix deadline for out-of-process estimators (s)")
+      ->capture_default_str();
+  cmd->add_option("--stop-after-cells", o->stop_after_cells,
+                  "testing: stop as if interrupted after computing N cells")
+      ->group("");
+  cmd->add_option("-o,--output", o->output_dir, "report folder")->required();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("sweep", setup_sweep);
+
+}  // namespace lblcheck::cli

@@ -1,0 +1,30 @@
+# Grid sweeps: verdicts and attribution, adaptive refinement, failure regions
+# with reproducers, replay, and the report folder.
+add_library(lblcheck_sweep STATIC
+    cell_ping.cpp
+    cell_record.cpp
+    fingerprint.cpp
+    grid.cpp
+    leaf_index.cpp
+    partial_log.cpp
+    progress_bar.cpp
+    refinement.cpp
+    regions.cpp
+    replay.cpp
+    report_html.cpp
+    report_tables.cpp
+    reproducer.cpp
+    sweep_options.cpp
+    sweep_runner.cpp
+    verdict.cpp)
+target_link_libraries(lblcheck_sweep
+    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_transport lblcheck_reports
+           nlohmann_json::nlohmann_json Threads::Threads
+    PRIVATE lblcheck_warnings)
+# The reply-time sources live in acoustics/ (reply_source.cpp is added to
+# lblcheck_acoustics there); until that library exists, build it here.
+if(TARGET lblcheck_acoustics)
+  target_link_libraries(lblcheck_sweep PUBLIC lblcheck_acoustics)
+else()
+  target_sources(lblcheck_sweep PRIVATE ${PROJECT_SOURCE_DIR}/acoustics/reply_source.cpp)
+endif()

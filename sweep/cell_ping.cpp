@@ -1,0 +1,57 @@
+#include "sweep/cell_ping.h"
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace lblcheck::sweep {
+
+namespace {
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+double unit_open(uint64_t bits) {  // (0, 1), never 0 so log() is finite
+  return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
+}
+}  // namespace
+
+double seeded_normal(uint64_t seed, uint64_t stream) {
+  const uint64_t a = splitmix64(seed ^ splitmix64(stream));
+  const uint64_t b = splitmix64(a);
+  return std::sqrt(-2.0 * std::log(unit_open(a))) * std::cos(2.0 * std::numbers::pi * unit_open(b));
+}
+
+CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
+                        const Vec3& vehicle_end_m) {
+  CellPing out;
+  out.truth_end_m = vehicle_end_m;
+  const std::vector<BeaconReply> replies = source.replies(vehicle_end_m);
+  // The position's bit pattern names the noise stream: same place, same noise.
+  const uint64_t cell_stream =
+      splitmix64(std::bit_cast<uint64_t>(vehicle_end_m.x())) ^
+      std::rotl(splitmix64(std::bit_cast<uint64_t>(vehicle_end_m.y())), 17);
+  out.ping.twtt_s.resize(replies.size());
+  out.direct.resize(replies.size());
+  out.labels.resize(replies.size());
+  for (size_t b = 0; b < replies.size(); ++b) {
+    out.direct[b] = replies[b].is_direct();
+    out.labels[b] = replies[b].label();
+    if (!replies[b].replied) {
+      out.ping.twtt_s[b] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    double one_way_s = replies[b].one_way_s;
+    if (settings.noise_sigma_s > 0.0) {
+      one_way_s += settings.noise_sigma_s * seeded_normal(settings.seed, cell_stream + b);
+    }
+    out.ping.twtt_s[b] = round_trip_s(one_way_s, settings.turnaround_s);
+  }
+  if (settings.give_depth) out.ping.depth_m = vehicle_end_m.z();
+  return out;
+}
+
+}  // namespace lblcheck::sweep

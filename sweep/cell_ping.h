@@ -1,0 +1,38 @@
+// The ping a sweep sends for one vehicle position: reply times from the
+// source, Gaussian timing noise seeded by the position itself (so a cell's
+// ping never depends on thread count, order, or refinement history), the
+// round trip 2 x one-way + turnaround, and the depth-sensor reading.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "acoustics/reply_source.h"
+#include "core/ping.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck::sweep {
+
+struct PingSettings {
+  double noise_sigma_s = 0.0;  // one-way timing noise (seconds, 1 sigma)
+  uint64_t seed = 1;
+  bool give_depth = true;  // the estimator has a depth sensor
+  double turnaround_s = 0.0;
+};
+
+struct CellPing {
+  Ping ping;
+  Vec3 truth_end_m = Vec3::Zero();
+  std::vector<bool> direct;         // per beacon: the direct path triggered
+  std::vector<std::string> labels;  // per beacon: direct | bounce:K | none
+};
+
+CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
+                        const Vec3& vehicle_end_m);
+
+// Deterministic standard normal from a seed and a stream index (splitmix64 +
+// Box-Muller): portable, unlike std::normal_distribution.
+double seeded_normal(uint64_t seed, uint64_t stream);
+
+}  // namespace lblcheck::sweep

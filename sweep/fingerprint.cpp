@@ -1,0 +1,37 @@
+#include "sweep/fingerprint.h"
+
+#include <cstdint>
+#include <cstdio>
+
+#include "sweep/cell_result.h"
+
+namespace lblcheck::sweep {
+
+namespace {
+uint64_t fnv1a64(const std::string& text) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+}  // namespace
+
+std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& options,
+                              const std::string& estimator_identity) {
+  // Thread count and the resume flag are deliberately absent: they never change a cell.
+  std::string id = scenario_to_yaml(scenario);
+  id += "\nestimator=" + estimator_identity + "\ntimes=" + options.times;
+  id += "\ntrigger=" + format_double(trigger_level_for(scenario, options));
+  id += "\nspacing=" + format_double(options.spacing_m);
+  for (double v : sweep_area(scenario, options)) id += "\narea=" + format_double(v);
+  id += "\ndepth=" + std::to_string(options.give_depth);
+  id += "\nrefine=" + std::to_string(options.refine_levels);
+  id += "\nfloor=" + format_double(options.tolerance.floor_m);
+  id += "\nk=" + format_double(options.tolerance.k_sigma);
+  id += "\nsigma=" + format_double(options.tolerance.noise_sigma_s);
+  id += "\nseed=" + std::to_string(options.seed);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(id)));
+  return hex;
+}
+
+}  // namespace lblcheck::sweep

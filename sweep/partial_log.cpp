@@ -1,0 +1,64 @@
+#include "sweep/partial_log.h"
+
+#include <fstream>
+
+#include "core/errors.h"
+
+namespace lblcheck::sweep {
+
+namespace {
+const std::string kHeaderPrefix = "# lblcheck sweep cells v1 fingerprint=";
+}
+
+PartialLog::PartialLog(std::filesystem::path path, const std::string& fingerprint, bool resume)
+    : path_(std::move(path)) {
+  const std::string header = kHeaderPrefix + fingerprint;
+  std::error_code ec;
+  if (resume && std::filesystem::exists(path_, ec)) {
+    std::ifstream in(path_, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || line != header) {
+      throw InputError(path_.string(),
+                       "was written by a different sweep (other scenario, estimator or options); "
+                       "rerun without --resume to start over");
+    }
+    uintmax_t good_bytes = line.size() + 1;
+    while (std::getline(in, line)) {
+      if (in.eof()) break;  // no newline: a torn last record
+      auto cell = parse_cell_record(line);
+      if (!cell) break;  // anything after a damaged record is recomputed
+      loaded_.push_back(*cell);
+      good_bytes += line.size() + 1;
+    }
+    in.close();
+    std::filesystem::resize_file(path_, good_bytes, ec);
+    if (ec) throw InputError(path_.string(), "cannot truncate the torn tail: " + ec.message());
+    file_ = std::fopen(path_.c_str(), "ab");
+  } else {
+    file_ = std::fopen(path_.c_str(), "wb");
+    if (file_) buffer_ = header + "\n";
+  }
+  if (!file_) throw InputError(path_.string(), "cannot open for writing");
+  flush();
+}
+
+PartialLog::~PartialLog() {
+  if (!file_) return;
+  if (!buffer_.empty()) std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
+  std::fclose(file_);
+}
+
+void PartialLog::append(const CellResult& cell) {
+  buffer_ += format_cell_record(cell);
+  buffer_ += '\n';
+}
+
+void PartialLog::flush() {
+  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    throw InputError(path_.string(), "write failed (disk full?)");
+  }
+  buffer_.clear();
+  if (std::fflush(file_) != 0) throw InputError(path_.string(), "flush failed (disk full?)");
+}
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,37 @@
+// cells.partial: the sweep's results streamed to disk in task order as they
+// complete (appended and flushed), so an interrupted sweep resumes without
+// recomputing or losing a cell. The first line names the sweep's fingerprint;
+// a torn last line (a kill mid-write) is dropped and recomputed.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep/cell_result.h"
+
+namespace lblcheck::sweep {
+
+class PartialLog {
+ public:
+  // resume = false: starts a new log (truncating any old one). resume = true:
+  // loads the records of an existing log written for the same fingerprint
+  // (InputError when it was written for another sweep) and appends after them.
+  PartialLog(std::filesystem::path path, const std::string& fingerprint, bool resume);
+  ~PartialLog();
+  PartialLog(const PartialLog&) = delete;
+  PartialLog& operator=(const PartialLog&) = delete;
+
+  const std::vector<CellResult>& loaded() const { return loaded_; }
+  void append(const CellResult& cell);  // buffered
+  void flush();                         // to the OS; throws InputError on a write error
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  std::vector<CellResult> loaded_;
+};
+
+}  // namespace lblcheck::sweep

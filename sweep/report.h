@@ -1,0 +1,49 @@
+// The sweep's report folder:
+//   index.html      self-contained page: heatmaps (verdict, estimator error,
+//                   oracle error, HDOP) with colour bars, beacons, regions
+//   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop
+//   regions.json    one object per failure region, with its reproducer
+//   summary.json    cells, failing_cells, regions per attribution, settings
+//   junit.xml       a test case per region and per check
+//   reproducers/    R<id>.yaml, one failing ping each
+//   figures/        the heatmap PNGs embedded in index.html
+// Every file is written atomically.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/scenario.h"
+#include "sweep/regions.h"
+#include "sweep/sweep_options.h"
+#include "sweep/sweep_runner.h"
+
+namespace lblcheck::sweep {
+
+struct SweepReportInputs {
+  const Scenario& scenario;
+  const SweepOptions& options;
+  const EstimatorSpec& estimator;
+  const SweepResult& result;
+  const std::vector<Region>& regions;
+};
+
+void write_sweep_report(const std::filesystem::path& dir, const SweepReportInputs& in);
+
+// The parts, for tests and other reports.
+std::string cells_csv(const std::vector<CellResult>& cells);
+nlohmann::json summary_json(const SweepReportInputs& in);
+// Writes reproducers/R<id>.yaml under dir and returns the regions array.
+nlohmann::json write_regions_and_reproducers(const std::filesystem::path& dir,
+                                             const SweepReportInputs& in);
+void write_junit_report(const std::filesystem::path& path, const SweepReportInputs& in);
+void write_html_report(const std::filesystem::path& dir, const SweepReportInputs& in,
+                       const nlohmann::json& regions);
+
+// True when any region is attributed to the estimator (the sweep's exit 1).
+bool has_estimator_defect(const std::vector<Region>& regions);
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,47 @@
+#include "sweep/sweep_options.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "scenarios/scenario.h"
+
+namespace lblcheck::sweep {
+
+std::string SweepOptions::validate() const {
+  if (times.empty()) return "--times must name a reply-time source";
+  if (trigger_level && (!std::isfinite(*trigger_level) || *trigger_level <= 0.0)) {
+    return "--trigger must be a finite level > 0 (volts)";
+  }
+  if (!std::isfinite(spacing_m) || spacing_m <= 0.0) return "--spacing-m must be > 0";
+  if (threads < 0 || threads > 256) return "--threads must be 0 (one per core) .. 256";
+  if (refine_levels < 0 || refine_levels > 6) return "--refine-levels must be 0..6";
+  if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
+  return tolerance.validate();
+}
+
+std::array<double, 4> sweep_area(const Scenario& scenario, const SweepOptions& options) {
+  if (options.area) return *options.area;
+  if (scenario.beacons.empty()) return {0, 0, 100, 100};
+  double x0 = scenario.beacons[0].pos_end_m.x(), x1 = x0;
+  double y0 = scenario.beacons[0].pos_end_m.y(), y1 = y0;
+  for (const Beacon& b : scenario.beacons) {
+    x0 = std::min(x0, b.pos_end_m.x()), x1 = std::max(x1, b.pos_end_m.x());
+    y0 = std::min(y0, b.pos_end_m.y()), y1 = std::max(y1, b.pos_end_m.y());
+  }
+  if (x1 - x0 < options.spacing_m) x0 -= options.spacing_m, x1 += options.spacing_m;
+  if (y1 - y0 < options.spacing_m) y0 -= options.spacing_m, y1 += options.spacing_m;
+  return {x0, y0, x1, y1};
+}
+
+double trigger_level_for(const Scenario& scenario, const SweepOptions& options) {
+  if (options.trigger_level) return *options.trigger_level;
+  return scenario.trigger_levels.empty() ? 0.005 : scenario.trigger_levels.front();
+}
+
+int thread_count(const SweepOptions& options) {
+  if (options.threads > 0) return options.threads;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,41 @@
+// Everything that defines a sweep's results (and so its resume fingerprint),
+// validated in one place.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "sweep/verdict.h"
+
+namespace lblcheck {
+struct Scenario;
+}
+
+namespace lblcheck::sweep {
+
+struct SweepOptions {
+  std::string times = "exact";          // exact | image | grt | table:FILE
+  std::optional<double> trigger_level;  // volts; default: the scenario's first trigger level
+  double spacing_m = 2.0;               // base grid spacing (adjusted to divide the area evenly)
+  std::optional<std::array<double, 4>> area;  // x0, y0, x1, y1 (m); default: beacon bounding box
+  bool give_depth = true;      // the estimator and the oracle are told the vehicle depth
+  int threads = 0;             // 0 = one per core
+  int refine_levels = 3;       // 3 x 3 splits where neighbouring verdicts differ; 3 = spacing / 27
+  ToleranceOptions tolerance;  // includes the timing noise sigma actually added
+  uint64_t seed = 1;           // noise seed (and the estimator's create() seed)
+  bool resume = false;
+  // Test hook: compute at most this many new cells, then stop as if interrupted.
+  std::optional<uint64_t> stop_after_cells;
+
+  std::string validate() const;  // empty when valid
+};
+
+// The sweep's area: options.area, or the beacons' bounding box (padded by
+// the spacing when the beacons lie on a line).
+std::array<double, 4> sweep_area(const Scenario& scenario, const SweepOptions& options);
+double trigger_level_for(const Scenario& scenario, const SweepOptions& options);
+int thread_count(const SweepOptions& options);
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,243 @@
+#include "sweep/sweep_runner.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "acoustics/reply_source.h"
+#include "core/errors.h"
+#include "oracle/multilateration.h"
+#include "scenarios/lbl_config.h"
+#include "sweep/cell_ping.h"
+#include "sweep/fingerprint.h"
+#include "sweep/leaf_index.h"
+#include "sweep/partial_log.h"
+#include "sweep/refinement.h"
+
+namespace lblcheck::sweep {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Read-only state every worker shares.
+struct CellContext {
+  LblConfig config;
+  std::unique_ptr<ReplySource> source;
+  PingSettings ping;
+  ToleranceOptions tolerance;
+  OracleOptions oracle;
+  double depth_m = 0.0;
+};
+
+CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const CellTask& task) {
+  const Vec3 pos(task.x_m, task.y_m, ctx.depth_m);
+  const CellPing cp = make_cell_ping(*ctx.source, ctx.ping, pos);
+  client.reset();  // every cell is a fresh start: no history leaks between cells
+  const FixOutcome est = client.fix(cp.ping);
+  const OracleFix oracle = solve_fix(ctx.config, cp.ping, ctx.oracle);
+  const Judgement j = judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance);
+  CellResult c;
+  c.key = task.key;
+  c.x_m = task.x_m, c.y_m = task.y_m;
+  c.verdict = j.verdict;
+  c.attribution = j.attribution;
+  const bool has_fix = est.valid && est.pos_end_m.allFinite();
+  c.est_x_m = has_fix ? est.pos_end_m.x() : std::numeric_limits<double>::quiet_NaN();
+  c.est_y_m = has_fix ? est.pos_end_m.y() : std::numeric_limits<double>::quiet_NaN();
+  c.err_m = j.est_err_m;
+  c.oracle_err_m = j.oracle_err_m;
+  c.hdop = oracle.usable ? oracle.hdop : std::numeric_limits<double>::quiet_NaN();
+  return c;
+}
+
+enum SlotState : uint8_t { kPending = 0, kDone = 1, kDiscarded = 2 };
+
+class LevelRunner {
+ public:
+  LevelRunner(const CellContext& ctx, std::vector<std::unique_ptr<EstimatorClient>>& clients,
+              PartialLog* log, const SweepControl& control, std::optional<uint64_t> budget)
+      : ctx_(ctx), clients_(clients), log_(log), control_(control), budget_(budget) {}
+
+  // Computes tasks[first..) (tasks before `first` are already in `out`).
+  // Returns false when stopped early; out then holds the contiguous prefix done.
+  bool run(const std::vector<CellTask>& tasks, size_t first, std::vector<CellResult>& out,
+           SweepProgress progress, const Clock::time_point start) {
+    const size_t n = tasks.size();
+    out.resize(n);
+    std::vector<std::atomic<uint8_t>> state(n);
+    for (size_t i = 0; i < n; ++i) state[i].store(i < first ? kDone : kPending);
+    std::atomic<size_t> next{first};
+    std::atomic<bool> halt{false};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto stop_requested = [&] { return halt.load() || (control_.stop && control_.stop->load()); };
+    auto worker = [&](EstimatorClient& client) {
+      while (!stop_requested()) {
+        const size_t i = next.fetch_add(1);
+        if (i >= n) break;
+        if (budget_ && claimed_.fetch_add(1) >= *budget_) {
+          halt = true;
+          break;
+        }
+        try {
+          out[i] = evaluate_cell(ctx_, client, tasks[i]);
+        } catch (...) {
+          std::lock_guard lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          halt = true;
+          break;
+        }
+        // A stop from the terminal's SIGINT also reaches out-of-process
+        // estimators: their crash then is ours, not theirs, so it is not kept.
+        const bool suspect =
+            (out[i].verdict == Verdict::kCrash || out[i].verdict == Verdict::kTimeout) &&
+            control_.stop && control_.stop->load();
+        state[i].store(suspect ? kDiscarded : kDone, std::memory_order_release);
+      }
+    };
+    std::vector<std::thread> threads;
+    const size_t workers = std::min(clients_.size(), std::max<size_t>(1, n - first));
+    for (size_t w = 0; w < workers && first < n; ++w)
+      threads.emplace_back(worker, std::ref(*clients_[w]));
+
+    size_t written = first;
+    auto drain = [&] {
+      while (written < n && state[written].load(std::memory_order_acquire) == kDone) {
+        if (log_) log_->append(out[written]);
+        ++written;
+      }
+      if (log_) log_->flush();
+      progress.level_done = written;
+      progress.cells_done = base_done_ + written;
+      progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+      if (control_.on_progress) control_.on_progress(progress);
+    };
+    std::atomic<bool> joined{false};
+    std::thread joiner([&] {
+      for (auto& t : threads) t.join();
+      joined = true;
+    });
+    while (!joined.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      drain();
+    }
+    joiner.join();
+    drain();
+    if (failure) std::rethrow_exception(failure);
+    computed_ += written - first;
+    out.resize(written);
+    return written == n;
+  }
+
+  void set_base_done(uint64_t n) { base_done_ = n; }
+  uint64_t computed() const { return computed_; }
+
+ private:
+  const CellContext& ctx_;
+  std::vector<std::unique_ptr<EstimatorClient>>& clients_;
+  PartialLog* log_;
+  const SweepControl& control_;
+  std::optional<uint64_t> budget_;
+  std::atomic<uint64_t> claimed_{0};
+  uint64_t base_done_ = 0;
+  uint64_t computed_ = 0;
+};
+
+std::vector<CellTask> base_tasks(const SweepGrid& grid) {
+  std::vector<CellTask> tasks;
+  tasks.reserve(static_cast<size_t>(grid.nx) * grid.ny);
+  // Column-wise from the lower-left, as the paper numbers its receivers.
+  for (int64_t ix = 0; ix < grid.nx; ++ix) {
+    for (int64_t iy = 0; iy < grid.ny; ++iy) {
+      const CellKey k{0, ix, iy};
+      tasks.push_back({k, grid.x_centre(k), grid.y_centre(k)});
+    }
+  }
+  return tasks;
+}
+
+}  // namespace
+
+SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
+                      const ClientFactory& make_client, const std::string& estimator_identity,
+                      const std::filesystem::path& partial_path, const SweepControl& control) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError("sweep", why);
+  if (scenario.beacons.empty()) throw InputError(scenario.source, "beacons", "no beacons to sweep");
+  const Clock::time_point start = Clock::now();
+  const auto area = sweep_area(scenario, options);
+
+  SweepResult result;
+  result.grid =
+      SweepGrid::make(area[0], area[1], area[2], area[3], options.spacing_m, options.refine_levels);
+  result.trigger_level = trigger_level_for(scenario, options);
+
+  CellContext ctx;
+  ctx.config = make_lbl_config(scenario);
+  ctx.source = make_reply_source(options.times, scenario, result.trigger_level);
+  result.times_description = ctx.source->describe();
+  ctx.ping = {options.tolerance.noise_sigma_s, options.seed, options.give_depth,
+              scenario.turnaround_s};
+  ctx.tolerance = options.tolerance;
+  ctx.oracle = oracle_options_for(options.tolerance);
+  ctx.depth_m = scenario.grid.depth_m;
+
+  // Open every worker's client up front, so a bad spec fails before any work.
+  std::vector<std::unique_ptr<EstimatorClient>> clients;
+  for (int w = 0; w < thread_count(options); ++w) {
+    clients.push_back(make_client());
+    clients.back()->configure(ctx.config);
+  }
+
+  result.fingerprint = sweep_fingerprint(scenario, options, estimator_identity);
+  std::optional<PartialLog> log;
+  if (!partial_path.empty()) log.emplace(partial_path, result.fingerprint, options.resume);
+  const std::vector<CellResult> loaded = log ? log->loaded() : std::vector<CellResult>{};
+  size_t loaded_pos = 0;
+
+  LeafIndex leaves(result.grid);
+  LevelRunner runner(ctx, clients, log ? &*log : nullptr, control, options.stop_after_cells);
+  std::vector<CellTask> tasks = base_tasks(result.grid);
+  for (int level = 0; level <= result.grid.max_level && !tasks.empty(); ++level) {
+    // Tasks already streamed by an earlier run are taken as they are.
+    std::vector<CellResult> out;
+    while (out.size() < tasks.size() && loaded_pos < loaded.size()) {
+      const CellResult& c = loaded[loaded_pos];
+      const CellTask& t = tasks[out.size()];
+      if (!(c.key == t.key) || c.x_m != t.x_m || c.y_m != t.y_m) {
+        throw InputError(partial_path.string(),
+                         "does not match this sweep's cells; rerun without --resume");
+      }
+      out.push_back(c);
+      ++loaded_pos;
+    }
+    result.resumed_cells += out.size();
+    runner.set_base_done(result.cells.size());
+    SweepProgress progress;
+    progress.level = level;
+    progress.level_total = tasks.size();
+    const size_t first = out.size();
+    const bool done = runner.run(tasks, first, out, progress, start);
+    for (CellResult& c : out) {
+      leaves.set(c.key, static_cast<int64_t>(result.cells.size()));
+      result.cells.push_back(c);
+    }
+    result.levels_run = level + 1;
+    if (!done) break;
+    if (level == result.grid.max_level) {
+      result.complete = true;
+      break;
+    }
+    tasks = refine_tasks(result.grid, level, result.cells, leaves);
+    if (tasks.empty()) result.complete = true;
+  }
+  result.computed_cells = runner.computed();
+  if (log) log->flush();
+  result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,127 @@
+#include "sweep/verdict.h"
+
+#include <cmath>
+#include <limits>
+
+namespace lblcheck::sweep {
+
+namespace {
+constexpr const char* kVerdictNames[kVerdictCount] = {"PASS",  "NO_FIX",  "WRONG_FIX",
+                                                      "CRASH", "TIMEOUT", "INVALID"};
+constexpr const char* kAttributionNames[kAttributionCount] = {"", "ESTIMATOR_DEFECT",
+                                                              "GEOMETRY_LIMIT", "SIGNAL"};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double horizontal_m(const Vec3& a, const Vec3& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+// A mirror ambiguity that only flips depth (a 3-D solve with every beacon
+// in one plane) leaves the horizontal fix unique: for a horizontal verdict
+// that geometry is not the limit.
+bool horizontally_well_posed(const OracleFix& oracle, double tolerance_m) {
+  if (!oracle.usable) return false;
+  if (oracle.geometry == GeometryClass::kWellPosed) return true;
+  if (oracle.geometry != GeometryClass::kAmbiguous || !oracle.mirror_pos_end_m) return false;
+  return horizontal_m(*oracle.mirror_pos_end_m, oracle.pos_end_m) <= tolerance_m;
+}
+}  // namespace
+
+const char* to_string(Verdict v) {
+  return kVerdictNames[static_cast<int>(v)];
+}
+const char* to_string(Attribution a) {
+  return kAttributionNames[static_cast<int>(a)];
+}
+
+std::optional<Verdict> parse_verdict(const std::string& text) {
+  for (int i = 0; i < kVerdictCount; ++i) {
+    if (text == kVerdictNames[i]) return static_cast<Verdict>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<Attribution> parse_attribution(const std::string& text) {
+  for (int i = 0; i < kAttributionCount; ++i) {
+    if (text == kAttributionNames[i]) return static_cast<Attribution>(i);
+  }
+  return std::nullopt;
+}
+
+std::string ToleranceOptions::validate() const {
+  if (!std::isfinite(floor_m) || floor_m <= 0.0) return "tolerance floor must be > 0 m";
+  if (!std::isfinite(k_sigma) || k_sigma < 0.0) return "tolerance k must be >= 0";
+  if (!std::isfinite(noise_sigma_s) || noise_sigma_s < 0.0) return "noise sigma must be >= 0 s";
+  return {};
+}
+
+OracleOptions oracle_options_for(const ToleranceOptions& tolerance) {
+  OracleOptions o;
+  if (tolerance.noise_sigma_s > 0.0) o.timing_sigma_s = tolerance.noise_sigma_s;
+  // The sweep uses the oracle's CRB and HDOP, not its covariance: the
+  // analytic one is the same for a non-robust solve and cheaper per cell.
+  o.covariance = CovarianceSource::kAnalytic;
+  return o;
+}
+
+Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
+                const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
+                const ToleranceOptions& tolerance) {
+  Judgement j;
+  // The bound only widens the tolerance when noise is really added: with
+  // exact times a correct solver is exact, and the floor is all it needs.
+  const double bound_m = tolerance.noise_sigma_s > 0.0 && std::isfinite(oracle.crb_horizontal_m)
+                             ? oracle.crb_horizontal_m
+                             : 0.0;
+  j.tolerance_m = tolerance.floor_m + tolerance.k_sigma * bound_m;
+  j.oracle_err_m = oracle.usable ? horizontal_m(oracle.pos_end_m, truth_end_m) : kNaN;
+  const bool est_finite = estimate.pos_end_m.allFinite();
+  j.est_err_m = estimate.valid && est_finite ? horizontal_m(estimate.pos_end_m, truth_end_m) : kNaN;
+
+  switch (estimate.kind) {
+    case FixKind::kCrash:
+      j.verdict = Verdict::kCrash;
+      break;
+    case FixKind::kTimeout:
+      j.verdict = Verdict::kTimeout;
+      break;
+    case FixKind::kNoFix:
+      j.verdict = Verdict::kNoFix;
+      break;
+    case FixKind::kInvalidInput:
+    case FixKind::kError:
+      j.verdict = Verdict::kInvalid;
+      break;
+    case FixKind::kOk:
+      if (!estimate.valid || !est_finite) {
+        j.verdict = Verdict::kInvalid;  // "OK" without a usable position breaks the contract
+      } else {
+        j.verdict = j.est_err_m > j.tolerance_m ? Verdict::kWrongFix : Verdict::kPass;
+      }
+      break;
+  }
+  if (j.verdict == Verdict::kPass) return j;
+
+  // Attribution, most fundamental cause first.
+  bool all_direct = true;
+  for (size_t b = 0; b < twtt_s.size(); ++b) {
+    const bool direct = b < replies_direct.size() ? replies_direct[b] : Ping::is_reply(twtt_s[b]);
+    all_direct = all_direct && direct && Ping::is_reply(twtt_s[b]);
+  }
+  if (!all_direct) {
+    j.attribution = Attribution::kSignal;  // a later arrival triggered, or nothing did
+  } else if (!horizontally_well_posed(oracle, j.tolerance_m)) {
+    j.attribution = Attribution::kGeometryLimit;  // no solver could do well here
+  } else if (j.oracle_err_m <= j.tolerance_m) {
+    j.attribution = Attribution::kEstimatorDefect;  // a correct solver fixes this ping
+  } else {
+    // The oracle is well-posed but off: the reply times themselves are biased
+    // (trigger delay inside the ramp). Agreeing with the oracle is then the
+    // best possible answer; departing from it is still the estimator's fault.
+    const bool agrees = j.verdict == Verdict::kWrongFix &&
+                        horizontal_m(estimate.pos_end_m, oracle.pos_end_m) <= j.tolerance_m;
+    j.attribution = agrees ? Attribution::kSignal : Attribution::kEstimatorDefect;
+  }
+  return j;
+}
+
+}  // namespace lblcheck::sweep

@@ -1,0 +1,56 @@
+// How one ping is judged: the estimator's outcome against the truth, with the
+// oracle (solve_fix on the very same ping) saying whether a correct solver
+// could have done better. Shared by sweeps and by `lblcheck replay`, so a
+// reproducer fails in replay exactly as it failed in the sweep.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "oracle/multilateration.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::sweep {
+
+enum class Verdict : int { kPass = 0, kNoFix, kWrongFix, kCrash, kTimeout, kInvalid };
+inline constexpr int kVerdictCount = 6;
+const char* to_string(Verdict v);
+std::optional<Verdict> parse_verdict(const std::string& text);
+
+// Why a failing cell fails. kNone for passing cells.
+enum class Attribution : int { kNone = 0, kEstimatorDefect, kGeometryLimit, kSignal };
+inline constexpr int kAttributionCount = 4;
+const char* to_string(Attribution a);  // "" for kNone
+std::optional<Attribution> parse_attribution(const std::string& text);
+
+// WRONG_FIX when the horizontal error exceeds floor_m + k * (the oracle's
+// Cramer-Rao horizontal bound for the timing noise in use).
+struct ToleranceOptions {
+  double floor_m = 0.01;
+  double k_sigma = 5.0;  // 5: a false alarm per ~1e10 cells for Gaussian noise (chi-square, 2 dof)
+  double noise_sigma_s = 0.0;    // one-way timing noise actually added to the pings
+  std::string validate() const;  // empty when valid
+};
+
+struct Judgement {
+  Verdict verdict = Verdict::kPass;
+  Attribution attribution = Attribution::kNone;
+  double tolerance_m = 0.0;
+  double est_err_m = 0.0;     // horizontal; NaN without a fix
+  double oracle_err_m = 0.0;  // horizontal; NaN without an oracle fix
+};
+
+// `replies_direct[b]`: the reply of beacon b was the direct path (false for a
+// later arrival or none); empty = unknown, taken as direct when the ping has
+// a reply and as not direct when it has none.
+Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
+                const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
+                const ToleranceOptions& tolerance);
+
+// Oracle options that match the noise in use (its covariance and bound are
+// for that sigma; with no noise, the oracle default sigma feeds only the HDOP).
+OracleOptions oracle_options_for(const ToleranceOptions& tolerance);
+
+}  // namespace lblcheck::sweep

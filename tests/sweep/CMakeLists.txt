@@ -1,0 +1,20 @@
+lblcheck_add_test(NAME test_sweep
+    SOURCES test_sweep_units.cpp test_sweep_engine.cpp
+    LIBS lblcheck_sweep)
+target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR})
+
+if(TARGET lblcheck_test_plugins)
+  lblcheck_add_test(NAME test_sweep_estimators
+      SOURCES test_sweep_estimators.cpp
+      LIBS lblcheck_sweep lblcheck_test_plugins)
+  # Shared-library estimators run out of process, in the plugin host.
+  if(TARGET lblcheck-plugin-host)
+    add_dependencies(test_sweep_estimators lblcheck-plugin-host)
+  endif()
+endif()
+
+lblcheck_add_test(NAME test_sweep_cli SOURCES test_sweep_cli.cpp LIBS lblcheck_sweep)
+add_dependencies(test_sweep_cli lblcheck)
+if(TARGET lblcheck-plugin-host)
+  add_dependencies(test_sweep_cli lblcheck-plugin-host)
+endif()

@@ -1,0 +1,182 @@
+// End-to-end: `lblcheck sweep` and `lblcheck replay` as a user runs them:
+// exit codes, the report folder, reproducers that fail until the estimator
+// is fixed, resume after SIGINT, and the page rendered by headless Chromium.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "reports/json_io.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("lblcheck-sweep-cli-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs the CLI with output captured in `log`; returns its exit code.
+int lblcheck(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(LBLCHECK_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(SweepCli, DefaultSweepShowsThePaperHoleAndExitsOne) {
+  const fs::path dir = temp_dir("paper");
+  ASSERT_EQ(
+      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string(), dir / "log"),
+      1)
+      << slurp(dir / "log");
+  const auto regions = lblcheck::reports::read_json(dir / "out/regions.json");
+  ASSERT_FALSE(regions.empty());
+  EXPECT_EQ(regions[0]["attribution"], "ESTIMATOR_DEFECT");
+  const auto b = regions[0]["bbox_m"].get<std::vector<double>>();
+  EXPECT_TRUE(b[0] <= 50 && 50 <= b[2] && b[1] <= 50 && 50 <= b[3]);
+  EXPECT_NE(slurp(dir / "log").find("R1 ESTIMATOR_DEFECT"), std::string::npos);
+
+  // The reproducer fails with the defective estimator and passes once fixed.
+  const std::string repro = (dir / "out/reproducers/R1.yaml").string();
+  EXPECT_EQ(lblcheck("replay " + repro + " --estimator builtin:paper-like", dir / "r1"), 1)
+      << slurp(dir / "r1");
+  EXPECT_NE(slurp(dir / "r1").find("NO_FIX"), std::string::npos);
+  EXPECT_EQ(lblcheck("replay " + repro, dir / "r2"), 1)
+      << slurp(dir / "r2");  // the file's own spec
+  EXPECT_EQ(lblcheck("replay " + repro + " --estimator builtin:reference", dir / "r3"), 0)
+      << slurp(dir / "r3");
+  EXPECT_EQ(lblcheck("replay " + repro +
+                         " --estimator builtin:paper-like --estimator-opt stall_threshold_m=0",
+                     dir / "r4"),
+            0)
+      << slurp(dir / "r4");
+  fs::remove_all(dir);
+}
+
+TEST(SweepCli, ReferenceSweepExitsZero) {
+  const fs::path dir = temp_dir("ref");
+  EXPECT_EQ(lblcheck("sweep --estimator builtin:reference --spacing-m 10 -o " + dir.string(),
+                     dir / "log"),
+            0)
+      << slurp(dir / "log");
+  const auto summary = lblcheck::reports::read_json(dir / "summary.json");
+  EXPECT_EQ(summary["failing_cells"], 0);
+  EXPECT_EQ(summary["cells"], 100);
+  fs::remove_all(dir);
+}
+
+TEST(SweepCli, BadInputExitsTwo) {
+  const fs::path dir = temp_dir("bad");
+  EXPECT_EQ(lblcheck("sweep --times sonar -o " + dir.string(), dir / "l1"), 2);
+  EXPECT_NE(slurp(dir / "l1").find("sonar"), std::string::npos);
+  EXPECT_EQ(
+      lblcheck("sweep --times table:" + (dir / "missing.csv").string() + " -o " + dir.string(),
+               dir / "l2"),
+      2);
+  EXPECT_EQ(lblcheck("sweep --area 1,2,3 -o " + dir.string(), dir / "l3"), 2);
+  EXPECT_EQ(lblcheck("sweep --spacing-m -1 -o " + dir.string(), dir / "l4"), 2);
+  EXPECT_EQ(lblcheck("sweep --estimator builtin:nonesuch -o " + dir.string(), dir / "l5"), 2);
+  EXPECT_EQ(lblcheck("replay " + (dir / "missing.yaml").string(), dir / "l6"), 2);
+  EXPECT_EQ(lblcheck("replay scenarios/paper.yaml --estimator builtin:reference", dir / "l7"), 2)
+      << slurp(dir / "l7");  // a scenario without pings
+  fs::remove_all(dir);
+}
+
+TEST(SweepCli, StoppedSweepResumesToTheSameCellsCsv) {
+  const fs::path dir = temp_dir("hook");
+  const std::string common = "sweep --spacing-m 4 --refine-levels 2 -o ";
+  ASSERT_EQ(lblcheck(common + (dir / "whole").string() + " --threads 2", dir / "l0"), 1)
+      << slurp(dir / "l0");
+  // 625 base cells: stop inside the base level, then resume on one thread.
+  EXPECT_EQ(lblcheck(common + (dir / "part").string() + " --threads 2 --stop-after-cells 500",
+                     dir / "l1"),
+            1);
+  EXPECT_NE(slurp(dir / "l1").find("--resume"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "part/cells.csv"));
+  EXPECT_EQ(lblcheck(common + (dir / "part").string() + " --resume --threads 1", dir / "l2"), 1)
+      << slurp(dir / "l2");
+  EXPECT_EQ(slurp(dir / "part/cells.csv"), slurp(dir / "whole/cells.csv"));
+  EXPECT_EQ(slurp(dir / "part/regions.json"), slurp(dir / "whole/regions.json"));
+  fs::remove_all(dir);
+}
+
+TEST(SweepCli, SigintMidwayThenResumeGivesTheSameCellsCsv) {
+  const fs::path dir = temp_dir("sigint");
+  const std::string cli = LBLCHECK_CLI;
+  const std::string out = (dir / "part").string();
+  std::vector<std::string> args = {cli,           "sweep", "--estimator", "builtin:reference",
+                                   "--spacing-m", "0.5",   "-o",          out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = (dir / "spawn.log").string();
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT must be handled, not kill the sweep";
+  const bool interrupted = !fs::exists(dir / "part/cells.csv");
+  if (interrupted) {
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_NE(slurp(dir / "spawn.log").find("--resume"), std::string::npos);
+  }
+  EXPECT_EQ(lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 --resume -o " + out,
+                     dir / "l1"),
+            0)
+      << slurp(dir / "l1");
+  EXPECT_EQ(
+      lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 -o " + (dir / "whole").string(),
+               dir / "l2"),
+      0);
+  EXPECT_EQ(slurp(dir / "part/cells.csv"), slurp(dir / "whole/cells.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(SweepCli, IndexHtmlRendersInHeadlessChromium) {
+  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed";
+  const fs::path dir = temp_dir("chromium");
+  ASSERT_EQ(
+      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string(), dir / "log"),
+      1);
+  const fs::path shot = dir / "page.png";
+  const std::string cmd =
+      "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+      "--no-first-run --user-data-dir=" +
+      (dir / "profile").string() + " --window-size=1200,2400 --screenshot=" + shot.string() +
+      " file://" + fs::absolute(dir / "out/index.html").string() + " > " +
+      (dir / "chromium.log").string() + " 2>&1";
+  std::system(cmd.c_str());
+  ASSERT_TRUE(fs::exists(shot)) << slurp(dir / "chromium.log");
+  EXPECT_GT(fs::file_size(shot), 20000u);  // a rendered page, not a blank one
+  fs::remove_all(dir);
+}
+
+}  // namespace
