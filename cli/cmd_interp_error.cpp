@@ -1,0 +1,147 @@
+// `lblcheck interp-error`: how wrong the paper's bilinear interpolation in a
+// reply-time table is, against the exact time (distance / c), on a grid ten
+// times finer than the table's (the paper's Figure 11).
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "acoustics/interp_error.h"
+#include "acoustics/reply_table_csv.h"
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "reports/csv_writer.h"
+#include "reports/number_format.h"
+#include "reports/plot.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct InterpErrorOptions {
+  std::string scenario, table, output_dir;
+  int refine = 10;
+  int threads = 0;
+};
+
+std::string fmt(double v) {
+  return reports::format_significant(v, 4);
+}
+
+// A beacon id as a file-name part.
+std::string file_part(const std::string& id) {
+  std::string out;
+  for (char c : id) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
+  return out;
+}
+
+reports::Series beacon_marks(const std::vector<Beacon>& beacons) {
+  reports::Series marks;
+  marks.label = "beacons";
+  marks.style = reports::SeriesStyle::kCircles;
+  for (const Beacon& b : beacons) {
+    marks.x.push_back(b.pos_end_m.x());
+    marks.y.push_back(b.pos_end_m.y());
+  }
+  return marks;
+}
+
+void run_interp_error(const InterpErrorOptions& options) {
+  if (options.threads < 0 || options.threads > 1024)
+    throw InputError("--threads", "threads must be 0 (all cores) .. 1024");
+  const Scenario scenario = load_scenario(options.scenario);
+  const ReplyTable table = load_reply_table(options.table);
+  require_table_matches(table, scenario, options.table);
+  const InterpErrorResult result = interpolation_error(table, options.refine, options.threads);
+  const std::filesystem::path dir = options.output_dir;
+  ensure_directory(dir);
+  const TableGrid& fine = result.fine;
+  const double c = result.sound_speed_mps;
+  {
+    reports::CsvWriter csv(dir / "interp_error.csv", {"x_m", "y_m", "beacon", "error_s", "error_m"},
+                           {"interpolation error of " + options.table + " (model " + table.model +
+                            ") against distance / " + reports::format_round_trip(c) +
+                            " m/s on a grid " + std::to_string(options.refine) +
+                            " times finer; error = interpolated - exact, empty = no reply"});
+    for (int ix = 0; ix < fine.nx; ++ix)
+      for (int iy = 0; iy < fine.ny; ++iy)
+        for (const InterpErrorMap& map : result.beacons) {
+          const double e = map.error_s[static_cast<std::size_t>(iy) * fine.nx + ix];
+          csv.row({fine.x_m(ix), fine.y_m(iy), map.beacon.id, e, e * c});
+        }
+    csv.commit();
+  }
+  const double half_x = 0.5 * (fine.x1_m - fine.x0_m) / (fine.nx - 1);
+  const double half_y = 0.5 * (fine.y1_m - fine.y0_m) / (fine.ny - 1);
+  std::cout << "interpolation error of " << options.table << " (" << table.model << ", spacing "
+            << fmt(table.spacing_m) << " m) on a " << fine.nx << " x " << fine.ny << " grid:\n";
+  for (const InterpErrorMap& map : result.beacons) {
+    reports::Heatmap heat;
+    heat.title = "Bilinear interpolation error, beacon " + map.beacon.id;
+    heat.colourbar_label = "interpolated - exact range (m)";
+    heat.x0 = fine.x0_m - half_x;
+    heat.x1 = fine.x1_m + half_x;
+    heat.y0 = fine.y0_m - half_y;
+    heat.y1 = fine.y1_m + half_y;
+    heat.nx = fine.nx;
+    heat.ny = fine.ny;
+    heat.values.reserve(map.error_s.size());
+    for (double e : map.error_s) heat.values.push_back(e * c);
+    heat.overlays.push_back(beacon_marks(table.beacons));
+    if (table.model == "exact" && map.max_abs_error_s > 0.0) {
+      // Exact tables err upwards only (r is convex); a log scale shows the 1/r fall-off.
+      heat.log_scale = true;
+      heat.v_max = map.max_abs_error_s * c;
+      heat.v_min = *heat.v_max * 1e-4;
+    }
+    const std::string png = "interp_error_" + file_part(map.beacon.id) + ".png";
+    reports::render_heatmap(heat, dir / png);
+    std::cout << "  " << map.beacon.id << ": max |error| " << fmt(map.max_abs_error_s * c) << " m ("
+              << fmt(map.max_abs_error_s) << " s) at (" << fmt(map.max_x_m) << ", "
+              << fmt(map.max_y_m) << ") m, " << fmt(map.max_distance_to_beacon_m)
+              << " m from the beacon; RMS " << fmt(map.rms_error_s * c) << " m";
+    if (map.no_reply_points) std::cout << "; " << map.no_reply_points << " points without reply";
+    std::cout << "  -> " << png << "\n";
+  }
+  if (table.model != "exact")
+    std::cout << "note: this " << table.model
+              << " table's times include the trigger delay (reply time - distance / c), so "
+                 "the error is that delay plus the interpolation error; build an exact table "
+                 "for the interpolation error alone\n";
+  std::cout << "why near the beacons: the range r(x, y) has curvature ~ 1/r and bilinear "
+               "interpolation errs by up to h^2/8 x curvature (h = spacing), so the error peaks "
+               "in the cells touching a beacon and fades as 1/r away from it\n";
+  set_exit_code(kExitOk);
+}
+
+void setup_interp_error_command(CLI::App& app) {
+  auto options = std::make_shared<InterpErrorOptions>();
+  auto* command = app.add_subcommand(
+      "interp-error",
+      "Bilinear interpolation error of a reply-time table against the exact time (distance / "
+      "sound speed) on a finer grid, per beacon (the paper's Figure 11): DIR/interp_error.csv "
+      "(x_m,y_m,beacon,error_s,error_m) and DIR/interp_error_BEACON.png.");
+  command->add_option("--scenario", options->scenario, "Scenario the table was built for")
+      ->required();
+  command->add_option("--table", options->table, "Table CSV written by 'lblcheck table'")
+      ->required();
+  command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
+      ->required();
+  command
+      ->add_option("--refine", options->refine,
+                   "How many times finer than the table the error grid is (1 .. 1000)")
+      ->default_val(10);
+  command->add_option("--threads", options->threads, "Worker threads (0 = one per core)")
+      ->default_val(0);
+  command->callback([options] { run_interp_error(*options); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("interp-error", setup_interp_error_command);
+
+}  // namespace lblcheck::cli

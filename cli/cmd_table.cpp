@@ -1,0 +1,79 @@
+// `lblcheck table`: the paper's reply-time table -- the one-way reply time
+// of every beacon at every node of a grid over the receiver area, and which
+// arrival triggered it -- written as a self-describing CSV that
+// `--times table:FILE` (sweeps, the HIL mission) interpolates in.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "acoustics/reply_table.h"
+#include "acoustics/reply_table_csv.h"
+#include "cli/command_registry.h"
+#include "core/exit_codes.h"
+#include "reports/number_format.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct TableCommandOptions {
+  std::string scenario;
+  std::string output;
+  TableBuildOptions build;
+};
+
+void run_table(TableCommandOptions& options) {
+  const Scenario scenario = load_scenario(options.scenario);
+  if (options.build.model == "exact") options.build.trigger_level = std::nan("");
+  ReplyTable table = build_reply_table(scenario, options.build);
+  table.lblcheck_version = LBLCHECK_VERSION;
+  write_reply_table(table, options.output);
+  std::size_t direct = 0, later = 0, none = 0;
+  for (const BeaconReply& e : table.entries) (e.is_direct() ? direct : e.replied ? later : none)++;
+  std::cout << "wrote " << options.output << ": " << table.grid.nx << " x " << table.grid.ny
+            << " nodes (spacing " << reports::format_significant(table.spacing_m) << " m) x "
+            << table.beacons.size() << " beacons, model " << table.model;
+  if (std::isfinite(table.trigger_level))
+    std::cout << " at trigger level " << reports::format_significant(table.trigger_level) << " V";
+  std::cout << "\n  entries: " << direct << " direct, " << later << " later arrival, " << none
+            << " none\n";
+  set_exit_code(kExitOk);
+}
+
+void setup_table_command(CLI::App& app) {
+  auto options = std::make_shared<TableCommandOptions>();
+  options->build.threads = 0;
+  auto* command = app.add_subcommand(
+      "table",
+      "Reply-time table (the paper's HIL set-up): the one-way reply time (s) of every beacon at "
+      "every node of a grid over the scenario's receiver area (x0..x1, y0..y1 at its depth, "
+      "nodes on both edges), with the arrival that triggered it (direct, bounce:K, none). "
+      "CSV: a '# key: value' comment block, then x_m,y_m,beacon,time_s,arrival.");
+  command->add_option("--scenario", options->scenario, "Scenario: 'paper' or a YAML file")
+      ->required();
+  command
+      ->add_option("--model", options->build.model,
+                   "Acoustic model: exact (distance / nominal sound speed), image (method of "
+                   "images + trigger detection) or grt (Gaussian ray tracing + trigger)")
+      ->default_val("exact");
+  command->add_option("--trigger", options->build.trigger_level,
+                      "Trigger level, volts (Q R = 1 in the paper; needed by image and grt)");
+  command
+      ->add_option("--spacing-m", options->build.spacing_m,
+                   "Distance between grid nodes, metres (must divide the area's extents)")
+      ->default_val(1.0);
+  command
+      ->add_option("--threads", options->build.threads,
+                   "Worker threads (0 = one per core); the table is identical for any count")
+      ->default_val(0);
+  command->add_option("-o,--output", options->output, "Table CSV to write (atomically)")
+      ->required();
+  command->callback([options] { run_table(*options); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("table", setup_table_command);
+
+}  // namespace lblcheck::cli

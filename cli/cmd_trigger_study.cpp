@@ -1,0 +1,139 @@
+// `lblcheck trigger-study`: what each trigger level of a scenario does to
+// the reply times over the receiver area (the paper's Figures 8 to 10 and its
+// bound A = R Q / r_max): where the direct path triggers, where a later
+// arrival does (and the range error it causes), where nothing does.
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "acoustics/trigger_study.h"
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/exit_codes.h"
+#include "oracle/signal.h"
+#include "reports/csv_writer.h"
+#include "reports/number_format.h"
+#include "reports/plot.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct TriggerStudyCommandOptions {
+  std::string scenario, output_dir;
+  TriggerStudyOptions study;
+};
+
+std::string fmt(double v, int digits = 4) {
+  return reports::format_significant(v, digits);
+}
+
+std::string file_part(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
+  return out;
+}
+
+void render_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
+                const std::vector<Beacon>& beacons, const std::filesystem::path& png) {
+  const TableGrid& g = result.grid;
+  reports::Heatmap heat;
+  heat.title = "Range error, beacon " + cell.beacon_id + ", trigger " + fmt(cell.level) + " V";
+  heat.colourbar_label = "reply range - true range (m); blank = no reply";
+  const double hx = 0.5 * g.dx_m(), hy = 0.5 * g.dy_m();
+  heat.x0 = g.x0_m - hx;
+  heat.x1 = g.x1_m + hx;
+  heat.y0 = g.y0_m - hy;
+  heat.y1 = g.y1_m + hy;
+  heat.nx = g.nx;
+  heat.ny = g.ny;
+  heat.values = cell.range_error_m;
+  heat.v_min = 0.0;
+  reports::Series marks;
+  marks.label = "beacons";
+  marks.style = reports::SeriesStyle::kCircles;
+  for (const Beacon& b : beacons) {
+    marks.x.push_back(b.pos_end_m.x());
+    marks.y.push_back(b.pos_end_m.y());
+  }
+  heat.overlays.push_back(marks);
+  reports::render_heatmap(heat, png);
+}
+
+void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
+  const Scenario scenario = load_scenario(options.scenario);
+  const TriggerStudyResult result = run_trigger_study(scenario, options.study);
+  const std::filesystem::path dir = options.output_dir;
+  ensure_directory(dir);
+  const double paper_bound = trigger_level_bound(scenario.signal, 150.0);
+  {
+    reports::CsvWriter csv(
+        dir / "trigger_study.csv",
+        {"level", "beacon", "direct_fraction", "later_fraction", "none_fraction",
+         "max_range_error_m", "mean_range_error_m"},
+        {"scenario: " + scenario.name, "model: " + options.study.model,
+         "spacing_m: " + reports::format_round_trip(options.study.spacing_m),
+         "r_max_m: " + reports::format_round_trip(result.r_max_m),
+         "trigger_level_bound: " + reports::format_round_trip(result.level_bound),
+         "fractions are of the grid nodes; range errors over the nodes that replied"});
+    for (const TriggerStudyCell& c : result.cells)
+      csv.row({c.level, c.beacon_id, c.direct_fraction, c.later_fraction, c.none_fraction,
+               c.max_range_error_m, c.mean_range_error_m});
+    csv.commit();
+  }
+  std::cout << "trigger study, scenario " << scenario.name << ", model " << options.study.model
+            << ", " << result.grid.nx << " x " << result.grid.ny << " nodes\n"
+            << "bound: R Q / r_max = " << fmt(result.level_bound)
+            << " V for r_max = " << fmt(result.r_max_m)
+            << " m (largest beacon-to-area distance); the paper's " << fmt(paper_bound, 2)
+            << " V is for its rounded r_max = 150 m\n";
+  for (const TriggerStudyCell& c : result.cells) {
+    const std::string png =
+        "range_error_" + file_part(fmt(c.level)) + "_" + file_part(c.beacon_id) + ".png";
+    render_map(result, c, scenario.beacons, dir / png);
+    std::cout << "  level " << fmt(c.level) << " V ("
+              << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "
+              << c.beacon_id << ": direct " << fmt(100 * c.direct_fraction, 3) << "%, later "
+              << fmt(100 * c.later_fraction, 3) << "%, none " << fmt(100 * c.none_fraction, 3)
+              << "%; range error max " << fmt(c.max_range_error_m) << " m, mean "
+              << fmt(c.mean_range_error_m) << " m  -> " << png << "\n";
+  }
+  set_exit_code(kExitOk);
+}
+
+void setup_trigger_study_command(CLI::App& app) {
+  auto options = std::make_shared<TriggerStudyCommandOptions>();
+  options->study.threads = 0;
+  auto* command = app.add_subcommand(
+      "trigger-study",
+      "For each trigger level of the scenario: the fraction of the receiver area where the "
+      "direct path triggers, where a later arrival does (with the range error it causes) and "
+      "where nothing does, per beacon, beside the bound R Q / r_max. Writes "
+      "DIR/trigger_study.csv and a range-error map per level and beacon.");
+  command->add_option("--scenario", options->scenario, "Scenario: 'paper' or a YAML file")
+      ->required();
+  command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
+      ->required();
+  command
+      ->add_option("--model", options->study.model,
+                   "Acoustic model: image (method of images) or grt (Gaussian ray tracing)")
+      ->default_val("image");
+  command
+      ->add_option("--spacing-m", options->study.spacing_m,
+                   "Distance between grid nodes, metres (must divide the area's extents)")
+      ->default_val(1.0);
+  command
+      ->add_option("--threads", options->study.threads,
+                   "Worker threads (0 = one per core); results identical for any count")
+      ->default_val(0);
+  command->callback([options] { run_trigger_study_command(*options); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("trigger-study", setup_trigger_study_command);
+
+}  // namespace lblcheck::cli
