@@ -1,0 +1,249 @@
+// `lblcheck demo -o DIR`: the paper reproduced end to end with the estimator
+// under test (default builtin:paper-like), by calling the libraries: the
+// sweep that shows the central hole, a mission with exact times, the trigger
+// study, reply-time tables at the scenario's trigger levels and a mission
+// with each; one DIR/index.html links and explains them all.
+// Exit 1 when the sweep finds an ESTIMATOR_DEFECT region (the demo working).
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "acoustics/reply_table.h"
+#include "acoustics/reply_table_csv.h"
+#include "acoustics/trigger_study.h"
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "reports/html_page.h"
+#include "scenarios/scenario.h"
+#include "sim/mission_files.h"
+#include "sim/mission_report.h"
+#include "sweep/regions.h"
+#include "sweep/report.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/verdict.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DemoOptions {
+  std::string scenario = "paper";
+  std::string estimator = "builtin:paper-like";
+  double sweep_spacing_m = 2.0;
+  double table_spacing_m = 5.0;
+  int threads = 0;
+  std::string output_dir;
+};
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+void progress(const std::string& line) {
+  std::cout << "demo: " << line << std::endl;
+}
+
+// The sweep section; returns whether an ESTIMATOR_DEFECT region was found.
+bool demo_sweep(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
+                reports::HtmlPage& page) {
+  progress("sweep at " + fmt(o.sweep_spacing_m) + " m spacing (exact times)...");
+  sweep::SweepOptions so;
+  so.spacing_m = o.sweep_spacing_m;
+  so.threads = o.threads;
+  if (const std::string why = so.validate(); !why.empty())
+    throw InputError("--sweep-spacing-m", why);
+  EstimatorSpec est{o.estimator, {}};
+  EstimatorOptions eo;
+  const sweep::ClientFactory factory = [&] { return open_estimator(o.estimator, eo); };
+  const fs::path sdir = dir / "sweep";
+  ensure_directory(sdir);
+  fs::remove(sdir / "cells.partial");
+  const sweep::SweepResult result = sweep::run_sweep(scenario, so, factory, o.estimator, {});
+  const std::vector<sweep::Region> regions = sweep::find_regions(result.grid, result.cells);
+  sweep::write_sweep_report(sdir, sweep::SweepReportInputs{scenario, so, est, result, regions});
+  progress("sweep: " + std::to_string(result.cells.size()) + " cells, " +
+           std::to_string(regions.size()) + " regions, " + fmt(result.elapsed_s) + " s");
+
+  page.heading("Sweep: where the estimator fails");
+  page.paragraph(
+      "The paper saw missing fixes in the centre of the beacon square (Figures 8 to 10) and showed "
+      "(Figure 11) that table and interpolation errors could not explain them. lblcheck swept "
+      "every "
+      "vehicle position with exact reply times, judged each fix against the oracle and attributed "
+      "each failing region.");
+  std::vector<std::vector<std::string>> rows;
+  bool defect = false;
+  for (const sweep::Region& r : regions) {
+    const sweep::CellResult& w = result.cells[r.worst_cell];
+    rows.push_back(
+        {r.name(), to_string(r.attribution),
+         "[" + fmt(r.bbox_m[0]) + ", " + fmt(r.bbox_m[1]) + ", " + fmt(r.bbox_m[2]) + ", " +
+             fmt(r.bbox_m[3]) + "]",
+         fmt(r.area_m2),
+         std::string(to_string(w.verdict)) + " at (" + fmt(w.x_m) + ", " + fmt(w.y_m) + ")",
+         "sweep/reproducers/" + r.name() + ".yaml"});
+    if (r.attribution == sweep::Attribution::kEstimatorDefect) {
+      const bool has_centre =
+          r.bbox_m[0] <= 50 && 50 <= r.bbox_m[2] && r.bbox_m[1] <= 50 && 50 <= r.bbox_m[3];
+      page.paragraph("lblcheck found an ESTIMATOR_DEFECT region " + r.name() +
+                     (has_centre ? " containing the centre (50, 50)" : "") +
+                     ": the oracle fixes there and the estimator does not, so the fault is the "
+                     "estimator's. Reproduce it with: lblcheck replay sweep/reproducers/" +
+                     r.name() + ".yaml --estimator " + o.estimator);
+      defect = true;
+    }
+  }
+  page.table({"region", "attribution", "bbox (m)", "area (m2)", "worst cell", "reproducer"}, rows,
+             "Failure regions");
+  for (const fs::directory_entry& f : fs::directory_iterator(sdir / "figures")) {
+    if (f.path().filename().string().find("verdict") != std::string::npos) {
+      page.figure(f.path(), "Verdict per cell of the sweep: the hole in the centre is the defect.");
+    }
+  }
+  page.link("sweep/index.html", "Full sweep report (all heatmaps, cells.csv, regions.json)");
+  return defect;
+}
+
+void mission_section(const Scenario& scenario, const DemoOptions& o, const std::string& times,
+                     const fs::path& dir, const std::string& name, const std::string& what,
+                     reports::HtmlPage& page) {
+  progress("mission " + name + " (" + times + " times)...");
+  sim::MissionOptions mo;
+  mo.times = times;
+  const sim::MissionResult r = sim::fly_mission_to_dir(scenario, mo, o.estimator, {}, dir / name);
+  const sim::MissionStats s = sim::mission_stats(r.pings);
+  progress("mission " + name + ": " + std::to_string(s.fixes) + "/" + std::to_string(s.pings) +
+           " fixes, RMS error " + fmt(s.error_rms_m) + " m");
+  page.heading("Mission: " + name, 3);
+  page.paragraph(what + " Fix rate " + fmt(s.fix_rate) + " (" + std::to_string(s.fixes) + " of " +
+                 std::to_string(s.pings) + " pings), error RMS " + fmt(s.error_rms_m) + " m, max " +
+                 fmt(s.error_max_m) + " m; " +
+                 std::to_string(sim::missing_intervals(r.pings).size()) +
+                 " stretches without a fix.");
+  page.figure(dir / name / "trajectory.png",
+              "True path (line), fixes (dots), beacons (circles), pings without a fix (crosses).");
+  page.link(name + "/pings.csv", name + ": every ping (pings.csv)");
+  page.link(name + "/summary.json", name + ": summary.json");
+}
+
+void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
+                 reports::HtmlPage& page) {
+  progress("trigger study (image model, " + fmt(o.table_spacing_m) + " m)...");
+  TriggerStudyOptions to;
+  to.model = "image";
+  to.spacing_m = o.table_spacing_m;
+  to.threads = o.threads;
+  const TriggerStudyResult study = run_trigger_study(scenario, to);
+  page.heading("Trigger study");
+  page.paragraph("The paper bounds the trigger level by R Q / r_max = " + fmt(study.level_bound) +
+                 " V (r_max = " + fmt(study.r_max_m) +
+                 " m): above it the far beacons' direct path may not trigger and a later arrival "
+                 "gives a reply time, hence a range, too long.");
+  std::vector<std::vector<std::string>> rows;
+  for (const TriggerStudyCell& c : study.cells) {
+    rows.push_back({fmt(c.level), c.beacon_id, fmt(c.direct_fraction), fmt(c.later_fraction),
+                    fmt(c.none_fraction), fmt(c.max_range_error_m)});
+  }
+  page.table({"trigger (V)", "beacon", "direct", "later arrival", "none", "max range error (m)"},
+             rows, "Share of table nodes per trigger outcome");
+
+  page.heading("Missions with reply-time tables (Figures 8 to 10)");
+  ensure_directory(dir / "tables");
+  for (const double level : scenario.trigger_levels) {
+    progress("table at trigger " + fmt(level) + " V...");
+    TableBuildOptions tb;
+    tb.model = "image";
+    tb.trigger_level = level;
+    tb.spacing_m = o.table_spacing_m;
+    tb.threads = o.threads;
+    const fs::path csv = dir / "tables" / ("table_" + fmt(level) + ".csv");
+    write_reply_table(build_reply_table(scenario, tb), csv);
+    page.link("tables/" + csv.filename().string(), "Reply-time table at " + fmt(level) + " V");
+    mission_section(scenario, o, "table:" + csv.string(), dir, "mission-table-" + fmt(level),
+                    "The lawnmower mission with reply times interpolated bilinearly from the "
+                    "image-method table at trigger level " +
+                        fmt(level) + " V, as in the paper's Figures 8 to 10.",
+                    page);
+  }
+}
+
+void run(const DemoOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scenario scenario = load_scenario(o.scenario);
+  if (!scenario.mission)
+    throw InputError(scenario.source, "mission", "the scenario has no mission");
+  const fs::path dir = o.output_dir;
+  ensure_directory(dir);
+  reports::HtmlPage page("lblcheck demo: " + scenario.name + " with " + o.estimator);
+  page.paragraph(
+      "This page reproduces the paper (An assessment of AUV navigation performance using long "
+      "baseline acoustic modeling and simulation) with the estimator under test " +
+      o.estimator + ". Each section says what the paper found and what lblcheck found.");
+  const bool defect = demo_sweep(scenario, o, dir, page);
+
+  page.heading("HIL missions");
+  mission_section(scenario, o, "exact", dir, "mission-exact",
+                  "The lawnmower mission with exact reply times (distance / c): no table or "
+                  "interpolation error at all, yet fixes are still missing where the central "
+                  "lane crosses the hole, as in the paper's Figure 12.",
+                  page);
+  std::vector<std::string> left_out{
+      "model comparison (GRT vs image method, Figure 6): left out "
+      "of the demo (GRT over the grid takes too long); run "
+      "`lblcheck compare-models`"};
+  try {
+    demo_tables(scenario, o, dir, page);
+  } catch (const InputError& e) {
+    left_out.push_back(std::string("trigger study / tables: ") + e.what());
+    progress(std::string("tables left out: ") + e.what());
+  }
+  page.heading("Not in this demo");
+  page.list(left_out);
+  page.write(dir / "index.html");
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress("done in " + fmt(elapsed_s) + " s: " + (dir / "index.html").string());
+  if (defect) progress("ESTIMATOR_DEFECT region found (exit 1)");
+  set_exit_code(defect ? kExitFailures : kExitOk);
+}
+
+void setup_demo(CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo",
+      "Reproduce the paper end to end: the sweep that shows the central hole, a mission with "
+      "exact times, the trigger study, reply-time tables at the scenario's trigger levels and a "
+      "mission with each; DIR/index.html links them all. Exit 1 when an ESTIMATOR_DEFECT region "
+      "is found.");
+  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
+      ->capture_default_str();
+  cmd->add_option("--estimator", o->estimator,
+                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
+      ->capture_default_str();
+  cmd->add_option("--sweep-spacing-m", o->sweep_spacing_m, "sweep base grid spacing (m)")
+      ->capture_default_str();
+  cmd->add_option("--table-spacing-m", o->table_spacing_m,
+                  "reply-time table spacing (m); must divide the receiver area")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "worker threads (0 = one per core)")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("demo", setup_demo);
+
+}  // namespace lblcheck::cli

@@ -1,0 +1,149 @@
+// `lblcheck hil-serve`: hardware-in-the-loop. The simulator listens, the
+// vehicle software connects (as the paper's QNX computer did over TCP/IP)
+// and flies the mission as the estimator, over the wire protocol
+// (docs/protocol.md). A vehicle that disconnects or stops answering ends the
+// mission with a clear error; the pings so far stay in DIR/pings.csv.
+#include <atomic>
+#include <csignal>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/command_registry.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "scenarios/lbl_config.h"
+#include "scenarios/scenario.h"
+#include "sim/mission_files.h"
+#include "sim/mission_report.h"
+#include "sim/mission_runner.h"
+#include "transport/tcp_client.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct HilCliOptions {
+  std::string scenario = "paper";
+  std::string listen = "127.0.0.1:0";
+  std::string loop = "open";
+  bool no_depth = false;
+  double accept_timeout_s = 60.0;
+  double fix_timeout_s = 2.0;
+  std::string output_dir;
+  sim::MissionOptions mission;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_hil_sigint(int) {
+  g_stop.store(true);
+}
+
+void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
+  const size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0)
+    throw InputError("--listen", "expected HOST:PORT, got '" + text + "'");
+  *host = text.substr(0, colon);
+  const std::string p = text.substr(colon + 1);
+  if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoul(p) > 65535) {
+    throw InputError("--listen", "port must be 0..65535, got '" + p + "'");
+  }
+  *port = static_cast<uint16_t>(std::stoul(p));
+}
+
+void run(HilCliOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario);
+  if (!scenario.mission)
+    throw InputError(scenario.source, "mission", "the scenario has no mission");
+  o.mission.loop = sim::parse_loop_mode(o.loop);
+  o.mission.give_depth = !o.no_depth;
+  if (const std::string why = o.mission.validate(); !why.empty()) throw InputError("mission", why);
+  if (!(o.accept_timeout_s > 0.0)) throw InputError("--accept-timeout-s", "must be > 0 s");
+  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  std::string host;
+  uint16_t port = 0;
+  parse_listen(o.listen, &host, &port);
+
+  auto acceptor = std::make_shared<wire::TcpAcceptor>(host, port);
+  std::cout << "hil-serve: listening on " << acceptor->host() << ":" << acceptor->port()
+            << std::endl;
+  EstimatorOptions eo;
+  eo.seed = o.mission.seed;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  std::unique_ptr<EstimatorClient> vehicle =
+      wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s);
+  vehicle->configure(make_lbl_config(scenario));
+  const std::string label = "hil:" + vehicle->describe();
+  std::cout << "hil-serve: vehicle connected: " << vehicle->describe() << std::endl;
+
+  sim::MissionControl control;
+  control.stop = &g_stop;
+  g_stop = false;
+  struct sigaction action {
+  }, previous{};
+  action.sa_handler = on_hil_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  sim::MissionResult result;
+  try {
+    result =
+        sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
+  } catch (...) {
+    sigaction(SIGINT, &previous, nullptr);
+    throw;
+  }
+  sigaction(SIGINT, &previous, nullptr);
+  vehicle.reset();  // says BYE to a vehicle still connected
+
+  const sim::MissionStats s = sim::mission_stats(result.pings);
+  std::cout << "hil-serve: " << s.pings << " pings, " << s.fixes << " fixes (fix rate "
+            << s.fix_rate << "), error RMS " << s.error_rms_m << " m; outputs in " << o.output_dir
+            << std::endl;
+  if (!result.complete) {
+    std::cerr << "lblcheck hil-serve: mission stopped early: " << result.stop_reason << " (the "
+              << s.pings << " pings so far are in " << o.output_dir << "/pings.csv)\n";
+  }
+  set_exit_code(!result.complete || s.fixes < s.pings ? kExitFailures : kExitOk);
+}
+
+void setup_hil_serve(CLI::App& app) {
+  auto o = std::make_shared<HilCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "hil-serve",
+      "Hardware-in-the-loop: listen for the vehicle software (wire protocol, docs/protocol.md), "
+      "then fly the scenario's mission with it as the estimator. Writes DIR/pings.csv "
+      "(streamed), DIR/summary.json and DIR/trajectory.png. Exit 1 when pings went without a "
+      "fix or the vehicle disconnected or stopped answering (results so far are kept).");
+  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
+      ->capture_default_str();
+  cmd->add_option("--listen", o->listen, "HOST:PORT to listen on (port 0: any free port, printed)")
+      ->capture_default_str();
+  cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
+      ->capture_default_str();
+  cmd->add_option("--trigger", o->mission.trigger_level,
+                  "trigger level (volts) for image/grt times (0 = the scenario's first)")
+      ->capture_default_str();
+  cmd->add_option("--loop", o->loop, "open (follow the plan) | closed (steer from the fixes)")
+      ->capture_default_str();
+  cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
+  cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();
+  cmd->add_flag("--no-depth", o->no_depth, "do not give the vehicle software the depth");
+  cmd->add_option("--max-duration-s", o->mission.max_duration_s,
+                  "stop after this much simulated time (s); 0 = fly the whole plan")
+      ->capture_default_str();
+  cmd->add_option("--accept-timeout-s", o->accept_timeout_s,
+                  "how long to wait for the vehicle to connect (s)")
+      ->capture_default_str();
+  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
+                  "per-fix deadline (s); 3 missed in a row end the mission")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("hil-serve", setup_hil_serve);
+
+}  // namespace lblcheck::cli

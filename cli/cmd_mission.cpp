@@ -1,0 +1,135 @@
+// `lblcheck mission`: the paper's HIL lawnmower mission with an estimator
+// under test. Streams DIR/pings.csv as it flies (a crash keeps the pings so
+// far), then writes DIR/summary.json and DIR/trajectory.png (Figures 8-10, 12).
+// Exit 1 when the mission stopped early or pings went without a fix.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "reports/json_io.h"
+#include "scenarios/lbl_config.h"
+#include "scenarios/scenario.h"
+#include "sim/mission_files.h"
+#include "sim/mission_report.h"
+#include "sim/mission_runner.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct MissionCliOptions {
+  std::string scenario = "paper";
+  std::string estimator;  // empty: the scenario's, else builtin:paper-like
+  std::string loop = "open";
+  bool no_depth = false;
+  double fix_timeout_s = 1.0;
+  std::string output_dir;
+  sim::MissionOptions mission;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_mission_sigint(int) {
+  g_stop.store(true);
+}
+
+void run(MissionCliOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario);
+  const std::string spec = !o.estimator.empty()               ? o.estimator
+                           : !scenario.estimator.spec.empty() ? scenario.estimator.spec
+                                                              : "builtin:paper-like";
+  o.mission.loop = sim::parse_loop_mode(o.loop);
+  o.mission.give_depth = !o.no_depth;
+  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  if (const std::string why = o.mission.validate(); !why.empty()) throw InputError("mission", why);
+  if (!scenario.mission)
+    throw InputError(scenario.source, "mission", "the scenario has no mission");
+
+  EstimatorOptions eo;
+  eo.options =
+      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{};
+  eo.seed = o.mission.seed;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  const std::filesystem::path dir = o.output_dir;
+  sim::MissionControl control;
+  control.stop = &g_stop;
+  g_stop = false;
+  struct sigaction action {
+  }, previous{};
+  action.sa_handler = on_mission_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  sim::MissionResult result;
+  try {
+    result = sim::fly_mission_to_dir(scenario, o.mission, spec, eo, dir, control);
+  } catch (...) {
+    sigaction(SIGINT, &previous, nullptr);
+    throw;
+  }
+  sigaction(SIGINT, &previous, nullptr);
+  const sim::MissionStats s = sim::mission_stats(result.pings);
+  std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
+            << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "
+            << s.error_max_m << " m\n";
+  for (const sim::MissingInterval& m : sim::missing_intervals(result.pings)) {
+    std::cout << "  no fix t " << m.t_start_s << ".." << m.t_end_s << " s (" << m.pings
+              << " pings) from (" << m.start_end_m.x() << ", " << m.start_end_m.y() << ") to ("
+              << m.end_end_m.x() << ", " << m.end_end_m.y() << ")\n";
+  }
+  std::cout << "outputs: " << (dir / "pings.csv").string() << ", "
+            << (dir / "summary.json").string() << ", " << (dir / "trajectory.png").string() << "\n";
+  if (!result.complete) {
+    std::cerr << "lblcheck mission: stopped early: " << result.stop_reason << " (pings so far in "
+              << (dir / "pings.csv").string() << ")\n";
+  }
+  set_exit_code(!result.complete || s.fixes < s.pings ? kExitFailures : kExitOk);
+}
+
+void setup_mission(CLI::App& app) {
+  auto o = std::make_shared<MissionCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "mission",
+      "Fly the scenario's lawnmower mission (HIL simulation) with an estimator: each ping the "
+      "estimator gets the LBL round-trip times at the true position plus the depth. Writes "
+      "DIR/pings.csv (streamed), DIR/summary.json (fix rate, error statistics, where fixes were "
+      "missing) and DIR/trajectory.png. Exit 1 when pings went without a fix or the mission "
+      "stopped early.");
+  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
+      ->capture_default_str();
+  cmd->add_option("--estimator", o->estimator,
+                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT "
+                  "(default: the scenario's, else builtin:paper-like)");
+  cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
+      ->capture_default_str();
+  cmd->add_option("--trigger", o->mission.trigger_level,
+                  "trigger level (volts) for image/grt times (0 = the scenario's first)")
+      ->capture_default_str();
+  cmd->add_option("--loop", o->loop,
+                  "open: the vehicle follows the plan; closed: it steers from its estimated "
+                  "position (last fix + dead reckoning)")
+      ->capture_default_str();
+  cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
+  cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();
+  cmd->add_flag("--no-depth", o->no_depth, "do not give the estimator the vehicle depth");
+  cmd->add_option("--max-duration-s", o->mission.max_duration_s,
+                  "stop after this much simulated time (s); 0 = fly the whole plan")
+      ->capture_default_str();
+  cmd->add_option("--step-s", o->mission.step_s, "vehicle model integration step (s)")
+      ->capture_default_str();
+  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
+                  "per-fix deadline for out-of-process estimators (s)")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("mission", setup_mission);
+
+}  // namespace lblcheck::cli

@@ -1,0 +1,16 @@
+# HIL mission simulation: vehicle model, lawnmower plan and guidance,
+# realtime pacing, the mission runner and its outputs.
+add_library(lblcheck_sim STATIC
+    lawnmower.cpp
+    mission_report.cpp
+    mission_files.cpp
+    mission_runner.cpp
+    realtime_pacer.cpp
+    vehicle_model.cpp)
+target_link_libraries(lblcheck_sim
+    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_transport lblcheck_reports
+           nlohmann_json::nlohmann_json
+    PRIVATE lblcheck_warnings)
+if(TARGET lblcheck_acoustics)
+  target_link_libraries(lblcheck_sim PUBLIC lblcheck_acoustics)
+endif()

@@ -1,0 +1,61 @@
+#include "sim/lawnmower.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "sim/vehicle_model.h"
+
+namespace lblcheck::sim {
+
+std::vector<Vec3> lawnmower_waypoints(const MissionSpec& spec) {
+  if (!(spec.x1_m > spec.x0_m) || !(spec.y1_m > spec.y0_m))
+    throw InputError("mission", "area", "needs x1_m > x0_m and y1_m > y0_m");
+  if (!(spec.lane_spacing_m > 0.0)) throw InputError("mission", "lane_spacing_m", "must be > 0 m");
+  // A small tolerance so that 10..90 by 10 includes the x = 90 lane.
+  const int lanes =
+      static_cast<int>(std::floor((spec.x1_m - spec.x0_m) / spec.lane_spacing_m + 1e-9)) + 1;
+  if (lanes > 100000) throw InputError("mission", "lane_spacing_m", "gives too many lanes");
+  std::vector<Vec3> out;
+  for (int i = 0; i < lanes; ++i) {
+    const double x = spec.x0_m + i * spec.lane_spacing_m;
+    const bool north = i % 2 == 0;
+    out.emplace_back(x, north ? spec.y0_m : spec.y1_m, spec.depth_m);
+    out.emplace_back(x, north ? spec.y1_m : spec.y0_m, spec.depth_m);
+  }
+  return out;
+}
+
+double path_length_m(const std::vector<Vec3>& waypoints) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+    total += (waypoints[i] - waypoints[i - 1]).head<2>().norm();
+  return total;
+}
+
+WaypointGuide::WaypointGuide(std::vector<Vec3> waypoints, double lookahead_m)
+    : waypoints_(std::move(waypoints)), lookahead_m_(lookahead_m) {}
+
+double WaypointGuide::heading_setpoint_deg(const Vec3& nav_pos_end_m) {
+  const Eigen::Vector2d p = nav_pos_end_m.head<2>();
+  while (!finished()) {
+    const Eigen::Vector2d a = waypoints_[next_ - 1].head<2>(), b = waypoints_[next_].head<2>();
+    const double leg_m = (b - a).norm();
+    if (leg_m <= 0.0) {
+      ++next_;
+      continue;
+    }
+    const Eigen::Vector2d u = (b - a) / leg_m;
+    const double along_m = (p - a).dot(u);
+    if (along_m >= leg_m) {
+      ++next_;
+      continue;
+    }
+    const Eigen::Vector2d target = a + u * (std::max(along_m, 0.0) + lookahead_m_);
+    last_heading_deg_ = bearing_deg(nav_pos_end_m, Vec3(target.x(), target.y(), 0.0));
+    return last_heading_deg_;
+  }
+  return last_heading_deg_;
+}
+
+}  // namespace lblcheck::sim

@@ -1,0 +1,45 @@
+#include "sim/mission_files.h"
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "reports/json_io.h"
+#include "scenarios/lbl_config.h"
+#include "sim/mission_report.h"
+
+namespace lblcheck::sim {
+
+MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions& options,
+                                 const std::string& estimator_spec,
+                                 const EstimatorOptions& estimator_options,
+                                 const std::filesystem::path& dir, const MissionControl& control) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError("mission", why);
+  std::unique_ptr<EstimatorClient> client = open_estimator(estimator_spec, estimator_options);
+  client->configure(make_lbl_config(scenario));
+  return fly_mission_with_client(scenario, options, *client, estimator_spec, dir, control);
+}
+
+MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOptions& options,
+                                      EstimatorClient& client, const std::string& estimator_label,
+                                      const std::filesystem::path& dir,
+                                      const MissionControl& control) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError("mission", why);
+  ensure_directory(dir);
+  PingCsvStream csv(dir / "pings.csv", scenario.beacons.size(),
+                    {"lblcheck mission: scenario " + scenario.name + ", estimator " +
+                     estimator_label + ", times " + options.times + ", loop " +
+                     (options.loop == LoopMode::kClosed ? "closed" : "open")});
+  MissionControl inner = control;
+  inner.on_ping = [&](const PingRow& row) {
+    csv.write(row);
+    if (control.on_ping) control.on_ping(row);
+  };
+  const MissionResult result = run_mission(scenario, options, client, inner);
+  reports::write_json(dir / "summary.json",
+                      mission_summary_json(scenario, options, estimator_label, result));
+  write_trajectory_png(scenario, result,
+                       "Mission: " + estimator_label + ", " + options.times + " times",
+                       dir / "trajectory.png");
+  return result;
+}
+
+}  // namespace lblcheck::sim

@@ -1,0 +1,152 @@
+#include "sim/mission_report.h"
+
+#include <cmath>
+
+#include "reports/plot.h"
+
+namespace lblcheck::sim {
+
+std::vector<std::string> pings_csv_header(std::size_t beacon_count) {
+  std::vector<std::string> h{"t_s", "true_x_m", "true_y_m", "fix_valid", "fix_x_m", "fix_y_m"};
+  for (std::size_t i = 1; i <= beacon_count; ++i) h.push_back("twtt_" + std::to_string(i) + "_s");
+  h.push_back("fix_kind");
+  return h;
+}
+
+PingCsvStream::PingCsvStream(const std::filesystem::path& path, std::size_t beacon_count,
+                             std::vector<std::string> comment_lines)
+    : beacon_count_(beacon_count) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);  // a mission starts a fresh table
+  out_ = std::make_unique<reports::CsvAppender>(path, pings_csv_header(beacon_count),
+                                                std::move(comment_lines), 1);
+}
+
+void PingCsvStream::write(const PingRow& row) {
+  std::vector<reports::CsvField> f;
+  f.emplace_back(row.t_s);
+  f.emplace_back(row.true_pos_end_m.x());
+  f.emplace_back(row.true_pos_end_m.y());
+  f.emplace_back(row.fix.valid ? 1 : 0);
+  f.push_back(row.fix.valid ? reports::CsvField(row.fix.pos_end_m.x()) : reports::CsvField::none());
+  f.push_back(row.fix.valid ? reports::CsvField(row.fix.pos_end_m.y()) : reports::CsvField::none());
+  for (std::size_t i = 0; i < beacon_count_; ++i) {
+    f.emplace_back(i < row.twtt_s.size() ? row.twtt_s[i] : std::nan(""));
+  }
+  f.emplace_back(to_string(row.fix.kind));
+  out_->row(f);
+  out_->flush();
+}
+
+std::vector<MissingInterval> missing_intervals(const std::vector<PingRow>& pings) {
+  std::vector<MissingInterval> out;
+  bool open = false;
+  for (const PingRow& p : pings) {
+    if (p.fix.valid) {
+      open = false;
+      continue;
+    }
+    if (!open) {
+      out.push_back({p.t_s, p.t_s, p.true_pos_end_m, p.true_pos_end_m, 0});
+      open = true;
+    }
+    out.back().t_end_s = p.t_s;
+    out.back().end_end_m = p.true_pos_end_m;
+    ++out.back().pings;
+  }
+  return out;
+}
+
+MissionStats mission_stats(const std::vector<PingRow>& pings) {
+  MissionStats s;
+  s.pings = static_cast<int>(pings.size());
+  double sum = 0.0, sum2 = 0.0;
+  for (const PingRow& p : pings) {
+    if (!p.fix.valid) continue;
+    ++s.fixes;
+    const double e = (p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
+    sum += e;
+    sum2 += e * e;
+    s.error_max_m = std::max(s.error_max_m, e);
+  }
+  if (s.pings > 0) s.fix_rate = static_cast<double>(s.fixes) / s.pings;
+  if (s.fixes > 0) {
+    s.error_mean_m = sum / s.fixes;
+    s.error_rms_m = std::sqrt(sum2 / s.fixes);
+  }
+  return s;
+}
+
+nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptions& options,
+                                    const std::string& estimator, const MissionResult& result) {
+  const MissionStats s = mission_stats(result.pings);
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["estimator"] = estimator;
+  j["times"] = options.times;
+  j["loop"] = options.loop == LoopMode::kClosed ? "closed" : "open";
+  j["realtime"] = options.realtime;
+  j["complete"] = result.complete;
+  if (!result.stop_reason.empty()) j["stop_reason"] = result.stop_reason;
+  j["sim_duration_s"] = result.sim_duration_s;
+  j["pings"] = s.pings;
+  j["fixes"] = s.fixes;
+  j["fix_rate"] = s.fix_rate;
+  j["error_mean_m"] = s.error_mean_m;
+  j["error_rms_m"] = s.error_rms_m;
+  j["error_max_m"] = s.error_max_m;
+  nlohmann::json kinds = nlohmann::json::object();
+  for (const PingRow& p : result.pings)
+    kinds[to_string(p.fix.kind)] = kinds.value(to_string(p.fix.kind), 0) + 1;
+  j["fix_kinds"] = kinds;
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const MissingInterval& m : missing_intervals(result.pings)) {
+    gaps.push_back({{"t_start_s", m.t_start_s},
+                    {"t_end_s", m.t_end_s},
+                    {"pings", m.pings},
+                    {"start_x_m", m.start_end_m.x()},
+                    {"start_y_m", m.start_end_m.y()},
+                    {"end_x_m", m.end_end_m.x()},
+                    {"end_y_m", m.end_end_m.y()}});
+  }
+  j["missing_fix_intervals"] = gaps;
+  return j;
+}
+
+void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
+                          const std::string& title, const std::filesystem::path& png_path) {
+  reports::LinePlot plot;
+  plot.title = title;
+  plot.x_label = "x east (m)";
+  plot.y_label = "y north (m)";
+  plot.equal_aspect = true;
+  plot.width_px = 900;
+  plot.height_px = 850;
+  reports::Series path{"true path", {}, {}, reports::SeriesStyle::kLine};
+  for (const Vec3& p : result.true_path_end_m) {
+    path.x.push_back(p.x());
+    path.y.push_back(p.y());
+  }
+  reports::Series fixes{"fixes", {}, {}, reports::SeriesStyle::kPoints};
+  reports::Series missing{"no fix", {}, {}, reports::SeriesStyle::kCrosses};
+  for (const PingRow& p : result.pings) {
+    if (p.fix.valid && p.fix.pos_end_m.allFinite()) {
+      fixes.x.push_back(p.fix.pos_end_m.x());
+      fixes.y.push_back(p.fix.pos_end_m.y());
+    } else {
+      missing.x.push_back(p.true_pos_end_m.x());
+      missing.y.push_back(p.true_pos_end_m.y());
+    }
+  }
+  reports::Series beacons{"beacons", {}, {}, reports::SeriesStyle::kCircles};
+  for (const Beacon& b : scenario.beacons) {
+    beacons.x.push_back(b.pos_end_m.x());
+    beacons.y.push_back(b.pos_end_m.y());
+  }
+  for (reports::Series* s : {&path, &fixes, &missing, &beacons}) {
+    if (!s->x.empty()) plot.series.push_back(*s);
+  }
+  render_line_plot(plot, png_path);
+}
+
+}  // namespace lblcheck::sim

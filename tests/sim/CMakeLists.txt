@@ -1,0 +1,14 @@
+lblcheck_add_test(NAME test_sim
+    SOURCES test_vehicle_model.cpp test_mission_runner.cpp
+    LIBS lblcheck_sim lblcheck_estimators)
+lblcheck_add_test(NAME test_mission_cli SOURCES test_mission_cli.cpp LIBS lblcheck_reports)
+add_dependencies(test_mission_cli lblcheck)
+lblcheck_add_test(NAME test_demo_cli SOURCES test_demo_cli.cpp LIBS lblcheck_reports)
+add_dependencies(test_demo_cli lblcheck)
+# The plain-C vehicle client is built by tests/transport (from estimators/examples).
+if(TARGET lblcheck_example_vehicle_client)
+  lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports)
+  add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client)
+  target_compile_definitions(test_hil_cli PRIVATE
+      LBLCHECK_TEST_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>")
+endif()

@@ -1,0 +1,196 @@
+// The mission runner with the built-in estimators: exact times + reference
+// fix every ping; paper-like loses the fixes near the centre (Figure 12).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "core/errors.h"
+#include "scenarios/lbl_config.h"
+#include "scenarios/scenario.h"
+#include "sim/mission_report.h"
+#include "sim/mission_runner.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::sim {
+namespace {
+
+MissionResult fly(const std::string& estimator, const MissionOptions& options,
+                  const Scenario& scenario = load_scenario("paper")) {
+  auto client = open_estimator(estimator, EstimatorOptions{});
+  client->configure(make_lbl_config(scenario));
+  return run_mission(scenario, options, *client);
+}
+
+TEST(MissionRunner, ExactTimesAndReferenceFixEveryPingWithinOneCentimetre) {
+  const MissionResult r = fly("builtin:reference", MissionOptions{});
+  EXPECT_TRUE(r.complete);
+  ASSERT_GT(r.pings.size(), 250u);  // ~533 s at a ping every 2 s
+  for (const PingRow& p : r.pings) {
+    ASSERT_TRUE(p.fix.valid) << "t=" << p.t_s << " " << to_string(p.fix.kind);
+    EXPECT_LT((p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm(), 0.01) << "t=" << p.t_s;
+  }
+  const MissionStats s = mission_stats(r.pings);
+  EXPECT_EQ(s.fixes, s.pings);
+  EXPECT_TRUE(missing_intervals(r.pings).empty());
+}
+
+TEST(MissionRunner, PaperLikeLosesFixesOnlyNearTheCentreLane) {
+  const MissionResult r = fly("builtin:paper-like", MissionOptions{});
+  EXPECT_TRUE(r.complete);
+  int missing = 0;
+  for (const PingRow& p : r.pings) {
+    if (p.fix.valid) continue;
+    ++missing;
+    const double from_centre_m = (p.true_pos_end_m.head<2>() - Eigen::Vector2d(50, 50)).norm();
+    EXPECT_LT(from_centre_m, 6.0) << "t=" << p.t_s << " at " << p.true_pos_end_m.transpose();
+    EXPECT_NEAR(p.true_pos_end_m.x(), 50.0, 1.0);  // the x = 50 lane
+  }
+  EXPECT_GE(missing, 1);
+  const std::vector<MissingInterval> gaps = missing_intervals(r.pings);
+  ASSERT_EQ(gaps.size(), 1u);  // one hole, crossed once
+}
+
+TEST(MissionRunner, ClosedLoopWithReferenceStaysOnPlanAndMatchesOpenLoop) {
+  MissionOptions closed;
+  closed.loop = LoopMode::kClosed;
+  const MissionResult c = fly("builtin:reference", closed);
+  const MissionResult o = fly("builtin:reference", MissionOptions{});
+  EXPECT_TRUE(c.complete);
+  ASSERT_EQ(c.pings.size(), o.pings.size());
+  for (std::size_t i = 0; i < c.pings.size(); ++i) {
+    EXPECT_LT((c.pings[i].true_pos_end_m - o.pings[i].true_pos_end_m).norm(), 0.05);
+  }
+}
+
+TEST(MissionRunner, ClosedLoopNavigationErrorsChangeThePath) {
+  // A biased estimator (fixes shifted 3 m east) must drag the closed-loop
+  // vehicle off its lanes; the open-loop vehicle stays on them.
+  class Biased : public EstimatorClient {
+   public:
+    void configure(const LblConfig& c) override { inner_->configure(c); }
+    void reset() override {}
+    FixOutcome fix(const Ping& p) override {
+      FixOutcome f = inner_->fix(p);
+      if (f.valid) f.pos_end_m.x() += 3.0;
+      return f;
+    }
+    std::string describe() const override { return "biased"; }
+
+   private:
+    std::unique_ptr<EstimatorClient> inner_ = open_estimator("builtin:reference", {});
+  };
+  const Scenario scenario = load_scenario("paper");
+  Biased est;
+  est.configure(make_lbl_config(scenario));
+  MissionOptions closed;
+  closed.loop = LoopMode::kClosed;
+  const MissionResult c = run_mission(scenario, closed, est);
+  double max_west_shift_m = 0.0;
+  for (const PingRow& p : c.pings) {
+    if (p.true_pos_end_m.y() > 30 && p.true_pos_end_m.y() < 70) {
+      const double lane_x = 10.0 * std::round(p.true_pos_end_m.x() / 10.0);
+      max_west_shift_m = std::max(max_west_shift_m, lane_x - p.true_pos_end_m.x());
+    }
+  }
+  EXPECT_GT(max_west_shift_m, 2.0);
+}
+
+TEST(MissionRunner, RealtimePacingKeepsPingsWithinAQuarterSecondOfWallClock) {
+  // A 2.5 s mission, a ping every 0.5 s. Tolerance 0.25 s (generous: the
+  // machine is shared); pacing never runs ahead of the simulated clock.
+  Scenario scenario = load_scenario("paper");
+  scenario.mission->ping_interval_s = 0.5;
+  MissionOptions options;
+  options.realtime = true;
+  options.max_duration_s = 2.5;
+  const MissionResult r = fly("builtin:reference", options, scenario);
+  ASSERT_EQ(r.pings.size(), 6u);
+  for (const PingRow& p : r.pings) {
+    EXPECT_GE(p.wall_s, p.t_s - 1e-3) << "ran ahead at t=" << p.t_s;
+    EXPECT_LE(p.wall_s, p.t_s + 0.25) << "fell behind at t=" << p.t_s;
+  }
+}
+
+TEST(MissionRunner, StopFlagEndsTheMissionIncomplete) {
+  const Scenario scenario = load_scenario("paper");
+  auto client = open_estimator("builtin:reference", {});
+  client->configure(make_lbl_config(scenario));
+  std::atomic<bool> stop{false};
+  MissionControl control;
+  control.stop = &stop;
+  int seen = 0;
+  control.on_ping = [&](const PingRow&) {
+    if (++seen == 5) stop = true;
+  };
+  const MissionResult r = run_mission(scenario, MissionOptions{}, *client, control);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.pings.size(), 5u);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+}
+
+TEST(MissionRunner, ACrashedEstimatorStopsTheMissionWithItsPingsKept) {
+  class DiesAtTen : public EstimatorClient {
+   public:
+    void configure(const LblConfig&) override {}
+    void reset() override {}
+    FixOutcome fix(const Ping&) override {
+      FixOutcome f;
+      f.kind = ++n_ >= 10 ? FixKind::kCrash : FixKind::kNoFix;
+      f.reason = "peer closed the connection";
+      return f;
+    }
+    std::string describe() const override { return "dies"; }
+
+   private:
+    int n_ = 0;
+  };
+  DiesAtTen est;
+  const MissionResult r = run_mission(load_scenario("paper"), MissionOptions{}, est);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.pings.size(), 10u);
+  EXPECT_NE(r.stop_reason.find("disconnected"), std::string::npos);
+}
+
+TEST(MissionRunner, AnEstimatorThatStopsAnsweringEndsTheMissionAfterThreeTimeouts) {
+  class GoesQuiet : public EstimatorClient {
+   public:
+    void configure(const LblConfig&) override {}
+    void reset() override {}
+    FixOutcome fix(const Ping& p) override {
+      FixOutcome f;
+      f.kind = ++n_ > 4 ? FixKind::kTimeout : FixKind::kNoFix;
+      return f;
+    }
+    std::string describe() const override { return "quiet"; }
+
+   private:
+    int n_ = 0;
+  };
+  GoesQuiet est;
+  const MissionResult r = run_mission(load_scenario("paper"), MissionOptions{}, est);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.pings.size(), 7u);  // 4 answered, then 3 timeouts
+  EXPECT_NE(r.stop_reason.find("stopped answering"), std::string::npos);
+}
+
+TEST(MissionRunner, ScenarioWithoutMissionIsInputError) {
+  Scenario scenario = load_scenario("paper");
+  scenario.mission.reset();
+  auto client = open_estimator("builtin:reference", {});
+  EXPECT_THROW(run_mission(scenario, MissionOptions{}, *client), InputError);
+  MissionOptions bad;
+  bad.step_s = 0.0;
+  EXPECT_THROW(run_mission(load_scenario("paper"), bad, *client), InputError);
+}
+
+TEST(MissionRunner, PingsCsvHeaderIsExact) {
+  const std::vector<std::string> h = pings_csv_header(4);
+  const std::vector<std::string> want{"t_s",      "true_x_m", "true_y_m", "fix_valid",
+                                      "fix_x_m",  "fix_y_m",  "twtt_1_s", "twtt_2_s",
+                                      "twtt_3_s", "twtt_4_s", "fix_kind"};
+  EXPECT_EQ(h, want);
+}
+
+}  // namespace
+}  // namespace lblcheck::sim
