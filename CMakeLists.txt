@@ -64,6 +64,7 @@ foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
   endif()
 endforeach()
 add_subdirectory(cli)
+include(cmake/Packaging.cmake)
 
 if(LBLCHECK_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,129 @@
+/*
+ * An lblcheck estimator plugin in plain C99: the whole ABI of
+ * <lblcheck/estimator_abi.h> in one file. Build it with the CMakeLists.txt
+ * beside it (find_package(lblcheck), target lblcheck::abi) and run it with
+ *
+ *     lblcheck ... --estimator ./libexample_plugin.so
+ *
+ * Options: start_below_m=VALUE (how far below the beacons the iteration
+ * starts when there is no prior; default 10).
+ */
+#include <lblcheck/estimator_abi.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "simple_lbl_solver.h"
+
+struct lblcheck_estimator {
+  simple_lbl_problem problem;
+  double start_below_m;
+};
+
+static lblcheck_estimator* example_create(const lblcheck_config* config, char* error,
+                                          size_t error_len) {
+  lblcheck_estimator* self;
+  uint32_t i;
+  if (config->num_beacons < 1 || config->num_beacons > SIMPLE_LBL_MAX_BEACONS) {
+    snprintf(error, error_len, "need 1..%d beacons, got %u", SIMPLE_LBL_MAX_BEACONS,
+             (unsigned)config->num_beacons);
+    return NULL;
+  }
+  self = (lblcheck_estimator*)calloc(1, sizeof *self);
+  if (self == NULL) {
+    snprintf(error, error_len, "out of memory");
+    return NULL;
+  }
+  self->problem.num_beacons = (int)config->num_beacons;
+  for (i = 0; i < config->num_beacons; ++i) {
+    self->problem.beacons[i].x_m = config->beacons[i].x_m;
+    self->problem.beacons[i].y_m = config->beacons[i].y_m;
+    self->problem.beacons[i].z_m = config->beacons[i].z_m;
+  }
+  self->problem.sound_speed_mps = config->sound_speed_mps;
+  self->problem.turnaround_s = config->turnaround_s;
+  self->start_below_m = 10.0;
+  for (i = 0; i < config->num_options; ++i) {
+    if (strcmp(config->options[i].key, "start_below_m") == 0) {
+      char* end = NULL;
+      self->start_below_m = strtod(config->options[i].value, &end);
+      if (end == config->options[i].value || *end != '\0' || !isfinite(self->start_below_m)) {
+        snprintf(error, error_len, "start_below_m: not a number: '%s'", config->options[i].value);
+        free(self);
+        return NULL;
+      }
+    } else {
+      snprintf(error, error_len, "unknown option '%s'", config->options[i].key);
+      free(self);
+      return NULL;
+    }
+  }
+  return self;
+}
+
+static void example_reset(lblcheck_estimator* self) {
+  (void)self; /* no state between pings */
+}
+
+static int32_t example_fix(lblcheck_estimator* self, const lblcheck_ping* ping, lblcheck_fix* out) {
+  simple_lbl_point start, position;
+  const simple_lbl_point* start_ptr = NULL;
+  simple_lbl_result result;
+  int i;
+  out->valid = 0;
+  out->has_covariance = 0;
+  if (ping->has_prior) {
+    start.x_m = ping->prior_x_m;
+    start.y_m = ping->prior_y_m;
+    start.z_m = ping->prior_z_m;
+    start_ptr = &start;
+  } else {
+    start.x_m = start.y_m = start.z_m = 0.0;
+    for (i = 0; i < self->problem.num_beacons; ++i) {
+      start.x_m += self->problem.beacons[i].x_m / self->problem.num_beacons;
+      start.y_m += self->problem.beacons[i].y_m / self->problem.num_beacons;
+      start.z_m += self->problem.beacons[i].z_m / self->problem.num_beacons;
+    }
+    start.z_m += self->start_below_m;
+    start_ptr = &start;
+  }
+  result = simple_lbl_solve(&self->problem, ping->twtt_s, ping->has_depth ? &ping->depth_m : NULL,
+                            start_ptr, &position, out->reason, LBLCHECK_REASON_LEN);
+  switch (result) {
+    case SIMPLE_LBL_OK:
+      out->status = LBLCHECK_OK;
+      out->valid = 1;
+      out->x_m = position.x_m;
+      out->y_m = position.y_m;
+      out->z_m = position.z_m;
+      break;
+    case SIMPLE_LBL_BAD_INPUT:
+      out->status = LBLCHECK_INVALID_INPUT;
+      break;
+    default:
+      out->status = LBLCHECK_NO_FIX;
+      break;
+  }
+  return out->status;
+}
+
+static void example_destroy(lblcheck_estimator* self) {
+  free(self);
+}
+
+static const lblcheck_estimator_api kExampleApi = {sizeof(lblcheck_estimator_api),
+                                                   LBLCHECK_ABI_VERSION,
+                                                   "example-c",
+                                                   "1.0",
+                                                   example_create,
+                                                   example_reset,
+                                                   example_fix,
+                                                   example_destroy};
+
+LBLCHECK_EXPORT const lblcheck_estimator_api* lblcheck_estimator_entry(uint32_t host_abi_version) {
+  /* A host of another ABI version gets the table anyway: it reads our
+   * abi_version and refuses with a message naming both versions. */
+  (void)host_abi_version;
+  return &kExampleApi;
+}

@@ -1,0 +1,43 @@
+/*
+ * A small LBL position solver in plain C99, shared by the two examples
+ * (example_plugin.c and vehicle_tcp_client.c). Gauss-Newton on the ranges,
+ * 2-D at a known depth or 3-D without one. Deliberately simple: it is an
+ * example of the interfaces, not a reference estimator.
+ *
+ * Frame: x east, y north, z depth (positive down), metres.
+ */
+#ifndef SIMPLE_LBL_SOLVER_H
+#define SIMPLE_LBL_SOLVER_H
+
+#include <stddef.h>
+
+#define SIMPLE_LBL_MAX_BEACONS 16
+
+typedef struct simple_lbl_point {
+  double x_m, y_m, z_m;
+} simple_lbl_point;
+
+typedef enum simple_lbl_result {
+  SIMPLE_LBL_OK = 0,
+  SIMPLE_LBL_TOO_FEW = 1,     /* not enough replies for the unknowns */
+  SIMPLE_LBL_NO_CONVERGE = 2, /* singular geometry or no convergence */
+  SIMPLE_LBL_BAD_INPUT = 3    /* non-finite or negative inputs */
+} simple_lbl_result;
+
+typedef struct simple_lbl_problem {
+  int num_beacons;
+  simple_lbl_point beacons[SIMPLE_LBL_MAX_BEACONS];
+  double sound_speed_mps;
+  double turnaround_s;
+} simple_lbl_problem;
+
+/*
+ * twtt_s[i] is the round-trip time to beacon i, NaN for no reply. depth_m
+ * (may be NULL) fixes z. start (may be NULL) is where the iteration begins;
+ * otherwise below the beacons' centroid. Writes a short reason either way.
+ */
+simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const double* twtt_s,
+                                   const double* depth_m, const simple_lbl_point* start,
+                                   simple_lbl_point* out, char* reason, size_t reason_len);
+
+#endif

@@ -1,0 +1,61 @@
+# Tests of the out-of-process transports (wire protocol, isolation, exec:,
+# tcp://), of the C examples, and of the packaging.
+
+# A C plugin that crashes, aborts, exits, hangs or prints on one chosen ping.
+add_library(lblcheck_test_misbehaving_plugin MODULE plugins/misbehaving_plugin.c)
+target_link_libraries(lblcheck_test_misbehaving_plugin PRIVATE lblcheck_abi lblcheck_warnings)
+set_target_properties(lblcheck_test_misbehaving_plugin PROPERTIES PREFIX ""
+                      OUTPUT_NAME misbehaving_plugin C_VISIBILITY_PRESET hidden)
+# Never instrumented: its null write must be a real SIGSEGV, not a sanitizer report.
+target_compile_options(lblcheck_test_misbehaving_plugin PRIVATE -fno-sanitize=all)
+
+# The C examples, built in this tree as well (the packaging test also builds
+# them as their own project against the installed package).
+set(examples ${PROJECT_SOURCE_DIR}/estimators/examples)
+add_library(lblcheck_example_plugin MODULE ${examples}/example_plugin.c
+                                           ${examples}/simple_lbl_solver.c)
+target_link_libraries(lblcheck_example_plugin PRIVATE lblcheck_abi m lblcheck_warnings)
+set_target_properties(lblcheck_example_plugin PROPERTIES C_VISIBILITY_PRESET hidden)
+add_executable(lblcheck_example_vehicle_client ${examples}/vehicle_tcp_client.c
+                                               ${examples}/simple_lbl_solver.c)
+target_link_libraries(lblcheck_example_vehicle_client PRIVATE m lblcheck_warnings)
+
+add_library(lblcheck_transport_test_support STATIC transport_test_support.cpp)
+target_link_libraries(lblcheck_transport_test_support
+    PUBLIC lblcheck_transport lblcheck_conformance GTest::gtest PRIVATE lblcheck_warnings)
+target_compile_definitions(lblcheck_transport_test_support PUBLIC
+    LBLCHECK_TEST_PLUGIN_HOST="$<TARGET_FILE:lblcheck-plugin-host>"
+    LBLCHECK_TEST_MISBEHAVING_PLUGIN="$<TARGET_FILE:lblcheck_test_misbehaving_plugin>"
+    LBLCHECK_TEST_EXAMPLE_PLUGIN="$<TARGET_FILE:lblcheck_example_plugin>"
+    LBLCHECK_TEST_EXAMPLE_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>")
+add_dependencies(lblcheck_transport_test_support lblcheck-plugin-host
+    lblcheck_test_misbehaving_plugin lblcheck_example_plugin lblcheck_example_vehicle_client)
+
+lblcheck_add_test(NAME test_wire
+    SOURCES test_wire_format.cpp test_wire_server.cpp
+    LIBS lblcheck_transport lblcheck_estimators)
+
+lblcheck_add_test(NAME test_out_of_process
+    SOURCES test_transport_equivalence.cpp test_isolation.cpp test_transport_setup_errors.cpp
+            test_tcp_faults.cpp test_vehicle_client.cpp
+    LIBS lblcheck_transport_test_support lblcheck_test_plugins)
+
+# Installs this build tree into a temporary prefix and builds the examples
+# against it: slow (about a minute), so labelled for selection (ctest -L / -LE).
+add_executable(test_packaging test_packaging.cpp)
+target_link_libraries(test_packaging PRIVATE lblcheck_transport_test_support GTest::gtest_main
+                                             lblcheck_warnings)
+target_compile_definitions(test_packaging PRIVATE
+    LBLCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LBLCHECK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    LBLCHECK_TEST_CMAKE="${CMAKE_COMMAND}")
+add_dependencies(test_packaging lblcheck)
+add_test(NAME transport.packaging COMMAND test_packaging WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(transport.packaging PROPERTIES LABELS packaging TIMEOUT 600)
+
+# The in-process transport (builtins and dlopen'ed plugins), the ABI
+# conversions every transport shares, and the estimator factory.
+lblcheck_add_test(NAME test_inprocess
+    SOURCES test_inprocess_client.cpp test_inprocess_contract.cpp test_inprocess_abi_convert.cpp
+            test_inprocess_plugin_errors.cpp test_inprocess_open_estimator.cpp
+    LIBS lblcheck_transport lblcheck_conformance lblcheck_test_plugins)

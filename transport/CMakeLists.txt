@@ -1,0 +1,25 @@
+# How the harness reaches an estimator: the factory (open_estimator), the
+# ABI conversions every transport shares, the in-process client, and the
+# out-of-process transports (isolated plugin host, exec:, tcp://).
+add_library(lblcheck_transport STATIC
+    abi_convert.cpp
+    estimator_client.cpp
+    inprocess_client.cpp
+    open_estimator.cpp
+    # out-of-process transports:
+    process_client.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
+    wire_messages.cpp wire_server.cpp wire_text.cpp
+)
+target_link_libraries(lblcheck_transport
+    PUBLIC lblcheck_core lblcheck_abi
+    PRIVATE lblcheck_estimators ${CMAKE_DL_LIBS} lblcheck_warnings)
+
+# Out-of-process transports: the plugin host serves a .so or builtin:NAME over
+# the wire protocol (docs/protocol.md); the harness finds it beside its own
+# executable, via $LBLCHECK_PLUGIN_HOST, or at its place in this build tree.
+target_compile_definitions(lblcheck_transport PRIVATE
+    LBLCHECK_VERSION="${PROJECT_VERSION}"
+    LBLCHECK_PLUGIN_HOST_BUILD_PATH="$<TARGET_FILE:lblcheck-plugin-host>")
+add_executable(lblcheck-plugin-host plugin_host_main.cpp)
+target_compile_definitions(lblcheck-plugin-host PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lblcheck-plugin-host PRIVATE lblcheck_transport lblcheck_warnings)

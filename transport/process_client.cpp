@@ -1,0 +1,262 @@
+#include "transport/process_client.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "core/errors.h"
+#include "transport/out_of_process.h"
+
+extern char** environ;
+
+namespace lblcheck {
+namespace {
+
+// The harness writes to children that may die at any moment: a vanished
+// reader must be an EPIPE status, never a SIGPIPE that kills the harness.
+void ignore_sigpipe_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction current {};
+    sigaction(SIGPIPE, nullptr, &current);
+    if (current.sa_handler == SIG_DFL) {
+      signal(SIGPIPE, SIG_IGN);
+    }
+  });
+}
+
+std::string signal_text(int sig) {
+  std::string text = "signal " + std::to_string(sig);
+  const char* abbrev = sigabbrev_np(sig);
+  const char* description = strsignal(sig);
+  if (abbrev != nullptr) {
+    text += std::string(" (SIG") + abbrev;
+    if (description != nullptr) {
+      text += std::string(", ") + description;
+    }
+    text += ")";
+  }
+  return text;
+}
+
+bool is_executable(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
+}
+
+}  // namespace
+
+std::string find_plugin_host() {
+  constexpr const char* kName = "lblcheck-plugin-host";
+  std::string looked;
+  if (const char* env = std::getenv("LBLCHECK_PLUGIN_HOST"); env != nullptr && *env != '\0') {
+    if (is_executable(env)) {
+      return env;
+    }
+    throw SetupError(std::string("LBLCHECK_PLUGIN_HOST=") + env + " is not an executable file");
+  }
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    std::string beside = (self.parent_path() / kName).string();
+    if (is_executable(beside)) {
+      return beside;
+    }
+    looked += beside;
+  }
+#ifdef LBLCHECK_PLUGIN_HOST_BUILD_PATH
+  if (is_executable(LBLCHECK_PLUGIN_HOST_BUILD_PATH)) {
+    return LBLCHECK_PLUGIN_HOST_BUILD_PATH;
+  }
+  looked += std::string(looked.empty() ? "" : ", ") + LBLCHECK_PLUGIN_HOST_BUILD_PATH;
+#endif
+  throw SetupError(std::string("cannot find ") + kName + " (looked in: " + looked +
+                   "); set LBLCHECK_PLUGIN_HOST, or use --in-process");
+}
+
+namespace wire {
+
+ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell)
+    : role_(std::move(role)), shell_(shell) {
+  ignore_sigpipe_once();
+  int to_child[2];
+  int from_child[2];
+  if (pipe2(to_child, O_CLOEXEC) != 0) {
+    throw SetupError(role_ + ": pipe: " + strerror(errno));
+  }
+  if (pipe2(from_child, O_CLOEXEC) != 0) {
+    const int err = errno;
+    close(to_child[0]);
+    close(to_child[1]);
+    throw SetupError(role_ + ": pipe: " + strerror(err));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, to_child[0], STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, from_child[1], STDOUT_FILENO);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  // Own process group: a hang is ended with one kill of the whole group
+  // (the shell of exec: and whatever it started).
+  posix_spawnattr_setpgroup(&attr, 0);
+  // SIGPIPE is ignored here, and ignored dispositions survive exec: give the
+  // child the default back, and an empty signal mask.
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  sigset_t empty;
+  sigemptyset(&empty);
+  posix_spawnattr_setsigmask(&attr, &empty);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  std::vector<char*> args;
+  args.reserve(argv.size() + 1);
+  for (const std::string& a : argv) {
+    args.push_back(const_cast<char*>(a.c_str()));
+  }
+  args.push_back(nullptr);
+  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  close(to_child[0]);
+  close(from_child[1]);
+  if (rc != 0) {
+    close(to_child[1]);
+    close(from_child[0]);
+    throw SetupError("cannot start the " + role_ + " " + argv[0] + ": " + strerror(rc));
+  }
+  to_child_fd_ = to_child[1];
+  from_child_fd_ = from_child[0];
+}
+
+ProcessLink::~ProcessLink() {
+  if (to_child_fd_ >= 0) {
+    close(to_child_fd_);
+  }
+  if (from_child_fd_ >= 0) {
+    close(from_child_fd_);
+  }
+  kill_and_reap();
+}
+
+bool ProcessLink::reap_within(double timeout_s) {
+  if (reaped_) {
+    return true;
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto pause = std::chrono::microseconds(100);
+  for (;;) {
+    const pid_t rc = waitpid(pid_, &wait_status_, WNOHANG);
+    if (rc == pid_ || (rc < 0 && errno == ECHILD)) {
+      if (rc < 0) {
+        wait_status_ = -1;  // reaped by someone else (SIGCHLD ignored)
+      }
+      reaped_ = true;
+      return true;
+    }
+    if (rc < 0 && errno != EINTR) {
+      return false;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(20000));
+  }
+}
+
+void ProcessLink::kill_and_reap() {
+  if (pid_ <= 0) {
+    return;
+  }
+  // The group may hold the shell's children even when the leader is gone;
+  // the leader is not reaped yet, so its group id cannot have been reused.
+  if (!reaped_) {
+    kill(-pid_, SIGKILL);
+  }
+  while (!reaped_) {
+    const pid_t rc = waitpid(pid_, &wait_status_, 0);
+    if (rc == pid_ || (rc < 0 && errno != EINTR)) {
+      reaped_ = true;
+    }
+  }
+}
+
+std::string ProcessLink::describe_status() const {
+  if (wait_status_ == -1) {
+    return "the " + role_ + " ended (exit status unknown)";
+  }
+  if (WIFSIGNALED(wait_status_)) {
+    return "the " + role_ + " was killed by " + signal_text(WTERMSIG(wait_status_));
+  }
+  const int code = WEXITSTATUS(wait_status_);
+  std::string text = "the " + role_ + " exited with status " + std::to_string(code);
+  if (shell_ && code == 127) {
+    text += " (command not found)";
+  }
+  if (shell_ && code == 126) {
+    text += " (command not executable)";
+  }
+  if (shell_ && code > 128 && code < 128 + 65) {
+    text += " (the shell reports its command was killed by " + signal_text(code - 128) + ")";
+  }
+  return text;
+}
+
+std::string ProcessLink::closed_reason() {
+  // The child closed its output: usually it is dying. Give it a moment.
+  if (reap_within(2.0)) {
+    return describe_status();
+  }
+  kill_and_reap();
+  return "the " + role_ + " closed its output but kept running (killed)";
+}
+
+void ProcessLink::close_gracefully() {
+  if (to_child_fd_ >= 0) {
+    close(to_child_fd_);  // EOF: the child ends its session
+  }
+  to_child_fd_ = -1;
+  reap_within(1.0);
+  kill_and_reap();
+}
+
+WireLinkOpener process_opener(std::vector<std::string> argv, std::string role, bool shell) {
+  return [argv = std::move(argv), role = std::move(role), shell]() -> std::unique_ptr<WireLink> {
+    return std::make_unique<ProcessLink>(argv, role, shell);
+  };
+}
+
+}  // namespace wire
+
+std::unique_ptr<EstimatorClient> open_isolated_plugin(const std::string& path,
+                                                      const EstimatorOptions& options) {
+  wire::WireClientSettings settings;
+  settings.spec = path;
+  // "--" so that a plugin path starting with '-' is not read as an option.
+  settings.open_link = wire::process_opener({find_plugin_host(), "--", path}, "plugin host", false);
+  settings.options = options;
+  return std::make_unique<wire::WireClient>(std::move(settings));
+}
+
+std::unique_ptr<EstimatorClient> open_exec_estimator(const std::string& command,
+                                                     const EstimatorOptions& options) {
+  wire::WireClientSettings settings;
+  settings.spec = "exec:" + command;
+  settings.open_link = wire::process_opener({"/bin/sh", "-c", command}, "command", true);
+  settings.options = options;
+  return std::make_unique<wire::WireClient>(std::move(settings));
+}
+
+}  // namespace lblcheck

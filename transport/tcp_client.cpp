@@ -1,0 +1,235 @@
+#include "transport/tcp_client.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/errors.h"
+#include "transport/out_of_process.h"
+
+namespace lblcheck::wire {
+namespace {
+
+constexpr double kConnectTimeout_s = 5.0;
+
+std::string address_text(const std::string& host, uint16_t port) {
+  return (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" +
+         std::to_string(port);
+}
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
+// Waits for fd to become ready for `events`; false on timeout.
+bool wait_ready(int fd, short events, std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      return false;
+    }
+    pollfd p{fd, events, 0};
+    const int rc = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (rc > 0) {
+      return true;
+    }
+    if (rc < 0 && errno != EINTR) {
+      return true;  // let the caller's syscall report it
+    }
+  }
+}
+
+void set_nodelay(int fd) {
+  const int one = 1;
+  setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+}
+
+// One connect attempt; returns the fd or -1 with *error set.
+int try_connect(const addrinfo* ai, std::chrono::steady_clock::time_point deadline, int* error) {
+  const int fd =
+      socket(ai->ai_family, ai->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, ai->ai_protocol);
+  if (fd < 0) {
+    *error = errno;
+    return -1;
+  }
+  int rc;
+  do {
+    rc = ::connect(fd, ai->ai_addr, ai->ai_addrlen);
+  } while (rc != 0 && errno == EINTR);
+  if (rc != 0 && errno != EINPROGRESS) {
+    *error = errno;
+    close(fd);
+    return -1;
+  }
+  if (rc != 0) {
+    if (!wait_ready(fd, POLLOUT, deadline)) {
+      *error = ETIMEDOUT;
+      close(fd);
+      return -1;
+    }
+    int so_error = 0;
+    socklen_t len = sizeof so_error;
+    getsockopt(fd, SOL_SOCKET, SO_ERROR, &so_error, &len);
+    if (so_error != 0) {
+      *error = so_error;
+      close(fd);
+      return -1;
+    }
+  }
+  set_nodelay(fd);
+  return fd;
+}
+
+}  // namespace
+
+SocketLink::SocketLink(int fd, std::string peer) : fd_(fd), peer_(std::move(peer)) {}
+
+SocketLink::~SocketLink() {
+  if (fd_ >= 0) {
+    close(fd_);
+  }
+}
+
+void SocketLink::close_gracefully() {
+  if (fd_ < 0) {
+    return;
+  }
+  shutdown(fd_, SHUT_WR);
+  close(fd_);
+  fd_ = -1;
+}
+
+std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s) {
+  const std::string where = "tcp://" + address_text(host, port);
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_NUMERICSERV;
+  addrinfo* found = nullptr;
+  const std::string port_text = std::to_string(port);
+  const int gai = getaddrinfo(host.c_str(), port_text.c_str(), &hints, &found);
+  if (gai != 0) {
+    throw SetupError(where + ": cannot resolve host '" + host + "': " + gai_strerror(gai));
+  }
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+  int error = 0;
+  int fd = -1;
+  for (const addrinfo* ai = found; ai != nullptr && fd < 0; ai = ai->ai_next) {
+    fd = try_connect(ai, deadline, &error);
+  }
+  freeaddrinfo(found);
+  if (fd < 0) {
+    if (error == ECONNREFUSED) {
+      throw SetupError(where + ": connection refused (is the estimator listening?)");
+    }
+    if (error == ETIMEDOUT) {
+      throw SetupError(where + ": no answer to the connection within " + seconds_text(timeout_s) +
+                       " (host unreachable or filtered?)");
+    }
+    throw SetupError(where + ": cannot connect: " + strerror(error));
+  }
+  return std::make_unique<SocketLink>(fd, where);
+}
+
+TcpAcceptor::TcpAcceptor(const std::string& host, uint16_t port) : host_(host) {
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  if (inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
+    throw SetupError("cannot listen on '" + host + "': not an IPv4 address");
+  }
+  fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) {
+    throw SetupError(std::string("socket: ") + strerror(errno));
+  }
+  const int one = 1;
+  setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  if (bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || listen(fd_, 4) != 0) {
+    const int err = errno;
+    close(fd_);
+    fd_ = -1;
+    throw SetupError("cannot listen on " + address_text(host, port) + ": " + strerror(err));
+  }
+  socklen_t len = sizeof addr;
+  getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
+  port_ = ntohs(addr.sin_port);
+}
+
+TcpAcceptor::~TcpAcceptor() {
+  if (fd_ >= 0) {
+    close(fd_);
+  }
+}
+
+std::unique_ptr<WireLink> TcpAcceptor::accept_link(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+  const std::string where = address_text(host_, port_);
+  for (;;) {
+    if (!wait_ready(fd_, POLLIN, deadline)) {
+      throw SetupError("no estimator connected to " + where + " within " + seconds_text(timeout_s));
+    }
+    sockaddr_in peer{};
+    socklen_t len = sizeof peer;
+    const int fd = accept4(fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC);
+    if (fd < 0) {
+      if (errno == EINTR || errno == ECONNABORTED || errno == EAGAIN) {
+        continue;
+      }
+      throw SetupError("accept on " + where + ": " + strerror(errno));
+    }
+    set_nodelay(fd);
+    char peer_host[INET_ADDRSTRLEN] = "?";
+    inet_ntop(AF_INET, &peer.sin_addr, peer_host, sizeof peer_host);
+    return std::make_unique<SocketLink>(
+        fd, std::string("vehicle ") + peer_host + ":" + std::to_string(ntohs(peer.sin_port)));
+  }
+}
+
+std::unique_ptr<EstimatorClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
+                                                      const EstimatorOptions& options,
+                                                      double accept_timeout_s) {
+  WireClientSettings settings;
+  settings.spec = "tcp-accept://" + address_text(acceptor->host(), acceptor->port());
+  settings.options = options;
+  settings.restart_verb = "reconnect";
+  settings.open_link = [acceptor, accept_timeout_s]() {
+    return acceptor->accept_link(accept_timeout_s);
+  };
+  return std::make_unique<WireClient>(std::move(settings));
+}
+
+}  // namespace lblcheck::wire
+
+namespace lblcheck {
+
+std::unique_ptr<EstimatorClient> open_tcp_estimator(const std::string& host, uint16_t port,
+                                                    const EstimatorOptions& options) {
+  wire::WireClientSettings settings;
+  settings.spec = "tcp://" + (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" +
+                  std::to_string(port);
+  settings.options = options;
+  settings.restart_verb = "reconnect";
+  settings.open_link = [host, port]() {
+    return wire::connect_tcp(host, port, wire::kConnectTimeout_s);
+  };
+  return std::make_unique<wire::WireClient>(std::move(settings));
+}
+
+}  // namespace lblcheck

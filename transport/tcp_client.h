@@ -1,0 +1,66 @@
+// Estimators on another computer over TCP (the paper's vehicle computer was
+// linked to the simulator over TCP/IP). Either the harness connects to a
+// listening estimator (`tcp://HOST:PORT`), or a vehicle-side client
+// connects to the harness (TcpAcceptor, for hardware-in-the-loop). In both
+// cases the harness then speaks first. A dropped connection is a CRASH
+// outcome "peer disconnected ..." and the next fix reconnects.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "transport/wire_client.h"
+
+namespace lblcheck::wire {
+
+// A connected TCP socket (TCP_NODELAY: one small message per fix).
+class SocketLink final : public WireLink {
+ public:
+  SocketLink(int fd, std::string peer);  // takes ownership of fd
+  ~SocketLink() override;
+  SocketLink(const SocketLink&) = delete;
+  SocketLink& operator=(const SocketLink&) = delete;
+
+  int read_fd() const override { return fd_; }
+  int write_fd() const override { return fd_; }
+  bool is_socket() const override { return true; }
+  std::string closed_reason() override { return "peer disconnected (" + peer_ + ")"; }
+  void close_gracefully() override;
+
+ private:
+  int fd_;
+  std::string peer_;
+};
+
+// Connects within timeout_s. Throws SetupError naming the address: cannot
+// resolve, connection refused, unreachable, no answer in time.
+std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s);
+
+// A listening socket for estimators that connect to the harness.
+class TcpAcceptor {
+ public:
+  // Binds host:port (port 0: any free port). Throws SetupError.
+  explicit TcpAcceptor(const std::string& host = "127.0.0.1", uint16_t port = 0);
+  ~TcpAcceptor();
+  TcpAcceptor(const TcpAcceptor&) = delete;
+  TcpAcceptor& operator=(const TcpAcceptor&) = delete;
+
+  uint16_t port() const { return port_; }
+  const std::string& host() const { return host_; }
+  // Waits up to timeout_s for the next connection. Throws SetupError on timeout.
+  std::unique_ptr<WireLink> accept_link(double timeout_s);
+
+ private:
+  int fd_ = -1;
+  std::string host_;
+  uint16_t port_ = 0;
+};
+
+// An estimator that connects to `acceptor` (and reconnects after a drop):
+// waits up to accept_timeout_s for it, then shakes hands. Throws SetupError.
+std::unique_ptr<EstimatorClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
+                                                      const EstimatorOptions& options,
+                                                      double accept_timeout_s);
+
+}  // namespace lblcheck::wire

@@ -1,0 +1,421 @@
+#include "transport/wire_client.h"
+
+#include <cstdio>
+#include <deque>
+
+#include "core/errors.h"
+#include "lblcheck/estimator_abi.h"
+#include "transport/abi_convert.h"
+#include "transport/wire_checksum.h"
+#include "transport/wire_messages.h"
+
+#ifndef LBLCHECK_VERSION
+#define LBLCHECK_VERSION "unknown"
+#endif
+
+namespace lblcheck::wire {
+namespace {
+
+FixOutcome failure(FixKind kind, std::string reason) {
+  FixOutcome out;
+  out.kind = kind;
+  out.reason = std::move(reason);
+  return out;
+}
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
+int32_t abi_status(FixKind kind) {
+  switch (kind) {
+    case FixKind::kOk:
+      return LBLCHECK_OK;
+    case FixKind::kNoFix:
+      return LBLCHECK_NO_FIX;
+    case FixKind::kInvalidInput:
+      return LBLCHECK_INVALID_INPUT;
+    default:
+      return LBLCHECK_ERROR;
+  }
+}
+
+// A fix that crossed the wire is judged by the same ABI contract as an
+// in-process plugin's (abi_convert.h), so every transport agrees on what a
+// broken fix is. The reason is kept whole when the fix passes.
+FixOutcome judge_by_contract(const FixOutcome& received) {
+  lblcheck_fix fix{};
+  fix.struct_size = sizeof fix;
+  fix.status = abi_status(received.kind);
+  fix.valid = received.valid ? 1 : 0;
+  fix.x_m = received.pos_end_m.x();
+  fix.y_m = received.pos_end_m.y();
+  fix.z_m = received.pos_end_m.z();
+  fix.has_covariance = received.covariance_m2.has_value() ? 1 : 0;
+  if (received.covariance_m2) {
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        fix.covariance[row * 3 + col] = (*received.covariance_m2)(row, col);
+      }
+    }
+  }
+  const std::string clipped = received.reason.substr(0, LBLCHECK_REASON_LEN - 1);
+  std::copy(clipped.begin(), clipped.end(), fix.reason);
+  FixOutcome judged = from_abi_fix(fix);
+  if (judged.reason == clipped) {
+    judged.reason = received.reason;
+  }
+  return judged;
+}
+
+}  // namespace
+
+struct WireClient::Reply {
+  enum class Status {
+    kMessage,  // a checked payload
+    kCorrupt,  // a line that failed its checksum: the stream is still in step
+    kBroken,   // the stream is unusable (closed, truncated, overlong)
+    kTimeout,
+  };
+  Status status = Status::kBroken;
+  std::string_view payload;
+  FixKind kind = FixKind::kError;
+  std::string reason;
+};
+
+WireClient::WireClient(WireClientSettings settings) : settings_(std::move(settings)) {
+  connect_session();
+}
+
+WireClient::~WireClient() {
+  if (!channel_) {
+    return;
+  }
+  encode_bye(&payload_);
+  channel_->send(payload_);
+  channel_->flush(Clock::now() + std::chrono::milliseconds(200));
+  link_->close_gracefully();
+}
+
+Clock::time_point WireClient::setup_deadline() const {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(settings_.setup_timeout_s));
+}
+
+Clock::time_point WireClient::fix_deadline() const {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(settings_.options.fix_timeout_s));
+}
+
+WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
+  Reply reply;
+  std::string_view line;
+  switch (channel_->next_line(deadline, &line)) {
+    case ChannelEvent::kLine:
+      if (unseal_line(line, &reply.payload, &reply.reason)) {
+        reply.status = Reply::Status::kMessage;
+      } else {
+        reply.status = Reply::Status::kCorrupt;
+        reply.reason = "protocol error: " + reply.reason;
+      }
+      return reply;
+    case ChannelEvent::kTimeout:
+      reply.status = Reply::Status::kTimeout;
+      return reply;
+    case ChannelEvent::kClosed:
+      reply.kind = FixKind::kCrash;
+      reply.reason = link_->closed_reason();
+      return reply;
+    case ChannelEvent::kTruncated:
+      reply.reason = "protocol error: truncated message " + quote_for_reason(channel_->partial()) +
+                     ", then " + link_->closed_reason();
+      return reply;
+    case ChannelEvent::kTooLong:
+      reply.reason =
+          "protocol error: message longer than " + std::to_string(kMaxLineBytes) + " bytes";
+      return reply;
+  }
+  return reply;
+}
+
+void WireClient::connect_session() {
+  drop_session();
+  link_ = settings_.open_link();
+  channel_ = std::make_unique<WireChannel>(link_->read_fd(), link_->write_fd(), link_->is_socket());
+  Hello mine;
+  mine.role = "harness";
+  mine.software = "lblcheck";
+  mine.software_version = LBLCHECK_VERSION;
+  encode_hello(mine, &payload_);
+  channel_->send(payload_);
+  const Reply reply = await_reply(setup_deadline());
+  const std::string where = settings_.spec + ": ";
+  auto throw_after_drop = [&](const std::string& message) {
+    drop_session();
+    throw SetupError(message);
+  };
+  auto fail = [&](const std::string& why) { throw_after_drop(where + why); };
+  if (reply.status == Reply::Status::kTimeout) {
+    fail("no answer to the handshake (HELLO) within " + seconds_text(settings_.setup_timeout_s));
+  }
+  if (reply.status == Reply::Status::kBroken) {
+    fail("the estimator ended before answering the handshake: " + reply.reason);
+  }
+  if (reply.status == Reply::Status::kCorrupt) {
+    fail("the peer does not speak the lblcheck wire protocol: " + reply.reason);
+  }
+  std::string reason;
+  ErrorReply error;
+  if (message_type(reply.payload) == MessageType::kError &&
+      decode_error(reply.payload, &error, &reason)) {
+    // The host's message usually names the plugin already.
+    if (error.text.starts_with(settings_.spec)) {
+      throw_after_drop(error.text);
+    }
+    fail(error.text);
+  }
+  Hello theirs;
+  if (!decode_hello(reply.payload, &theirs, &reason)) {
+    fail("the peer does not speak the lblcheck wire protocol: expected HELLO, got " +
+         quote_for_reason(reply.payload));
+  }
+  if (theirs.protocol_version != kProtocolVersion || theirs.abi_version != LBLCHECK_ABI_VERSION) {
+    fail("version mismatch: lblcheck speaks wire protocol " + std::to_string(kProtocolVersion) +
+         " with ABI " + std::to_string(LBLCHECK_ABI_VERSION) + ", the peer (" + theirs.software +
+         " " + theirs.software_version + ") speaks wire protocol " +
+         std::to_string(theirs.protocol_version) + " with ABI " +
+         std::to_string(theirs.abi_version));
+  }
+  if (theirs.role != "estimator") {
+    fail("the peer introduced itself as '" + theirs.role + "', not as an estimator");
+  }
+  peer_software_ = theirs.software + " " + theirs.software_version;
+}
+
+void WireClient::configure_session() {
+  const LblConfig& config = *config_;
+  ConfigHeader header;
+  header.seed = settings_.options.seed;
+  header.sound_speed_mps = config.sound_speed_mps;
+  header.turnaround_s = config.turnaround_s;
+  header.num_beacons = static_cast<uint32_t>(config.beacons.size());
+  header.num_options = static_cast<uint32_t>(settings_.options.options.size());
+  encode_config(header, &payload_);
+  channel_->send(payload_);
+  for (uint32_t i = 0; i < header.num_beacons; ++i) {
+    encode_beacon({i, config.beacons[i]}, &payload_);
+    channel_->send(payload_);
+  }
+  for (const auto& [key, value] : settings_.options.options) {
+    encode_option({key, value}, &payload_);
+    channel_->send(payload_);
+  }
+  const Reply reply = await_reply(setup_deadline());
+  const std::string where = settings_.spec + ": ";
+  auto fail = [&](const std::string& why) {
+    drop_session();
+    throw SetupError(where + why);
+  };
+  if (reply.status == Reply::Status::kTimeout) {
+    fail("no answer to CONFIG within " + seconds_text(settings_.setup_timeout_s));
+  }
+  if (reply.status != Reply::Status::kMessage) {
+    fail("CONFIG failed: " + reply.reason);
+  }
+  std::string reason;
+  ErrorReply error;
+  if (message_type(reply.payload) == MessageType::kError &&
+      decode_error(reply.payload, &error, &reason)) {
+    fail("the estimator could not be created: " + error.text);
+  }
+  if (!decode_ready(reply.payload, &ready_description_, &reason)) {
+    fail("protocol error: expected READY after CONFIG, got " + quote_for_reason(reply.payload));
+  }
+}
+
+void WireClient::configure(const LblConfig& config) {
+  try {
+    // The wire carries what the ABI carries: refuse what it cannot hold here,
+    // with the in-process client's words (and every message stays in bounds).
+    to_abi_config(config, settings_.options);
+  } catch (const SetupError& e) {
+    throw SetupError(settings_.spec + ": " + e.what());
+  }
+  config_ = config;
+  try {
+    if (!channel_) {
+      connect_session();
+    }
+    configure_session();
+  } catch (const SetupError&) {
+    config_.reset();
+    throw;
+  }
+}
+
+void WireClient::reset() {
+  if (!config_ || !channel_) {
+    return;  // a restarted estimator starts fresh anyway
+  }
+  encode_reset(&payload_);
+  channel_->send(payload_);
+  const Reply reply = await_reply(setup_deadline());
+  std::string description;
+  std::string reason;
+  if (reply.status != Reply::Status::kMessage ||
+      !decode_ready(reply.payload, &description, &reason)) {
+    drop_session();  // unknown state: the next request restarts the estimator
+  }
+}
+
+bool WireClient::restart(std::string* why) {
+  try {
+    connect_session();
+    configure_session();
+    return true;
+  } catch (const SetupError& e) {
+    *why = e.what();
+    drop_session();
+    return false;
+  }
+}
+
+void WireClient::drop_session() {
+  channel_.reset();
+  link_.reset();
+}
+
+FixOutcome WireClient::interpret_fix(std::string_view payload, uint64_t expected_id,
+                                     bool* lost_sync) {
+  std::string reason;
+  switch (message_type(payload)) {
+    case MessageType::kFix: {
+      FixReply reply;
+      if (!decode_fix(payload, &reply, &reason)) {
+        return failure(FixKind::kError, "protocol error: " + reason);
+      }
+      if (reply.id != expected_id) {
+        *lost_sync = true;
+        return failure(FixKind::kError, "protocol error: FIX for ping id " +
+                                            std::to_string(reply.id) + " where id " +
+                                            std::to_string(expected_id) + " was expected");
+      }
+      return judge_by_contract(reply.outcome);
+    }
+    case MessageType::kError: {
+      ErrorReply error;
+      if (!decode_error(payload, &error, &reason)) {
+        return failure(FixKind::kError, "protocol error: " + reason);
+      }
+      const FixKind kind = error.code == "input" ? FixKind::kInvalidInput : FixKind::kError;
+      return failure(kind, "estimator sent ERROR " + error.code + ": " + error.text);
+    }
+    default:
+      return failure(FixKind::kError,
+                     "protocol error: expected FIX, got " + quote_for_reason(payload));
+  }
+}
+
+FixOutcome WireClient::fix(const Ping& ping) {
+  return std::move(fix_batch(std::span<const Ping>(&ping, 1)).front());
+}
+
+std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
+  std::vector<FixOutcome> results(pings.size());
+  if (!config_) {
+    for (auto& r : results) {
+      r = failure(FixKind::kError, settings_.spec + ": fix before configure");
+    }
+    return results;
+  }
+  // A ping the estimator could not be given is refused here, with the same
+  // reason the in-process client gives, and never crosses the wire.
+  std::vector<size_t> todo;
+  todo.reserve(pings.size());
+  lblcheck_ping packed{};
+  const auto num_beacons = static_cast<uint32_t>(config_->beacons.size());
+  for (size_t i = 0; i < pings.size(); ++i) {
+    if (std::optional<std::string> refused = to_abi_ping(pings[i], num_beacons, packed)) {
+      results[i] = failure(FixKind::kInvalidInput, std::move(*refused));
+    } else {
+      todo.push_back(i);
+    }
+  }
+  size_t answered = 0;  // results of todo[0, answered) are final
+  size_t sent = 0;      // todo[answered, sent) are in flight, their ids in `ids`
+  std::deque<uint64_t> ids;
+  Clock::time_point deadline{};
+  PingRequest request;
+  while (answered < todo.size()) {
+    FixOutcome& result = results[todo[answered]];
+    if (!channel_) {
+      std::string why;
+      if (!restart(&why)) {
+        result = failure(FixKind::kError, settings_.restart_verb + " failed: " + why);
+        sent = ++answered;
+        continue;
+      }
+    }
+    if (sent == answered) {
+      deadline = fix_deadline();
+    }
+    // Refill the window when it is half empty: pings go out in bursts, one
+    // write for many, rather than one write per fix.
+    const bool refill = sent - answered <= settings_.pipeline_depth / 2;
+    while (refill && sent < todo.size() && sent - answered < settings_.pipeline_depth) {
+      request.id = next_id_++;
+      request.ping = pings[todo[sent]];
+      encode_ping(request, &payload_);
+      channel_->send(payload_);
+      ids.push_back(request.id);
+      ++sent;
+    }
+    const Reply reply = await_reply(deadline);
+    bool lost_sync = false;
+    switch (reply.status) {
+      case Reply::Status::kMessage:
+        result = interpret_fix(reply.payload, ids.front(), &lost_sync);
+        break;
+      case Reply::Status::kCorrupt:
+        result = failure(FixKind::kError, reply.reason);
+        break;
+      case Reply::Status::kTimeout:
+        result = failure(FixKind::kTimeout,
+                         "no answer within " + seconds_text(settings_.options.fix_timeout_s) +
+                             " (stopped; " + settings_.restart_verb + " on the next fix)");
+        lost_sync = true;
+        break;
+      case Reply::Status::kBroken:
+        result = failure(reply.kind, reply.reason);
+        lost_sync = true;
+        break;
+    }
+    ++answered;
+    ids.pop_front();
+    deadline = fix_deadline();  // the next fix gets its own full deadline
+    if (lost_sync) {
+      // Pings still in flight are sent again to the restarted estimator.
+      drop_session();
+      ids.clear();
+      sent = answered;
+    }
+  }
+  return results;
+}
+
+std::string WireClient::describe() const {
+  std::string text = settings_.spec;
+  if (!peer_software_.empty()) {
+    text += " via " + peer_software_;
+  }
+  if (!ready_description_.empty()) {
+    // A plugin host describes its plugin by the same path: say it once.
+    const bool repeats = ready_description_.starts_with(settings_.spec + " ");
+    text += repeats ? ready_description_.substr(settings_.spec.size()) : ": " + ready_description_;
+  }
+  return text;
+}
+
+}  // namespace lblcheck::wire

@@ -1,0 +1,89 @@
+// The harness side of the wire protocol (docs/protocol.md), shared by every
+// out-of-process transport: a WireClient drives one estimator peer over a
+// WireLink (a child process's pipes, or a socket). It pipelines pings, puts a
+// deadline on every request, turns a dead, hung or babbling peer into CRASH,
+// TIMEOUT or ERROR outcomes, and restarts the link (re-handshake, re-CONFIG)
+// on the next request.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "transport/estimator_client.h"
+#include "transport/wire_channel.h"
+
+namespace lblcheck::wire {
+
+// A byte stream to one estimator peer. The destructor ends it: a process is
+// killed and reaped, a socket closed.
+class WireLink {
+ public:
+  virtual ~WireLink() = default;
+  virtual int read_fd() const = 0;
+  virtual int write_fd() const = 0;
+  virtual bool is_socket() const = 0;
+  // Why the stream closed, e.g. "plugin host killed by signal 11 (SIGSEGV)" or
+  // "peer disconnected". May wait briefly to reap a dying process.
+  virtual std::string closed_reason() = 0;
+  // After BYE: lets the peer end on its own for a moment, then forces it.
+  virtual void close_gracefully() = 0;
+};
+
+// Opens a fresh link (starts the process, connects the socket); throws
+// SetupError with a clear message when that is impossible.
+using WireLinkOpener = std::function<std::unique_ptr<WireLink>()>;
+
+struct WireClientSettings {
+  std::string spec;  // how the user named the estimator, for messages
+  WireLinkOpener open_link;
+  EstimatorOptions options;
+  double setup_timeout_s = 10.0;         // deadline for HELLO, CONFIG and RESET replies
+  size_t pipeline_depth = 64;            // PINGs in flight during fix_batch
+  std::string restart_verb = "restart";  // "reconnect" for tcp:// peers
+};
+
+class WireClient final : public EstimatorClient {
+ public:
+  // Opens the link and shakes hands now, so a missing command, a refused
+  // connection or a version mismatch is a SetupError at open time.
+  explicit WireClient(WireClientSettings settings);
+  ~WireClient() override;
+  WireClient(const WireClient&) = delete;
+  WireClient& operator=(const WireClient&) = delete;
+
+  void configure(const LblConfig& config) override;
+  void reset() override;
+  FixOutcome fix(const Ping& ping) override;
+  // Sends up to pipeline_depth pings before reading their fixes (ids match).
+  std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
+  std::string describe() const override;
+
+  // The peer's HELLO: software and version (for reports).
+  const std::string& peer_software() const { return peer_software_; }
+
+ private:
+  struct Reply;
+  Reply await_reply(Clock::time_point deadline);
+  void connect_session();    // throws SetupError
+  void configure_session();  // throws SetupError
+  bool restart(std::string* why);
+  void drop_session();
+  FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync);
+  Clock::time_point setup_deadline() const;
+  Clock::time_point fix_deadline() const;
+
+  WireClientSettings settings_;
+  std::unique_ptr<WireLink> link_;
+  std::unique_ptr<WireChannel> channel_;
+  std::optional<LblConfig> config_;
+  std::string peer_software_;
+  std::string ready_description_;
+  uint64_t next_id_ = 1;
+  std::string payload_;
+};
+
+}  // namespace lblcheck::wire

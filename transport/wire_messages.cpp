@@ -1,0 +1,329 @@
+#include "transport/wire_messages.h"
+
+#include <cmath>
+
+#include "transport/wire_text.h"
+
+namespace lblcheck::wire {
+namespace {
+
+struct StatusName {
+  FixKind kind;
+  const char* name;
+};
+constexpr StatusName kStatusNames[] = {{FixKind::kOk, "OK"},
+                                       {FixKind::kNoFix, "NO_FIX"},
+                                       {FixKind::kInvalidInput, "INVALID_INPUT"},
+                                       {FixKind::kError, "ERROR"}};
+
+const char* status_name(FixKind kind) {
+  for (const auto& s : kStatusNames) {
+    if (s.kind == kind) {
+      return s.name;
+    }
+  }
+  return "ERROR";  // kCrash / kTimeout of a served client
+}
+
+// Checks the message name (the first token) and returns a reader on the rest.
+bool expect_name(TokenReader& reader, std::string_view name) {
+  const std::string_view tok = reader.token("message type");
+  if (reader.ok() && tok != name) {
+    reader.fail("message type", "expected " + std::string(name));
+  }
+  return reader.ok();
+}
+
+bool done(TokenReader& reader, std::string* reason) {
+  if (reader.finish()) {
+    return true;
+  }
+  *reason = reader.error();
+  return false;
+}
+
+}  // namespace
+
+MessageType message_type(std::string_view payload) {
+  const std::string_view name = payload.substr(0, payload.find(' '));
+  if (name == "PING") {
+    return MessageType::kPing;
+  }
+  if (name == "FIX") {
+    return MessageType::kFix;
+  }
+  if (name == "HELLO") {
+    return MessageType::kHello;
+  }
+  if (name == "CONFIG") {
+    return MessageType::kConfig;
+  }
+  if (name == "BEACON") {
+    return MessageType::kBeacon;
+  }
+  if (name == "OPTION") {
+    return MessageType::kOption;
+  }
+  if (name == "READY") {
+    return MessageType::kReady;
+  }
+  if (name == "RESET") {
+    return MessageType::kReset;
+  }
+  if (name == "ERROR") {
+    return MessageType::kError;
+  }
+  if (name == "BYE") {
+    return MessageType::kBye;
+  }
+  return MessageType::kUnknown;
+}
+
+void encode_hello(const Hello& hello, std::string* payload) {
+  std::string& out = *payload;
+  out = "HELLO ";
+  append_uint(out, hello.protocol_version);
+  out += ' ';
+  append_uint(out, hello.abi_version);
+  out += ' ';
+  append_text(out, hello.role);
+  out += ' ';
+  append_text(out, hello.software);
+  out += ' ';
+  append_text(out, hello.software_version);
+}
+
+bool decode_hello(std::string_view payload, Hello* out, std::string* reason) {
+  TokenReader r(payload, "HELLO");
+  expect_name(r, "HELLO");
+  out->protocol_version = static_cast<uint32_t>(r.u64("protocol_version", UINT32_MAX));
+  out->abi_version = static_cast<uint32_t>(r.u64("abi_version", UINT32_MAX));
+  out->role = r.text("role");
+  out->software = r.text("software");
+  out->software_version = r.text("software_version");
+  return done(r, reason);
+}
+
+void encode_config(const ConfigHeader& config, std::string* payload) {
+  std::string& out = *payload;
+  out = "CONFIG ";
+  append_uint(out, config.seed);
+  out += ' ';
+  append_number(out, config.sound_speed_mps);
+  out += ' ';
+  append_number(out, config.turnaround_s);
+  out += ' ';
+  append_uint(out, config.num_beacons);
+  out += ' ';
+  append_uint(out, config.num_options);
+}
+
+bool decode_config(std::string_view payload, ConfigHeader* out, std::string* reason) {
+  TokenReader r(payload, "CONFIG");
+  expect_name(r, "CONFIG");
+  out->seed = r.u64("seed", UINT64_MAX);
+  out->sound_speed_mps = r.number("sound_speed_mps");
+  out->turnaround_s = r.number("turnaround_s");
+  out->num_beacons = static_cast<uint32_t>(r.u64("num_beacons", kMaxBeacons));
+  out->num_options = static_cast<uint32_t>(r.u64("num_options", kMaxOptions));
+  return done(r, reason);
+}
+
+void encode_beacon(const BeaconLine& beacon, std::string* payload) {
+  std::string& out = *payload;
+  out = "BEACON ";
+  append_uint(out, beacon.index);
+  out += ' ';
+  append_text(out, beacon.beacon.id);
+  for (int axis = 0; axis < 3; ++axis) {
+    out += ' ';
+    append_number(out, beacon.beacon.pos_end_m[axis]);
+  }
+}
+
+bool decode_beacon(std::string_view payload, BeaconLine* out, std::string* reason) {
+  TokenReader r(payload, "BEACON");
+  expect_name(r, "BEACON");
+  out->index = static_cast<uint32_t>(r.u64("index", kMaxBeacons - 1));
+  out->beacon.id = r.text("id");
+  out->beacon.pos_end_m.x() = r.number("x_m");
+  out->beacon.pos_end_m.y() = r.number("y_m");
+  out->beacon.pos_end_m.z() = r.number("z_m");
+  return done(r, reason);
+}
+
+void encode_option(const OptionLine& option, std::string* payload) {
+  std::string& out = *payload;
+  out = "OPTION ";
+  append_text(out, option.key);
+  out += ' ';
+  append_text(out, option.value);
+}
+
+bool decode_option(std::string_view payload, OptionLine* out, std::string* reason) {
+  TokenReader r(payload, "OPTION");
+  expect_name(r, "OPTION");
+  out->key = r.text("key");
+  out->value = r.text("value");
+  if (r.ok() && out->key.empty()) {
+    r.fail("key", "empty");
+  }
+  return done(r, reason);
+}
+
+void encode_ready(std::string_view description, std::string* payload) {
+  std::string& out = *payload;
+  out = "READY ";
+  append_text(out, description);
+}
+
+bool decode_ready(std::string_view payload, std::string* description, std::string* reason) {
+  TokenReader r(payload, "READY");
+  expect_name(r, "READY");
+  *description = r.text("description");
+  return done(r, reason);
+}
+
+void encode_ping(const PingRequest& request, std::string* payload) {
+  const Ping& ping = request.ping;
+  std::string& out = *payload;
+  out = "PING ";
+  append_uint(out, request.id);
+  out += ' ';
+  append_number(out, ping.t_s);
+  out += ' ';
+  append_optional_number(out, ping.depth_m);
+  for (int axis = 0; axis < 3; ++axis) {
+    out += ' ';
+    if (ping.prior_pos_end_m) {
+      append_number(out, (*ping.prior_pos_end_m)[axis]);
+    } else {
+      out += '-';
+    }
+  }
+  out += ' ';
+  append_uint(out, ping.twtt_s.size());
+  for (double twtt_s : ping.twtt_s) {
+    out += ' ';
+    // NaN is the ABI's "no reply"; on the wire it is the explicit token "-".
+    if (std::isnan(twtt_s)) {
+      out += '-';
+    } else {
+      append_number(out, twtt_s);
+    }
+  }
+}
+
+bool decode_ping(std::string_view payload, PingRequest* out, std::string* reason) {
+  TokenReader r(payload, "PING");
+  expect_name(r, "PING");
+  out->id = r.u64("id", UINT64_MAX);
+  Ping& ping = out->ping;
+  ping.t_s = r.number("t_s");
+  ping.depth_m = r.optional_number("depth_m");
+  const std::optional<double> px = r.optional_number("prior_x_m");
+  const std::optional<double> py = r.optional_number("prior_y_m");
+  const std::optional<double> pz = r.optional_number("prior_z_m");
+  if (r.ok() && (px.has_value() != py.has_value() || px.has_value() != pz.has_value())) {
+    r.fail("prior_x_m", "a prior needs all three coordinates or none");
+  }
+  ping.prior_pos_end_m.reset();
+  if (px && py && pz) {
+    ping.prior_pos_end_m = Vec3(*px, *py, *pz);
+  }
+  const uint64_t n = r.u64("num_beacons", kMaxBeacons);
+  ping.twtt_s.assign(r.ok() ? n : 0, std::nan(""));
+  for (double& twtt_s : ping.twtt_s) {
+    const std::optional<double> value = r.optional_number("twtt_s");
+    if (value) {
+      twtt_s = *value;
+    }
+  }
+  return done(r, reason);
+}
+
+void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload) {
+  std::string& out = *payload;
+  out = "FIX ";
+  append_uint(out, id);
+  out += ' ';
+  out += status_name(outcome.kind);
+  out += outcome.valid ? " 1" : " 0";
+  for (int axis = 0; axis < 3; ++axis) {
+    out += ' ';
+    append_number(out, outcome.pos_end_m[axis]);
+  }
+  if (outcome.covariance_m2) {
+    out += " 9";
+    // Row-major, as in the ABI.
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        out += ' ';
+        append_number(out, (*outcome.covariance_m2)(row, col));
+      }
+    }
+  } else {
+    out += " 0";
+  }
+  out += ' ';
+  const bool transport_failure =
+      outcome.kind == FixKind::kCrash || outcome.kind == FixKind::kTimeout;
+  append_text(out, transport_failure ? std::string(to_string(outcome.kind)) + ": " + outcome.reason
+                                     : outcome.reason);
+}
+
+bool decode_fix(std::string_view payload, FixReply* out, std::string* reason) {
+  TokenReader r(payload, "FIX");
+  expect_name(r, "FIX");
+  out->id = r.u64("id", UINT64_MAX);
+  FixOutcome& fix = out->outcome;
+  const std::string_view status = r.token("status");
+  bool known = false;
+  for (const auto& s : kStatusNames) {
+    if (status == s.name) {
+      fix.kind = s.kind;
+      known = true;
+    }
+  }
+  if (r.ok() && !known) {
+    r.fail("status", "unknown status '" + std::string(status) + "'");
+  }
+  fix.valid = r.u64("valid", 1) != 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    fix.pos_end_m[axis] = r.number("position");
+  }
+  const uint64_t num_cov = r.u64("num_covariance", 9);
+  if (r.ok() && num_cov != 0 && num_cov != 9) {
+    r.fail("num_covariance", "must be 0 or 9");
+  }
+  fix.covariance_m2.reset();
+  if (r.ok() && num_cov == 9) {
+    Eigen::Matrix3d cov;
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        cov(row, col) = r.number("covariance");
+      }
+    }
+    fix.covariance_m2 = cov;
+  }
+  fix.reason = r.text("reason");
+  return done(r, reason);
+}
+
+void encode_error(const ErrorReply& error, std::string* payload) {
+  std::string& out = *payload;
+  out = "ERROR ";
+  append_text(out, error.code);
+  out += ' ';
+  append_text(out, error.text);
+}
+
+bool decode_error(std::string_view payload, ErrorReply* out, std::string* reason) {
+  TokenReader r(payload, "ERROR");
+  expect_name(r, "ERROR");
+  out->code = r.text("code");
+  out->text = r.text("text");
+  return done(r, reason);
+}
+
+}  // namespace lblcheck::wire

@@ -1,0 +1,109 @@
+// The messages of the lblcheck wire protocol (docs/protocol.md) and their
+// payload encoders/decoders. A payload is one line without its checksum
+// (see wire_checksum.h). Decoders never throw: garbage gives false and a
+// reason naming the message and the field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/ping.h"
+#include "lblcheck/estimator_abi.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::wire {
+
+inline constexpr uint32_t kProtocolVersion = 1;
+// Longest message including "*XXXXXXXX\n"; a longer line is a protocol error.
+inline constexpr size_t kMaxLineBytes = 4096;
+inline constexpr uint32_t kMaxBeacons = LBLCHECK_MAX_BEACONS;
+inline constexpr uint32_t kMaxOptions = LBLCHECK_MAX_OPTIONS;
+
+enum class MessageType {
+  kHello,
+  kConfig,
+  kBeacon,
+  kOption,
+  kReady,
+  kReset,
+  kPing,
+  kFix,
+  kError,
+  kBye,
+  kUnknown
+};
+
+// From the first token of a payload.
+MessageType message_type(std::string_view payload);
+
+struct Hello {
+  uint32_t protocol_version = kProtocolVersion;
+  uint32_t abi_version = LBLCHECK_ABI_VERSION;
+  std::string role;  // "harness" or "estimator"
+  std::string software;
+  std::string software_version;
+};
+
+// CONFIG is followed by num_beacons BEACON and num_options OPTION messages.
+struct ConfigHeader {
+  uint64_t seed = 1;
+  double sound_speed_mps = 0.0;
+  double turnaround_s = 0.0;
+  uint32_t num_beacons = 0;
+  uint32_t num_options = 0;
+};
+
+struct BeaconLine {
+  uint32_t index = 0;  // 0-based, in config order
+  Beacon beacon;
+};
+
+struct OptionLine {
+  std::string key;
+  std::string value;
+};
+
+struct PingRequest {
+  uint64_t id = 0;
+  Ping ping;
+};
+
+struct FixReply {
+  uint64_t id = 0;
+  FixOutcome outcome;  // kind is one of kOk, kNoFix, kInvalidInput, kError
+};
+
+struct ErrorReply {
+  std::string
+      code;  // version, checksum, too-long, syntax, sequence, input, setup, create, internal
+  std::string text;
+};
+
+// Encoders clear *payload and write the message into it.
+void encode_hello(const Hello& hello, std::string* payload);
+void encode_config(const ConfigHeader& config, std::string* payload);
+void encode_beacon(const BeaconLine& beacon, std::string* payload);
+void encode_option(const OptionLine& option, std::string* payload);
+void encode_ready(std::string_view description, std::string* payload);
+void encode_ping(const PingRequest& ping, std::string* payload);
+// kCrash and kTimeout outcomes travel as ERROR status, their kind named in the reason.
+void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload);
+void encode_error(const ErrorReply& error, std::string* payload);
+inline void encode_reset(std::string* payload) {
+  *payload = "RESET";
+}
+inline void encode_bye(std::string* payload) {
+  *payload = "BYE";
+}
+
+bool decode_hello(std::string_view payload, Hello* out, std::string* reason);
+bool decode_config(std::string_view payload, ConfigHeader* out, std::string* reason);
+bool decode_beacon(std::string_view payload, BeaconLine* out, std::string* reason);
+bool decode_option(std::string_view payload, OptionLine* out, std::string* reason);
+bool decode_ready(std::string_view payload, std::string* description, std::string* reason);
+bool decode_ping(std::string_view payload, PingRequest* out, std::string* reason);
+bool decode_fix(std::string_view payload, FixReply* out, std::string* reason);
+bool decode_error(std::string_view payload, ErrorReply* out, std::string* reason);
+
+}  // namespace lblcheck::wire
