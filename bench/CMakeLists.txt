@@ -8,3 +8,12 @@ function(lblcheck_add_bench name source)
 endfunction()
 
 # One line per benchmark executable:
+lblcheck_add_bench(bench_multilateration bench_multilateration.cpp lblcheck_oracle)
+lblcheck_add_bench(bench_sweep bench_sweep.cpp lblcheck_sweep lblcheck_transport)
+lblcheck_add_bench(bench_image_method bench_image_method.cpp lblcheck_oracle)
+lblcheck_add_bench(bench_inprocess bench_inprocess.cpp lblcheck_transport lblcheck_estimators)
+lblcheck_add_bench(bench_transports bench_transports.cpp lblcheck_transport)
+lblcheck_add_bench(bench_grt bench_grt.cpp lblcheck_acoustics)
+lblcheck_add_bench(bench_table bench_table.cpp lblcheck_acoustics)
+lblcheck_add_bench(bench_properties bench_properties.cpp lblcheck_fuzz lblcheck_transport)
+lblcheck_add_bench(bench_mission bench_mission.cpp lblcheck_sim lblcheck_transport)

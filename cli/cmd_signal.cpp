@@ -1,0 +1,160 @@
+// `lblcheck signal`: the received signal V(t) between a source and a
+// receiver (image method), as DIR/signal.csv and a plot like the paper's
+// Figure 4 (DIR/signal.png), with the reply time at each trigger level.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "core/parse_values.h"
+#include "oracle/image_method.h"
+#include "oracle/signal.h"
+#include "reports/csv_format.h"
+#include "reports/csv_writer.h"
+#include "reports/number_format.h"
+#include "reports/plot.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct SignalOptions {
+  std::string scenario = "paper";
+  std::string source, receiver, output_dir;
+  int max_bounces = -1;                   // -1: the scenario's
+  double t_start_s = NAN, t_end_s = NAN;  // NaN: around the arrivals
+};
+
+// Arrivals at the same instant (the pairs at mid-water) share one marker,
+// labelled with their bounce count and whether they cancel.
+std::vector<reports::RefLine> arrival_markers(const Arrivals& arrivals) {
+  std::vector<reports::RefLine> lines;
+  for (size_t i = 0; i < arrivals.size();) {
+    size_t j = i;
+    double sum = 0.0, largest = 0.0;
+    for (; j < arrivals.size() && arrivals[j].time_s - arrivals[i].time_s < 1e-9; ++j) {
+      sum += arrivals[j].amplitude;
+      largest = std::max(largest, std::abs(arrivals[j].amplitude));
+    }
+    const int n = arrivals[i].bounces();
+    // Short labels ("3b cancels"): they are drawn along the lines, side by side.
+    std::string label = n == 0 ? "direct" : std::to_string(n) + "b";
+    if (j - i > 1) {
+      label += std::abs(sum) <= 1e-12 * largest ? " cancels" : " pair";
+    }
+    lines.push_back({arrivals[i].time_s, label});
+    i = j;
+  }
+  return lines;
+}
+
+void write_signal(const SignalOptions& options) {
+  const Scenario scenario = load_scenario(options.scenario);
+  const Vec3 source_end_m = parse_vec3(options.source, "--source");
+  const Vec3 receiver_end_m = parse_vec3(options.receiver, "--receiver");
+  const int bounces = options.max_bounces >= 0 ? options.max_bounces : scenario.max_bounces;
+  const Arrivals arrivals = image_arrivals(scenario.water, source_end_m, receiver_end_m, bounces);
+  const ToneBurst& tone = scenario.signal;
+  require_usable_tone(tone, scenario.source);
+
+  const double t0_s = std::isnan(options.t_start_s)
+                          ? std::max(0.0, arrivals.front().time_s - 0.1 * tone.duration_s)
+                          : options.t_start_s;
+  const double t1_s = std::isnan(options.t_end_s) ? arrivals.back().time_s + 1.1 * tone.duration_s
+                                                  : options.t_end_s;
+  if (!std::isfinite(t0_s) || !std::isfinite(t1_s) || t1_s <= t0_s) {
+    throw InputError("--t-start/--t-end", "need finite times with t-start < t-end (seconds)");
+  }
+  const SampledSignal signal = sample_signal(arrivals, tone, t0_s, t1_s);
+
+  const std::filesystem::path dir = options.output_dir;
+  ensure_directory(dir);
+  {
+    reports::CsvWriter csv(dir / "signal.csv", {"time_s", "voltage"},
+                           {"received signal V(t) = Q R sum_i amplitude_i s(t - time_i), image "
+                            "method, scenario " +
+                            scenario.name});
+    for (size_t k = 0; k < signal.voltage.size(); ++k) {
+      csv.row({signal.t0_s + static_cast<double>(k) * signal.dt_s, signal.voltage[k]});
+    }
+    csv.commit();
+  }
+
+  reports::LinePlot plot;
+  const double range_m = (receiver_end_m - source_end_m).norm();
+  plot.title = "Received signal, image method (" + scenario.name + "), source-receiver " +
+               reports::format_significant(range_m, 4) + " m";
+  plot.x_label = "time after emission (s)";
+  plot.y_label = "received voltage V (Q R = " +
+                 reports::format_significant(tone.source_level * tone.receiver_sensitivity, 4) +
+                 ")";
+  reports::Series v{"V(t)", {}, signal.voltage, reports::SeriesStyle::kLine, -1};
+  v.x.resize(signal.voltage.size());
+  for (size_t k = 0; k < v.x.size(); ++k) {
+    v.x[k] = signal.t0_s + static_cast<double>(k) * signal.dt_s;
+  }
+  plot.series.push_back(std::move(v));
+  plot.vlines = arrival_markers(arrivals);
+  plot.x_min = t0_s;
+  plot.x_max = t1_s;
+
+  // Reply time at each of the scenario's trigger levels, on stdout.
+  using reports::CsvField;
+  const CsvField header[] = {"trigger_level", "reply_time_s", "label"};
+  std::string summary = reports::csv_line(header);
+  for (double level : scenario.trigger_levels) {
+    const std::string text = reports::format_significant(level, 4);
+    plot.hlines.push_back({level, "trigger +" + text});
+    plot.hlines.push_back({-level, "trigger -" + text});
+    const TriggerResult reply = detect_trigger(arrivals, tone, level);
+    const CsvField row[] = {level, reply.time_s, reply.label()};
+    summary += reports::csv_line(row);
+  }
+  reports::render_line_plot(plot, dir / "signal.png");
+  std::cout << summary;
+  set_exit_code(kExitOk);
+}
+
+void setup_signal_command(CLI::App& app) {
+  auto options = std::make_shared<SignalOptions>();
+  auto* command = app.add_subcommand(
+      "signal",
+      "Received signal V(t) between a source and a receiver (image method): writes "
+      "DIR/signal.csv (time_s,voltage) and DIR/signal.png (like the paper's Figure 4: arrivals "
+      "marked, trigger levels drawn), and prints the reply time at each trigger level.");
+  command
+      ->add_option("--scenario", options->scenario,
+                   "Scenario: 'paper' (built-in) or a YAML file path; gives water, signal and "
+                   "trigger levels")
+      ->capture_default_str();
+  command
+      ->add_option("--source", options->source,
+                   "Source position X,Y,Z in metres (x east, y north, z depth down)")
+      ->required();
+  command
+      ->add_option("--receiver", options->receiver,
+                   "Receiver position X,Y,Z in metres (x east, y north, z depth down)")
+      ->required();
+  command->add_option("-o,--output", options->output_dir, "Output directory (created if missing)")
+      ->required();
+  command->add_option("--max-bounces", options->max_bounces,
+                      "Largest number of boundary reflections (count); default: the scenario's");
+  command->add_option("--t-start", options->t_start_s,
+                      "Start of the sampled window, seconds after emission; default: just "
+                      "before the direct arrival");
+  command->add_option("--t-end", options->t_end_s,
+                      "End of the sampled window, seconds after emission; default: the end "
+                      "of the last arrival's burst");
+  command->callback([options] { write_signal(*options); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("signal", setup_signal_command);
+
+}  // namespace lblcheck::cli
