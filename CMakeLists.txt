@@ -18,8 +18,12 @@ option(LBLCHECK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths are hashed relative to the source root, so that a fresh clone in
+  # another folder (CI) reuses what an earlier build on this machine compiled.
+  set(LBLCHECK_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                      CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${LBLCHECK_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${LBLCHECK_CCACHE})
 endif()
 
 # Every dependency comes from Debian's packages (see scripts/install-deps.sh).

@@ -1,0 +1,143 @@
+// `lblcheck fuzz`: property-based conformance fuzzing of an estimator (issue
+// 8): seeded cases within a time budget, failures shrunk towards the paper's
+// geometry, written as replayable scenario files, deduplicated by signature
+// and kept in a corpus replayed first next time; --nightly adds the report.
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "core/errors.h"
+#include "core/exit_codes.h"
+#include "fuzz/fuzz_runner.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct FuzzCliOptions {
+  fuzz::FuzzOptions run;
+  std::string properties = "all";
+  std::vector<std::string> estimator_opts;
+  std::string out_dir, corpus_dir, replay_file;
+  bool nightly = false;
+};
+
+std::vector<fuzz::Property> parse_properties(const std::string& list) {
+  if (list == "all") return fuzz::all_properties();
+  std::vector<fuzz::Property> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto p = fuzz::parse_property(item);
+    if (!p) throw InputError("--properties", "unknown property '" + item + "'");
+    out.push_back(*p);
+  }
+  if (out.empty()) throw InputError("--properties", "names no property");
+  return out;
+}
+
+int replay_one(const FuzzCliOptions& c) {
+  EstimatorOptions eo;
+  eo.options = c.run.estimator_options;
+  eo.seed = c.run.seed;
+  eo.fix_timeout_s = c.run.fix_timeout_s;
+  eo.in_process = c.run.in_process;
+  auto client = open_estimator(c.run.estimator_spec, eo);
+  const fuzz::ReplayOutcome r = fuzz::replay_reproducer(c.replay_file, *client, c.run.tolerances);
+  if (r.result.status == fuzz::CaseStatus::kFail) {
+    std::cout << "replay: property " << fuzz::to_string(r.property) << " still FAILS ("
+              << r.signature << "): " << r.result.detail << "\n";
+    return kExitFailures;
+  }
+  std::cout << "replay: property " << fuzz::to_string(r.property) << " now holds\n";
+  return kExitOk;
+}
+
+void run(FuzzCliOptions c) {
+  for (const std::string& kv : c.estimator_opts) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
+    c.run.estimator_options[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  if (c.run.estimator_spec.empty()) throw InputError("--estimator", "required");
+  if (!c.replay_file.empty()) {
+    set_exit_code(replay_one(c));
+    return;
+  }
+  c.run.properties = parse_properties(c.properties);
+  if (c.out_dir.empty()) throw InputError("-o", "an output folder is required");
+  c.run.out_dir = c.out_dir;
+  c.run.corpus_dir = c.corpus_dir;
+  if (c.nightly && c.corpus_dir.empty())
+    throw InputError("--nightly", "needs --corpus DIR (the failures to replay and keep)");
+  if (const std::string bad = c.run.validate(); !bad.empty())
+    throw InputError("lblcheck fuzz", bad);
+  const fuzz::FuzzReport report = fuzz::run_fuzz(c.run, [](const std::string& line) {
+    std::cout << line << "\n" << std::flush;
+  });
+  if (c.nightly) fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
+  int news = 0;
+  for (const auto& f : report.failures) news += f.known ? 0 : 1;
+  std::cout << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
+            << c.run.seed << ", " << report.failures.size() << " failure signatures (" << news
+            << " new), corpus " << report.corpus_replayed << " replayed / "
+            << report.corpus_still_failing << " still failing; "
+            << (report.failed() ? "FAILED" : "all properties hold") << "\n";
+  for (const auto& [p, st] : report.stats)
+    std::cout << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases
+              << " cases, " << st.passed << " passed, " << st.discarded << " discarded, "
+              << st.failed << " failed\n";
+  set_exit_code(report.failed() ? kExitFailures : kExitOk);
+}
+
+void setup_fuzz(CLI::App& app) {
+  auto o = std::make_shared<FuzzCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "fuzz",
+      "Property-based conformance fuzzing: seeded random cases (layouts, positions, depths, sound "
+      "speed, turnaround, noise, dropouts, outliers, bad input) checked against 8 properties; "
+      "each failure shrunk towards the paper's geometry, written as a replayable scenario file "
+      "(DIR/reproducers/, and the corpus), deduplicated by signature (property/outcome/cell). "
+      "Properties: 1 exact, 2 beacon-order, 3 translation, 4 reply-count, 5 noise, 6 bad-input, "
+      "7 determinism, 8 outlier. Exit 1 when a property fails.");
+  cmd->add_option("--estimator", o->run.estimator_spec,
+                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
+      ->required();
+  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  cmd->add_option("--properties", o->properties,
+                  "comma-separated names or numbers (1..8), or 'all'")
+      ->capture_default_str();
+  cmd->add_option("--time-budget-s", o->run.time_budget_s,
+                  "wall-clock budget for new cases, seconds (the corpus replay comes first)")
+      ->capture_default_str();
+  cmd->add_option("--max-cases", o->run.max_cases, "stop after this many cases (0 = budget only)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->run.seed, "run seed: the same seed gives the same cases")
+      ->capture_default_str();
+  cmd->add_option("--shrink-budget-s", o->run.shrink_budget_s,
+                  "wall-clock budget for shrinking each failure, seconds")
+      ->capture_default_str();
+  cmd->add_option("--corpus", o->corpus_dir,
+                  "corpus folder: its reproducers are replayed first, new failures added");
+  cmd->add_flag("--nightly", o->nightly,
+                "replay the corpus, run every property, write index.html, summary.json, "
+                "junit.xml into -o DIR (failures marked new or known); needs --corpus");
+  cmd->add_flag("--in-process", o->run.in_process,
+                "load a shared-library estimator into this process (fast; a crash kills lblcheck)");
+  cmd->add_option("--fix-timeout-s", o->run.fix_timeout_s,
+                  "per-fix deadline of out-of-process transports, seconds (a hang is TIMEOUT)")
+      ->capture_default_str();
+  cmd->add_flag("--stop-at-first", o->run.stop_at_first, "stop after the first failure signature");
+  cmd->add_option("--replay", o->replay_file,
+                  "re-check one reproducer file's property (exit 1 while it still fails)");
+  cmd->add_option("-o,--out", o->out_dir, "output folder (reproducers/, and the nightly report)");
+  cmd->callback([o] { run(*o); });
+}
+
+LBLCHECK_REGISTER_COMMAND("fuzz", setup_fuzz);
+
+}  // namespace
+}  // namespace lblcheck::cli

@@ -1,0 +1,4 @@
+name: broken
+water: {depth_m: 20, sound_speed_mps: 1535
+beacons:
+  - {id: B1, x_m: 0, y_m: 0, z_m: 10}

@@ -1,0 +1,116 @@
+// Layouts and vehicle positions of the generators (see genome.h for the genes).
+#include "fuzz/fuzz_case.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace lblcheck::fuzz {
+namespace {
+
+uint64_t mix(uint64_t& s) {
+  uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+double unit(uint64_t& s) {
+  return static_cast<double>(mix(s) >> 11) * 0x1.0p-53;
+}
+
+// Square corners first (paper order: counter-clockwise from lower-left), then
+// edge midpoints for 5..8 beacons.
+std::vector<Vec3> square_layout(int n, double side_m, double z_m) {
+  const double c[8][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}, {1, 0.5}, {0.5, 1}, {0, 0.5}};
+  std::vector<Vec3> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(c[i][0] * side_m, c[i][1] * side_m, z_m);
+  return out;
+}
+
+}  // namespace
+
+double NormalStream::next() {
+  const double u1 = std::max(unit(state_), 1e-300), u2 = unit(state_);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+FuzzCase build_case(const Genome& g) {
+  FuzzCase c;
+  const int kind = static_cast<int>(g[kLayoutKind]);
+  const int n = std::clamp(static_cast<int>(g[kBeaconCount]), 3, 8);
+  double side = g[kBaselineM];
+  // Large baseline: 2 to 17 km, so that every range stays under the 100 km
+  // an acoustic LBL reply can come from (estimators may refuse longer ones).
+  if (kind == 3) side = 2000.0 + 3.0 * side;
+  const double bz = g[kBeaconDepthM];
+  uint64_t s = static_cast<uint64_t>(g[kLayoutSeed]) * 2654435761ull + 17;
+  std::vector<Vec3> pos;
+  if (kind == 1) {
+    for (int i = 0; i < n; ++i) pos.emplace_back(unit(s) * side, unit(s) * side, bz);
+  } else if (kind == 2) {
+    // Near-collinear: along x, off the line by at most 2 % of the side.
+    for (int i = 0; i < n; ++i)
+      pos.emplace_back(side * i / (n - 1), side * 0.02 * (unit(s) - 0.5), bz);
+  } else {
+    pos = square_layout(n, side, bz);
+  }
+  const double jitter = g[kLayoutJitter] * 0.2 * side;
+  if (kind != 1 && jitter > 0)
+    for (Vec3& p : pos) p += Vec3((unit(s) - 0.5) * jitter, (unit(s) - 0.5) * jitter, 0);
+  for (int i = 0; i < n; ++i) c.config.beacons.push_back({"B" + std::to_string(i + 1), pos[i]});
+
+  Vec3 lo = pos[0], hi = pos[0], centroid = Vec3::Zero();
+  for (const Vec3& p : pos) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    centroid += p / n;
+  }
+  const double u = g[kVehicleU], v = g[kVehicleV];
+  const double vz = g[kVehicleDepthM];
+  Vec3 t;
+  switch (static_cast<int>(g[kVehicleKind])) {
+    case 0:  // inside the layout's bounding box
+      t = Vec3(lo.x() + u * (hi.x() - lo.x()), lo.y() + v * (hi.y() - lo.y()), vz);
+      break;
+    case 1:  // outside: east of the box by up to one side
+      t = Vec3(hi.x() + (0.1 + u) * side, lo.y() + v * (hi.y() - lo.y()), vz);
+      break;
+    case 2: {  // 0.5 to 3 m from beacon 1 horizontally (never on it: a zero range)
+      const double r = 0.5 + 2.5 * u, a = 2.0 * std::numbers::pi * v;
+      t = Vec3(pos[0].x() + r * std::cos(a), pos[0].y() + r * std::sin(a), vz);
+      break;
+    }
+    case 3:  // on the baseline from beacon 1 to beacon 2
+      t = pos[0] + u * (pos[1] - pos[0]);
+      t.z() = vz;
+      break;
+    default:
+      t = Vec3(centroid.x(), centroid.y(), vz);
+  }
+  c.truth_end_m = t;
+  c.box_lo_m = lo;
+  c.box_hi_m = hi;
+  c.scale_m = std::max((hi - lo).head<2>().norm(), 1.0);
+  c.config.sound_speed_mps = g[kSoundSpeedMps];
+  c.config.turnaround_s = g[kTurnaroundS];
+  c.water_depth_m = std::max({20.0, bz + 5.0, vz + 5.0});
+  return c;
+}
+
+std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_m) {
+  std::vector<double> out;
+  out.reserve(config.beacons.size());
+  for (const Beacon& b : config.beacons)
+    out.push_back(round_trip_s((b.pos_end_m - truth_end_m).norm() / config.sound_speed_mps,
+                               config.turnaround_s));
+  return out;
+}
+
+Ping exact_ping(const FuzzCase& c) {
+  Ping p;
+  p.twtt_s = exact_twtt_s(c.config, c.truth_end_m);
+  p.depth_m = c.truth_end_m.z();
+  return p;
+}
+
+}  // namespace lblcheck::fuzz

@@ -1,0 +1,101 @@
+// The nightly report folder: the same three files as a sweep's report
+// (index.html, summary.json, junit.xml), failures marked new or known.
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "fuzz/fuzz_runner.h"
+#include "reports/html_page.h"
+#include "reports/json_io.h"
+#include "reports/junit.h"
+
+namespace lblcheck::fuzz {
+
+void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
+                       const std::filesystem::path& dir) {
+  ensure_directory(dir);
+  nlohmann::json summary;
+  summary["estimator"] = o.estimator_spec;
+  summary["seed"] = o.seed;
+  summary["time_budget_s"] = o.time_budget_s;
+  summary["elapsed_s"] = report.elapsed_s;
+  summary["cases"] = report.cases;
+  summary["corpus_replayed"] = report.corpus_replayed;
+  summary["corpus_still_failing"] = report.corpus_still_failing;
+  summary["passed"] = !report.failed();
+  nlohmann::json props = nlohmann::json::array();
+  std::vector<reports::JunitSuite> suites;
+  std::vector<std::vector<std::string>> prop_rows, fail_rows;
+  for (Property p : o.properties) {
+    const auto it = report.stats.find(p);
+    const PropertyStats st = it == report.stats.end() ? PropertyStats{} : it->second;
+    props.push_back({{"property", to_string(p)},
+                     {"number", static_cast<int>(p)},
+                     {"cases", st.cases},
+                     {"passed", st.passed},
+                     {"discarded", st.discarded},
+                     {"failed", st.failed}});
+    prop_rows.push_back({std::to_string(static_cast<int>(p)) + " " + to_string(p),
+                         std::to_string(st.cases), std::to_string(st.passed),
+                         std::to_string(st.discarded), std::to_string(st.failed)});
+    reports::JunitSuite suite;
+    suite.name = std::string("fuzz.") + to_string(p);
+    reports::JunitCase holds;
+    holds.name = std::string(to_string(p)) + " holds on " + std::to_string(st.cases) + " cases";
+    holds.classname = suite.name;
+    for (const FailureRecord& f : report.failures) {
+      if (f.property != p) continue;
+      reports::JunitCase c;
+      c.name = f.signature;
+      c.classname = suite.name;
+      const bool error =
+          f.result.outcome == FixKind::kCrash || f.result.outcome == FixKind::kTimeout;
+      c.outcome = error ? reports::JunitOutcome::kError : reports::JunitOutcome::kFailure;
+      c.type = f.known ? "KNOWN" : "NEW";
+      c.message = f.result.detail;
+      c.details = f.command;
+      suite.cases.push_back(c);
+      holds.outcome = reports::JunitOutcome::kFailure;
+      holds.message = "see the failures of this suite";
+    }
+    suite.cases.insert(suite.cases.begin(), holds);
+    suites.push_back(std::move(suite));
+  }
+  summary["properties"] = props;
+  nlohmann::json fails = nlohmann::json::array();
+  for (const FailureRecord& f : report.failures) {
+    fails.push_back(
+        {{"signature", f.signature},
+         {"property", to_string(f.property)},
+         {"outcome", to_string(f.result.outcome)},
+         {"status", f.known ? "known" : "new"},
+         {"detail", f.result.detail},
+         {"truth_m",
+          {f.result.truth_end_m.x(), f.result.truth_end_m.y(), f.result.truth_end_m.z()}},
+         {"reproducer", f.reproducer.string()},
+         {"command", f.command},
+         {"case", f.case_index},
+         {"shrink_steps", f.shrink_steps}});
+    fail_rows.push_back({f.known ? "known" : "NEW", f.signature, f.result.detail,
+                         f.reproducer.string(), f.command});
+  }
+  summary["failures"] = fails;
+  reports::write_json(dir / "summary.json", summary);
+  reports::write_junit(dir / "junit.xml", suites);
+
+  reports::HtmlPage page("lblcheck fuzz: " + o.estimator_spec);
+  page.paragraph("Estimator " + o.estimator_spec + ", seed " + std::to_string(o.seed) + ", " +
+                 std::to_string(report.cases) + " new cases in " +
+                 std::to_string(report.elapsed_s) +
+                 " s; corpus: " + std::to_string(report.corpus_replayed) + " replayed, " +
+                 std::to_string(report.corpus_still_failing) + " still failing.");
+  page.heading("Properties");
+  page.table({"property", "cases", "passed", "discarded (precondition)", "failed"}, prop_rows);
+  page.heading("Failures (one per signature)");
+  if (fail_rows.empty())
+    page.paragraph("No property failed.");
+  else
+    page.table({"status", "signature", "what", "reproducer", "reproduce with"}, fail_rows);
+  page.write(dir / "index.html");
+}
+
+}  // namespace lblcheck::fuzz

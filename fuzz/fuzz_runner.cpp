@@ -1,0 +1,226 @@
+// The fuzz loop: corpus first, then seeded cases until the budget is spent;
+// each failure shrunk, signed, written once.
+#include "fuzz/fuzz_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "fuzz/reproducer.h"
+
+namespace lblcheck::fuzz {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// A check that cannot even configure a valid case is a failure of the
+// estimator (create() refused, the peer went away), recorded, not thrown.
+PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
+                             const PropertyTolerances& tol) {
+  try {
+    return check_property(p, client, g, tol);
+  } catch (const std::exception& e) {
+    PropertyResult r;
+    r.status = CaseStatus::kFail;
+    r.outcome = FixKind::kError;
+    const FuzzCase c = build_case(g);
+    r.config = c.config;
+    r.ping = exact_ping(c);
+    r.truth_end_m = c.truth_end_m;
+    r.detail = std::string("estimator could not be configured for a valid layout: ") + e.what();
+    return r;
+  }
+}
+
+std::string quote_arg(const std::string& s) {
+  if (s.find_first_of(" '\"$\\") == std::string::npos) return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string reproduce_command(const FuzzOptions& o, const std::filesystem::path& file) {
+  std::string cmd = "lblcheck fuzz --estimator " + quote_arg(o.estimator_spec);
+  for (const auto& [k, v] : o.estimator_options)
+    cmd += " --estimator-opt " + quote_arg(k + "=" + v);
+  if (o.in_process) cmd += " --in-process";
+  std::ostringstream t;
+  t << o.fix_timeout_s;
+  if (o.fix_timeout_s != 1.0) cmd += " --fix-timeout-s " + t.str();
+  return cmd + " --replay " + quote_arg(file.string());
+}
+
+}  // namespace
+
+std::string FuzzOptions::validate() const {
+  if (estimator_spec.empty()) return "--estimator is required";
+  if (properties.empty()) return "--properties names no property";
+  if (!(time_budget_s >= 0) || !std::isfinite(time_budget_s)) return "--time-budget-s must be >= 0";
+  if (max_cases < 0) return "--max-cases must be >= 0";
+  if (!(shrink_budget_s >= 0) || !std::isfinite(shrink_budget_s))
+    return "shrink budget must be >= 0";
+  if (max_shrink_steps < 0) return "shrink steps must be >= 0";
+  if (!(fix_timeout_s > 0) || !std::isfinite(fix_timeout_s)) return "--fix-timeout-s must be > 0";
+  if (out_dir.empty()) return "-o DIR is required";
+  return tolerances.validate();
+}
+
+uint64_t case_seed(uint64_t run_seed, uint64_t case_index) {
+  uint64_t z = run_seed * 0x9e3779b97f4a7c15ull + case_index * 0xd1b54a32d192ed03ull + 1;
+  z = (z ^ (z >> 31)) * 0xbf58476d1ce4e5b9ull;
+  return z ^ (z >> 29);
+}
+
+std::string failure_signature(Property p, const PropertyResult& r, const Genome& g) {
+  std::string kind = to_string(r.outcome);
+  if (r.outcome == FixKind::kOk && !r.fix_end_m.allFinite()) kind += "-NAN";
+  return std::string(to_string(p)) + "/" + kind + "/" + coarse_location(g);
+}
+
+ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClient& client,
+                                const PropertyTolerances& tol) {
+  const ReproducerHeader h = read_reproducer_header(file);
+  ReplayOutcome out;
+  out.property = h.property;
+  out.result = guarded_check(h.property, client, h.genome, tol);
+  out.signature = out.result.status == CaseStatus::kFail
+                      ? failure_signature(h.property, out.result, h.genome)
+                      : h.signature;
+  return out;
+}
+
+FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::string&)>& log) {
+  if (const std::string bad = o.validate(); !bad.empty()) throw InputError("lblcheck fuzz", bad);
+  EstimatorOptions eo;
+  eo.options = o.estimator_options;
+  eo.seed = o.seed;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  eo.in_process = o.in_process;
+  std::unique_ptr<EstimatorClient> client = open_estimator(o.estimator_spec, eo);
+
+  FuzzReport report;
+  const auto t0 = Clock::now();
+  std::set<std::string> known;  // signatures held by the corpus
+  std::set<std::string> seen;   // signatures reported in this run
+  const std::filesystem::path repro_dir = o.out_dir / "reproducers";
+  ensure_directory(repro_dir);
+
+  // 1. The corpus, replayed first: known failures are re-checked before new cases.
+  if (!o.corpus_dir.empty()) {
+    ensure_directory(o.corpus_dir);
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(o.corpus_dir))
+      if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+      ReproducerHeader h;
+      try {
+        h = read_reproducer_header(file);
+      } catch (const InputError& e) {
+        log(std::string("corpus: skipped ") + e.what());
+        continue;
+      }
+      known.insert(h.signature);
+      ++report.corpus_replayed;
+      const PropertyResult r = guarded_check(h.property, *client, h.genome, o.tolerances);
+      if (r.status != CaseStatus::kFail) {
+        log("corpus: " + file.filename().string() + " now passes (" + h.signature + ")");
+        continue;
+      }
+      ++report.corpus_still_failing;
+      FailureRecord f;
+      f.property = h.property;
+      f.signature = h.signature;
+      f.result = r;
+      f.genome = f.original = h.genome;
+      f.known = f.from_corpus = true;
+      f.reproducer = file;
+      f.command = reproduce_command(o, file);
+      seen.insert(h.signature);
+      log("KNOWN FAIL " + h.signature + ": " + r.detail + "\n  reproduce: " + f.command);
+      report.failures.push_back(std::move(f));
+    }
+  }
+
+  // 2. New cases: case i uses case_seed(seed, i) and property i mod count.
+  const auto loop0 = Clock::now();
+  const size_t np = o.properties.size();
+  for (uint64_t i = 0;; ++i) {
+    if (o.max_cases > 0 && static_cast<int64_t>(i) >= o.max_cases) break;
+    if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s) break;
+    if (o.max_cases > 0 && o.time_budget_s > 0 && seconds_since(loop0) >= o.time_budget_s) break;
+    const Property p = o.properties[i % np];
+    const Genome g = random_genome(case_seed(o.seed, i));
+    PropertyResult r = guarded_check(p, *client, g, o.tolerances);
+    PropertyStats& st = report.stats[p];
+    ++st.cases;
+    ++report.cases;
+    if (r.status == CaseStatus::kPass) {
+      ++st.passed;
+      continue;
+    }
+    if (r.status == CaseStatus::kDiscard) {
+      ++st.discarded;
+      continue;
+    }
+    ++st.failed;
+    // Shrink greedily: the first candidate that fails the same way wins.
+    Genome cur = g;
+    int steps = 0;
+    const auto s0 = Clock::now();
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (const Genome& cand : shrink_candidates(cur)) {
+        if (steps >= o.max_shrink_steps || seconds_since(s0) >= o.shrink_budget_s) break;
+        ++steps;
+        PropertyResult rr = guarded_check(p, *client, cand, o.tolerances);
+        if (rr.status == CaseStatus::kFail && rr.outcome == r.outcome) {
+          cur = cand;
+          r = std::move(rr);
+          improved = true;
+          break;
+        }
+      }
+    }
+    const std::string sig = failure_signature(p, r, cur);
+    if (!seen.insert(sig).second) continue;  // deduplicated
+    FailureRecord f;
+    f.property = p;
+    f.signature = sig;
+    f.result = r;
+    f.genome = cur;
+    f.original = g;
+    f.case_index = i;
+    f.shrink_steps = steps;
+    f.known = known.count(sig) > 0;
+    const std::string text =
+        reproducer_text({p, sig, cur}, r, o.estimator_spec, o.estimator_options);
+    f.reproducer = repro_dir / (signature_slug(sig) + ".yaml");
+    write_file_atomic(f.reproducer, text);
+    if (!o.corpus_dir.empty() && !f.known) {
+      write_file_atomic(o.corpus_dir / (signature_slug(sig) + ".yaml"), text);
+      f.reproducer = o.corpus_dir / (signature_slug(sig) + ".yaml");
+    }
+    f.command = reproduce_command(o, f.reproducer);
+    std::ostringstream line;
+    line << (f.known ? "KNOWN FAIL " : "NEW FAIL ") << sig << " seed=" << o.seed << " case=" << i
+         << " shrunk in " << steps << " steps: " << r.detail << "\n  truth (" << r.truth_end_m.x()
+         << ", " << r.truth_end_m.y() << ", " << r.truth_end_m.z()
+         << ") m; reproduce: " << f.command << "\n  or: lblcheck replay "
+         << quote_arg(f.reproducer.string()) << " --estimator " << quote_arg(o.estimator_spec);
+    log(line.str());
+    report.failures.push_back(std::move(f));
+    if (o.stop_at_first) break;
+  }
+  report.elapsed_s = seconds_since(t0);
+  return report;
+}
+
+}  // namespace lblcheck::fuzz

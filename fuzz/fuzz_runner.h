@@ -1,0 +1,89 @@
+// The `lblcheck fuzz` engine: seeded cases, property checks within a time
+// budget, greedy shrinking towards the nominal geometry, failure signatures,
+// reproducer files and the corpus that the next run replays first.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fuzz/genome.h"
+#include "fuzz/properties.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::fuzz {
+
+struct FuzzOptions {
+  std::string estimator_spec;
+  std::map<std::string, std::string> estimator_options;
+  std::vector<Property> properties = all_properties();
+  double time_budget_s = 10.0;       // wall clock for new cases (corpus replay comes first)
+  uint64_t seed = 1;                 // same seed, same cases
+  int64_t max_cases = 0;             // 0: until the budget is spent
+  double shrink_budget_s = 5.0;      // per failure
+  int max_shrink_steps = 400;        // per failure: candidate evaluations
+  bool in_process = false;           // load shared-library estimators into this process
+  double fix_timeout_s = 1.0;        // per fix, out-of-process transports
+  bool stop_at_first = false;        // stop after the first new failure signature
+  std::filesystem::path corpus_dir;  // empty: no corpus
+  std::filesystem::path out_dir;     // reproducers/ and (nightly) the report
+  PropertyTolerances tolerances;
+  std::string validate() const;  // empty when valid
+};
+
+struct FailureRecord {
+  Property property = Property::kExact;
+  std::string signature;  // property/outcome/coarse location
+  PropertyResult result;  // shrunk
+  Genome genome;          // shrunk
+  Genome original;        // as generated
+  uint64_t case_index = 0;
+  int shrink_steps = 0;
+  bool known = false;  // the corpus already held this signature
+  bool from_corpus = false;
+  std::filesystem::path reproducer;  // written file
+  std::string command;               // exact reproducing command
+};
+
+struct PropertyStats {
+  int64_t cases = 0, passed = 0, discarded = 0, failed = 0;
+};
+
+struct FuzzReport {
+  std::map<Property, PropertyStats> stats;
+  std::vector<FailureRecord> failures;  // one per signature
+  int corpus_replayed = 0, corpus_still_failing = 0;
+  int64_t cases = 0;
+  double elapsed_s = 0.0;
+  bool failed() const { return !failures.empty(); }
+};
+
+// Seed of case i of a run (so that case i is reproducible on its own).
+uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
+
+// Signature: "exact/NO_FIX/c2_2".
+std::string failure_signature(Property p, const PropertyResult& r, const Genome& g);
+
+// Runs the fuzzer. `log` receives one line per failure and progress notes.
+// Throws SetupError when the estimator cannot be opened, InputError for bad options.
+FuzzReport run_fuzz(const FuzzOptions& options, const std::function<void(const std::string&)>& log);
+
+// Re-checks one corpus/reproducer file against `client`; the property and
+// genome come from the file's ping note. Throws InputError for a file that is
+// not a fuzz reproducer.
+struct ReplayOutcome {
+  Property property = Property::kExact;
+  std::string signature;
+  PropertyResult result;
+};
+ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClient& client,
+                                const PropertyTolerances& tol);
+
+// Writes the nightly report folder (index.html, summary.json, junit.xml).
+void write_fuzz_report(const FuzzOptions& options, const FuzzReport& report,
+                       const std::filesystem::path& dir);
+
+}  // namespace lblcheck::fuzz

@@ -1,0 +1,69 @@
+// A fuzz case's genes: every random choice of a case is one double in a fixed
+// table of genes, each with a range and a NOMINAL value (the paper's geometry:
+// a 100 m square of 4 beacons at 10 m, the vehicle at 10 m, 1535 m/s, no
+// turnaround, no offset). Why our own genome rather than rc::gen::inRange:
+// RapidCheck's integer ranges shrink to their lower edge and rc::check owns
+// the seed and the clock; a fuzz *tool* needs a fixed seed to give the same
+// cases, a wall-clock budget, and shrinking TOWARDS THE NOMINAL geometry. A
+// genome does all three in ~100 lines, and the same genome is what a corpus
+// entry stores, so a failure replays bit-for-bit from its file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lblcheck::fuzz {
+
+enum Gene : int {
+  kLayoutKind,    // 0 square, 1 random, 2 near-collinear, 3 large-baseline square
+  kBeaconCount,   // 3..8
+  kBaselineM,     // side of the layout (m)
+  kBeaconDepthM,  // depth of every beacon (m)
+  kLayoutJitter,  // 0..1: random displacement of square/collinear beacons (fraction of side)
+  kLayoutSeed,    // random layouts and per-beacon jitter
+  kVehicleKind,   // 0 inside, 1 outside, 2 near a beacon, 3 on a baseline, 4 the centre
+  kVehicleU,      // 0..1 position parameters of the vehicle kind
+  kVehicleV,
+  kVehicleDepthM,  // m
+  kSoundSpeedMps,  // m/s
+  kTurnaroundS,    // s
+  kOffsetEastM,    // translation of the whole scene (UTM-size offsets), property 3
+  kOffsetNorthM,
+  kRotationRad,      // rotation of the whole scene about the vertical, property 3
+  kNoiseSigmaS,      // one-way timing noise (s), property 5
+  kDropouts,         // replies removed, property 4
+  kOutlierBeacon,    // which reply is late, property 8 (mod beacon count)
+  kOutlierDelayS,    // extra round-trip delay of the late reply (s)
+  kBadKind,          // which bad input, property 6
+  kBadBeacon,        // which beacon carries it (mod beacon count)
+  kPermutationSeed,  // beacon order, property 2
+  kNoiseSeed,
+  kGeneCount
+};
+
+struct GeneSpec {
+  const char* name;
+  double lo, hi;     // inclusive range
+  double nominal;    // shrink target
+  bool integer;      // rounded to an integer
+  double p_nominal;  // probability that generation picks the nominal value outright
+};
+
+const GeneSpec& gene_spec(int gene);
+
+using Genome = std::vector<double>;  // kGeneCount values
+
+// The nominal genome (the paper's geometry).
+Genome nominal_genome();
+// A genome drawn from a 64-bit seed (splitmix64): same seed, same genome.
+Genome random_genome(uint64_t seed);
+// Shrink candidates of `g`, most aggressive first: each gene set to its
+// nominal value, then moved halfway towards it. A greedy shrinker takes the
+// first candidate that still fails and starts again.
+std::vector<Genome> shrink_candidates(const Genome& g);
+// "v0,v1,..." with round-trip precision, and back (false on malformed text).
+std::string genome_to_text(const Genome& g);
+bool genome_from_text(const std::string& text, Genome* out);
+
+}  // namespace lblcheck::fuzz

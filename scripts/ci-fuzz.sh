@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# CI fuzzing: builds the libFuzzer targets (fuzz/targets/) with clang under
+# ASan+UBSan in a separate build dir, runs each for a short bounded time from
+# its seed corpus (fuzz/corpus/<target>/), then replays the corpus as a
+# regression run. Fails when a target crashes, leaks or trips a sanitizer;
+# a crashing input is saved as build-ci-fuzz/artifacts/<target>/crash-*.
+# Bounded: FUZZ_SECONDS per target (default 20 s) plus the build; about
+# 5 minutes on 2 cores once the libraries are cached by ccache.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${LBLCHECK_FUZZ_BUILD_DIR:-$root/build-ci-fuzz}
+seconds=${FUZZ_SECONDS:-20}
+jobs=${FUZZ_JOBS:-2}
+targets=(scenario_yaml reply_table_csv wire_decode)
+
+if ! command -v clang++ >/dev/null; then
+  echo "ci-fuzz: clang++ not found; libFuzzer targets skipped (the corpora are still replayed by ctest)"
+  exit 0
+fi
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DLBLCHECK_BUILD_FUZZERS=ON -DLBLCHECK_SANITIZE=ON \
+  -DLBLCHECK_BUILD_TESTS=OFF -DLBLCHECK_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+failed=()
+summary=()
+for t in "${targets[@]}"; do
+  exe="$build/fuzz/targets/fuzz_$t"
+  seeds="$root/fuzz/corpus/$t"
+  work="$build/corpus/$t"          # grows during the run; the seeds stay as committed
+  art="$build/artifacts/$t"
+  mkdir -p "$work" "$art"
+  log="$build/fuzz_$t.log"
+  echo "== fuzz $t for ${seconds}s"
+  if "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
+       -artifact_prefix="$art/" -print_final_stats=1 "$work" "$seeds" >"$log" 2>&1; then
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+    echo "   ok: $runs inputs"
+  else
+    echo "   FAILED: see $log; inputs in $art/"
+    tail -40 "$log"
+    failed+=("$t")
+    runs=crash
+  fi
+  # Regression replay: every committed seed once (no mutation).
+  if ! "$exe" -runs=0 -rss_limit_mb=2048 -timeout=10 "$seeds" >"$build/replay_$t.log" 2>&1; then
+    echo "   corpus replay FAILED: see $build/replay_$t.log"
+    failed+=("$t-replay")
+  fi
+  summary+=("$t=$runs")
+done
+if ((${#failed[@]})); then
+  echo "ci-fuzz: FAILED (${failed[*]}); ${summary[*]}"
+  exit 1
+fi
+echo "ci-fuzz: OK, ${#targets[@]} targets x ${seconds}s, corpora replayed; ${summary[*]}"

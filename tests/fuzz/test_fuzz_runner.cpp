@@ -1,0 +1,229 @@
+// `lblcheck fuzz` against estimators with known planted defects: the
+// reference passes every property; paper-like and each broken plugin has its
+// defect found within a small budget, at the planted place, and the written
+// reproducer replays the failure.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "fuzz/fuzz_runner.h"
+#include "fuzz/reproducer.h"
+#include "lblcheck_test_plugins.h"
+
+using namespace lblcheck;
+using namespace lblcheck::fuzz;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("lblcheck-fuzz-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+FuzzOptions options_for(const std::string& spec, const std::string& name) {
+  FuzzOptions o;
+  o.estimator_spec = spec;
+  o.out_dir = fresh_dir(name);
+  o.time_budget_s = 20.0;  // a bound, not a target: the tests stop at the first failure
+  o.stop_at_first = true;
+  o.seed = 1;
+  return o;
+}
+
+const FailureRecord& only_failure(const FuzzReport& r) {
+  EXPECT_EQ(r.failures.size(), 1u);
+  return r.failures.front();
+}
+
+std::unique_ptr<EstimatorClient> open_for(const FuzzOptions& o) {
+  EstimatorOptions eo;
+  eo.fix_timeout_s = o.fix_timeout_s;
+  eo.in_process = o.in_process;
+  return open_estimator(o.estimator_spec, eo);
+}
+
+void log_nothing(const std::string&) {}
+
+}  // namespace
+
+RC_GTEST_PROP(FuzzReference, EveryPropertyHoldsOnRandomCases, (uint64_t seed)) {
+  static auto client = open_estimator("builtin:reference", {});
+  const Genome g = random_genome(seed);
+  for (Property p : all_properties()) {
+    const PropertyResult r = check_property(p, *client, g, {});
+    RC_ASSERT_FALSE(r.status == CaseStatus::kFail);
+  }
+}
+
+TEST(FuzzReference, RunWithEveryPropertyFindsNothing) {
+  FuzzOptions o = options_for("builtin:reference", "reference");
+  o.stop_at_first = false;
+  o.max_cases = 800;
+  const FuzzReport r = run_fuzz(o, log_nothing);
+  for (const auto& f : r.failures) ADD_FAILURE() << f.signature << ": " << f.result.detail;
+  EXPECT_EQ(r.cases, 800);
+  // Properties that depend on geometry were exercised, not all discarded.
+  EXPECT_GT(r.stats.at(Property::kExact).passed, 50);
+  EXPECT_GT(r.stats.at(Property::kReplyCount).passed, 50);
+}
+
+TEST(FuzzRunner, SameSeedSameCasesAndFailures) {
+  FuzzOptions o = options_for("builtin:paper-like", "determinism-a");
+  o.stop_at_first = false;
+  o.max_cases = 300;
+  o.properties = {Property::kExact};
+  const FuzzReport a = run_fuzz(o, log_nothing);
+  o.out_dir = fresh_dir("determinism-b");
+  const FuzzReport b = run_fuzz(o, log_nothing);
+  ASSERT_EQ(a.failures.size(), b.failures.size());
+  for (size_t i = 0; i < a.failures.size(); ++i) {
+    EXPECT_EQ(a.failures[i].signature, b.failures[i].signature);
+    EXPECT_EQ(a.failures[i].genome, b.failures[i].genome);
+  }
+  EXPECT_EQ(a.stats.at(Property::kExact).passed, b.stats.at(Property::kExact).passed);
+}
+
+TEST(FuzzPaperLike, NoFixAtTheCentreFoundShrunkAndReplayed) {
+  FuzzOptions o = options_for("builtin:paper-like", "paper-like");
+  o.properties = {Property::kExact};
+  const fs::path corpus = o.out_dir / "corpus";
+  o.corpus_dir = corpus;
+  const FuzzReport r = run_fuzz(o, log_nothing);
+  const FailureRecord& f = only_failure(r);
+  EXPECT_EQ(f.result.outcome, FixKind::kNoFix);
+  EXPECT_FALSE(f.known);
+  // Shrunk to the paper's square, at its centre (the planted disc of NO_FIX).
+  ASSERT_EQ(f.result.config.beacons.size(), 4u);
+  EXPECT_NEAR(f.result.config.beacons[2].pos_end_m.x(), 100.0, 1e-9);
+  EXPECT_LT((f.result.truth_end_m.head<2>() - Eigen::Vector2d(50, 50)).norm(), 10.0);
+  EXPECT_NE(f.command.find("--replay"), std::string::npos);
+  ASSERT_TRUE(fs::exists(f.reproducer));
+  auto client = open_for(o);
+  const ReplayOutcome again = replay_reproducer(f.reproducer, *client, o.tolerances);
+  EXPECT_EQ(again.result.status, CaseStatus::kFail);
+  EXPECT_EQ(again.signature, f.signature);
+  // The reference passes the same reproducer.
+  auto reference = open_estimator("builtin:reference", {});
+  EXPECT_EQ(replay_reproducer(f.reproducer, *reference, o.tolerances).result.status,
+            CaseStatus::kPass);
+  // Next run: the corpus is replayed first and the failure is known, not new.
+  o.out_dir = fresh_dir("paper-like-2");
+  o.corpus_dir = corpus;
+  const FuzzReport second = run_fuzz(o, log_nothing);
+  EXPECT_EQ(second.corpus_replayed, 1);
+  EXPECT_EQ(second.corpus_still_failing, 1);
+  ASSERT_FALSE(second.failures.empty());
+  EXPECT_TRUE(second.failures.front().known);
+}
+
+TEST(FuzzPaperLike, NightlyReportMarksNewAndKnown) {
+  FuzzOptions o = options_for("builtin:paper-like", "nightly");
+  o.properties = {Property::kExact, Property::kDeterminism};
+  o.corpus_dir = o.out_dir / "corpus";
+  const FuzzReport r = run_fuzz(o, log_nothing);
+  write_fuzz_report(o, r, o.out_dir / "report");
+  for (const char* file : {"index.html", "summary.json", "junit.xml"})
+    EXPECT_TRUE(fs::exists(o.out_dir / "report" / file)) << file;
+  std::ifstream in(o.out_dir / "report" / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"status\": \"new\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"passed\": false"), std::string::npos);
+}
+
+TEST(FuzzBrokenPlugins, NanOnDiagonal) {
+  FuzzOptions o = options_for(test_plugins::kNanOnDiagonal, "nan");
+  o.in_process = true;
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  EXPECT_NE(f.signature.find("exact/"), std::string::npos);
+  EXPECT_LT(std::fabs(f.result.truth_end_m.x() - f.result.truth_end_m.y()), 1.0);
+  auto client = open_for(o);
+  EXPECT_EQ(replay_reproducer(f.reproducer, *client, o.tolerances).result.status,
+            CaseStatus::kFail);
+}
+
+TEST(FuzzBrokenPlugins, MirrorPickNorthOf70) {
+  FuzzOptions o = options_for(test_plugins::kMirrorPick, "mirror");
+  o.in_process = true;
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  EXPECT_EQ(f.result.outcome, FixKind::kOk);
+  EXPECT_GT(f.result.truth_end_m.y(), 70.0);
+  EXPECT_NEAR(f.result.fix_end_m.y(), -f.result.truth_end_m.y(), 1e-3);
+}
+
+TEST(FuzzBrokenPlugins, HardcodedSoundSpeed) {
+  FuzzOptions o = options_for(test_plugins::kHardcodedSoundSpeed, "sound-speed");
+  o.in_process = true;
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  EXPECT_EQ(f.result.outcome, FixKind::kOk);
+  // Shrunk to the paper's 1535 m/s: the defect shows with the nominal speed.
+  EXPECT_DOUBLE_EQ(f.result.config.sound_speed_mps, 1535.0);
+}
+
+TEST(FuzzBrokenPlugins, CrashNearBeaconIsolated) {
+  FuzzOptions o = options_for(test_plugins::kCrashNearBeacon, "crash");
+  o.fix_timeout_s = 2.0;
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  EXPECT_EQ(f.result.outcome, FixKind::kCrash);
+  const Vec3 b1 = f.result.config.beacons[0].pos_end_m;
+  EXPECT_LT((f.result.truth_end_m - b1).head<2>().norm(), 3.5);
+  auto client = open_for(o);
+  EXPECT_EQ(replay_reproducer(f.reproducer, *client, o.tolerances).result.outcome, FixKind::kCrash);
+}
+
+TEST(FuzzBrokenPlugins, HangInBoxIsolatedWithShortTimeout) {
+  FuzzOptions o = options_for(test_plugins::kHangInBox, "hang");
+  o.fix_timeout_s = 0.3;
+  o.shrink_budget_s = 3.0;
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  EXPECT_EQ(f.result.outcome, FixKind::kTimeout);
+  EXPECT_GE(f.result.truth_end_m.x(), 59.9);
+  EXPECT_LE(f.result.truth_end_m.x(), 64.1);
+  EXPECT_GE(f.result.truth_end_m.y(), 29.9);
+  EXPECT_LE(f.result.truth_end_m.y(), 34.1);
+}
+
+TEST(FuzzCli, ReproducerReplaysThroughTheCli) {
+  FuzzOptions o = options_for("builtin:paper-like", "cli");
+  o.properties = {Property::kExact};
+  const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
+  const FailureRecord& f = only_failure(report);
+  const std::string cli = LBLCHECK_CLI;
+  const std::string q = " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (cli + " fuzz --estimator builtin:paper-like --replay " + f.reproducer.string() + q)
+                    .c_str())),
+            1);
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (cli + " fuzz --estimator builtin:reference --replay " + f.reproducer.string() + q)
+                    .c_str())),
+            0);
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (cli + " replay " + f.reproducer.string() + " --estimator builtin:paper-like" + q)
+                    .c_str())),
+            1);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system((cli + " fuzz --estimator builtin:reference --properties nope -o " +
+                               o.out_dir.string() + q)
+                                  .c_str())),
+      2);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system(
+          (cli + " fuzz --estimator builtin:reference --max-cases 200 -o " + o.out_dir.string() + q)
+              .c_str())),
+      0);
+}
