@@ -20,6 +20,7 @@ if ! command -v clang++ >/dev/null; then
 fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DLBLCHECK_BUILD_FUZZERS=ON -DLBLCHECK_SANITIZE=ON \
   -DLBLCHECK_BUILD_TESTS=OFF -DLBLCHECK_BUILD_BENCH=OFF >/dev/null
@@ -37,7 +38,8 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$art"
   log="$build/fuzz_$t.log"
   echo "== fuzz $t for ${seconds}s"
-  if "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
+  # A fixed seed: the same mutations every run, so CI's verdict is reproducible.
+  if "$exe" -seed=1 -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
        -artifact_prefix="$art/" -print_final_stats=1 "$work" "$seeds" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "   ok: $runs inputs"

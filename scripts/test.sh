@@ -6,7 +6,10 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh" --tests
 if [[ "${1:-}" == "--sanitize" ]]; then
   build=$here/build-asan
-  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DLBLCHECK_SANITIZE=ON -DLBLCHECK_BUILD_BENCH=OFF)
+  # -O1 -g1: fast to compile, still line numbers in sanitizer reports.
+  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DLBLCHECK_SANITIZE=ON
+        -DLBLCHECK_BUILD_BENCH=OFF)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
