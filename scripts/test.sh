@@ -11,6 +11,7 @@ if [[ "${1:-}" == "--sanitize" ]]; then
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DLBLCHECK_SANITIZE=ON
         -DLBLCHECK_BUILD_BENCH=OFF)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+  export LSAN_OPTIONS=suppressions=$here/scripts/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
   build=$here/build-test
