@@ -138,7 +138,17 @@ TEST(SweepCli, SigintMidwayThenResumeGivesTheSameCellsCsv) {
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Interrupt only once the sweep streams cells: its SIGINT handler is
+  // installed before cells.partial is created, so a slow start (a loaded CI
+  // machine, a sanitizer build) cannot turn this into a test of start-up.
+  const fs::path partial = dir / "part" / "cells.partial";
+  for (int i = 0; i < 3000; ++i) {
+    std::error_code ec;
+    const auto bytes = fs::file_size(partial, ec);
+    if (!ec && bytes > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
