@@ -82,7 +82,10 @@ TEST(SweepEstimators, ReferenceHasNoRegion) {
 }
 
 TEST(SweepEstimators, CrashNearBeaconIsACrashRegionAtBeaconOne) {
-  const Swept s = sweep_of(test_plugins::kCrashNearBeacon, area(0, 0, 8, 8, 1), 0.3);
+  // A generous fix deadline: a crash ends a fix at once, but a sanitizer build
+  // of the plugin host spends seconds symbolising its report first, and a
+  // short deadline would turn the crash into a TIMEOUT.
+  const Swept s = sweep_of(test_plugins::kCrashNearBeacon, area(0, 0, 8, 8, 1), 10.0);
   ASSERT_EQ(s.regions.size(), 1u);
   const Region& r = s.regions[0];
   EXPECT_EQ(r.attribution, Attribution::kEstimatorDefect);
