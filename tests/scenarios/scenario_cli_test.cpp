@@ -12,33 +12,13 @@
 
 #include "scenarios/scenario.h"
 #include "tests/scenarios/scenario_compare.h"
+#include "tests/support/cli_runner.h"
 
 namespace lblcheck {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout, then stderr when merged
-};
-
-// Runs `lblcheck ARGS` in the source root (as the tests' cwd is).
-RunResult run_cli(const std::string& args, bool merge_stderr = false) {
-  const std::string command =
-      std::string("'") + LBLCHECK_CLI + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    return result;
-  }
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    result.output.append(buffer.data(), n);
-  }
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using lblcheck::test_support::run_cli;
+using lblcheck::test_support::RunResult;
 
 TEST(ScenarioCli, CheckOfAValidFileExitsZeroAndPrintsItBack) {
   const RunResult r = run_cli("scenario check tests/scenarios/data/replay_example.yaml");
