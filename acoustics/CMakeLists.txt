@@ -25,3 +25,6 @@ target_sources(lblcheck_acoustics PRIVATE reply_source.cpp)
 target_sources(lblcheck_acoustics PRIVATE reply_table.cpp reply_table_csv.cpp reply_table_parse.cpp
                reply_table_source.cpp bilinear.cpp interp_error.cpp trigger_study.cpp)
 target_link_libraries(lblcheck_acoustics PUBLIC lblcheck_reports PRIVATE lblcheck_fccp)
+
+# Figure 6 as files (model_std.csv and its two figures), for compare-models and demo:
+target_sources(lblcheck_acoustics PRIVATE model_std_report.cpp)

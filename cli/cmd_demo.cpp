@@ -1,8 +1,9 @@
 // `lblcheck demo -o DIR`: the paper reproduced end to end with the estimator
 // under test (default builtin:paper-like), by calling the libraries: the
 // sweep that shows the central hole, a mission with exact times, the trigger
-// study, reply-time tables at the scenario's trigger levels and a mission
-// with each; one DIR/index.html links and explains them all.
+// study, the model comparison (GRT against the image method, Figure 6),
+// reply-time tables at the scenario's trigger levels and a mission with each;
+// one DIR/index.html links and explains them all.
 // Exit 1 when the sweep finds an ESTIMATOR_DEFECT region (the demo working).
 #include <chrono>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "acoustics/model_std_report.h"
 #include "acoustics/reply_table.h"
 #include "acoustics/reply_table_csv.h"
 #include "acoustics/trigger_study.h"
@@ -137,6 +139,44 @@ void mission_section(const Scenario& scenario, const DemoOptions& o, const std::
   page.link(name + "/summary.json", name + ": summary.json");
 }
 
+// The model comparison (the paper's Figure 6) into DIR/models/.
+void demo_models(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
+                 reports::HtmlPage& page) {
+  progress("model comparison (GRT vs image method)...");
+  const auto t0 = std::chrono::steady_clock::now();
+  ModelStdReportOptions mo;
+  mo.threads = o.threads;
+  const ModelStdReport report = write_model_std_report(scenario, mo, dir / "models");
+  const ModelStdRow& w = report.worst_row();
+  const std::string& beacon_id = scenario.beacons[static_cast<size_t>(w.beacon - 1)].id;
+  progress("model comparison: " + std::to_string(report.rows.size()) +
+           " receiver-beacon pairs, max std_rel " + fmt(w.std_rel) + ", " +
+           fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+           " s");
+  page.heading("Model comparison: Gaussian ray tracing vs the image method (Figure 6)");
+  page.paragraph(
+      "The paper checked its Gaussian ray tracer (GRT), which also works where the sound speed "
+      "varies with depth, against the image method in isovelocity water (Figure 6): the standard "
+      "deviation of the GRT signal minus the image-method signal over the signal window, for "
+      "every receiver of the grid and every beacon. lblcheck compared the two models at the " +
+      std::to_string(report.rows.size()) + " receiver-beacon pairs (" + report.what +
+      "). The largest std_rel (that std relative to the RMS of the image-method signal) is " +
+      fmt(w.std_rel) + ", at receiver " + std::to_string(w.receiver) + " (" + fmt(w.x_m) + ", " +
+      fmt(w.y_m) + ") from beacon " + std::to_string(w.beacon) + " (" + beacon_id + "), " +
+      fmt(w.range_m) + " m away.");
+  page.figure(dir / "models" / "model_std.png",
+              "Std of the GRT minus image-method signal (V) per receiver number (numbered "
+              "column-wise from the lower-left), one line per beacon, as in the paper's Figure 6.");
+  page.figure(dir / "models" / "model_std_map.png",
+              "Worst std_rel over the beacons at each receiver of the grid (log colour scale); "
+              "circles are the beacons.");
+  page.link("models/model_std.csv",
+            "Every receiver-beacon pair: receiver, beacon, x_m, y_m, range_m, std (V), std_rel "
+            "(model_std.csv)");
+  page.link("models/model_std.png", "Figure 6: std per receiver number (model_std.png)");
+  page.link("models/model_std_map.png", "Worst std_rel over the square (model_std_map.png)");
+}
+
 void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
                  reports::HtmlPage& page) {
   progress("trigger study (image model, " + fmt(o.table_spacing_m) + " m)...");
@@ -198,18 +238,24 @@ void run(const DemoOptions& o) {
                   "interpolation error at all, yet fixes are still missing where the central "
                   "lane crosses the hole, as in the paper's Figure 12.",
                   page);
-  std::vector<std::string> left_out{
-      "model comparison (GRT vs image method, Figure 6): left out "
-      "of the demo (GRT over the grid takes too long); run "
-      "`lblcheck compare-models`"};
+  std::vector<std::string> left_out;
+  try {
+    demo_models(scenario, o, dir, page);
+  } catch (const InputError& e) {
+    left_out.push_back(std::string("model comparison (GRT vs image method, Figure 6): ") +
+                       e.what());
+    progress(std::string("model comparison left out: ") + e.what());
+  }
   try {
     demo_tables(scenario, o, dir, page);
   } catch (const InputError& e) {
     left_out.push_back(std::string("trigger study / tables: ") + e.what());
     progress(std::string("tables left out: ") + e.what());
   }
-  page.heading("Not in this demo");
-  page.list(left_out);
+  if (!left_out.empty()) {
+    page.heading("Not in this demo");
+    page.list(left_out);
+  }
   page.write(dir / "index.html");
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -223,8 +269,9 @@ void setup_demo(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "Reproduce the paper end to end: the sweep that shows the central hole, a mission with "
-      "exact times, the trigger study, reply-time tables at the scenario's trigger levels and a "
-      "mission with each; DIR/index.html links them all. Exit 1 when an ESTIMATOR_DEFECT region "
+      "exact times, the trigger study, the model comparison (GRT vs image method, Figure 6) in "
+      "DIR/models/, reply-time tables at the scenario's trigger levels and a mission with each; "
+      "DIR/index.html links them all. Exit 1 when an ESTIMATOR_DEFECT region "
       "is found.");
   cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
       ->capture_default_str();

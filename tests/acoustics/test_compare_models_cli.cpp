@@ -3,19 +3,25 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "tests/support/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(LBLCHECK_CLI) + " " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+using lblcheck::test_support::run_cli;
+using lblcheck::test_support::RunResult;
+
+// Bad input: exit 2 and a message that names `culprit` (an option or a file).
+void expect_bad_input(const std::string& args, const std::string& culprit) {
+  const RunResult r = run_cli(args, true);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(culprit), std::string::npos) << args << "\n" << r.output;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -34,7 +40,10 @@ bool is_png(const fs::path& p) {
 
 TEST(CompareModelsCli, WritesTheTableAndBothFigures) {
   const fs::path dir = fresh_dir("compare_models");
-  ASSERT_EQ(run("compare-models --scenario paper --threads 2 -o " + dir.string()), 0);
+  const RunResult r = run_cli("compare-models --scenario paper --threads 2 -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("320 receiver-beacon pairs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("largest std_rel"), std::string::npos) << r.output;
   std::ifstream csv(dir / "model_std.csv");
   std::string line;
   ASSERT_TRUE(std::getline(csv, line));
@@ -54,12 +63,15 @@ TEST(CompareModelsCli, WritesTheTableAndBothFigures) {
 
 TEST(CompareModelsCli, BadInputExitsWithTwo) {
   const fs::path dir = fresh_dir("compare_models_bad");
-  EXPECT_EQ(run("compare-models --scenario paper --fan hexagonal -o " + dir.string()), 2);
-  EXPECT_EQ(run("compare-models --scenario paper --threads 0 -o " + dir.string()), 2);
-  EXPECT_EQ(run("compare-models --scenario paper --weights fancy -o " + dir.string()), 2);
-  EXPECT_EQ(run("compare-models --scenario no/such/file.yaml -o " + dir.string()), 2);
-  EXPECT_EQ(run("compare-models --scenario paper"), 2);  // -o is required
+  expect_bad_input("compare-models --scenario paper --fan hexagonal -o " + dir.string(),
+                   "hexagonal");
+  expect_bad_input("compare-models --scenario paper --threads 0 -o " + dir.string(), "--threads");
+  expect_bad_input("compare-models --scenario paper --weights fancy -o " + dir.string(), "fancy");
+  expect_bad_input("compare-models --scenario no/such/file.yaml -o " + dir.string(),
+                   "no/such/file.yaml");
+  expect_bad_input("compare-models --scenario paper", "--output");  // -o is required
   EXPECT_FALSE(fs::exists(dir / "model_std.csv"));
+  EXPECT_FALSE(fs::exists(dir)) << "bad input must be rejected before anything is written";
   fs::remove_all(dir);
 }
 

@@ -3,22 +3,33 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "acoustics/reply_table_csv.h"
+#include "tests/support/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(LBLCHECK_CLI) + " " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+using lblcheck::test_support::run_cli;
+using lblcheck::test_support::RunResult;
+
+// Exit code of `lblcheck ARGS`, its stdout and stderr shown when an assertion fails.
+RunResult run(const std::string& args) {
+  return run_cli(args, true);
+}
+
+// Bad input: exit 2 and an error message that names `culprit` (an option or a file).
+void expect_bad_input(const std::string& args, const std::string& culprit) {
+  const RunResult r = run(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find("lblcheck: error: "), std::string::npos) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(culprit), std::string::npos) << args << "\n" << r.output;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -39,10 +50,10 @@ std::string slurp(const fs::path& p) {
 TEST(TableCli, WritesASelfDescribingTableAndItsInterpolationError) {
   const fs::path dir = fresh_dir("table_cli");
   const fs::path csv = dir / "table.csv";
-  ASSERT_EQ(run("table --scenario paper --model image --trigger 0.005 --spacing-m 10 "
-                "--threads 2 -o " +
-                csv.string()),
-            0);
+  const RunResult table =
+      run("table --scenario paper --model image --trigger 0.005 --spacing-m 10 --threads 2 -o " +
+          csv.string());
+  ASSERT_EQ(table.exit_code, 0) << table.output;
   const std::string text = slurp(csv);
   EXPECT_NE(text.find("# model: image"), std::string::npos);
   EXPECT_NE(text.find("# trigger_level: 0.005"), std::string::npos);
@@ -52,8 +63,9 @@ TEST(TableCli, WritesASelfDescribingTableAndItsInterpolationError) {
   EXPECT_NE(t.lblcheck_version, "unknown");
 
   const fs::path out = dir / "err";
-  ASSERT_EQ(run("interp-error --scenario paper --table " + csv.string() + " -o " + out.string()),
-            0);
+  const RunResult interp =
+      run("interp-error --scenario paper --table " + csv.string() + " -o " + out.string());
+  ASSERT_EQ(interp.exit_code, 0) << interp.output;
   const std::string err = slurp(out / "interp_error.csv");
   EXPECT_NE(err.find("x_m,y_m,beacon,error_s,error_m"), std::string::npos);
   // 101 x 101 fine points x 4 beacons, plus the comment and header lines.
@@ -66,29 +78,34 @@ TEST(TableCli, WritesASelfDescribingTableAndItsInterpolationError) {
 TEST(TableCli, BadInputExitsTwo) {
   const fs::path dir = fresh_dir("table_cli_bad");
   const std::string o = " -o " + (dir / "t.csv").string();
-  EXPECT_EQ(run("table --scenario paper --model image --spacing-m 10" + o), 2);  // no trigger
-  EXPECT_EQ(run("table --scenario paper --model sonar --trigger 0.005" + o), 2);
-  EXPECT_EQ(run("table --scenario paper --spacing-m 3" + o), 2);
-  EXPECT_EQ(run("table --scenario nowhere.yaml" + o), 2);
+  expect_bad_input("table --scenario paper --model image --spacing-m 10" + o,
+                   "--trigger");  // no trigger
+  expect_bad_input("table --scenario paper --model sonar --trigger 0.005" + o, "sonar");
+  expect_bad_input("table --scenario paper --spacing-m 3" + o, "--spacing-m");
+  expect_bad_input("table --scenario nowhere.yaml" + o, "nowhere.yaml");
   EXPECT_FALSE(fs::exists(dir / "t.csv"));
   {
     std::ofstream bad(dir / "bad.csv");
     bad << "# model: exact\nx_m,y_m\n";
   }
-  EXPECT_EQ(run("interp-error --scenario paper --table " + (dir / "bad.csv").string() + " -o " +
-                (dir / "e").string()),
-            2);
-  EXPECT_EQ(run("interp-error --scenario paper --table " + (dir / "missing.csv").string() + " -o " +
-                (dir / "e").string()),
-            2);
-  EXPECT_EQ(run("trigger-study --scenario paper --model exact -o " + (dir / "s").string()), 2);
-  EXPECT_EQ(run("trigger-study --scenario paper --spacing-m 0 -o " + (dir / "s").string()), 2);
+  expect_bad_input("interp-error --scenario paper --table " + (dir / "bad.csv").string() + " -o " +
+                       (dir / "e").string(),
+                   "bad.csv");
+  expect_bad_input("interp-error --scenario paper --table " + (dir / "missing.csv").string() +
+                       " -o " + (dir / "e").string(),
+                   "missing.csv");
+  expect_bad_input("trigger-study --scenario paper --model exact -o " + (dir / "s").string(),
+                   "--model");
+  expect_bad_input("trigger-study --scenario paper --spacing-m 0 -o " + (dir / "s").string(),
+                   "--spacing-m");
   fs::remove_all(dir);
 }
 
 TEST(TableCli, TriggerStudyWritesItsTableAndMaps) {
   const fs::path dir = fresh_dir("trigger_study_cli");
-  ASSERT_EQ(run("trigger-study --scenario paper --spacing-m 20 --threads 2 -o " + dir.string()), 0);
+  const RunResult study =
+      run("trigger-study --scenario paper --spacing-m 20 --threads 2 -o " + dir.string());
+  ASSERT_EQ(study.exit_code, 0) << study.output;
   const std::string csv = slurp(dir / "trigger_study.csv");
   EXPECT_NE(csv.find("level,beacon,direct_fraction,later_fraction,none_fraction,"
                      "max_range_error_m,mean_range_error_m"),

@@ -5,13 +5,17 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fuzz/fuzz_runner.h"
 #include "fuzz/reproducer.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/cli_runner.h"
 
 using namespace lblcheck;
 using namespace lblcheck::fuzz;
@@ -202,28 +206,16 @@ TEST(FuzzCli, ReproducerReplaysThroughTheCli) {
   o.properties = {Property::kExact};
   const FuzzReport report = run_fuzz(o, log_nothing);  // kept: f refers into it
   const FailureRecord& f = only_failure(report);
-  const std::string cli = LBLCHECK_CLI;
-  const std::string q = " > /dev/null 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(
-                (cli + " fuzz --estimator builtin:paper-like --replay " + f.reproducer.string() + q)
-                    .c_str())),
-            1);
-  EXPECT_EQ(WEXITSTATUS(std::system(
-                (cli + " fuzz --estimator builtin:reference --replay " + f.reproducer.string() + q)
-                    .c_str())),
-            0);
-  EXPECT_EQ(WEXITSTATUS(std::system(
-                (cli + " replay " + f.reproducer.string() + " --estimator builtin:paper-like" + q)
-                    .c_str())),
-            1);
-  EXPECT_EQ(
-      WEXITSTATUS(std::system((cli + " fuzz --estimator builtin:reference --properties nope -o " +
-                               o.out_dir.string() + q)
-                                  .c_str())),
-      2);
-  EXPECT_EQ(
-      WEXITSTATUS(std::system(
-          (cli + " fuzz --estimator builtin:reference --max-cases 200 -o " + o.out_dir.string() + q)
-              .c_str())),
-      0);
+  using test_support::run_cli;
+  using test_support::RunResult;
+  const std::string repro = f.reproducer.string();
+  for (const auto& [args, code] : std::vector<std::pair<std::string, int>>{
+           {"fuzz --estimator builtin:paper-like --replay " + repro, 1},
+           {"fuzz --estimator builtin:reference --replay " + repro, 0},
+           {"replay " + repro + " --estimator builtin:paper-like", 1},
+           {"fuzz --estimator builtin:reference --properties nope -o " + o.out_dir.string(), 2},
+           {"fuzz --estimator builtin:reference --max-cases 200 -o " + o.out_dir.string(), 0}}) {
+    const RunResult r = run_cli(args, true);
+    EXPECT_EQ(r.exit_code, code) << args << "\n" << r.output;
+  }
 }

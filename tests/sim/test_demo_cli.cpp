@@ -1,24 +1,47 @@
 // `lblcheck demo` end to end: exit 1 for paper-like's defect, one index.html
 // that names the ESTIMATOR_DEFECT region containing (50, 50), and the
-// sub-reports it links.
+// sub-reports it links, the model comparison (Figure 6) among them.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "tests/support/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using lblcheck::test_support::run_cli;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+bool is_png(const fs::path& p) {
+  const std::string bytes = slurp(p);
+  return bytes.size() > 8 && bytes.compare(1, 3, "PNG") == 0;
+}
+
+// The demo's number format (cmd_demo.cpp fmt): 3 significant digits.
+std::string fmt3(double v) {
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
+}
 
 TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   const fs::path d = fs::temp_directory_path() / "lblcheck_test_demo";
   fs::remove_all(d);
-  const std::string cmd = std::string(LBLCHECK_CLI) + " demo -o " + d.string() + " > /dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1);
-  std::ifstream in(d / "index.html");
-  const std::string html(std::istreambuf_iterator<char>(in), {});
+  const auto r = run_cli("demo -o '" + d.string() + "'", true);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string html = slurp(d / "index.html");
   EXPECT_NE(html.find("ESTIMATOR_DEFECT region R"), std::string::npos);
   EXPECT_NE(html.find("containing the centre (50, 50)"), std::string::npos);
   EXPECT_NE(html.find("sweep/index.html"), std::string::npos);
@@ -28,6 +51,41 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   for (const char* level : {"0.005", "0.01", "0.013"}) {
     EXPECT_TRUE(fs::exists(d / ("mission-table-" + std::string(level)) / "summary.json")) << level;
   }
+
+  // The model comparison (Figure 6) in DIR/models/, linked and explained.
+  for (const char* file : {"model_std.csv", "model_std.png", "model_std_map.png"}) {
+    const fs::path p = d / "models" / file;
+    ASSERT_TRUE(fs::exists(p)) << p;
+    EXPECT_GT(fs::file_size(p), 0u) << p;
+    EXPECT_NE(html.find("href=\"models/" + std::string(file) + "\""), std::string::npos) << file;
+  }
+  EXPECT_TRUE(is_png(d / "models" / "model_std.png"));
+  EXPECT_TRUE(is_png(d / "models" / "model_std_map.png"));
+  std::istringstream csv(slurp(d / "models" / "model_std.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, "receiver,beacon,x_m,y_m,range_m,std,std_rel");
+  std::set<std::pair<int, int>> pairs;
+  double worst = -1.0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_EQ(f.size(), 7u) << line;
+    const int receiver = std::stoi(f[0]), beacon = std::stoi(f[1]);
+    EXPECT_TRUE(receiver >= 1 && receiver <= 80 && beacon >= 1 && beacon <= 4) << line;
+    pairs.insert({receiver, beacon});
+    EXPECT_GT(std::stod(f[4]), 0.0) << line;  // range_m
+    EXPECT_GE(std::stod(f[5]), 0.0) << line;  // std
+    worst = std::max(worst, std::stod(f[6]));
+  }
+  EXPECT_EQ(pairs.size(), 80u * 4u);  // every receiver of the paper's grid with every beacon
+  EXPECT_GE(worst, 0.0);
+  EXPECT_LT(worst, 1e-9);  // normalised weights: the two models agree to rounding
+  EXPECT_NE(html.find("Model comparison"), std::string::npos);
+  EXPECT_NE(html.find("The largest std_rel"), std::string::npos);
+  EXPECT_NE(html.find("is " + fmt3(worst) + ", at receiver"), std::string::npos) << fmt3(worst);
+  EXPECT_EQ(html.find("Not in this demo"), std::string::npos);  // every section ran
 }
 
 }  // namespace

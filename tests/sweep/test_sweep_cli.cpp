@@ -9,12 +9,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "reports/json_io.h"
+#include "tests/support/cli_runner.h"
 
 extern char** environ;
 
@@ -37,49 +39,47 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-// Runs the CLI with output captured in `log`; returns its exit code.
-int lblcheck(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(LBLCHECK_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+using lblcheck::test_support::run_cli;
+using lblcheck::test_support::RunResult;
+
+// Runs the CLI with stdout and stderr captured together.
+RunResult lblcheck(const std::string& args) {
+  return run_cli(args, true);
 }
 
 TEST(SweepCli, DefaultSweepShowsThePaperHoleAndExitsOne) {
   const fs::path dir = temp_dir("paper");
-  ASSERT_EQ(
-      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string(), dir / "log"),
-      1)
-      << slurp(dir / "log");
+  const RunResult sweep =
+      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string());
+  ASSERT_EQ(sweep.exit_code, 1) << sweep.output;
   const auto regions = lblcheck::reports::read_json(dir / "out/regions.json");
   ASSERT_FALSE(regions.empty());
   EXPECT_EQ(regions[0]["attribution"], "ESTIMATOR_DEFECT");
   const auto b = regions[0]["bbox_m"].get<std::vector<double>>();
   EXPECT_TRUE(b[0] <= 50 && 50 <= b[2] && b[1] <= 50 && 50 <= b[3]);
-  EXPECT_NE(slurp(dir / "log").find("R1 ESTIMATOR_DEFECT"), std::string::npos);
+  EXPECT_NE(sweep.output.find("R1 ESTIMATOR_DEFECT"), std::string::npos) << sweep.output;
 
   // The reproducer fails with the defective estimator and passes once fixed.
   const std::string repro = (dir / "out/reproducers/R1.yaml").string();
-  EXPECT_EQ(lblcheck("replay " + repro + " --estimator builtin:paper-like", dir / "r1"), 1)
-      << slurp(dir / "r1");
-  EXPECT_NE(slurp(dir / "r1").find("NO_FIX"), std::string::npos);
-  EXPECT_EQ(lblcheck("replay " + repro, dir / "r2"), 1)
-      << slurp(dir / "r2");  // the file's own spec
-  EXPECT_EQ(lblcheck("replay " + repro + " --estimator builtin:reference", dir / "r3"), 0)
-      << slurp(dir / "r3");
-  EXPECT_EQ(lblcheck("replay " + repro +
-                         " --estimator builtin:paper-like --estimator-opt stall_threshold_m=0",
-                     dir / "r4"),
-            0)
-      << slurp(dir / "r4");
+  const RunResult r1 = lblcheck("replay " + repro + " --estimator builtin:paper-like");
+  EXPECT_EQ(r1.exit_code, 1) << r1.output;
+  EXPECT_NE(r1.output.find("NO_FIX"), std::string::npos) << r1.output;
+  const RunResult r2 = lblcheck("replay " + repro);  // the file's own spec
+  EXPECT_EQ(r2.exit_code, 1) << r2.output;
+  const RunResult r3 = lblcheck("replay " + repro + " --estimator builtin:reference");
+  EXPECT_EQ(r3.exit_code, 0) << r3.output;
+  const RunResult r4 = lblcheck("replay " + repro +
+                                " --estimator builtin:paper-like --estimator-opt "
+                                "stall_threshold_m=0");
+  EXPECT_EQ(r4.exit_code, 0) << r4.output;
   fs::remove_all(dir);
 }
 
 TEST(SweepCli, ReferenceSweepExitsZero) {
   const fs::path dir = temp_dir("ref");
-  EXPECT_EQ(lblcheck("sweep --estimator builtin:reference --spacing-m 10 -o " + dir.string(),
-                     dir / "log"),
-            0)
-      << slurp(dir / "log");
+  const RunResult r =
+      lblcheck("sweep --estimator builtin:reference --spacing-m 10 -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto summary = lblcheck::reports::read_json(dir / "summary.json");
   EXPECT_EQ(summary["failing_cells"], 0);
   EXPECT_EQ(summary["cells"], 100);
@@ -88,34 +88,35 @@ TEST(SweepCli, ReferenceSweepExitsZero) {
 
 TEST(SweepCli, BadInputExitsTwo) {
   const fs::path dir = temp_dir("bad");
-  EXPECT_EQ(lblcheck("sweep --times sonar -o " + dir.string(), dir / "l1"), 2);
-  EXPECT_NE(slurp(dir / "l1").find("sonar"), std::string::npos);
-  EXPECT_EQ(
-      lblcheck("sweep --times table:" + (dir / "missing.csv").string() + " -o " + dir.string(),
-               dir / "l2"),
-      2);
-  EXPECT_EQ(lblcheck("sweep --area 1,2,3 -o " + dir.string(), dir / "l3"), 2);
-  EXPECT_EQ(lblcheck("sweep --spacing-m -1 -o " + dir.string(), dir / "l4"), 2);
-  EXPECT_EQ(lblcheck("sweep --estimator builtin:nonesuch -o " + dir.string(), dir / "l5"), 2);
-  EXPECT_EQ(lblcheck("replay " + (dir / "missing.yaml").string(), dir / "l6"), 2);
-  EXPECT_EQ(lblcheck("replay scenarios/paper.yaml --estimator builtin:reference", dir / "l7"), 2)
-      << slurp(dir / "l7");  // a scenario without pings
+  const RunResult l1 = lblcheck("sweep --times sonar -o " + dir.string());
+  EXPECT_EQ(l1.exit_code, 2) << l1.output;
+  EXPECT_NE(l1.output.find("sonar"), std::string::npos) << l1.output;
+  for (const std::string& args :
+       {"sweep --times table:" + (dir / "missing.csv").string() + " -o " + dir.string(),
+        "sweep --area 1,2,3 -o " + dir.string(), "sweep --spacing-m -1 -o " + dir.string(),
+        "sweep --estimator builtin:nonesuch -o " + dir.string(),
+        "replay " + (dir / "missing.yaml").string(),
+        // a scenario without pings
+        std::string("replay scenarios/paper.yaml --estimator builtin:reference")}) {
+    const RunResult r = lblcheck(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  }
   fs::remove_all(dir);
 }
 
 TEST(SweepCli, StoppedSweepResumesToTheSameCellsCsv) {
   const fs::path dir = temp_dir("hook");
   const std::string common = "sweep --spacing-m 4 --refine-levels 2 -o ";
-  ASSERT_EQ(lblcheck(common + (dir / "whole").string() + " --threads 2", dir / "l0"), 1)
-      << slurp(dir / "l0");
+  const RunResult whole = lblcheck(common + (dir / "whole").string() + " --threads 2");
+  ASSERT_EQ(whole.exit_code, 1) << whole.output;
   // 625 base cells: stop inside the base level, then resume on one thread.
-  EXPECT_EQ(lblcheck(common + (dir / "part").string() + " --threads 2 --stop-after-cells 500",
-                     dir / "l1"),
-            1);
-  EXPECT_NE(slurp(dir / "l1").find("--resume"), std::string::npos);
+  const RunResult stopped =
+      lblcheck(common + (dir / "part").string() + " --threads 2 --stop-after-cells 500");
+  EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
+  EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
   EXPECT_FALSE(fs::exists(dir / "part/cells.csv"));
-  EXPECT_EQ(lblcheck(common + (dir / "part").string() + " --resume --threads 1", dir / "l2"), 1)
-      << slurp(dir / "l2");
+  const RunResult resumed = lblcheck(common + (dir / "part").string() + " --resume --threads 1");
+  EXPECT_EQ(resumed.exit_code, 1) << resumed.output;
   EXPECT_EQ(slurp(dir / "part/cells.csv"), slurp(dir / "whole/cells.csv"));
   EXPECT_EQ(slurp(dir / "part/regions.json"), slurp(dir / "whole/regions.json"));
   fs::remove_all(dir);
@@ -158,14 +159,12 @@ TEST(SweepCli, SigintMidwayThenResumeGivesTheSameCellsCsv) {
     EXPECT_EQ(WEXITSTATUS(status), 1);
     EXPECT_NE(slurp(dir / "spawn.log").find("--resume"), std::string::npos);
   }
-  EXPECT_EQ(lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 --resume -o " + out,
-                     dir / "l1"),
-            0)
-      << slurp(dir / "l1");
-  EXPECT_EQ(
-      lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 -o " + (dir / "whole").string(),
-               dir / "l2"),
-      0);
+  const RunResult resumed =
+      lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 --resume -o " + out);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  const RunResult whole = lblcheck("sweep --estimator builtin:reference --spacing-m 0.5 -o " +
+                                   (dir / "whole").string());
+  EXPECT_EQ(whole.exit_code, 0) << whole.output;
   EXPECT_EQ(slurp(dir / "part/cells.csv"), slurp(dir / "whole/cells.csv"));
   fs::remove_all(dir);
 }
@@ -173,9 +172,9 @@ TEST(SweepCli, SigintMidwayThenResumeGivesTheSameCellsCsv) {
 TEST(SweepCli, IndexHtmlRendersInHeadlessChromium) {
   if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed";
   const fs::path dir = temp_dir("chromium");
-  ASSERT_EQ(
-      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string(), dir / "log"),
-      1);
+  const RunResult sweep =
+      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string());
+  ASSERT_EQ(sweep.exit_code, 1) << sweep.output;
   const fs::path shot = dir / "page.png";
   const std::string cmd =
       "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
