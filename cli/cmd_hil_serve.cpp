@@ -15,9 +15,11 @@
 #include "core/exit_codes.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
+#include "sim/lawnmower.h"
 #include "sim/mission_files.h"
 #include "sim/mission_report.h"
 #include "sim/mission_runner.h"
+#include "sim/wire_autopilot.h"
 #include "transport/tcp_client.h"
 
 namespace lblcheck::cli {
@@ -27,9 +29,11 @@ struct HilCliOptions {
   std::string scenario = "paper";
   std::string listen = "127.0.0.1:0";
   std::string loop = "open";
+  std::string helm = "vehicle";
   bool no_depth = false;
   double accept_timeout_s = 60.0;
   double fix_timeout_s = 2.0;
+  double reconnect_timeout_s = 5.0;
   std::string output_dir;
   sim::MissionOptions mission;
 };
@@ -41,8 +45,9 @@ extern "C" void on_hil_sigint(int) {
 
 void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
   const size_t colon = text.rfind(':');
-  if (colon == std::string::npos || colon == 0)
+  if (colon == std::string::npos || colon == 0) {
     throw InputError("--listen", "expected HOST:PORT, got '" + text + "'");
+  }
   *host = text.substr(0, colon);
   const std::string p = text.substr(colon + 1);
   if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos ||
@@ -54,13 +59,27 @@ void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
 
 void run(HilCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  if (!scenario.mission)
+  if (!scenario.mission) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
+  }
   o.mission.loop = sim::parse_loop_mode(o.loop);
+  if (o.helm != "vehicle" && o.helm != "simulator") {
+    throw InputError("--helm", "expected vehicle or simulator, got '" + o.helm + "'");
+  }
+  const bool vehicle_steers = o.mission.loop == sim::LoopMode::kClosed && o.helm == "vehicle";
   o.mission.give_depth = !o.no_depth;
-  if (const std::string why = o.mission.validate(); !why.empty()) throw InputError("mission", why);
-  if (!(o.accept_timeout_s > 0.0)) throw InputError("--accept-timeout-s", "must be > 0 s");
-  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  if (const std::string why = o.mission.validate(); !why.empty()) {
+    throw InputError("mission", why);
+  }
+  if (!(o.accept_timeout_s > 0.0)) {
+    throw InputError("--accept-timeout-s", "must be > 0 s");
+  }
+  if (!(o.fix_timeout_s > 0.0)) {
+    throw InputError("--fix-timeout-s", "must be > 0 s");
+  }
+  if (!(o.reconnect_timeout_s >= 0.0)) {
+    throw InputError("--reconnect-timeout-s", "must be >= 0 s");
+  }
   std::string host;
   uint16_t port = 0;
   parse_listen(o.listen, &host, &port);
@@ -71,13 +90,26 @@ void run(HilCliOptions& o) {
   EstimatorOptions eo;
   eo.seed = o.mission.seed;
   eo.fix_timeout_s = o.fix_timeout_s;
-  std::unique_ptr<EstimatorClient> vehicle =
-      wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s);
+  std::unique_ptr<wire::WireClient> vehicle =
+      wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s, o.reconnect_timeout_s);
   vehicle->configure(make_lbl_config(scenario));
   const std::string label = "hil:" + vehicle->describe();
   std::cout << "hil-serve: vehicle connected: " << vehicle->describe() << std::endl;
 
   sim::MissionControl control;
+  std::unique_ptr<sim::Autopilot> helm;
+  if (vehicle_steers) {
+    const MissionSpec& spec = *scenario.mission;
+    try {
+      helm = sim::make_wire_autopilot(*vehicle, sim::lawnmower_waypoints(spec), spec.speed_mps);
+    } catch (const SetupError& e) {
+      throw SetupError(std::string(e.what()) +
+                       "; or run with --helm simulator to have the simulator steer from the "
+                       "vehicle's fixes");
+    }
+    control.autopilot = helm.get();
+    std::cout << "hil-serve: the vehicle software took the mission plan and steers" << std::endl;
+  }
   control.stop = &g_stop;
   g_stop = false;
   struct sigaction action {
@@ -94,6 +126,7 @@ void run(HilCliOptions& o) {
     throw;
   }
   sigaction(SIGINT, &previous, nullptr);
+  helm.reset();
   vehicle.reset();  // says BYE to a vehicle still connected
 
   const sim::MissionStats s = sim::mission_stats(result.pings);
@@ -124,7 +157,14 @@ void setup_hil_serve(CLI::App& app) {
   cmd->add_option("--trigger", o->mission.trigger_level,
                   "trigger level (volts) for image/grt times (0 = the scenario's first)")
       ->capture_default_str();
-  cmd->add_option("--loop", o->loop, "open (follow the plan) | closed (steer from the fixes)")
+  cmd->add_option("--loop", o->loop,
+                  "open: the vehicle follows the plan exactly | closed: it is steered from its "
+                  "navigation, so navigation errors change the path")
+      ->capture_default_str();
+  cmd->add_option("--helm", o->helm,
+                  "who steers in closed loop: vehicle (the vehicle software gets the plan and "
+                  "its sensors, PLAN and NAV, and answers heading and speed set-points, HELM; "
+                  "docs/protocol.md) | simulator (the simulator steers from the vehicle's fixes)")
       ->capture_default_str();
   cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
   cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();
@@ -136,7 +176,11 @@ void setup_hil_serve(CLI::App& app) {
                   "how long to wait for the vehicle to connect (s)")
       ->capture_default_str();
   cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
-                  "per-fix deadline (s); 3 missed in a row end the mission")
+                  "per-fix (and per-set-point) deadline (s); 3 failed pings in a row (late, "
+                  "malformed, or the vehicle gone) end the mission, results so far kept")
+      ->capture_default_str();
+  cmd->add_option("--reconnect-timeout-s", o->reconnect_timeout_s,
+                  "after the link drops, how long each ping waits for the vehicle to reconnect (s)")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
   cmd->callback([o] { run(*o); });

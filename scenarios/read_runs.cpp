@@ -6,7 +6,8 @@ namespace lblcheck::scenario_reader {
 MissionSpec read_mission(YamlReader& reader, const LocatedNode& at) {
   const auto fields =
       reader.mapping(at, {"x0_m", "y0_m", "x1_m", "y1_m", "lane_spacing_m", "speed_mps", "depth_m",
-                          "ping_interval_s", "max_turn_rate_dps", "max_speed_mps"});
+                          "ping_interval_s", "max_turn_rate_dps", "max_speed_mps",
+                          "current_east_mps", "current_north_mps"});
   MissionSpec mission;
   reader.optional_number(fields, "x0_m", mission.x0_m);
   reader.optional_number(fields, "y0_m", mission.y0_m);
@@ -18,6 +19,8 @@ MissionSpec read_mission(YamlReader& reader, const LocatedNode& at) {
   reader.optional_number(fields, "ping_interval_s", mission.ping_interval_s);
   reader.optional_number(fields, "max_turn_rate_dps", mission.max_turn_rate_dps);
   reader.optional_number(fields, "max_speed_mps", mission.max_speed_mps);
+  reader.optional_number(fields, "current_east_mps", mission.current_east_mps);
+  reader.optional_number(fields, "current_north_mps", mission.current_north_mps);
   return mission;
 }
 

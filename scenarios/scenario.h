@@ -46,6 +46,11 @@ struct MissionSpec {
   double ping_interval_s = 2.0;
   double max_turn_rate_dps = 10.0;
   double max_speed_mps = 2.5;
+  // Water current (m/s toward east and north): it carries the vehicle but is
+  // invisible to its heading and speed sensors, so dead reckoning drifts
+  // between fixes, as at sea.
+  double current_east_mps = 0.0;
+  double current_north_mps = 0.0;
 };
 
 // One recorded ping: the reply times an estimator is given. A replay

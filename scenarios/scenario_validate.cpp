@@ -194,6 +194,13 @@ void check_mission(const Checker& check, const Scenario& s) {
   check.in_water(m.depth_m, s.water.depth_m, "mission.depth_m", "the mission");
   check.positive(m.ping_interval_s, "mission.ping_interval_s", "s");
   check.positive(m.max_turn_rate_dps, "mission.max_turn_rate_dps", "deg/s");
+  check.finite(m.current_east_mps, "mission.current_east_mps");
+  check.finite(m.current_north_mps, "mission.current_north_mps");
+  const double current_mps = std::hypot(m.current_east_mps, m.current_north_mps);
+  check.require(!(current_mps >= m.speed_mps), "mission.current_east_mps",
+                "a current of " + num(current_mps) + " m/s is not slower than the survey speed " +
+                    num(m.speed_mps) + " m/s: the vehicle could not make headway; use a current "
+                    "slower than speed_mps");
 }
 
 void check_pings(const Checker& check, const Scenario& s) {

@@ -112,6 +112,8 @@ void emit_mission(YAML::Emitter& out, const MissionSpec& m) {
   out << YAML::Key << "ping_interval_s" << YAML::Value << Num{m.ping_interval_s};
   out << YAML::Key << "max_turn_rate_dps" << YAML::Value << Num{m.max_turn_rate_dps};
   out << YAML::Key << "max_speed_mps" << YAML::Value << Num{m.max_speed_mps};
+  out << YAML::Key << "current_east_mps" << YAML::Value << Num{m.current_east_mps};
+  out << YAML::Key << "current_north_mps" << YAML::Value << Num{m.current_north_mps};
   out << YAML::EndMap;
 }
 

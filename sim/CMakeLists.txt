@@ -4,9 +4,11 @@ add_library(lblcheck_sim STATIC
     lawnmower.cpp
     mission_report.cpp
     mission_files.cpp
+    autopilot.cpp
     mission_runner.cpp
     realtime_pacer.cpp
-    vehicle_model.cpp)
+    vehicle_model.cpp
+    wire_autopilot.cpp)
 target_link_libraries(lblcheck_sim
     PUBLIC lblcheck_core lblcheck_scenarios lblcheck_transport lblcheck_reports
            nlohmann_json::nlohmann_json

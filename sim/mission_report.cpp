@@ -85,6 +85,11 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   j["estimator"] = estimator;
   j["times"] = options.times;
   j["loop"] = options.loop == LoopMode::kClosed ? "closed" : "open";
+  j["steered_by"] = result.steered_by;
+  j["helm_failures"] = result.helm_failures;
+  if (scenario.mission) {
+    j["current_mps"] = {scenario.mission->current_east_mps, scenario.mission->current_north_mps};
+  }
   j["realtime"] = options.realtime;
   j["complete"] = result.complete;
   if (!result.stop_reason.empty()) j["stop_reason"] = result.stop_reason;

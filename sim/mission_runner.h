@@ -2,9 +2,11 @@
 // every ping interval the simulator computes each beacon's reply time at the
 // vehicle's true position (from the chosen reply source) and hands the
 // estimator those round trips plus the depth; the estimator's fix is
-// recorded. Open loop: the vehicle follows the plan from its true position.
-// Closed loop: it steers from its navigation estimate (the last fix, carried
-// forward by dead reckoning), so navigation errors change the path.
+// recorded. Who steers is an Autopilot (sim/autopilot.h): by default the
+// simulator's guidance, from the true position in open loop (the vehicle
+// follows the plan) or from the navigation estimate in closed loop (the last
+// fix carried forward by dead reckoning, so navigation errors change the
+// path); in closed-loop HIL, the vehicle software's own set-points.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -14,11 +16,10 @@
 
 #include "core/geometry.h"
 #include "scenarios/scenario.h"
+#include "sim/autopilot.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck::sim {
-
-enum class LoopMode { kOpen, kClosed };
 
 struct MissionOptions {
   std::string times = "exact";  // exact | image | grt | table:FILE
@@ -30,7 +31,9 @@ struct MissionOptions {
   double step_s = 0.1;          // vehicle model integration step (s)
   double lookahead_m = 8.0;     // guidance look-ahead distance (m)
   double max_duration_s = 0.0;  // stop after this simulated time (s); 0 = when the plan is flown
-  int max_consecutive_timeouts = 3;  // the estimator "stopped answering" after this many
+  // The mission ends when the estimator times out, or sends malformed
+  // messages, this many times in a row (and likewise for the helm).
+  int max_consecutive_timeouts = 3;
   // Empty when usable, else why not.
   std::string validate() const;
 };
@@ -52,11 +55,14 @@ struct MissionResult {
   bool complete = false;  // false: stopped early (estimator gone, not answering, interrupted)
   std::string stop_reason;
   double sim_duration_s = 0.0;
+  std::string steered_by;  // the autopilot's description
+  int helm_failures = 0;   // steps without a usable set-point (the last one was held)
 };
 
 struct MissionControl {
   std::function<void(const PingRow&)> on_ping;  // called as each ping completes (stream it)
   const std::atomic<bool>* stop = nullptr;      // set to interrupt
+  Autopilot* autopilot = nullptr;  // null: the simulator's own guidance, per options.loop
 };
 
 // Flies the mission with `client` (already configured for make_lbl_config(scenario)).

@@ -6,6 +6,9 @@
 //   lblcheck-plugin-host [--] SPEC                        serve on stdin/stdout
 //   lblcheck-plugin-host --listen 127.0.0.1:PORT [--] SPEC  serve TCP connections
 //                                                          one after another
+//   lblcheck-plugin-host --connect HOST:PORT [--] SPEC      connect to a harness
+//                                                          (`lblcheck hil-serve`) and
+//                                                          serve that one session
 // With --listen, the first line on stdout is "listening on HOST:PORT" (PORT 0
 // picks a free port, which this line reports).
 #include <fcntl.h>
@@ -36,7 +39,8 @@ constexpr int kExitUsage = 2;
 int usage(const char* why) {
   std::fprintf(stderr,
                "lblcheck-plugin-host: %s\n"
-               "usage: lblcheck-plugin-host [--listen HOST:PORT] [--] PLUGIN.so|builtin:NAME\n",
+               "usage: lblcheck-plugin-host [--listen HOST:PORT | --connect HOST:PORT] [--] "
+               "PLUGIN.so|builtin:NAME\n",
                why);
   return kExitUsage;
 }
@@ -108,16 +112,31 @@ int serve_tcp(wire::WireServer& server, const std::string& host, uint16_t port) 
   }
 }
 
+// Hardware-in-the-loop with any plugin: the harness listens (hil-serve) and
+// this process connects to it, as vehicle software would.
+int serve_connected(wire::WireServer& server, const std::string& host, uint16_t port) {
+  const std::unique_ptr<wire::WireLink> link =
+      wire::connect_tcp(host, port, wire::kConnectTimeout_s);
+  // The harness side's sockets are non-blocking; WireServer reads blocking.
+  const int flags = fcntl(link->read_fd(), F_GETFL);
+  fcntl(link->read_fd(), F_SETFL, flags & ~O_NONBLOCK);
+  const wire::SessionEnd end = server.serve(link->read_fd(), link->write_fd(), true);
+  return end == wire::SessionEnd::kRefused ? kExitUsage : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   signal(SIGPIPE, SIG_IGN);  // a vanished harness is a write error, not a signal
   std::string listen;
+  std::string connect;
   std::string spec;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--listen" && i + 1 < argc) {
       listen = argv[++i];
+    } else if (arg == "--connect" && i + 1 < argc) {
+      connect = argv[++i];
     } else if (arg == "--" && i + 1 < argc) {
       spec = argv[++i];
     } else if (!arg.empty() && arg[0] == '-') {
@@ -129,6 +148,9 @@ int main(int argc, char** argv) {
   if (spec.empty()) {
     return usage("no estimator given");
   }
+  if (!listen.empty() && !connect.empty()) {
+    return usage("give --listen or --connect, not both");
+  }
   if (spec.starts_with("exec:") || spec.starts_with("tcp://")) {
     return usage("only a plugin file or builtin:NAME can be hosted");
   }
@@ -139,13 +161,14 @@ int main(int argc, char** argv) {
   identity.setup_error = setup_error_of(factory);
   wire::WireServer server(factory, identity);
   try {
-    if (!listen.empty()) {
+    if (!listen.empty() || !connect.empty()) {
+      const bool listening = !listen.empty();
       std::string host;
       uint16_t port = 0;
-      if (!parse_listen(listen, &host, &port)) {
-        return usage("--listen expects HOST:PORT");
+      if (!parse_listen(listening ? listen : connect, &host, &port)) {
+        return usage(listening ? "--listen expects HOST:PORT" : "--connect expects HOST:PORT");
       }
-      return serve_tcp(server, host, port);
+      return listening ? serve_tcp(server, host, port) : serve_connected(server, host, port);
     }
     int in_fd = -1;
     int out_fd = -1;

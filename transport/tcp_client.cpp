@@ -20,8 +20,6 @@
 namespace lblcheck::wire {
 namespace {
 
-constexpr double kConnectTimeout_s = 5.0;
-
 std::string address_text(const std::string& host, uint16_t port) {
   return (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" +
          std::to_string(port);
@@ -202,15 +200,20 @@ std::unique_ptr<WireLink> TcpAcceptor::accept_link(double timeout_s) {
   }
 }
 
-std::unique_ptr<EstimatorClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
-                                                      const EstimatorOptions& options,
-                                                      double accept_timeout_s) {
+std::unique_ptr<WireClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
+                                                 const EstimatorOptions& options,
+                                                 double accept_timeout_s,
+                                                 double reconnect_timeout_s) {
   WireClientSettings settings;
   settings.spec = "tcp-accept://" + address_text(acceptor->host(), acceptor->port());
   settings.options = options;
   settings.restart_verb = "reconnect";
-  settings.open_link = [acceptor, accept_timeout_s]() {
-    return acceptor->accept_link(accept_timeout_s);
+  const double again_s = reconnect_timeout_s < 0.0 ? accept_timeout_s : reconnect_timeout_s;
+  settings.open_link = [acceptor, accept_timeout_s, again_s,
+                        first = std::make_shared<bool>(true)]() {
+    const double wait_s = *first ? accept_timeout_s : again_s;
+    *first = false;
+    return acceptor->accept_link(wait_s);
   };
   return std::make_unique<WireClient>(std::move(settings));
 }

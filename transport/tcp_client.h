@@ -33,6 +33,9 @@ class SocketLink final : public WireLink {
   std::string peer_;
 };
 
+// How long a connection attempt may take (docs/protocol.md: 5 s).
+inline constexpr double kConnectTimeout_s = 5.0;
+
 // Connects within timeout_s. Throws SetupError naming the address: cannot
 // resolve, connection refused, unreachable, no answer in time.
 std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s);
@@ -59,8 +62,12 @@ class TcpAcceptor {
 
 // An estimator that connects to `acceptor` (and reconnects after a drop):
 // waits up to accept_timeout_s for it, then shakes hands. Throws SetupError.
-std::unique_ptr<EstimatorClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
-                                                      const EstimatorOptions& options,
-                                                      double accept_timeout_s);
+// After a drop, each reconnect waits reconnect_timeout_s (negative: the
+// accept timeout); a vehicle that does not come back is an ERROR outcome
+// "reconnect failed: ...".
+std::unique_ptr<WireClient> accept_tcp_estimator(const std::shared_ptr<TcpAcceptor>& acceptor,
+                                                 const EstimatorOptions& options,
+                                                 double accept_timeout_s,
+                                                 double reconnect_timeout_s = -1.0);
 
 }  // namespace lblcheck::wire

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <deque>
+#include <functional>
 
 #include "core/errors.h"
 #include "lblcheck/estimator_abi.h"
@@ -212,27 +213,37 @@ void WireClient::configure_session() {
     encode_option({key, value}, &payload_);
     channel_->send(payload_);
   }
+  ready_description_ = await_ready("CONFIG", [](const ErrorReply& error) {
+    return "the estimator could not be created: " + error.text;
+  });
+}
+
+std::string WireClient::await_ready(const char* request,
+                                    const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
-  const std::string where = settings_.spec + ": ";
   auto fail = [&](const std::string& why) {
     drop_session();
-    throw SetupError(where + why);
+    throw SetupError(settings_.spec + ": " + why);
   };
+  const std::string name = request;
   if (reply.status == Reply::Status::kTimeout) {
-    fail("no answer to CONFIG within " + seconds_text(settings_.setup_timeout_s));
+    fail("no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
   }
   if (reply.status != Reply::Status::kMessage) {
-    fail("CONFIG failed: " + reply.reason);
+    fail(name + " failed: " + reply.reason);
   }
   std::string reason;
   ErrorReply error;
   if (message_type(reply.payload) == MessageType::kError &&
       decode_error(reply.payload, &error, &reason)) {
-    fail("the estimator could not be created: " + error.text);
+    fail(refused(error));
   }
-  if (!decode_ready(reply.payload, &ready_description_, &reason)) {
-    fail("protocol error: expected READY after CONFIG, got " + quote_for_reason(reply.payload));
+  std::string description;
+  if (!decode_ready(reply.payload, &description, &reason)) {
+    fail("protocol error: expected READY after " + name + ", got " +
+         quote_for_reason(reply.payload));
   }
+  return description;
 }
 
 void WireClient::configure(const LblConfig& config) {
@@ -274,6 +285,9 @@ bool WireClient::restart(std::string* why) {
   try {
     connect_session();
     configure_session();
+    if (plan_) {
+      plan_session();
+    }
     return true;
   } catch (const SetupError& e) {
     *why = e.what();
@@ -403,6 +417,109 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     }
   }
   return results;
+}
+
+void WireClient::plan_session() {
+  const PlanHeader& header = *plan_;
+  encode_plan(header, &payload_);
+  channel_->send(payload_);
+  for (uint32_t i = 0; i < header.num_waypoints; ++i) {
+    encode_waypoint({i, plan_waypoints_end_m_[i]}, &payload_);
+    channel_->send(payload_);
+  }
+  await_ready("PLAN", [](const ErrorReply& error) {
+    return "the vehicle software refused the mission plan (ERROR " + error.code + ": " +
+           error.text + ")" +
+           (error.code == "unsupported"
+                ? "; closed-loop HIL needs vehicle software that answers PLAN and NAV with "
+                  "set-points (docs/protocol.md, \"Closed-loop HIL\")"
+                : "");
+  });
+}
+
+void WireClient::send_plan(const PlanHeader& header, const std::vector<Vec3>& waypoints_end_m) {
+  if (!config_) {
+    throw SetupError(settings_.spec + ": send_plan before configure");
+  }
+  if (waypoints_end_m.size() < 2 || waypoints_end_m.size() > kMaxWaypoints) {
+    throw SetupError(settings_.spec + ": a plan needs 2 to " + std::to_string(kMaxWaypoints) +
+                     " waypoints, got " + std::to_string(waypoints_end_m.size()));
+  }
+  plan_ = header;
+  plan_->num_waypoints = static_cast<uint32_t>(waypoints_end_m.size());
+  plan_waypoints_end_m_ = waypoints_end_m;
+  try {
+    if (!channel_) {
+      connect_session();
+      configure_session();
+    }
+    plan_session();
+  } catch (const SetupError&) {
+    plan_.reset();
+    throw;
+  }
+}
+
+HelmAnswer WireClient::helm(const NavRequest& sensors) {
+  HelmAnswer answer;
+  if (!plan_) {
+    answer.reason = settings_.spec + ": helm before send_plan";
+    return answer;
+  }
+  if (!channel_) {
+    std::string why;
+    if (!restart(&why)) {
+      answer.reason = settings_.restart_verb + " failed: " + why;
+      return answer;
+    }
+  }
+  NavRequest request = sensors;
+  request.id = next_id_++;
+  encode_nav(request, &payload_);
+  channel_->send(payload_);
+  const Reply reply = await_reply(fix_deadline());
+  switch (reply.status) {
+    case Reply::Status::kTimeout:
+      answer.kind = FixKind::kTimeout;
+      answer.reason = "no set-points (HELM) within " +
+                      seconds_text(settings_.options.fix_timeout_s) + " of NAV";
+      drop_session();
+      return answer;
+    case Reply::Status::kBroken:
+      answer.kind = reply.kind;
+      answer.reason = reply.reason;
+      drop_session();
+      return answer;
+    case Reply::Status::kCorrupt:
+      answer.reason = reply.reason;
+      return answer;
+    case Reply::Status::kMessage:
+      break;
+  }
+  std::string reason;
+  if (message_type(reply.payload) == MessageType::kError) {
+    ErrorReply error;
+    answer.reason = decode_error(reply.payload, &error, &reason)
+                        ? "vehicle sent ERROR " + error.code + ": " + error.text
+                        : "protocol error: " + reason;
+    return answer;
+  }
+  if (message_type(reply.payload) != MessageType::kHelm) {
+    answer.reason = "protocol error: expected HELM, got " + quote_for_reason(reply.payload);
+    return answer;
+  }
+  if (!decode_helm(reply.payload, &answer.setpoint, &reason)) {
+    answer.reason = "protocol error: " + reason;
+    return answer;
+  }
+  if (answer.setpoint.id != request.id) {
+    answer.reason = "protocol error: HELM for id " + std::to_string(answer.setpoint.id) +
+                    " where id " + std::to_string(request.id) + " was expected";
+    drop_session();
+    return answer;
+  }
+  answer.kind = FixKind::kOk;
+  return answer;
 }
 
 std::string WireClient::describe() const {

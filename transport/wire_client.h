@@ -15,6 +15,7 @@
 
 #include "transport/estimator_client.h"
 #include "transport/wire_channel.h"
+#include "transport/wire_messages.h"
 
 namespace lblcheck::wire {
 
@@ -46,6 +47,13 @@ struct WireClientSettings {
   std::string restart_verb = "restart";  // "reconnect" for tcp:// peers
 };
 
+// The vehicle software's answer to NAV in closed-loop HIL.
+struct HelmAnswer {
+  FixKind kind = FixKind::kError;  // kOk with a set-point; else kError, kTimeout or kCrash
+  HelmReply setpoint;
+  std::string reason;  // why there is no set-point
+};
+
 class WireClient final : public EstimatorClient {
  public:
   // Opens the link and shakes hands now, so a missing command, a refused
@@ -62,6 +70,16 @@ class WireClient final : public EstimatorClient {
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
   std::string describe() const override;
 
+  // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): the peer is vehicle
+  // software that steers. send_plan() gives it the mission plan (PLAN and its
+  // WAYPOINTs) and waits for READY; the plan is sent again after a reconnect.
+  // Throws SetupError naming the peer when it refuses, e.g. a plain estimator
+  // answering "ERROR unsupported".
+  void send_plan(const PlanHeader& header, const std::vector<Vec3>& waypoints_end_m);
+  // Sends the vehicle's sensor readings (NAV; the id is assigned here) and
+  // waits one fix deadline for its set-points (HELM). Failures are statuses.
+  HelmAnswer helm(const NavRequest& sensors);
+
   // The peer's HELLO: software and version (for reports).
   const std::string& peer_software() const { return peer_software_; }
 
@@ -70,6 +88,11 @@ class WireClient final : public EstimatorClient {
   Reply await_reply(Clock::time_point deadline);
   void connect_session();    // throws SetupError
   void configure_session();  // throws SetupError
+  void plan_session();       // throws SetupError
+  // Waits for READY after a setup request and returns its description; else
+  // drops the session and throws SetupError (`refused` words an ERROR reply).
+  std::string await_ready(const char* request,
+                          const std::function<std::string(const ErrorReply&)>& refused);
   bool restart(std::string* why);
   void drop_session();
   FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync);
@@ -80,6 +103,8 @@ class WireClient final : public EstimatorClient {
   std::unique_ptr<WireLink> link_;
   std::unique_ptr<WireChannel> channel_;
   std::optional<LblConfig> config_;
+  std::optional<PlanHeader> plan_;
+  std::vector<Vec3> plan_waypoints_end_m_;
   std::string peer_software_;
   std::string ready_description_;
   uint64_t next_id_ = 1;

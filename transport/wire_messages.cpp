@@ -76,6 +76,18 @@ MessageType message_type(std::string_view payload) {
   if (name == "BYE") {
     return MessageType::kBye;
   }
+  if (name == "NAV") {
+    return MessageType::kNav;
+  }
+  if (name == "HELM") {
+    return MessageType::kHelm;
+  }
+  if (name == "PLAN") {
+    return MessageType::kPlan;
+  }
+  if (name == "WAYPOINT") {
+    return MessageType::kWaypoint;
+  }
   return MessageType::kUnknown;
 }
 
@@ -323,6 +335,98 @@ bool decode_error(std::string_view payload, ErrorReply* out, std::string* reason
   expect_name(r, "ERROR");
   out->code = r.text("code");
   out->text = r.text("text");
+  return done(r, reason);
+}
+
+void encode_plan(const PlanHeader& plan, std::string* payload) {
+  std::string& out = *payload;
+  out = "PLAN ";
+  append_number(out, plan.speed_mps);
+  out += ' ';
+  append_uint(out, plan.num_waypoints);
+}
+
+bool decode_plan(std::string_view payload, PlanHeader* out, std::string* reason) {
+  TokenReader r(payload, "PLAN");
+  expect_name(r, "PLAN");
+  out->speed_mps = r.number("speed_mps");
+  out->num_waypoints = static_cast<uint32_t>(r.u64("num_waypoints", kMaxWaypoints));
+  return done(r, reason);
+}
+
+void encode_waypoint(const WaypointLine& waypoint, std::string* payload) {
+  std::string& out = *payload;
+  out = "WAYPOINT ";
+  append_uint(out, waypoint.index);
+  for (int axis = 0; axis < 3; ++axis) {
+    out += ' ';
+    append_number(out, waypoint.pos_end_m[axis]);
+  }
+}
+
+bool decode_waypoint(std::string_view payload, WaypointLine* out, std::string* reason) {
+  TokenReader r(payload, "WAYPOINT");
+  expect_name(r, "WAYPOINT");
+  out->index = static_cast<uint32_t>(r.u64("index", kMaxWaypoints - 1));
+  out->pos_end_m.x() = r.number("x_m");
+  out->pos_end_m.y() = r.number("y_m");
+  out->pos_end_m.z() = r.number("z_m");
+  return done(r, reason);
+}
+
+void encode_nav(const NavRequest& nav, std::string* payload) {
+  std::string& out = *payload;
+  out = "NAV ";
+  append_uint(out, nav.id);
+  out += ' ';
+  append_number(out, nav.t_s);
+  out += ' ';
+  append_optional_number(out, nav.depth_m);
+  out += ' ';
+  append_number(out, nav.heading_deg);
+  out += ' ';
+  append_number(out, nav.speed_mps);
+}
+
+bool decode_nav(std::string_view payload, NavRequest* out, std::string* reason) {
+  TokenReader r(payload, "NAV");
+  expect_name(r, "NAV");
+  out->id = r.u64("id", UINT64_MAX);
+  out->t_s = r.number("t_s");
+  out->depth_m = r.optional_number("depth_m");
+  out->heading_deg = r.number("heading_deg");
+  out->speed_mps = r.number("speed_mps");
+  return done(r, reason);
+}
+
+void encode_helm(const HelmReply& helm, std::string* payload) {
+  std::string& out = *payload;
+  out = "HELM ";
+  append_uint(out, helm.id);
+  out += ' ';
+  append_number(out, helm.heading_deg);
+  out += ' ';
+  append_number(out, helm.speed_mps);
+  out += helm.done ? " DONE" : " RUN";
+}
+
+bool decode_helm(std::string_view payload, HelmReply* out, std::string* reason) {
+  TokenReader r(payload, "HELM");
+  expect_name(r, "HELM");
+  out->id = r.u64("id", UINT64_MAX);
+  out->heading_deg = r.number("heading_deg");
+  if (r.ok() && !std::isfinite(out->heading_deg)) {
+    r.fail("heading_deg", "the heading set-point must be a finite number of degrees");
+  }
+  out->speed_mps = r.number("speed_mps");
+  if (r.ok() && !(std::isfinite(out->speed_mps) && out->speed_mps >= 0.0)) {
+    r.fail("speed_mps", "the speed set-point must be a finite number >= 0 m/s");
+  }
+  const std::string_view state = r.token("state");
+  if (r.ok() && state != "RUN" && state != "DONE") {
+    r.fail("state", "expected RUN or DONE, got '" + std::string(state) + "'");
+  }
+  out->done = state == "DONE";
   return done(r, reason);
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -19,6 +20,8 @@ inline constexpr uint32_t kProtocolVersion = 1;
 inline constexpr size_t kMaxLineBytes = 4096;
 inline constexpr uint32_t kMaxBeacons = LBLCHECK_MAX_BEACONS;
 inline constexpr uint32_t kMaxOptions = LBLCHECK_MAX_OPTIONS;
+// Most waypoints a PLAN may announce (a lawnmower over 1 km at 1 m lanes has 2000).
+inline constexpr uint32_t kMaxWaypoints = 4096;
 
 enum class MessageType {
   kHello,
@@ -31,6 +34,12 @@ enum class MessageType {
   kFix,
   kError,
   kBye,
+  // Closed-loop HIL (vehicle software only): the mission plan, the vehicle's
+  // sensors, and its actuator set-points.
+  kPlan,
+  kWaypoint,
+  kNav,
+  kHelm,
   kUnknown
 };
 
@@ -74,6 +83,35 @@ struct FixReply {
   FixOutcome outcome;  // kind is one of kOk, kNoFix, kInvalidInput, kError
 };
 
+// PLAN is followed by num_waypoints WAYPOINT messages, like CONFIG.
+struct PlanHeader {
+  double speed_mps = 0.0;  // survey speed the plan is to be flown at
+  uint32_t num_waypoints = 0;
+};
+
+struct WaypointLine {
+  uint32_t index = 0;  // 0-based, in flying order; waypoint 0 is the start
+  Vec3 pos_end_m = Vec3::Zero();
+};
+
+// What the vehicle's own sensors read at t_s: depth (absent when the depth
+// sensor is not given), compass heading and speed through the water.
+struct NavRequest {
+  uint64_t id = 0;
+  double t_s = 0.0;
+  std::optional<double> depth_m;
+  double heading_deg = 0.0;  // compass: 0 = north (+y), 90 = east (+x)
+  double speed_mps = 0.0;
+};
+
+// The vehicle software's actuator set-points in answer to NAV.
+struct HelmReply {
+  uint64_t id = 0;
+  double heading_deg = 0.0;  // compass set-point
+  double speed_mps = 0.0;    // speed set-point (the vehicle model clamps it to its limits)
+  bool done = false;         // the vehicle considers its plan flown ("DONE"), else "RUN"
+};
+
 struct ErrorReply {
   std::string
       code;  // version, checksum, too-long, syntax, sequence, input, setup, create, internal
@@ -90,6 +128,10 @@ void encode_ping(const PingRequest& ping, std::string* payload);
 // kCrash and kTimeout outcomes travel as ERROR status, their kind named in the reason.
 void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload);
 void encode_error(const ErrorReply& error, std::string* payload);
+void encode_plan(const PlanHeader& plan, std::string* payload);
+void encode_waypoint(const WaypointLine& waypoint, std::string* payload);
+void encode_nav(const NavRequest& nav, std::string* payload);
+void encode_helm(const HelmReply& helm, std::string* payload);
 inline void encode_reset(std::string* payload) {
   *payload = "RESET";
 }
@@ -105,5 +147,10 @@ bool decode_ready(std::string_view payload, std::string* description, std::strin
 bool decode_ping(std::string_view payload, PingRequest* out, std::string* reason);
 bool decode_fix(std::string_view payload, FixReply* out, std::string* reason);
 bool decode_error(std::string_view payload, ErrorReply* out, std::string* reason);
+bool decode_plan(std::string_view payload, PlanHeader* out, std::string* reason);
+bool decode_waypoint(std::string_view payload, WaypointLine* out, std::string* reason);
+bool decode_nav(std::string_view payload, NavRequest* out, std::string* reason);
+// Also refuses a non-finite set-point or a negative speed (the field is named).
+bool decode_helm(std::string_view payload, HelmReply* out, std::string* reason);
 
 }  // namespace lblcheck::wire

@@ -43,6 +43,7 @@ class WireServer::Session {
   bool handle_payload(std::string_view payload);
   void handle_config_line(std::string_view payload);
   void finish_config();
+  void reply_unsupported(const char* message);
   bool handle_hello(std::string_view payload);
   void handle_ping(std::string_view payload);
 
@@ -65,6 +66,9 @@ class WireServer::Session {
   LblConfig group_config_;
   EstimatorOptions group_options_;
   std::string group_error_;
+  // PLAN group in progress (this server only computes fixes: it reads the
+  // group's WAYPOINT lines, then answers once, "unsupported").
+  size_t plan_lines_left_ = 0;
 
   std::string payload_;
   std::string sealed_;
@@ -101,6 +105,10 @@ bool WireServer::Session::handle(std::string_view line) {
       if (--group_lines_left_ == 0) {
         finish_config();
       }
+    } else if (plan_lines_left_ > 0) {
+      if (--plan_lines_left_ == 0) {
+        reply_unsupported("PLAN");
+      }
     } else {
       reply_error("checksum", reason);
     }
@@ -112,6 +120,12 @@ bool WireServer::Session::handle(std::string_view line) {
 bool WireServer::Session::handle_payload(std::string_view payload) {
   if (group_lines_left_ > 0) {
     handle_config_line(payload);
+    return true;
+  }
+  if (plan_lines_left_ > 0) {
+    if (--plan_lines_left_ == 0) {
+      reply_unsupported("PLAN");
+    }
     return true;
   }
   const MessageType type = message_type(payload);
@@ -157,6 +171,21 @@ bool WireServer::Session::handle_payload(std::string_view payload) {
         reply(payload_);
       }
       return true;
+    case MessageType::kPlan: {
+      PlanHeader plan;
+      std::string reason;
+      if (!decode_plan(payload, &plan, &reason)) {
+        reply_error("syntax", reason);
+      } else if (plan.num_waypoints == 0) {
+        reply_unsupported("PLAN");
+      } else {
+        plan_lines_left_ = plan.num_waypoints;
+      }
+      return true;
+    }
+    case MessageType::kNav:
+      reply_unsupported("NAV");
+      return true;
     case MessageType::kBye:
       reply("BYE");
       end_ = SessionEnd::kBye;
@@ -193,6 +222,12 @@ void WireServer::Session::handle_config_line(std::string_view payload) {
   if (--group_lines_left_ == 0) {
     finish_config();
   }
+}
+
+void WireServer::Session::reply_unsupported(const char* message) {
+  reply_error("unsupported", std::string(message) +
+                                 " is for vehicle software that steers in closed-loop HIL; " +
+                                 identity_.software + " only computes fixes");
 }
 
 void WireServer::Session::finish_config() {

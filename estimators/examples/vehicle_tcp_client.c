@@ -2,7 +2,12 @@
  * A vehicle-side estimator in plain C99 with POSIX sockets only: it connects
  * to the lblcheck simulator (as the paper's QNX vehicle computer was linked
  * to its simulator over TCP/IP) and answers the wire protocol of
- * docs/protocol.md with fixes from simple_lbl_solver.c.
+ * docs/protocol.md with fixes from simple_lbl_solver.c. In closed-loop HIL
+ * (`lblcheck hil-serve --loop closed`) it is also the autopilot: it takes the
+ * mission plan (PLAN), keeps its own navigation estimate (the last fix,
+ * carried forward by dead reckoning from the heading and speed of each NAV)
+ * and answers each NAV with heading and speed set-points (HELM) from
+ * line-of-sight guidance along the plan.
  *
  *     vehicle_tcp_client HOST PORT
  *
@@ -126,6 +131,30 @@ static long g_group_beacons = 0;
 static long g_group_seen = 0;
 static int g_group_bad = 0;
 
+/* ---- the autopilot state (closed-loop HIL) ---- */
+#define MAX_WAYPOINTS 4096
+#define LOOKAHEAD_M 8.0
+static double g_wp[MAX_WAYPOINTS][2];
+static long g_num_wp = 0;
+static long g_next_wp = 1; /* the leg being flown ends at waypoint g_next_wp */
+static double g_plan_speed_mps = 0.0;
+static long g_plan_left = 0; /* WAYPOINT lines still expected after PLAN */
+static long g_plan_seen = 0;
+static int g_plan_bad = 0;
+static int g_planned = 0;
+static double g_nav[2] = {0.0, 0.0}; /* navigation estimate (x east, y north) */
+static double g_nav_t_s = 0.0;       /* time of the estimate */
+static double g_last_heading_deg = 0.0;
+
+static const double kPi = 3.14159265358979323846;
+
+/* The fix of a ping becomes the navigation estimate. */
+static void take_fix(double t_s, double x_m, double y_m) {
+  g_nav[0] = x_m;
+  g_nav[1] = y_m;
+  g_nav_t_s = t_s;
+}
+
 static int handle_ping(char** tok, int count) {
   char payload[MAX_LINE], reason[128];
   double twtt[SIMPLE_LBL_MAX_BEACONS], depth = 0.0, prior[3] = {0, 0, 0};
@@ -165,7 +194,98 @@ static int handle_ping(char** tok, int count) {
   append_number(payload, sizeof payload, result == SIMPLE_LBL_OK ? position.z_m : NAN);
   strcat(payload, " 0 "); /* no covariance */
   append_text(payload, sizeof payload, reason);
+  if (result == SIMPLE_LBL_OK) {
+    double t_s = 0.0;
+    if (parse_number(tok[2], &t_s)) take_fix(t_s, position.x_m, position.y_m);
+  }
   return send_payload(payload);
+}
+
+/* Line-of-sight guidance: steer toward a point LOOKAHEAD_M ahead of the
+ * estimate's projection on the current leg; the next leg once the projection
+ * passes the leg's end. Returns 1 when the last leg is passed. */
+static int guide(double* heading_deg) {
+  while (g_next_wp < g_num_wp) {
+    const double* a = g_wp[g_next_wp - 1];
+    const double* b = g_wp[g_next_wp];
+    double ux = b[0] - a[0], uy = b[1] - a[1], leg = sqrt(ux * ux + uy * uy), along, tx, ty;
+    if (leg <= 0.0) {
+      ++g_next_wp;
+      continue;
+    }
+    ux /= leg;
+    uy /= leg;
+    along = (g_nav[0] - a[0]) * ux + (g_nav[1] - a[1]) * uy;
+    if (along >= leg) {
+      ++g_next_wp;
+      continue;
+    }
+    if (along < 0.0) along = 0.0;
+    tx = a[0] + ux * (along + LOOKAHEAD_M);
+    ty = a[1] + uy * (along + LOOKAHEAD_M);
+    g_last_heading_deg = atan2(tx - g_nav[0], ty - g_nav[1]) * 180.0 / kPi;
+    if (g_last_heading_deg < 0.0) g_last_heading_deg += 360.0;
+    *heading_deg = g_last_heading_deg;
+    return 0;
+  }
+  *heading_deg = g_last_heading_deg;
+  return 1;
+}
+
+/* NAV <id> <t_s> <depth_m> <heading_deg> <speed_mps>: dead-reckon to t_s
+ * from the sensors, then answer HELM <id> <heading_deg> <speed_mps> RUN|DONE. */
+static int handle_nav(char** tok, int count) {
+  char payload[256];
+  double t_s, heading_deg, speed_mps, setpoint_deg;
+  int done;
+  if (count != 6 || !parse_number(tok[2], &t_s) || !parse_number(tok[4], &heading_deg) ||
+      !parse_number(tok[5], &speed_mps)) {
+    return send_error("syntax", "malformed NAV");
+  }
+  if (!g_planned) return send_error("sequence", "NAV before a PLAN");
+  if (t_s > g_nav_t_s) {
+    double h = heading_deg * kPi / 180.0, dt = t_s - g_nav_t_s;
+    g_nav[0] += speed_mps * dt * sin(h);
+    g_nav[1] += speed_mps * dt * cos(h);
+    g_nav_t_s = t_s;
+  }
+  done = guide(&setpoint_deg);
+  snprintf(payload, sizeof payload, "HELM %s", tok[1]);
+  append_number(payload, sizeof payload, setpoint_deg);
+  append_number(payload, sizeof payload, g_plan_speed_mps);
+  strcat(payload, done ? " DONE" : " RUN");
+  return send_payload(payload);
+}
+
+static int finish_plan(void) {
+  char payload[256] = "READY ";
+  if (g_plan_bad || g_num_wp < 2) {
+    g_planned = 0;
+    return send_error("syntax", "bad PLAN group");
+  }
+  g_planned = 1;
+  g_next_wp = 1;
+  g_last_heading_deg = 0.0;
+  take_fix(0.0, g_wp[0][0], g_wp[0][1]); /* the vehicle starts at the first waypoint */
+  append_text(payload, sizeof payload, SOFTWARE " autopilot");
+  return send_payload(payload);
+}
+
+static int handle_plan_line(char** tok, int count) {
+  double v[3];
+  long index;
+  if (count != 5 || strcmp(tok[0], "WAYPOINT") != 0 ||
+      !parse_count(tok[1], MAX_WAYPOINTS - 1, &index) || index != g_plan_seen ||
+      !parse_number(tok[2], &v[0]) || !parse_number(tok[3], &v[1]) ||
+      !parse_number(tok[4], &v[2])) {
+    g_plan_bad = 1;
+  } else {
+    g_wp[index][0] = v[0];
+    g_wp[index][1] = v[1];
+  }
+  ++g_plan_seen;
+  if (--g_plan_left == 0) return finish_plan();
+  return 0;
 }
 
 static int finish_group(void) {
@@ -219,6 +339,11 @@ static int handle_line(char* line) {
       ++g_group_seen;
       return (--g_group_left == 0 ? finish_group() : 0) == 0;
     }
+    if (g_plan_left > 0) {
+      g_plan_bad = 1;
+      ++g_plan_seen;
+      return (--g_plan_left == 0 ? finish_plan() : 0) == 0;
+    }
     return send_error("checksum", "bad checksum") == 0;
   }
   *star = '\0';
@@ -226,6 +351,7 @@ static int handle_line(char* line) {
     tok[count++] = p;
   if (count == 0) return send_error("syntax", "empty message") == 0;
   if (g_group_left > 0) return handle_group_line(tok, count) == 0;
+  if (g_plan_left > 0) return handle_plan_line(tok, count) == 0;
   if (strcmp(tok[0], "HELLO") == 0) {
     char payload[256];
     if (count != 6) return send_error("syntax", "malformed HELLO") == 0;
@@ -264,6 +390,23 @@ static int handle_line(char* line) {
     return send_payload(payload) == 0; /* the solver keeps no state between pings */
   }
   if (strcmp(tok[0], "PING") == 0) return handle_ping(tok, count) == 0;
+  if (strcmp(tok[0], "NAV") == 0) return handle_nav(tok, count) == 0;
+  if (strcmp(tok[0], "PLAN") == 0) {
+    double speed_mps;
+    long n;
+    if (count != 3 || !parse_number(tok[1], &speed_mps) ||
+        !parse_count(tok[2], MAX_WAYPOINTS, &n)) {
+      return send_error("syntax", "malformed PLAN") == 0;
+    }
+    if (!g_configured) return send_error("sequence", "PLAN before CONFIG") == 0;
+    g_plan_speed_mps = speed_mps;
+    g_num_wp = n;
+    g_plan_left = n;
+    g_plan_seen = 0;
+    g_plan_bad = 0;
+    if (n == 0) return finish_plan() == 0;
+    return 1;
+  }
   if (strcmp(tok[0], "BYE") == 0) {
     send_payload("BYE");
     return 0;

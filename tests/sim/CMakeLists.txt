@@ -1,5 +1,5 @@
 lblcheck_add_test(NAME test_sim
-    SOURCES test_vehicle_model.cpp test_mission_runner.cpp
+    SOURCES test_vehicle_model.cpp test_mission_runner.cpp test_autopilot.cpp
     LIBS lblcheck_sim lblcheck_estimators)
 lblcheck_add_test(NAME test_mission_cli SOURCES test_mission_cli.cpp LIBS lblcheck_reports)
 add_dependencies(test_mission_cli lblcheck)
@@ -8,7 +8,11 @@ add_dependencies(test_demo_cli lblcheck)
 # The plain-C vehicle client is built by tests/transport (from estimators/examples).
 if(TARGET lblcheck_example_vehicle_client)
   lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports)
-  add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client)
+  add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client lblcheck-plugin-host)
   target_compile_definitions(test_hil_cli PRIVATE
-      LBLCHECK_TEST_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>")
+      LBLCHECK_TEST_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>"
+      LBLCHECK_TEST_PLUGIN_HOST="$<TARGET_FILE:lblcheck-plugin-host>")
 endif()
+lblcheck_add_test(NAME test_hil_faults SOURCES test_hil_faults.cpp
+    LIBS lblcheck_reports lblcheck_transport)
+add_dependencies(test_hil_faults lblcheck)

@@ -7,75 +7,39 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "reports/json_io.h"
+#include "tests/sim/hil_test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Server {
-  FILE* out = nullptr;
-  std::string port;
-};
-
-// Starts hil-serve on a free port; returns once it printed the port.
-Server start_server(const std::string& args, const fs::path& log) {
-  Server s;
-  const std::string cmd =
-      std::string(LBLCHECK_CLI) + " hil-serve --listen 127.0.0.1:0 " + args + " 2> " + log.string();
-  s.out = popen(cmd.c_str(), "r");
-  char line[512];
-  while (s.out && std::fgets(line, sizeof line, s.out)) {
-    const std::string l = line;
-    const std::string key = "listening on 127.0.0.1:";
-    if (const size_t at = l.find(key); at != std::string::npos) {
-      s.port = l.substr(at + key.size());
-      while (!s.port.empty() && (s.port.back() == '\n' || s.port.back() == '\r')) s.port.pop_back();
-      break;
-    }
-  }
-  return s;
-}
-
-int finish(Server& s) {
-  char line[512];
-  while (std::fgets(line, sizeof line, s.out)) {
-  }
-  return WEXITSTATUS(pclose(s.out));
-}
-
-int csv_rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  int rows = -1;  // the header
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] != '#') ++rows;
-  }
-  return rows;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using lblcheck::test_support::csv_data_rows;
+using lblcheck::test_support::finish_hil_server;
+using lblcheck::test_support::HilServer;
+using lblcheck::test_support::slurp;
+using lblcheck::test_support::start_hil_server;
 
 TEST(HilServe, ExampleVehicleClientFliesTheMissionOverTcp) {
   const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_full";
   fs::remove_all(d);
-  Server s = start_server("--max-duration-s 120 --accept-timeout-s 20 -o " + d.string(),
-                          fs::temp_directory_path() / "lblcheck_test_hil_full.log");
+  HilServer s = start_hil_server("--max-duration-s 120 --accept-timeout-s 20 -o " + d.string(),
+                                 fs::temp_directory_path() / "lblcheck_test_hil_full.log");
   ASSERT_FALSE(s.port.empty());
   const std::string client =
       std::string(LBLCHECK_TEST_VEHICLE_CLIENT) + " 127.0.0.1 " + s.port + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(client.c_str())), 0);
-  EXPECT_EQ(finish(s), 0);  // every ping fixed (the client's solver is exact on exact times)
+  EXPECT_EQ(finish_hil_server(s),
+            0);  // every ping fixed (the client's solver is exact on exact times)
   const nlohmann::json j = lblcheck::reports::read_json(d / "summary.json");
   EXPECT_EQ(j["pings"].get<int>(), 61);
   EXPECT_EQ(j["fixes"].get<int>(), 61);
   EXPECT_LT(j["error_max_m"].get<double>(), 0.01);
-  EXPECT_EQ(csv_rows(d / "pings.csv"), 61);
+  EXPECT_EQ(csv_data_rows(d / "pings.csv"), 61);
 }
 
 TEST(HilServe, ClientKilledMidMissionKeepsThePartialPingsAndSaysWhy) {
@@ -83,20 +47,116 @@ TEST(HilServe, ClientKilledMidMissionKeepsThePartialPingsAndSaysWhy) {
   const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_drop.log";
   fs::remove_all(d);
   // Realtime, a ping every 2 s; the client is killed after 3 s (2 pings answered).
-  Server s =
-      start_server("--realtime --max-duration-s 60 --accept-timeout-s 20 -o " + d.string(), log);
+  HilServer s = start_hil_server(
+      "--realtime --max-duration-s 60 --accept-timeout-s 20 -o " + d.string(), log);
   ASSERT_FALSE(s.port.empty());
   const std::string client = "timeout -s KILL 3 " + std::string(LBLCHECK_TEST_VEHICLE_CLIENT) +
                              " 127.0.0.1 " + s.port + " > /dev/null 2>&1";
   std::system(client.c_str());
-  EXPECT_EQ(finish(s), 1);
-  const int rows = csv_rows(d / "pings.csv");
+  EXPECT_EQ(finish_hil_server(s), 1);
+  const int rows = csv_data_rows(d / "pings.csv");
   EXPECT_GE(rows, 2);
   EXPECT_LE(rows, 4);
   EXPECT_NE(slurp(log).find("stopped early"), std::string::npos) << slurp(log);
   const nlohmann::json j = lblcheck::reports::read_json(d / "summary.json");
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_NE(j["stop_reason"].get<std::string>().find("disconnected"), std::string::npos);
+}
+
+// The true (x, y) of every ping in DIR/pings.csv.
+std::vector<std::pair<double, double>> true_positions(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::pair<double, double>> out;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      EXPECT_EQ(line.rfind("t_s,true_x_m,true_y_m,fix_valid,fix_x_m,fix_y_m", 0), 0u) << line;
+      header = false;
+      continue;
+    }
+    std::stringstream fields(line);
+    std::string t, x, y;
+    std::getline(fields, t, ',');
+    std::getline(fields, x, ',');
+    std::getline(fields, y, ',');
+    out.emplace_back(std::stod(x), std::stod(y));
+  }
+  return out;
+}
+
+// Flies the whole paper mission with the plain-C vehicle client; returns hil-serve's exit code.
+int fly_example_client(const std::string& loop, const fs::path& dir) {
+  fs::remove_all(dir);
+  HilServer s = start_hil_server("--loop " + loop + " --accept-timeout-s 20 -o " + dir.string(),
+                                 dir.string() + ".log");
+  EXPECT_FALSE(s.port.empty());
+  const std::string client =
+      std::string(LBLCHECK_TEST_VEHICLE_CLIENT) + " 127.0.0.1 " + s.port + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(client.c_str())), 0);
+  return finish_hil_server(s);
+}
+
+TEST(HilServe, InClosedLoopTheVehicleSoftwareSteersAndFliesThePlan) {
+  // The C client takes the plan (PLAN), dead-reckons from NAV and answers
+  // HELM set-points with the same line-of-sight guidance as the simulator's:
+  // with exact fixes its path must match the open-loop path ping by ping.
+  const fs::path closed = fs::temp_directory_path() / "lblcheck_test_hil_closed";
+  const fs::path open = fs::temp_directory_path() / "lblcheck_test_hil_open";
+  EXPECT_EQ(fly_example_client("closed", closed), 0) << slurp(closed.string() + ".log");
+  EXPECT_EQ(fly_example_client("open", open), 0) << slurp(open.string() + ".log");
+  const nlohmann::json c = lblcheck::reports::read_json(closed / "summary.json");
+  const nlohmann::json o = lblcheck::reports::read_json(open / "summary.json");
+  EXPECT_TRUE(c["complete"].get<bool>());
+  EXPECT_EQ(c["loop"], "closed");
+  EXPECT_NE(c["steered_by"].get<std::string>().find("vehicle software"), std::string::npos);
+  EXPECT_NE(o["steered_by"].get<std::string>().find("simulator"), std::string::npos);
+  EXPECT_EQ(c["helm_failures"].get<int>(), 0);
+  EXPECT_EQ(c["pings"], c["fixes"]);
+  const auto cp = true_positions(closed / "pings.csv");
+  const auto op = true_positions(open / "pings.csv");
+  ASSERT_GT(op.size(), 300u);
+  ASSERT_EQ(cp.size(), op.size());
+  for (size_t i = 0; i < cp.size(); ++i) {
+    EXPECT_NEAR(cp[i].first, op[i].first, 0.05) << "ping " << i;
+    EXPECT_NEAR(cp[i].second, op[i].second, 0.05) << "ping " << i;
+  }
+}
+
+TEST(HilServe, AnyPluginFliesOverTcpThroughThePluginHostAndShowsTheCentralHole) {
+  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_host";
+  const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_host.log";
+  fs::remove_all(d);
+  HilServer s = start_hil_server("--accept-timeout-s 20 -o " + d.string(), log);
+  ASSERT_FALSE(s.port.empty());
+  const std::string host = std::string(LBLCHECK_TEST_PLUGIN_HOST) +
+                           " --connect 127.0.0.1:" + s.port +
+                           " builtin:paper-like > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(host.c_str())), 0);
+  EXPECT_EQ(finish_hil_server(s), 1) << "pings without a fix: exit 1";
+  const nlohmann::json j = lblcheck::reports::read_json(d / "summary.json");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_LT(j["fixes"].get<int>(), j["pings"].get<int>());
+  ASSERT_EQ(j["missing_fix_intervals"].size(), 1u) << j.dump();
+  for (const auto& gap : j["missing_fix_intervals"]) {
+    EXPECT_NEAR(gap["start_x_m"].get<double>(), 50.0, 1.0) << gap.dump();
+  }
+}
+
+TEST(HilServe, ClosedLoopWithSoftwareThatDoesNotSteerIsRefusedWithAWayOut) {
+  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_nohelm";
+  const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_nohelm.log";
+  fs::remove_all(d);
+  HilServer s = start_hil_server("--loop closed --accept-timeout-s 20 -o " + d.string(), log);
+  ASSERT_FALSE(s.port.empty());
+  const std::string host = std::string(LBLCHECK_TEST_PLUGIN_HOST) +
+                           " --connect 127.0.0.1:" + s.port + " builtin:reference > /dev/null 2>&1";
+  std::system(host.c_str());
+  EXPECT_EQ(finish_hil_server(s), 2);
+  const std::string err = slurp(log);
+  EXPECT_NE(err.find("refused the mission plan (ERROR unsupported"), std::string::npos) << err;
+  EXPECT_NE(err.find("--helm simulator"), std::string::npos) << err;
 }
 
 TEST(HilServe, BadListenAddressExitsTwo) {

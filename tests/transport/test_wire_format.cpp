@@ -253,6 +253,72 @@ TEST(WireMessages, HandshakeConfigAndErrorRoundTrip) {
   EXPECT_EQ(message_type("FIX 1"), MessageType::kFix);
 }
 
+TEST(WireMessages, ClosedLoopPlanNavAndHelmRoundTrip) {
+  std::string payload;
+  std::string reason;
+  encode_plan({1.5, 20}, &payload);
+  EXPECT_EQ(payload, "PLAN 1.5 20");
+  PlanHeader plan;
+  ASSERT_TRUE(decode_plan(payload, &plan, &reason)) << reason;
+  EXPECT_EQ(plan.num_waypoints, 20u);
+  EXPECT_DOUBLE_EQ(plan.speed_mps, 1.5);
+  EXPECT_FALSE(decode_plan("PLAN 1.5 4097", &plan, &reason)) << "over kMaxWaypoints";
+
+  encode_waypoint({3, Vec3(20, 90, 10)}, &payload);
+  EXPECT_EQ(payload, "WAYPOINT 3 20 90 10");
+  WaypointLine waypoint;
+  ASSERT_TRUE(decode_waypoint(payload, &waypoint, &reason)) << reason;
+  EXPECT_EQ(waypoint.index, 3u);
+  EXPECT_EQ(waypoint.pos_end_m, Vec3(20, 90, 10));
+
+  NavRequest nav;
+  nav.id = 7;
+  nav.t_s = 12.3;
+  nav.heading_deg = 359.9;
+  nav.speed_mps = 0.1;
+  encode_nav(nav, &payload);
+  EXPECT_EQ(payload, "NAV 7 12.3 - 359.9 0.1") << "no depth reading is '-'";
+  NavRequest nav_back;
+  ASSERT_TRUE(decode_nav(payload, &nav_back, &reason)) << reason;
+  EXPECT_FALSE(nav_back.depth_m.has_value());
+  EXPECT_DOUBLE_EQ(nav_back.heading_deg, 359.9);
+  nav.depth_m = 10.0;
+  encode_nav(nav, &payload);
+  ASSERT_TRUE(decode_nav(payload, &nav_back, &reason)) << reason;
+  EXPECT_EQ(nav_back.depth_m, 10.0);
+
+  encode_helm({7, 90.5, 1.5, false}, &payload);
+  EXPECT_EQ(payload, "HELM 7 90.5 1.5 RUN");
+  HelmReply helm;
+  ASSERT_TRUE(decode_helm(payload, &helm, &reason)) << reason;
+  EXPECT_EQ(helm.id, 7u);
+  EXPECT_FALSE(helm.done);
+  encode_helm({8, 0, 0, true}, &payload);
+  EXPECT_EQ(payload, "HELM 8 0 0 DONE");
+  ASSERT_TRUE(decode_helm(payload, &helm, &reason)) << reason;
+  EXPECT_TRUE(helm.done);
+
+  EXPECT_EQ(message_type("PLAN 1 2"), MessageType::kPlan);
+  EXPECT_EQ(message_type("WAYPOINT 0 1 2 3"), MessageType::kWaypoint);
+  EXPECT_EQ(message_type("NAV 1"), MessageType::kNav);
+  EXPECT_EQ(message_type("HELM 1"), MessageType::kHelm);
+}
+
+TEST(WireMessages, HelmRefusesSetPointsTheVehicleCannotObey) {
+  HelmReply helm;
+  std::string reason;
+  EXPECT_FALSE(decode_helm("HELM 1 nan 1.5 RUN", &helm, &reason));
+  EXPECT_NE(reason.find("heading_deg"), std::string::npos) << reason;
+  EXPECT_FALSE(decode_helm("HELM 1 inf 1.5 RUN", &helm, &reason));
+  EXPECT_FALSE(decode_helm("HELM 1 90 -0.5 RUN", &helm, &reason));
+  EXPECT_NE(reason.find("speed_mps"), std::string::npos) << reason;
+  EXPECT_FALSE(decode_helm("HELM 1 90 nan RUN", &helm, &reason));
+  EXPECT_FALSE(decode_helm("HELM 1 90 1 MAYBE", &helm, &reason));
+  EXPECT_NE(reason.find("RUN or DONE"), std::string::npos) << reason;
+  EXPECT_FALSE(decode_helm("HELM 1 90 1", &helm, &reason)) << "missing state";
+  EXPECT_FALSE(decode_helm("HELM 1 90 1 RUN extra", &helm, &reason)) << "trailing token";
+}
+
 TEST(WireMessages, LongestMessagesFitTheBound) {
   PingRequest ping;
   ping.id = UINT64_MAX;
@@ -344,9 +410,25 @@ TEST(WireProtocolDocument, ExampleSessionLinesAreValidMessages) {
       FixReply fix;
       EXPECT_TRUE(decode_fix(payload, &fix, &reason)) << reason;
     }
+    if (message_type(payload) == MessageType::kNav) {
+      NavRequest nav;
+      EXPECT_TRUE(decode_nav(payload, &nav, &reason)) << reason;
+    }
+    if (message_type(payload) == MessageType::kHelm) {
+      HelmReply helm;
+      EXPECT_TRUE(decode_helm(payload, &helm, &reason)) << reason;
+    }
+    if (message_type(payload) == MessageType::kPlan) {
+      PlanHeader plan;
+      EXPECT_TRUE(decode_plan(payload, &plan, &reason)) << reason;
+    }
+    if (message_type(payload) == MessageType::kWaypoint) {
+      WaypointLine waypoint;
+      EXPECT_TRUE(decode_waypoint(payload, &waypoint, &reason)) << reason;
+    }
     ++checked;
   }
-  EXPECT_GE(checked, 14);
+  EXPECT_GE(checked, 23);
 }
 
 }  // namespace

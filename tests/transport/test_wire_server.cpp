@@ -151,6 +151,24 @@ TEST_F(WireServerTest, GarbageGetsOneErrorEachAndTheStreamStaysInStep) {
   EXPECT_EQ(reply(), "FIX 4 OK 1 2 2 7.5 0 seed%205") << "still in step after the garbage";
 }
 
+TEST_F(WireServerTest, PlanAndNavAreAnsweredUnsupportedOnceAndTheStreamStaysInStep) {
+  // A plain estimator does not steer: a PLAN group gets one ERROR unsupported
+  // after its last WAYPOINT (even a corrupted one), a NAV gets one, and
+  // pings go on.
+  handshake_and_configure();
+  send("PLAN 1.5 3");
+  send("WAYPOINT 0 10 10 10");
+  send_raw("WAYPOINT 1 10 90 10*00000000\n");
+  send("WAYPOINT 2 20 90 10");
+  EXPECT_EQ(reply().rfind("ERROR unsupported PLAN%20is%20for%20vehicle%20software", 0), 0u);
+  send("NAV 1 0 10 90 1.5");
+  EXPECT_EQ(reply().rfind("ERROR unsupported NAV", 0), 0u);
+  send("PLAN 1.5 x");
+  EXPECT_EQ(reply().rfind("ERROR syntax", 0), 0u);
+  send("PING 4 2 - - - - 2 0.1 0.1");
+  EXPECT_EQ(reply(), "FIX 4 OK 1 2 2 7.5 0 seed%205") << "still in step";
+}
+
 TEST_F(WireServerTest, RequestsBeforeHandshakeOrConfigAreSequenceErrors) {
   send("PING 1 0 - - - - 1 0.1");
   EXPECT_EQ(reply().rfind("ERROR sequence expected%20HELLO", 0), 0u);

@@ -1,0 +1,21 @@
+// Closed-loop HIL with the vehicle software at the helm: the mission plan
+// goes to it once (PLAN), then every model step its sensor readings (NAV),
+// and its heading and speed set-points (HELM) drive the vehicle model. The
+// LBL pings and fixes travel on the same connection (docs/protocol.md).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "sim/autopilot.h"
+#include "transport/wire_client.h"
+
+namespace lblcheck::sim {
+
+// Sends the plan now; throws SetupError when the vehicle software refuses it
+// (a plain estimator answers "ERROR unsupported"). `vehicle` must outlive the
+// autopilot.
+std::unique_ptr<Autopilot> make_wire_autopilot(wire::WireClient& vehicle,
+                                               const std::vector<Vec3>& waypoints_end_m,
+                                               double speed_mps);
+
+}  // namespace lblcheck::sim
