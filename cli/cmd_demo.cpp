@@ -2,8 +2,9 @@
 // under test (default builtin:paper-like), by calling the libraries: the
 // sweep that shows the central hole, a mission with exact times, the trigger
 // study, the model comparison (GRT against the image method, Figure 6),
-// reply-time tables at the scenario's trigger levels and a mission with each;
-// one DIR/index.html links and explains them all.
+// reply-time tables at the scenario's trigger levels and a mission with each,
+// and the worst table flown again in closed loop; one DIR/index.html links
+// and explains them all.
 // Exit 1 when the sweep finds an ESTIMATOR_DEFECT region (the demo working).
 #include <chrono>
 #include <filesystem>
@@ -119,10 +120,11 @@ bool demo_sweep(const Scenario& scenario, const DemoOptions& o, const fs::path& 
 
 void mission_section(const Scenario& scenario, const DemoOptions& o, const std::string& times,
                      const fs::path& dir, const std::string& name, const std::string& what,
-                     reports::HtmlPage& page) {
+                     reports::HtmlPage& page, sim::LoopMode loop = sim::LoopMode::kOpen) {
   progress("mission " + name + " (" + times + " times)...");
   sim::MissionOptions mo;
   mo.times = times;
+  mo.loop = loop;
   const sim::MissionResult r = sim::fly_mission_to_dir(scenario, mo, o.estimator, {}, dir / name);
   const sim::MissionStats s = sim::mission_stats(r.pings);
   progress("mission " + name + ": " + std::to_string(s.fixes) + "/" + std::to_string(s.pings) +
@@ -132,7 +134,9 @@ void mission_section(const Scenario& scenario, const DemoOptions& o, const std::
                  std::to_string(s.pings) + " pings), error RMS " + fmt(s.error_rms_m) + " m, max " +
                  fmt(s.error_max_m) + " m; " +
                  std::to_string(sim::missing_intervals(r.pings).size()) +
-                 " stretches without a fix.");
+                 " stretches without a fix; away from the turns the true path keeps within " +
+                 fmt(sim::max_cross_track_m(r, sim::line_keeping_margin_m(*scenario.mission, mo))) +
+                 " m of its lane.");
   page.figure(dir / name / "trajectory.png",
               "True path (line), fixes (dots), beacons (circles), pings without a fix (crosses).");
   page.link(name + "/pings.csv", name + ": every ping (pings.csv)");
@@ -216,6 +220,20 @@ void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path&
                         fmt(level) + " V, as in the paper's Figures 8 to 10.",
                     page);
   }
+  if (!scenario.trigger_levels.empty()) {
+    // The worst table again, but the vehicle now steers from its fixes.
+    const double level = scenario.trigger_levels.back();
+    const fs::path csv = dir / "tables" / ("table_" + fmt(level) + ".csv");
+    page.heading("Closed loop: navigation errors change the path");
+    mission_section(scenario, o, "table:" + csv.string(), dir,
+                    "mission-table-" + fmt(level) + "-closed",
+                    "The same mission with the " + fmt(level) +
+                        " V table, flown in closed loop: the vehicle steers from its navigation "
+                        "estimate (the last fix, carried forward by dead reckoning), not from "
+                        "its true position, so wrong ranges bend the path as they would at sea. "
+                        "Compare the open-loop mission with the same table above.",
+                    page, sim::LoopMode::kClosed);
+  }
 }
 
 void run(const DemoOptions& o) {
@@ -270,8 +288,9 @@ void setup_demo(CLI::App& app) {
       "demo",
       "Reproduce the paper end to end: the sweep that shows the central hole, a mission with "
       "exact times, the trigger study, the model comparison (GRT vs image method, Figure 6) in "
-      "DIR/models/, reply-time tables at the scenario's trigger levels and a mission with each; "
-      "DIR/index.html links them all. Exit 1 when an ESTIMATOR_DEFECT region "
+      "DIR/models/, reply-time tables at the scenario's trigger levels and a mission with each, "
+      "the worst table again in closed loop; DIR/index.html links them all. Exit 1 when an "
+      "ESTIMATOR_DEFECT region "
       "is found.");
   cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.h"
 #include "sim/vehicle_model.h"
@@ -31,6 +32,27 @@ double path_length_m(const std::vector<Vec3>& waypoints) {
   for (std::size_t i = 1; i < waypoints.size(); ++i)
     total += (waypoints[i] - waypoints[i - 1]).head<2>().norm();
   return total;
+}
+
+std::optional<double> cross_track_m(const std::vector<Vec3>& waypoints, const Vec3& pos_end_m,
+                                    double end_margin_m) {
+  const Eigen::Vector2d p = pos_end_m.head<2>();
+  double best_m = std::numeric_limits<double>::infinity();
+  bool best_mid_leg = false;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    const Eigen::Vector2d a = waypoints[i - 1].head<2>(), b = waypoints[i].head<2>();
+    const double leg_m = (b - a).norm();
+    if (leg_m <= 0.0) continue;
+    const Eigen::Vector2d u = (b - a) / leg_m;
+    const double along_m = std::clamp((p - a).dot(u), 0.0, leg_m);
+    const double d_m = (p - (a + u * along_m)).norm();
+    if (d_m < best_m) {
+      best_m = d_m;
+      best_mid_leg = along_m >= end_margin_m && along_m <= leg_m - end_margin_m;
+    }
+  }
+  if (!best_mid_leg) return std::nullopt;
+  return best_m;
 }
 
 WaypointGuide::WaypointGuide(std::vector<Vec3> waypoints, double lookahead_m)

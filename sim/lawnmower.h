@@ -3,6 +3,7 @@
 // Figures 8 to 10), and the waypoint-following guidance that flies it.
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "core/geometry.h"
@@ -16,6 +17,13 @@ std::vector<Vec3> lawnmower_waypoints(const MissionSpec& spec);
 
 // Total planned path length (m) through the waypoints.
 double path_length_m(const std::vector<Vec3>& waypoints);
+
+// Line keeping: the horizontal distance (m) from `pos_end_m` to the nearest
+// leg of the plan, when its foot on that leg is at least `end_margin_m` from
+// both ends of the leg; nullopt near the turns (where every vehicle leaves
+// the lines) and for a plan without legs.
+std::optional<double> cross_track_m(const std::vector<Vec3>& waypoints, const Vec3& pos_end_m,
+                                    double end_margin_m);
 
 // Line-of-sight guidance along the plan: steers toward a point `lookahead_m`
 // ahead of the (possibly estimated) position's projection on the current

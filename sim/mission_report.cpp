@@ -1,8 +1,11 @@
 #include "sim/mission_report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "reports/plot.h"
+#include "sim/lawnmower.h"
 
 namespace lblcheck::sim {
 
@@ -77,6 +80,21 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
   return s;
 }
 
+double max_cross_track_m(const MissionResult& result, double end_margin_m) {
+  double worst_m = 0.0;
+  for (const Vec3& p : result.true_path_end_m) {
+    if (const std::optional<double> d = cross_track_m(result.waypoints_end_m, p, end_margin_m)) {
+      worst_m = std::max(worst_m, *d);
+    }
+  }
+  return worst_m;
+}
+
+double line_keeping_margin_m(const MissionSpec& spec, const MissionOptions& options) {
+  const double turn_radius_m = spec.speed_mps / (spec.max_turn_rate_dps * std::numbers::pi / 180.0);
+  return options.lookahead_m + 2.0 * turn_radius_m;
+}
+
 nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptions& options,
                                     const std::string& estimator, const MissionResult& result) {
   const MissionStats s = mission_stats(result.pings);
@@ -115,6 +133,11 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
                     {"end_y_m", m.end_end_m.y()}});
   }
   j["missing_fix_intervals"] = gaps;
+  if (scenario.mission) {
+    const double margin_m = line_keeping_margin_m(*scenario.mission, options);
+    j["max_cross_track_m"] = max_cross_track_m(result, margin_m);
+    j["cross_track_end_margin_m"] = margin_m;
+  }
   return j;
 }
 

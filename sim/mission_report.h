@@ -46,6 +46,16 @@ struct MissionStats {
 };
 MissionStats mission_stats(const std::vector<PingRow>& pings);
 
+// Line keeping: the largest distance (m) of the true path from the lane being
+// flown, away from the turns: more than end_margin_m from a lane end. In
+// closed loop it shows the navigation errors; in open loop, a current's offset.
+double max_cross_track_m(const MissionResult& result, double end_margin_m);
+
+// The margin that leaves the turns out: the guidance look-ahead plus a
+// turning-circle diameter (speed / turn rate x 2), after which a vehicle
+// entering a lane has settled on it (25 m for the paper's mission).
+double line_keeping_margin_m(const MissionSpec& spec, const MissionOptions& options);
+
 nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptions& options,
                                     const std::string& estimator, const MissionResult& result);
 

@@ -12,6 +12,7 @@
 #include "scenarios/scenario.h"
 #include "sim/autopilot.h"
 #include "sim/lawnmower.h"
+#include "sim/mission_report.h"
 #include "sim/mission_runner.h"
 #include "transport/estimator_client.h"
 
@@ -169,7 +170,9 @@ TEST(Autopilot, OpenLoopGuidanceFromTheTruthHoldsTheLanesAgainstACurrent) {
 TEST(Autopilot, ClosedLoopOnDeadReckoningAloneDriftsWithTheCurrent) {
   // No fixes at all: the closed-loop vehicle believes it flies the lanes while
   // the current carries it east by current x time.
-  const double current_mps = 0.2;
+  // 4 m in the 50 s flown: under half the lane spacing, so the nearest lane
+  // is still the one being flown.
+  const double current_mps = 0.08;
   const Scenario scenario = paper_with_current(current_mps, 0.0);
   NeverFixes est;
   MissionOptions closed;
@@ -184,9 +187,23 @@ TEST(Autopilot, ClosedLoopOnDeadReckoningAloneDriftsWithTheCurrent) {
       EXPECT_NEAR(p.true_pos_end_m.x() - 10.0, current_mps * p.t_s, 0.5) << "t=" << p.t_s;
     }
   }
+  // Line keeping measures the same drift: current x the 50 s flown (the
+  // lane runs y 10..90; 50 s at 1.5 m/s stays clear of its end).
+  EXPECT_NEAR(max_cross_track_m(r, 8.0), current_mps * 50.0, 0.5);
   // Without the current the same vehicle stays on its lane.
   const MissionResult calm = run_mission(load_scenario("paper"), closed, est);
   for (const PingRow& p : calm.pings) EXPECT_NEAR(p.true_pos_end_m.x(), 10.0, 1e-6);
+}
+
+TEST(Autopilot, CrossTrackIsTheDistanceToTheNearestLegAwayFromItsEnds) {
+  const std::vector<Vec3> plan{Vec3(0, 0, 10), Vec3(0, 100, 10), Vec3(10, 100, 10)};
+  EXPECT_DOUBLE_EQ(*cross_track_m(plan, Vec3(3, 50, 0), 8.0), 3.0);    // beside the first leg
+  EXPECT_DOUBLE_EQ(*cross_track_m(plan, Vec3(-4, 20, 99), 8.0), 4.0);  // depth does not count
+  EXPECT_FALSE(cross_track_m(plan, Vec3(1, 95, 0), 8.0)) << "in the turn";
+  EXPECT_FALSE(cross_track_m(plan, Vec3(0, -5, 0), 8.0)) << "before the start";
+  EXPECT_FALSE(cross_track_m(plan, Vec3(5, 103, 0), 8.0)) << "the short leg is all turn";
+  EXPECT_DOUBLE_EQ(*cross_track_m(plan, Vec3(5, 103, 0), 0.0), 3.0);
+  EXPECT_FALSE(cross_track_m({}, Vec3::Zero(), 0.0));
 }
 
 TEST(Autopilot, ACurrentTooStrongToMakeHeadwayIsRefusedByTheScenario) {

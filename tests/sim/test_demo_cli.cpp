@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/json_io.h"
 #include "tests/support/cli_runner.h"
 
 namespace {
@@ -51,6 +52,19 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   for (const char* level : {"0.005", "0.01", "0.013"}) {
     EXPECT_TRUE(fs::exists(d / ("mission-table-" + std::string(level)) / "summary.json")) << level;
   }
+  // The worst table flown again in closed loop: its wrong fixes bend the path
+  // off the lanes, where the open-loop vehicle with the same table keeps to them.
+  const nlohmann::json open =
+      lblcheck::reports::read_json(d / "mission-table-0.013" / "summary.json");
+  const nlohmann::json closed =
+      lblcheck::reports::read_json(d / "mission-table-0.013-closed" / "summary.json");
+  EXPECT_EQ(open["loop"], "open");
+  EXPECT_EQ(closed["loop"], "closed");
+  EXPECT_LT(open["max_cross_track_m"].get<double>(), 1.0) << "open loop keeps its lanes";
+  EXPECT_GT(closed["max_cross_track_m"].get<double>(),
+            open["max_cross_track_m"].get<double>() + 1.0)
+      << "open " << open["max_cross_track_m"] << ", closed " << closed["max_cross_track_m"];
+  EXPECT_NE(html.find("mission-table-0.013-closed/pings.csv"), std::string::npos);
 
   // The model comparison (Figure 6) in DIR/models/, linked and explained.
   for (const char* file : {"model_std.csv", "model_std.png", "model_std_map.png"}) {
