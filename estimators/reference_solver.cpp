@@ -1,6 +1,9 @@
 #include "estimators/reference_solver.h"
 
 #include <cstdio>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
 
 #include "estimators/centred_problem.h"
 #include "estimators/gauss_newton.h"
@@ -33,6 +36,36 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
   return a.z() <= b.z() ? a_local : b_local;
 }
 
+// The reflection of pos_local_m across the beacons' best-fit line (depth
+// known) or plane (3-D), when the beacons are thin across it: spread across
+// under kThinRatio of their extent along it. nullopt otherwise.
+constexpr double kThinRatio = 0.2;
+std::optional<Vec3> mirror_across_thin_layout(const CentredProblem& p, const Vec3& pos_local_m) {
+  if (!pos_local_m.allFinite()) return std::nullopt;
+  if (p.depth_known) {
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < p.count; ++i)
+      scatter += p.beacon_local_m[i].head<2>() * p.beacon_local_m[i].head<2>().transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+    eig.computeDirect(scatter);
+    const Eigen::Vector2d lambda = eig.eigenvalues();
+    if (!(lambda(0) < kThinRatio * kThinRatio * lambda(1))) return std::nullopt;
+    const Eigen::Vector2d n = eig.eigenvectors().col(0);
+    Vec3 mirror = pos_local_m;
+    mirror.head<2>() -= 2.0 * n.dot(pos_local_m.head<2>()) * n;
+    return mirror;
+  }
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < p.count; ++i)
+    scatter += p.beacon_local_m[i] * p.beacon_local_m[i].transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(scatter);
+  const Eigen::Vector3d lambda = eig.eigenvalues();
+  if (!(lambda(0) < kThinRatio * kThinRatio * lambda(2))) return std::nullopt;
+  const Eigen::Vector3d n = eig.eigenvectors().col(0);
+  return Vec3(pos_local_m - 2.0 * n.dot(pos_local_m) * n);
+}
+
 ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& settings) {
   ReferenceSolution out;
   if (ranges.count < 3) {
@@ -57,7 +90,17 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
     initial = choose_root(problem, ranges, start.pos_local_m, start.mirror_local_m, note);
   GaussNewtonSettings gn;
   gn.max_iterations = settings.max_iterations;
-  const GaussNewtonResult solved = gauss_newton(problem, initial, gn);
+  GaussNewtonResult solved = gauss_newton(problem, initial, gn);
+  // A thin layout (beacons nearly on a line at a known depth, or nearly on a
+  // plane without one) has a second, mirror minimum across that line or
+  // plane, and with noisy ranges the linear start can land in the wrong one.
+  // Solve from the mirror too and keep the better fit (found by the fuzzer:
+  // near-collinear layouts, 80x the benchmark's error).
+  if (const std::optional<Vec3> mirror = mirror_across_thin_layout(problem, solved.pos_local_m)) {
+    const GaussNewtonResult other = gauss_newton(problem, *mirror, gn);
+    if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12)
+      solved = other;
+  }
   out.rms_m = solved.rms_m;
   if (!solved.pos_local_m.allFinite()) {
     out.status = LBLCHECK_ERROR;

@@ -177,6 +177,8 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   NormalStream normal(static_cast<uint64_t>(g[kNoiseSeed]) * 7919 + 1);
   double sum_err2 = 0.0;
   int fixes = 0, declined = 0;
+  std::vector<Ping> noisy;
+  noisy.reserve(static_cast<size_t>(tol.noise_pings));
   Ping worst_ping = exact;
   FixOutcome worst;
   double worst_err = -1.0;
@@ -196,17 +198,32 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
     sum_err2 += e * e;
     ++fixes;
     if (e > worst_err) worst_err = e, worst_ping = p, worst = f;
+    noisy.push_back(p);  // fixed: judged against the benchmark on the same replies
   }
   if (declined > tol.noise_pings / 10)
     return fail(c.config, worst_ping, c.truth_end_m, worst,
                 "noisy replies: " + std::to_string(declined) + " of " +
                     std::to_string(tol.noise_pings) + " pings declined in WELL_POSED geometry");
   const double floor2 = tol.fix_floor_m * tol.fix_floor_m;
-  const double ratio = (sum_err2 / std::max(fixes, 1)) / (crb2 + floor2);
+  const double mse = sum_err2 / std::max(fixes, 1);
+  if (mse / (crb2 + floor2) <= tol.noise_ratio_max) return pass();
+  // Over the CRB, which is only the linearised limit: where the range
+  // geometry is nonlinear at the noise scale (near-degenerate layouts), even
+  // the least-squares optimum on the same noisy replies errs beyond it. The
+  // bound is then the benchmark's own mean squared error.
+  double oracle_err2 = 0.0;
+  for (const Ping& p : noisy) {
+    const OracleFix on_noise = solve_fix(c.config, p, oo);
+    oracle_err2 +=
+        on_noise.usable ? (on_noise.pos_end_m - c.truth_end_m).head<2>().squaredNorm() : crb2;
+  }
+  const double oracle_mse = oracle_err2 / static_cast<double>(noisy.size());
+  const double ratio = mse / (std::max(crb2, oracle_mse) + floor2);
   if (ratio <= tol.noise_ratio_max) return pass();
   return fail(c.config, worst_ping, c.truth_end_m, worst,
               "noisy replies: mean squared error " + std::to_string(ratio) +
-                  " x the oracle's bound (CRB " + std::to_string(o.crb_horizontal_m) + " m)");
+                  " x the oracle's bound (CRB " + std::to_string(o.crb_horizontal_m) +
+                  " m, least-squares RMS " + std::to_string(std::sqrt(oracle_mse)) + " m)");
 }
 
 PropertyResult check_bad_input(EstimatorClient& client, const Genome& g,
@@ -320,8 +337,11 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
     if (!f.reason.empty() && f.reason != "-") return pass();                   // flagged fix
     // Not robust and not flagged: it must at least not amplify the outlier
     // beyond what the benchmark least-squares solver does with the same replies.
+    // Where the benchmark itself has no well-posed fix (near-collinear beacons,
+    // a vehicle on their line: mirror roots), the geometry is to blame.
     const OracleFix o = solve_fix(c.config, ping);
-    const double ls_err = o.usable ? (o.pos_end_m - c.truth_end_m).head<2>().norm() : 0.0;
+    if (!o.usable || o.geometry != GeometryClass::kWellPosed) return discard();
+    const double ls_err = (o.pos_end_m - c.truth_end_m).head<2>().norm();
     if (err <= 1.5 * ls_err + fix_tolerance_m(c, tol)) return pass();
     return fail(c.config, ping, c.truth_end_m, f,
                 "one reply late by " + std::to_string(range_error_m) +

@@ -7,8 +7,8 @@ target_link_libraries(lblcheck_conformance PUBLIC lblcheck_transport lblcheck_co
 
 lblcheck_add_test(NAME test_estimators
     SOURCES test_builtin_registry.cpp test_numeric_options.cpp test_reference_estimator.cpp
-            test_reference_3d.cpp test_paper_like_estimator.cpp
-    LIBS lblcheck_estimators lblcheck_transport lblcheck_conformance)
+            test_reference_3d.cpp test_reference_thin_layouts.cpp test_paper_like_estimator.cpp
+    LIBS lblcheck_estimators lblcheck_transport lblcheck_conformance lblcheck_oracle)
 
 lblcheck_add_test(NAME test_conformance
     SOURCES test_conformance_reference.cpp test_conformance_detects_defects.cpp
