@@ -132,12 +132,14 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     }
     const double next_ping_t_s = static_cast<double>(ping_index) * spec.ping_interval_s;
     const FixOutcome* fix_now = nullptr;
+    // Realtime: every model step waits for its wall-clock time, so the
+    // vehicle software sees pings and sensor readings (NAV) at their times.
+    pacer.wait_until(t_s);
     if (t_s + 1e-9 >= next_ping_t_s) {
       if (control.stop && control.stop->load()) {
         result.stop_reason = "interrupted";
         break;
       }
-      pacer.wait_until(t_s);
       PingRow row;
       row.t_s = t_s;
       row.wall_s = pacer.wall_elapsed_s();

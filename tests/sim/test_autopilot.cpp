@@ -4,6 +4,7 @@
 // its dead reckoning, so navigation drift bends a closed-loop path.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -40,12 +41,14 @@ class ScriptedHelm final : public Autopilot {
   std::vector<int> fail_steps;
   FixKind fail_kind = FixKind::kTimeout;
   std::vector<SteerInputs> seen;
+  std::vector<std::chrono::steady_clock::time_point> seen_at;
   int fixes_seen = 0;
 
   std::string describe() const override { return "scripted"; }
   SteerOutcome steer(const SteerInputs& in) override {
     const int step = static_cast<int>(seen.size());
     seen.push_back(in);
+    seen_at.push_back(std::chrono::steady_clock::now());
     if (in.fix != nullptr) ++fixes_seen;
     SteerOutcome out;
     for (int s : fail_steps) {
@@ -98,6 +101,28 @@ TEST(Autopilot, TheVehicleFollowsTheHelmsSetPointsAndStopsWhenItSaysDone) {
     EXPECT_LT(in.sensors.heading_deg, 360.0);
     ASSERT_TRUE(in.sensors.depth_m.has_value());
     EXPECT_DOUBLE_EQ(*in.sensors.depth_m, scenario.mission->depth_m);
+  }
+}
+
+TEST(Autopilot, RealtimePacesEverySteerNotOnlyThePings) {
+  // A HIL vehicle must get its sensor readings at their times: each 0.1 s
+  // step, not a burst after each ping.
+  const Scenario scenario = load_scenario("paper");
+  NeverFixes est;
+  ScriptedHelm helm;
+  helm.done_at_s = 1.0;
+  MissionControl control;
+  control.autopilot = &helm;
+  MissionOptions realtime;
+  realtime.realtime = true;
+  const auto start = std::chrono::steady_clock::now();
+  const MissionResult r = run_mission(scenario, realtime, est, control);
+  EXPECT_TRUE(r.complete);
+  ASSERT_EQ(helm.seen.size(), 11u);
+  for (size_t i = 0; i < helm.seen.size(); ++i) {
+    const double wall_s = std::chrono::duration<double>(helm.seen_at[i] - start).count();
+    EXPECT_GE(wall_s, helm.seen[i].sensors.t_s - 1e-3) << "step " << i;
+    EXPECT_LT(wall_s, helm.seen[i].sensors.t_s + 0.25) << "step " << i;  // the stated tolerance
   }
 }
 
