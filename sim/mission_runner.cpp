@@ -135,11 +135,11 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
     // Realtime: every model step waits for its wall-clock time, so the
     // vehicle software sees pings and sensor readings (NAV) at their times.
     pacer.wait_until(t_s);
+    if (control.stop && control.stop->load()) {
+      result.stop_reason = "interrupted";
+      break;
+    }
     if (t_s + 1e-9 >= next_ping_t_s) {
-      if (control.stop && control.stop->load()) {
-        result.stop_reason = "interrupted";
-        break;
-      }
       PingRow row;
       row.t_s = t_s;
       row.wall_s = pacer.wall_elapsed_s();
