@@ -50,6 +50,31 @@ void decode_all(std::string_view payload) {
   }
   ErrorReply error;
   (void)decode_error(payload, &error, &reason);
+  // Closed-loop HIL messages.
+  PlanHeader plan;
+  if (decode_plan(payload, &plan, &reason)) {
+    std::string again;
+    encode_plan(plan, &again);
+    (void)decode_plan(again, &plan, &reason);
+  }
+  WaypointLine waypoint;
+  if (decode_waypoint(payload, &waypoint, &reason)) {
+    std::string again;
+    encode_waypoint(waypoint, &again);
+    (void)decode_waypoint(again, &waypoint, &reason);
+  }
+  NavRequest nav;
+  if (decode_nav(payload, &nav, &reason)) {
+    std::string again;
+    encode_nav(nav, &again);
+    (void)decode_nav(again, &nav, &reason);
+  }
+  HelmReply helm;
+  if (decode_helm(payload, &helm, &reason)) {
+    std::string again;
+    encode_helm(helm, &again);
+    if (!decode_helm(again, &helm, &reason)) __builtin_trap();  // a HELM we accept re-encodes
+  }
 }
 
 }  // namespace
