@@ -430,4 +430,66 @@ bool decode_helm(std::string_view payload, HelmReply* out, std::string* reason) 
   return done(r, reason);
 }
 
+bool decode_as_named(std::string_view payload, std::string* reason) {
+  switch (message_type(payload)) {
+    case MessageType::kHello: {
+      Hello m;
+      return decode_hello(payload, &m, reason);
+    }
+    case MessageType::kConfig: {
+      ConfigHeader m;
+      return decode_config(payload, &m, reason);
+    }
+    case MessageType::kBeacon: {
+      BeaconLine m;
+      return decode_beacon(payload, &m, reason);
+    }
+    case MessageType::kOption: {
+      OptionLine m;
+      return decode_option(payload, &m, reason);
+    }
+    case MessageType::kReady: {
+      std::string description;
+      return decode_ready(payload, &description, reason);
+    }
+    case MessageType::kPing: {
+      PingRequest m;
+      return decode_ping(payload, &m, reason);
+    }
+    case MessageType::kFix: {
+      FixReply m;
+      return decode_fix(payload, &m, reason);
+    }
+    case MessageType::kError: {
+      ErrorReply m;
+      return decode_error(payload, &m, reason);
+    }
+    case MessageType::kPlan: {
+      PlanHeader m;
+      return decode_plan(payload, &m, reason);
+    }
+    case MessageType::kWaypoint: {
+      WaypointLine m;
+      return decode_waypoint(payload, &m, reason);
+    }
+    case MessageType::kNav: {
+      NavRequest m;
+      return decode_nav(payload, &m, reason);
+    }
+    case MessageType::kHelm: {
+      HelmReply m;
+      return decode_helm(payload, &m, reason);
+    }
+    case MessageType::kReset:
+    case MessageType::kBye:
+      if (payload == "RESET" || payload == "BYE") return true;
+      *reason = "RESET and BYE take no fields";
+      return false;
+    case MessageType::kUnknown:
+      break;
+  }
+  *reason = "unknown message type '" + std::string(payload.substr(0, payload.find(' '))) + "'";
+  return false;
+}
+
 }  // namespace lblcheck::wire

@@ -153,4 +153,8 @@ bool decode_nav(std::string_view payload, NavRequest* out, std::string* reason);
 // Also refuses a non-finite set-point or a negative speed (the field is named).
 bool decode_helm(std::string_view payload, HelmReply* out, std::string* reason);
 
+// Decodes a payload as the message its first token names: false with a
+// reason for an unknown type or a malformed message (docs, tests, fuzzing).
+bool decode_as_named(std::string_view payload, std::string* reason);
+
 }  // namespace lblcheck::wire

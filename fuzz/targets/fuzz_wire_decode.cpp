@@ -15,66 +15,37 @@ namespace {
 
 using namespace lblcheck::wire;
 
+// Decodes as Message; when that succeeds, re-encodes and decodes again: an
+// accepted message must survive its own encoder.
+template <typename Message, typename Decode, typename Encode>
+void round_trip(std::string_view payload, Decode decode, Encode encode) {
+  Message message;
+  std::string reason;
+  if (!decode(payload, &message, &reason)) return;
+  std::string again;
+  encode(message, &again);
+  if (!decode(again, &message, &reason)) __builtin_trap();
+}
+
 void decode_all(std::string_view payload) {
   std::string reason;
   (void)message_type(payload);
-  Hello hello;
-  if (decode_hello(payload, &hello, &reason)) {
-    std::string again;
-    encode_hello(hello, &again);
-    (void)decode_hello(again, &hello, &reason);
-  }
-  ConfigHeader config;
-  if (decode_config(payload, &config, &reason)) {
-    std::string again;
-    encode_config(config, &again);
-    (void)decode_config(again, &config, &reason);
-  }
-  BeaconLine beacon;
-  (void)decode_beacon(payload, &beacon, &reason);
-  OptionLine option;
-  (void)decode_option(payload, &option, &reason);
+  (void)decode_as_named(payload, &reason);
+  round_trip<Hello>(payload, decode_hello, encode_hello);
+  round_trip<ConfigHeader>(payload, decode_config, encode_config);
+  round_trip<BeaconLine>(payload, decode_beacon, encode_beacon);
+  round_trip<OptionLine>(payload, decode_option, encode_option);
+  round_trip<PingRequest>(payload, decode_ping, encode_ping);
+  round_trip<FixReply>(payload, decode_fix, [](const FixReply& fix, std::string* out) {
+    encode_fix(fix.id, fix.outcome, out);
+  });
+  round_trip<ErrorReply>(payload, decode_error, encode_error);
+  round_trip<PlanHeader>(payload, decode_plan, encode_plan);
+  round_trip<WaypointLine>(payload, decode_waypoint, encode_waypoint);
+  round_trip<NavRequest>(payload, decode_nav, encode_nav);
+  round_trip<HelmReply>(payload, decode_helm, encode_helm);
   std::string description;
   (void)decode_ready(payload, &description, &reason);
-  PingRequest ping;
-  if (decode_ping(payload, &ping, &reason)) {
-    std::string again;
-    encode_ping(ping, &again);
-    (void)decode_ping(again, &ping, &reason);
-  }
-  FixReply fix;
-  if (decode_fix(payload, &fix, &reason)) {
-    std::string again;
-    encode_fix(fix.id, fix.outcome, &again);
-    (void)decode_fix(again, &fix, &reason);
-  }
-  ErrorReply error;
-  (void)decode_error(payload, &error, &reason);
-  // Closed-loop HIL messages.
-  PlanHeader plan;
-  if (decode_plan(payload, &plan, &reason)) {
-    std::string again;
-    encode_plan(plan, &again);
-    (void)decode_plan(again, &plan, &reason);
-  }
-  WaypointLine waypoint;
-  if (decode_waypoint(payload, &waypoint, &reason)) {
-    std::string again;
-    encode_waypoint(waypoint, &again);
-    (void)decode_waypoint(again, &waypoint, &reason);
-  }
-  NavRequest nav;
-  if (decode_nav(payload, &nav, &reason)) {
-    std::string again;
-    encode_nav(nav, &again);
-    (void)decode_nav(again, &nav, &reason);
-  }
-  HelmReply helm;
-  if (decode_helm(payload, &helm, &reason)) {
-    std::string again;
-    encode_helm(helm, &again);
-    if (!decode_helm(again, &helm, &reason)) __builtin_trap();  // a HELM we accept re-encodes
-  }
 }
 
 }  // namespace

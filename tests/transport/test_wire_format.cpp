@@ -319,6 +319,19 @@ TEST(WireMessages, HelmRefusesSetPointsTheVehicleCannotObey) {
   EXPECT_FALSE(decode_helm("HELM 1 90 1 RUN extra", &helm, &reason)) << "trailing token";
 }
 
+TEST(WireMessages, DecodeAsNamedDispatchesOnTheFirstToken) {
+  std::string reason;
+  for (const char* ok : {"OPTION gain 0.5", "ERROR input bad%20ping", "RESET", "BYE",
+                         "HELM 1 90 1.5 DONE", "NAV 1 0 - 0 0", "WAYPOINT 0 1 2 3", "PLAN 1 2"}) {
+    EXPECT_TRUE(decode_as_named(ok, &reason)) << ok << ": " << reason;
+  }
+  EXPECT_FALSE(decode_as_named("NONSENSE 1", &reason));
+  EXPECT_NE(reason.find("unknown message type 'NONSENSE'"), std::string::npos) << reason;
+  EXPECT_FALSE(decode_as_named("RESET now", &reason));
+  EXPECT_FALSE(decode_as_named("HELM 1 nan 1.5 RUN", &reason)) << "decoded by its own rules";
+  EXPECT_FALSE(decode_as_named("", &reason));
+}
+
 TEST(WireMessages, LongestMessagesFitTheBound) {
   PingRequest ping;
   ping.id = UINT64_MAX;
@@ -402,30 +415,7 @@ TEST(WireProtocolDocument, ExampleSessionLinesAreValidMessages) {
     std::string reason;
     const std::string sealed = line.substr(6);  // payload points into it
     ASSERT_TRUE(unseal_line(sealed, &payload, &reason)) << reason;
-    if (message_type(payload) == MessageType::kPing) {
-      PingRequest ping;
-      EXPECT_TRUE(decode_ping(payload, &ping, &reason)) << reason;
-    }
-    if (message_type(payload) == MessageType::kFix) {
-      FixReply fix;
-      EXPECT_TRUE(decode_fix(payload, &fix, &reason)) << reason;
-    }
-    if (message_type(payload) == MessageType::kNav) {
-      NavRequest nav;
-      EXPECT_TRUE(decode_nav(payload, &nav, &reason)) << reason;
-    }
-    if (message_type(payload) == MessageType::kHelm) {
-      HelmReply helm;
-      EXPECT_TRUE(decode_helm(payload, &helm, &reason)) << reason;
-    }
-    if (message_type(payload) == MessageType::kPlan) {
-      PlanHeader plan;
-      EXPECT_TRUE(decode_plan(payload, &plan, &reason)) << reason;
-    }
-    if (message_type(payload) == MessageType::kWaypoint) {
-      WaypointLine waypoint;
-      EXPECT_TRUE(decode_waypoint(payload, &waypoint, &reason)) << reason;
-    }
+    EXPECT_TRUE(decode_as_named(payload, &reason)) << reason << ": " << payload;
     ++checked;
   }
   EXPECT_GE(checked, 23);
