@@ -18,11 +18,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using lblcheck::test_support::csv_data_rows;
-using lblcheck::test_support::finish_hil_server;
-using lblcheck::test_support::HilServer;
-using lblcheck::test_support::slurp;
-using lblcheck::test_support::start_hil_server;
+using namespace lblcheck::test_support;  // NOLINT(google-build-using-namespace): the HIL helpers
 
 TEST(HilServe, ExampleVehicleClientFliesTheMissionOverTcp) {
   const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_full";

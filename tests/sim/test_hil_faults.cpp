@@ -23,11 +23,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using lblcheck::test_support::csv_data_rows;
-using lblcheck::test_support::finish_hil_server;
-using lblcheck::test_support::HilServer;
-using lblcheck::test_support::slurp;
-using lblcheck::test_support::start_hil_server;
+using namespace lblcheck::test_support;  // NOLINT(google-build-using-namespace): the HIL helpers
 
 enum class Fault {
   kMalformedFixes,  // after `good_pings`, every FIX has a broken checksum
