@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/sigint_flag.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "fuzz/fuzz_runner.h"
@@ -75,9 +76,15 @@ void run(FuzzCliOptions c) {
     throw InputError("--nightly", "needs --corpus DIR (the failures to replay and keep)");
   if (const std::string bad = c.run.validate(); !bad.empty())
     throw InputError("lblcheck fuzz", bad);
+  const SigintFlag interrupt;  // Ctrl-C ends the run early, with its report
+  c.run.stop = interrupt.flag();
   const fuzz::FuzzReport report = fuzz::run_fuzz(c.run, [](const std::string& line) {
     std::cout << line << "\n" << std::flush;
   });
+  if (report.interrupted) {
+    std::cerr << "lblcheck fuzz: interrupted after " << report.cases
+              << " cases; the report below covers them, and every reproducer found is written\n";
+  }
   if (c.nightly) fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
   int news = 0;
   for (const auto& f : report.failures) news += f.known ? 0 : 1;
@@ -90,7 +97,7 @@ void run(FuzzCliOptions c) {
     std::cout << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases
               << " cases, " << st.passed << " passed, " << st.discarded << " discarded, "
               << st.failed << " failed\n";
-  set_exit_code(report.failed() ? kExitFailures : kExitOk);
+  set_exit_code(report.failed() || report.interrupted ? kExitFailures : kExitOk);
 }
 
 void setup_fuzz(CLI::App& app) {

@@ -3,14 +3,13 @@
 // and flies the mission as the estimator, over the wire protocol
 // (docs/protocol.md). A vehicle that disconnects or stops answering ends the
 // mission with a clear error; the pings so far stay in DIR/pings.csv.
-#include <atomic>
-#include <csignal>
 #include <cstdint>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/sigint_flag.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "scenarios/lbl_config.h"
@@ -37,11 +36,6 @@ struct HilCliOptions {
   std::string output_dir;
   sim::MissionOptions mission;
 };
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_hil_sigint(int) {
-  g_stop.store(true);
-}
 
 void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
   const size_t colon = text.rfind(':');
@@ -110,22 +104,10 @@ void run(HilCliOptions& o) {
     control.autopilot = helm.get();
     std::cout << "hil-serve: the vehicle software took the mission plan and steers" << std::endl;
   }
-  control.stop = &g_stop;
-  g_stop = false;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = on_hil_sigint;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous);
-  sim::MissionResult result;
-  try {
-    result =
-        sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
-  } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
-    throw;
-  }
-  sigaction(SIGINT, &previous, nullptr);
+  const SigintFlag interrupt;
+  control.stop = interrupt.flag();
+  const sim::MissionResult result =
+      sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
   helm.reset();
   vehicle.reset();  // says BYE to a vehicle still connected
 

@@ -2,13 +2,12 @@
 // under test. Streams DIR/pings.csv as it flies (a crash keeps the pings so
 // far), then writes DIR/summary.json and DIR/trajectory.png (Figures 8-10, 12).
 // Exit 1 when the mission stopped early or pings went without a fix.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/sigint_flag.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -33,11 +32,6 @@ struct MissionCliOptions {
   sim::MissionOptions mission;
 };
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_mission_sigint(int) {
-  g_stop.store(true);
-}
-
 void run(MissionCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   const std::string spec = !o.estimator.empty()               ? o.estimator
@@ -57,21 +51,10 @@ void run(MissionCliOptions& o) {
   eo.fix_timeout_s = o.fix_timeout_s;
   const std::filesystem::path dir = o.output_dir;
   sim::MissionControl control;
-  control.stop = &g_stop;
-  g_stop = false;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = on_mission_sigint;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous);
-  sim::MissionResult result;
-  try {
-    result = sim::fly_mission_to_dir(scenario, o.mission, spec, eo, dir, control);
-  } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
-    throw;
-  }
-  sigaction(SIGINT, &previous, nullptr);
+  const SigintFlag interrupt;
+  control.stop = interrupt.flag();
+  const sim::MissionResult result =
+      sim::fly_mission_to_dir(scenario, o.mission, spec, eo, dir, control);
   const sim::MissionStats s = sim::mission_stats(result.pings);
   std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
             << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "

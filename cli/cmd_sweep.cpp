@@ -2,14 +2,13 @@
 // estimator under test and to the oracle; verdicts, attribution, failure
 // regions with reproducers, and the report folder (see sweep/report.h).
 // Exit 1 when an ESTIMATOR_DEFECT region is found.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/sigint_flag.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -36,11 +35,6 @@ struct SweepCliOptions {
   std::string output_dir;
   sweep::SweepOptions sweep;
 };
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) {
-  g_stop.store(true);
-}
 
 std::map<std::string, std::string> parse_estimator_opts(const std::vector<std::string>& opts,
                                                         std::map<std::string, std::string> base) {
@@ -90,24 +84,17 @@ void run(SweepCliOptions& o) {
   ensure_directory(dir);
   sweep::ProgressBar bar(stderr);
   sweep::SweepControl control;
-  control.stop = &g_stop;
+  const SigintFlag interrupt;
+  control.stop = interrupt.flag();
   control.on_progress = [&](const sweep::SweepProgress& p) { bar.update(p); };
-  g_stop = false;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = on_sigint;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous);
   sweep::SweepResult result;
   try {
     result = sweep::run_sweep(scenario, o.sweep, factory, identity(estimator, o.fix_timeout_s),
                               dir / "cells.partial", control);
   } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
     bar.finish();
     throw;
   }
-  sigaction(SIGINT, &previous, nullptr);
   bar.finish();
   if (!result.complete) {
     std::cerr << "lblcheck sweep: stopped after " << result.cells.size() << " cells (saved in "

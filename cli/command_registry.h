@@ -31,5 +31,7 @@ struct CommandRegistrar {
 
 }  // namespace lblcheck::cli
 
-#define LBLCHECK_REGISTER_COMMAND(key, setup_fn) \
-  static const ::lblcheck::cli::CommandRegistrar lblcheck_registrar_##setup_fn{key, setup_fn}
+#define LBLCHECK_REGISTER_COMMAND(key, setup_fn)                                 \
+  static const ::lblcheck::cli::CommandRegistrar lblcheck_registrar_##setup_fn { \
+    key, setup_fn                                                                \
+  }

@@ -18,8 +18,12 @@ std::vector<CommandEntry>& command_registry() {
 namespace {
 int g_exit_code = kExitOk;
 }
-void set_exit_code(int code) { g_exit_code = code; }
-int exit_code() { return g_exit_code; }
+void set_exit_code(int code) {
+  g_exit_code = code;
+}
+int exit_code() {
+  return g_exit_code;
+}
 
 }  // namespace lblcheck::cli
 

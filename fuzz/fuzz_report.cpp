@@ -19,6 +19,7 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
   summary["time_budget_s"] = o.time_budget_s;
   summary["elapsed_s"] = report.elapsed_s;
   summary["cases"] = report.cases;
+  summary["interrupted"] = report.interrupted;
   summary["corpus_replayed"] = report.corpus_replayed;
   summary["corpus_still_failing"] = report.corpus_still_failing;
   summary["passed"] = !report.failed();

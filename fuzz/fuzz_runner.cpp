@@ -153,6 +153,10 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
   const auto loop0 = Clock::now();
   const size_t np = o.properties.size();
   for (uint64_t i = 0;; ++i) {
+    if (o.stop != nullptr && o.stop->load()) {
+      report.interrupted = true;
+      break;
+    }
     if (o.max_cases > 0 && static_cast<int64_t>(i) >= o.max_cases) break;
     if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s) break;
     if (o.max_cases > 0 && o.time_budget_s > 0 && seconds_since(loop0) >= o.time_budget_s) break;

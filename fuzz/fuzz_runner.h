@@ -3,6 +3,7 @@
 // reproducer files and the corpus that the next run replays first.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -31,7 +32,8 @@ struct FuzzOptions {
   std::filesystem::path corpus_dir;  // empty: no corpus
   std::filesystem::path out_dir;     // reproducers/ and (nightly) the report
   PropertyTolerances tolerances;
-  std::string validate() const;  // empty when valid
+  const std::atomic<bool>* stop = nullptr;  // set to interrupt: the report covers the cases run
+  std::string validate() const;             // empty when valid
 };
 
 struct FailureRecord {
@@ -58,6 +60,7 @@ struct FuzzReport {
   int corpus_replayed = 0, corpus_still_failing = 0;
   int64_t cases = 0;
   double elapsed_s = 0.0;
+  bool interrupted = false;  // the stop flag ended the run early
   bool failed() const { return !failures.empty(); }
 };
 

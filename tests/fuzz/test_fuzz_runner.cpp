@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <signal.h>
+
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -218,4 +223,37 @@ TEST(FuzzCli, ReproducerReplaysThroughTheCli) {
     const RunResult r = run_cli(args, true);
     EXPECT_EQ(r.exit_code, code) << args << "\n" << r.output;
   }
+}
+
+TEST(FuzzCli, CtrlCEndsTheRunEarlyWithItsReport) {
+  const fs::path d = fs::temp_directory_path() / "lblcheck_test_fuzz_sigint";
+  fs::remove_all(d);
+  fs::create_directories(d / "corpus");
+  const std::string log = (d / "log.txt").string();
+  const pid_t pid = test_support::spawn_cli(
+      {"fuzz", "--estimator", "builtin:paper-like", "--time-budget-s", "120", "--nightly",
+       "--corpus", (d / "corpus").string(), "-o", (d / "out").string()},
+      log);
+  ASSERT_GT(pid, 0);
+  // The first failure line comes from inside the run, after the handler is in
+  // place (paper-like's central hole is found within a second).
+  std::string text;
+  for (int i = 0; i < 6000 && text.find("NEW FAIL") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream in(log);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_NE(text.find("NEW FAIL"), std::string::npos) << text;
+  kill(pid, SIGINT);
+  EXPECT_EQ(test_support::wait_cli(pid), 1) << "SIGINT is handled: exit 1, not killed";
+  std::ifstream in(log);
+  text.assign(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(text.find("interrupted after"), std::string::npos) << text;
+  const std::string summary = [&] {
+    std::ifstream s(d / "out" / "summary.json");
+    return std::string(std::istreambuf_iterator<char>(s), {});
+  }();
+  EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(d / "out" / "index.html"));
+  EXPECT_FALSE(fs::is_empty(d / "out" / "reproducers"));
 }

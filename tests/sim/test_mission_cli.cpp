@@ -1,23 +1,17 @@
 // `lblcheck mission` end to end: the three output files, the exact CSV
 // header, the exit codes, and an interrupted mission that keeps its outputs.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
-#include <vector>
 
 #include "reports/json_io.h"
 #include "tests/sim/hil_test_support.h"
 #include "tests/support/cli_runner.h"
-
-extern char** environ;
 
 namespace {
 
@@ -68,29 +62,17 @@ TEST(MissionCli, ReferenceExitsZero) {
 
 TEST(MissionCli, CtrlCStopsARealtimeMissionAndKeepsEveryOutput) {
   const fs::path d = fresh_dir("sigint");
-  const std::string cli = LBLCHECK_CLI;
-  std::vector<std::string> args{cli,  "mission", "--realtime", "--estimator", "builtin:reference",
-                                "-o", d.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = lblcheck::test_support::spawn_cli(
+      {"mission", "--realtime", "--estimator", "builtin:reference", "-o", d.string()},
+      d.string() + ".log");
+  ASSERT_GT(pid, 0);
   // Interrupt once two pings (t = 0 and 2 s) are streamed: the handler is in
   // place by then, whatever the machine's load.
   for (int i = 0; i < 3000 && lblcheck::test_support::csv_data_rows(d / "pings.csv") < 2; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT must be handled, not kill the mission";
-  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(lblcheck::test_support::wait_cli(pid), 1) << "SIGINT is handled: exit 1, not killed";
   const nlohmann::json s = lblcheck::reports::read_json(d / "summary.json");
   EXPECT_FALSE(s["complete"].get<bool>());
   EXPECT_EQ(s["stop_reason"], "interrupted");
