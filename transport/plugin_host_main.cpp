@@ -116,7 +116,7 @@ int serve_tcp(wire::WireServer& server, const std::string& host, uint16_t port) 
 // this process connects to it, as vehicle software would.
 int serve_connected(wire::WireServer& server, const std::string& host, uint16_t port) {
   const std::unique_ptr<wire::WireLink> link =
-      wire::connect_tcp(host, port, wire::kConnectTimeout_s);
+      wire::connect_tcp(host, port, wire::kConnectTimeout_s, "the harness (lblcheck hil-serve)");
   // The harness side's sockets are non-blocking; WireServer reads blocking.
   const int flags = fcntl(link->read_fd(), F_GETFL);
   fcntl(link->read_fd(), F_SETFL, flags & ~O_NONBLOCK);

@@ -110,7 +110,8 @@ void SocketLink::close_gracefully() {
   fd_ = -1;
 }
 
-std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s) {
+std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s,
+                                      const std::string& listener) {
   const std::string where = "tcp://" + address_text(host, port);
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
@@ -133,7 +134,7 @@ std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, do
   freeaddrinfo(found);
   if (fd < 0) {
     if (error == ECONNREFUSED) {
-      throw SetupError(where + ": connection refused (is the estimator listening?)");
+      throw SetupError(where + ": connection refused (is " + listener + " listening there?)");
     }
     if (error == ETIMEDOUT) {
       throw SetupError(where + ": no answer to the connection within " + seconds_text(timeout_s) +

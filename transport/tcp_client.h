@@ -37,8 +37,12 @@ class SocketLink final : public WireLink {
 inline constexpr double kConnectTimeout_s = 5.0;
 
 // Connects within timeout_s. Throws SetupError naming the address: cannot
-// resolve, connection refused, unreachable, no answer in time.
-std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s);
+// resolve, connection refused, unreachable, no answer in time. `listener`
+// names who should be listening there, for the refused message's hint (the
+// estimator for tcp:// specs; the harness, lblcheck hil-serve, for
+// lblcheck-plugin-host --connect).
+std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, double timeout_s,
+                                      const std::string& listener = "the estimator");
 
 // A listening socket for estimators that connect to the harness.
 class TcpAcceptor {

@@ -5,11 +5,15 @@
 // protocol, a refused connection.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 #include "transport/tcp_client.h"
@@ -45,7 +49,7 @@ TEST(TransportSetupErrors, MissingEntrySymbolIsNamed) {
 }
 
 TEST(TransportSetupErrors, AFileThatIsNotAPluginIsRefusedByTheHost) {
-  const std::string path = ::testing::TempDir() + "/not_a_plugin.so";
+  const std::string path = test_support::fresh_scratch_dir("not_a_plugin").string() + ".so";
   std::ofstream(path) << "this is text, not a shared library\n";
   const std::string message = setup_error_of(path);
   EXPECT_MESSAGE_HAS(message, "cannot load the plugin");
@@ -92,6 +96,28 @@ TEST(TransportSetupErrors, TcpConnectionRefused) {
   const std::string message = setup_error_of("tcp://127.0.0.1:" + std::to_string(port));
   EXPECT_MESSAGE_HAS(message, "tcp://127.0.0.1:" + std::to_string(port));
   EXPECT_MESSAGE_HAS(message, "connection refused");
+  EXPECT_MESSAGE_HAS(message, "is the estimator listening there?");
+}
+
+TEST(TransportSetupErrors, PluginHostConnectRefusedNamesTheHarnessAndExits2) {
+  uint16_t port = 0;
+  {
+    wire::TcpAcceptor closed_again;
+    port = closed_again.port();
+  }
+  const std::string command = "'" + kPluginHost + "' --connect 127.0.0.1:" + std::to_string(port) +
+                              " builtin:reference 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string message;
+  char buffer[512];
+  size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) message.append(buffer, n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << message;
+  EXPECT_MESSAGE_HAS(message, "connection refused");
+  EXPECT_MESSAGE_HAS(message, "lblcheck hil-serve");
 }
 
 TEST(TransportSetupErrors, NoChildIsLeftBehind) {
