@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -25,10 +26,7 @@ void expect_bad_input(const std::string& args, const std::string& culprit) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lblcheck_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return lblcheck::test_support::fresh_scratch_dir(name);
 }
 
 bool is_png(const fs::path& p) {

@@ -11,6 +11,7 @@
 
 #include "acoustics/reply_table_csv.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -33,9 +34,7 @@ void expect_bad_input(const std::string& args, const std::string& culprit) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lblcheck_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = lblcheck::test_support::fresh_scratch_dir(name);
   fs::create_directories(dir);
   return dir;
 }

@@ -13,6 +13,7 @@
 #include "acoustics/reply_table_source.h"
 #include "core/errors.h"
 #include "scenarios/scenario.h"
+#include "tests/support/scratch_dir.h"
 
 namespace lblcheck {
 namespace {
@@ -101,7 +102,7 @@ TEST(TableCsv, WrittenTableReadsBackBitExact) {
 }
 
 TEST(TableCsv, FileRoundTripIsAtomicAndServedAsASource) {
-  const auto path = std::filesystem::temp_directory_path() / "lblcheck_table_rt.csv";
+  const std::filesystem::path path = test_support::fresh_scratch_dir("table_rt").string() + ".csv";
   write_reply_table(mixed_table(), path);
   const auto source = make_reply_source("table:" + path.string(), paper(), 0.005);
   const auto node = mixed_table().grid.node_end_m(3, 4);

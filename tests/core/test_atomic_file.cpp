@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "tests/support/scratch_dir.h"
 
 namespace lblcheck {
 namespace {
@@ -20,8 +21,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("lblcheck_core_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = test_support::fresh_scratch_dir("core_" + name);
   fs::create_directories(dir);
   return dir;
 }

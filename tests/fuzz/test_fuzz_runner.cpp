@@ -21,6 +21,7 @@
 #include "fuzz/reproducer.h"
 #include "lblcheck_test_plugins.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 using namespace lblcheck;
 using namespace lblcheck::fuzz;
@@ -29,9 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("lblcheck-fuzz-test-" + name);
-  fs::remove_all(d);
-  return d;
+  return test_support::fresh_scratch_dir("fuzz_test_" + name);
 }
 
 FuzzOptions options_for(const std::string& spec, const std::string& name) {
@@ -226,8 +225,7 @@ TEST(FuzzCli, ReproducerReplaysThroughTheCli) {
 }
 
 TEST(FuzzCli, CtrlCEndsTheRunEarlyWithItsReport) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_fuzz_sigint";
-  fs::remove_all(d);
+  const fs::path d = fresh_dir("sigint");
   fs::create_directories(d / "corpus");
   const std::string log = (d / "log.txt").string();
   const pid_t pid = test_support::spawn_cli(

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -82,9 +83,7 @@ TEST(OracleCli, TriggerBoundPrintsThePaperValueAndTheScenarioBound) {
 }
 
 TEST(OracleCli, SignalWritesCsvAndPngAndPrintsReplies) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("lblcheck_oracle_cli_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = lblcheck::test_support::fresh_scratch_dir("oracle_cli_signal");
   const RunResult r = run_cli("signal --scenario paper --source 0,0,10 --receiver 43.4,0,10 -o '" +
                               dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;

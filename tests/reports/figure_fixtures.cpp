@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "reports/palette.h"
+#include "tests/support/scratch_dir.h"
 
 namespace lblcheck::reports::test {
 namespace {
@@ -18,8 +19,7 @@ Series beacons() {
 }  // namespace
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("lblcheck_reports_" + name);
-  std::filesystem::remove_all(dir);
+  const auto dir = test_support::fresh_scratch_dir("reports_" + name);
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -13,6 +13,7 @@
 #include "scenarios/scenario.h"
 #include "tests/scenarios/scenario_compare.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace lblcheck {
 namespace {
@@ -51,7 +52,7 @@ TEST(ScenarioCli, ShowPaperWorksFromAnyFolder) {
 
 TEST(ScenarioCli, ShowWritesAFileWhenAsked) {
   const std::filesystem::path out =
-      std::filesystem::path(::testing::TempDir()) / "lblcheck_scenario_show.yaml";
+      lblcheck::test_support::fresh_scratch_dir("scenario_show").string() + ".yaml";
   std::filesystem::remove(out);
   const RunResult r = run_cli("scenario show --scenario builtin:paper -o '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0);

@@ -14,6 +14,7 @@
 
 #include "reports/json_io.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -38,8 +39,7 @@ std::string fmt3(double v) {
 }
 
 TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_demo";
-  fs::remove_all(d);
+  const fs::path d = lblcheck::test_support::fresh_scratch_dir("demo");
   const auto r = run_cli("demo -o '" + d.string() + "'", true);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const std::string html = slurp(d / "index.html");

@@ -18,6 +18,7 @@
 
 #include "reports/json_io.h"
 #include "tests/sim/hil_test_support.h"
+#include "tests/support/scratch_dir.h"
 #include "transport/wire_checksum.h"
 
 namespace {
@@ -128,9 +129,8 @@ struct Flight {
 };
 
 Flight fly_with(Fault fault, const std::string& name, const std::string& extra_args) {
-  const fs::path d = fs::temp_directory_path() / ("lblcheck_test_hil_fault_" + name);
+  const fs::path d = lblcheck::test_support::fresh_scratch_dir("hil_fault_" + name);
   const fs::path log = d.string() + ".log";
-  fs::remove_all(d);
   HilServer s = start_hil_server(
       "--accept-timeout-s 20 --fix-timeout-s 0.3 "
       "--reconnect-timeout-s 0.3 " +

@@ -12,6 +12,7 @@
 #include "reports/json_io.h"
 #include "tests/sim/hil_test_support.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -22,9 +23,7 @@ int run(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("lblcheck_test_mission_" + name);
-  fs::remove_all(d);
-  return d;
+  return lblcheck::test_support::fresh_scratch_dir("mission_" + name);
 }
 
 std::string first_data_line(const fs::path& csv, std::string* header) {

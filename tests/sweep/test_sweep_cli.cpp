@@ -17,6 +17,7 @@
 
 #include "reports/json_io.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 extern char** environ;
 
@@ -25,9 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lblcheck-sweep-cli-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = lblcheck::test_support::fresh_scratch_dir("sweep_cli_" + name);
   fs::create_directories(dir);
   return dir;
 }

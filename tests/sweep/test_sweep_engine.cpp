@@ -17,6 +17,7 @@
 #include "sweep/replay.h"
 #include "sweep/report.h"
 #include "sweep/sweep_runner.h"
+#include "tests/support/scratch_dir.h"
 #include "tests/sweep/fake_estimators.h"
 
 namespace lblcheck::sweep {
@@ -26,9 +27,7 @@ using testing::disc_factory;
 using testing::PlantedDisc;
 
 std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("lblcheck-sweep-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = test_support::fresh_scratch_dir("sweep_" + name);
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/scratch_dir.h"
 #include "transport/inprocess_client.h"
 
 namespace lblcheck {
@@ -32,7 +33,8 @@ TEST(InProcessPluginErrors, MissingFile) {
 }
 
 TEST(InProcessPluginErrors, AFileThatIsNotASharedLibrary) {
-  const std::string path = ::testing::TempDir() + "/inprocess_not_a_plugin.so";
+  const std::string path =
+      test_support::fresh_scratch_dir("inprocess_not_a_plugin").string() + ".so";
   std::ofstream(path) << "plain text\n";
   const std::string message = load_error(path);
   std::remove(path.c_str());
