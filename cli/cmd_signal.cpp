@@ -8,10 +8,10 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/image_path_options.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
-#include "core/parse_values.h"
 #include "oracle/image_method.h"
 #include "oracle/signal.h"
 #include "reports/csv_format.h"
@@ -24,9 +24,8 @@ namespace lblcheck::cli {
 namespace {
 
 struct SignalOptions {
-  std::string scenario = "paper";
-  std::string source, receiver, output_dir;
-  int max_bounces = -1;                   // -1: the scenario's
+  ImagePathOptions path;
+  std::string output_dir;
   double t_start_s = NAN, t_end_s = NAN;  // NaN: around the arrivals
 };
 
@@ -54,11 +53,9 @@ std::vector<reports::RefLine> arrival_markers(const Arrivals& arrivals) {
 }
 
 void write_signal(const SignalOptions& options) {
-  const Scenario scenario = load_scenario(options.scenario);
-  const Vec3 source_end_m = parse_vec3(options.source, "--source");
-  const Vec3 receiver_end_m = parse_vec3(options.receiver, "--receiver");
-  const int bounces = options.max_bounces >= 0 ? options.max_bounces : scenario.max_bounces;
-  const Arrivals arrivals = image_arrivals(scenario.water, source_end_m, receiver_end_m, bounces);
+  const ImagePath path = trace_image_path(options.path);
+  const Scenario& scenario = path.scenario;
+  const Arrivals& arrivals = path.arrivals;
   const ToneBurst& tone = scenario.signal;
   require_usable_tone(tone, scenario.source);
 
@@ -86,7 +83,7 @@ void write_signal(const SignalOptions& options) {
   }
 
   reports::LinePlot plot;
-  const double range_m = (receiver_end_m - source_end_m).norm();
+  const double range_m = (path.receiver_end_m - path.source_end_m).norm();
   plot.title = "Received signal, image method (" + scenario.name + "), source-receiver " +
                reports::format_significant(range_m, 4) + " m";
   plot.x_label = "time after emission (s)";
@@ -127,23 +124,9 @@ void setup_signal_command(CLI::App& app) {
       "Received signal V(t) between a source and a receiver (image method): writes "
       "DIR/signal.csv (time_s,voltage) and DIR/signal.png (like the paper's Figure 4: arrivals "
       "marked, trigger levels drawn), and prints the reply time at each trigger level.");
-  command
-      ->add_option("--scenario", options->scenario,
-                   "Scenario: 'paper' (built-in) or a YAML file path; gives water, signal and "
-                   "trigger levels")
-      ->capture_default_str();
-  command
-      ->add_option("--source", options->source,
-                   "Source position X,Y,Z in metres (x east, y north, z depth down)")
-      ->required();
-  command
-      ->add_option("--receiver", options->receiver,
-                   "Receiver position X,Y,Z in metres (x east, y north, z depth down)")
-      ->required();
+  add_image_path_options(*command, options->path, "water, signal and trigger levels");
   command->add_option("-o,--output", options->output_dir, "Output directory (created if missing)")
       ->required();
-  command->add_option("--max-bounces", options->max_bounces,
-                      "Largest number of boundary reflections (count); default: the scenario's");
   command->add_option("--t-start", options->t_start_s,
                       "Start of the sampled window, seconds after emission; default: just "
                       "before the direct arrival");
