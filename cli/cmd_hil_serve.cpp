@@ -14,11 +14,9 @@
 #include "core/exit_codes.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
-#include "sim/lawnmower.h"
 #include "sim/mission_files.h"
 #include "sim/mission_report.h"
 #include "sim/mission_runner.h"
-#include "sim/wire_autopilot.h"
 #include "transport/tcp_client.h"
 
 namespace lblcheck::cli {
@@ -57,10 +55,10 @@ void run(HilCliOptions& o) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   }
   o.mission.loop = sim::parse_loop_mode(o.loop);
-  if (o.helm != "vehicle" && o.helm != "simulator") {
-    throw InputError("--helm", "expected vehicle or simulator, got '" + o.helm + "'");
-  }
-  const bool vehicle_steers = o.mission.loop == sim::LoopMode::kClosed && o.helm == "vehicle";
+  // --helm vehicle is the default here, and means nothing in open loop.
+  const bool vehicle_steers =
+      sim::parse_helm(o.helm) == sim::Helm::kVehicle && o.mission.loop == sim::LoopMode::kClosed;
+  o.mission.helm = vehicle_steers ? sim::Helm::kVehicle : sim::Helm::kSimulator;
   o.mission.give_depth = !o.no_depth;
   if (const std::string why = o.mission.validate(); !why.empty()) {
     throw InputError("mission", why);
@@ -90,25 +88,14 @@ void run(HilCliOptions& o) {
   const std::string label = "hil:" + vehicle->describe();
   std::cout << "hil-serve: vehicle connected: " << vehicle->describe() << std::endl;
 
-  sim::MissionControl control;
-  std::unique_ptr<sim::Autopilot> helm;
   if (vehicle_steers) {
-    const MissionSpec& spec = *scenario.mission;
-    try {
-      helm = sim::make_wire_autopilot(*vehicle, sim::lawnmower_waypoints(spec), spec.speed_mps);
-    } catch (const SetupError& e) {
-      throw SetupError(std::string(e.what()) +
-                       "; or run with --helm simulator to have the simulator steer from the "
-                       "vehicle's fixes");
-    }
-    control.autopilot = helm.get();
-    std::cout << "hil-serve: the vehicle software took the mission plan and steers" << std::endl;
+    std::cout << "hil-serve: closed loop, the vehicle software steers" << std::endl;
   }
+  sim::MissionControl control;
   const SigintFlag interrupt;
   control.stop = interrupt.flag();
   const sim::MissionResult result =
       sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
-  helm.reset();
   vehicle.reset();  // says BYE to a vehicle still connected
 
   const sim::MissionStats s = sim::mission_stats(result.pings);

@@ -26,6 +26,7 @@ struct MissionCliOptions {
   std::string scenario = "paper";
   std::string estimator;  // empty: the scenario's, else builtin:paper-like
   std::string loop = "open";
+  std::string helm = "simulator";
   bool no_depth = false;
   double fix_timeout_s = 1.0;
   std::string output_dir;
@@ -38,11 +39,17 @@ void run(MissionCliOptions& o) {
                            : !scenario.estimator.spec.empty() ? scenario.estimator.spec
                                                               : "builtin:paper-like";
   o.mission.loop = sim::parse_loop_mode(o.loop);
+  o.mission.helm = sim::parse_helm(o.helm);
   o.mission.give_depth = !o.no_depth;
-  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
-  if (const std::string why = o.mission.validate(); !why.empty()) throw InputError("mission", why);
-  if (!scenario.mission)
+  if (!(o.fix_timeout_s > 0.0)) {
+    throw InputError("--fix-timeout-s", "must be > 0 s");
+  }
+  if (const std::string why = o.mission.validate(); !why.empty()) {
+    throw InputError("mission", why);
+  }
+  if (!scenario.mission) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
+  }
 
   EstimatorOptions eo;
   eo.options =
@@ -95,6 +102,12 @@ void setup_mission(CLI::App& app) {
   cmd->add_option("--loop", o->loop,
                   "open: the vehicle follows the plan; closed: it steers from its estimated "
                   "position (last fix + dead reckoning)")
+      ->capture_default_str();
+  cmd->add_option("--helm", o->helm,
+                  "who steers in closed loop: simulator (its guidance from the estimator's fixes) "
+                  "| vehicle (the estimator is vehicle software, exec:COMMAND or tcp://HOST:PORT, "
+                  "that takes the plan and answers heading and speed set-points; "
+                  "docs/protocol.md)")
       ->capture_default_str();
   cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
   cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();

@@ -1,5 +1,6 @@
 #include "sim/autopilot.h"
 
+#include "core/errors.h"
 #include "sim/lawnmower.h"
 
 namespace lblcheck::sim {
@@ -36,6 +37,16 @@ class PlanAutopilot final : public Autopilot {
 std::unique_ptr<Autopilot> make_plan_autopilot(std::vector<Vec3> waypoints_end_m, double speed_mps,
                                                double lookahead_m, LoopMode loop) {
   return std::make_unique<PlanAutopilot>(std::move(waypoints_end_m), speed_mps, lookahead_m, loop);
+}
+
+Helm parse_helm(const std::string& text) {
+  if (text == "simulator") {
+    return Helm::kSimulator;
+  }
+  if (text == "vehicle") {
+    return Helm::kVehicle;
+  }
+  throw InputError("--helm", "expected simulator or vehicle, got '" + text + "'");
 }
 
 }  // namespace lblcheck::sim

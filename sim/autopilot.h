@@ -18,6 +18,12 @@ namespace lblcheck::sim {
 
 enum class LoopMode { kOpen, kClosed };
 
+// Who steers in closed loop: the simulator's guidance from the navigation
+// estimate, or the vehicle software over the wire (sim/wire_autopilot.h).
+enum class Helm { kSimulator, kVehicle };
+
+Helm parse_helm(const std::string& text);  // "simulator" | "vehicle"; InputError otherwise
+
 // What the vehicle knows about itself at t_s.
 struct NavSensors {
   double t_s = 0.0;

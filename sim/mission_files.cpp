@@ -5,6 +5,7 @@
 #include "reports/json_io.h"
 #include "scenarios/lbl_config.h"
 #include "sim/mission_report.h"
+#include "sim/wire_autopilot.h"
 
 namespace lblcheck::sim {
 namespace {
@@ -17,8 +18,12 @@ std::string trajectory_title(const MissionOptions& options, const std::string& e
     times = "table " + std::filesystem::path(times.substr(6)).filename().string();
   }
   std::string label = estimator_label;
-  if (label.starts_with("builtin:")) label = label.substr(8);
-  if (label.size() > 40) label = label.substr(0, 37) + "...";
+  if (label.starts_with("builtin:")) {
+    label = label.substr(8);
+  }
+  if (label.size() > 40) {
+    label = label.substr(0, 37) + "...";
+  }
   return label + ", " + times + " times, " +
          (options.loop == LoopMode::kClosed ? "closed" : "open") + " loop";
 }
@@ -29,7 +34,9 @@ MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions&
                                  const std::string& estimator_spec,
                                  const EstimatorOptions& estimator_options,
                                  const std::filesystem::path& dir, const MissionControl& control) {
-  if (const std::string why = options.validate(); !why.empty()) throw InputError("mission", why);
+  if (const std::string why = options.validate(); !why.empty()) {
+    throw InputError("mission", why);
+  }
   std::unique_ptr<EstimatorClient> client = open_estimator(estimator_spec, estimator_options);
   client->configure(make_lbl_config(scenario));
   return fly_mission_with_client(scenario, options, *client, estimator_spec, dir, control);
@@ -39,18 +46,32 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
                                       EstimatorClient& client, const std::string& estimator_label,
                                       const std::filesystem::path& dir,
                                       const MissionControl& control) {
-  if (const std::string why = options.validate(); !why.empty()) throw InputError("mission", why);
+  if (const std::string why = options.validate(); !why.empty()) {
+    throw InputError("mission", why);
+  }
+  std::unique_ptr<Autopilot> vehicle_helm;  // lives through the flight
+  if (options.helm == Helm::kVehicle && control.autopilot == nullptr) {
+    if (!scenario.mission) {
+      throw InputError(scenario.source, "mission", "the scenario has no mission");
+    }
+    vehicle_helm = make_vehicle_autopilot(client, *scenario.mission);
+  }
   ensure_directory(dir);
   PingCsvStream csv(dir / "pings.csv", scenario.beacons.size(),
                     {"lblcheck mission: scenario " + scenario.name + ", estimator " +
                      estimator_label + ", times " + options.times + ", loop " +
                      (options.loop == LoopMode::kClosed ? "closed" : "open")});
   MissionControl inner = control;
+  if (vehicle_helm) {
+    inner.autopilot = vehicle_helm.get();
+  }
   inner.on_ping = [&](const PingRow& row) {
     csv.write(row);
-    if (control.on_ping) control.on_ping(row);
+    if (control.on_ping) {
+      control.on_ping(row);
+    }
   };
-  const MissionResult result = run_mission(scenario, options, client, inner);
+  MissionResult result = run_mission(scenario, options, client, inner);
   reports::write_json(dir / "summary.json",
                       mission_summary_json(scenario, options, estimator_label, result));
   write_trajectory_png(scenario, result, trajectory_title(options, estimator_label),

@@ -29,6 +29,9 @@ std::string MissionOptions::validate() const {
   if (!(trigger_level >= 0.0)) {
     return "trigger level must be > 0 V (0 = the scenario's)";
   }
+  if (helm == Helm::kVehicle && loop != LoopMode::kClosed) {
+    return "the vehicle software steers only in closed loop (--loop closed)";
+  }
   if (max_consecutive_timeouts < 1) {
     return "max_consecutive_timeouts must be >= 1";
   }

@@ -25,6 +25,9 @@ struct MissionOptions {
   std::string times = "exact";  // exact | image | grt | table:FILE
   double trigger_level = 0.0;   // volts, for image/grt; 0 = the scenario's first
   LoopMode loop = LoopMode::kOpen;
+  // kVehicle (closed loop only): the estimator is vehicle software that steers
+  // over the wire; fly_mission_with_client() hands it the plan.
+  Helm helm = Helm::kSimulator;
   bool realtime = false;        // pace pings to wall-clock time
   bool give_depth = true;       // the estimator gets the depth-sensor reading
   uint64_t seed = 1;            // estimator create() seed

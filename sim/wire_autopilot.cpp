@@ -1,5 +1,8 @@
 #include "sim/wire_autopilot.h"
 
+#include "core/errors.h"
+#include "sim/lawnmower.h"
+
 namespace lblcheck::sim {
 namespace {
 
@@ -38,6 +41,25 @@ std::unique_ptr<Autopilot> make_wire_autopilot(wire::WireClient& vehicle,
   header.speed_mps = speed_mps;
   vehicle.send_plan(header, waypoints_end_m);
   return std::make_unique<WireAutopilot>(vehicle);
+}
+
+std::unique_ptr<Autopilot> make_vehicle_autopilot(EstimatorClient& client,
+                                                  const MissionSpec& spec) {
+  const char* instead =
+      "; or use --helm simulator to have the simulator steer from the estimator's fixes";
+  auto* vehicle = dynamic_cast<wire::WireClient*>(&client);
+  if (vehicle == nullptr) {
+    throw SetupError(client.describe() +
+                     " cannot steer: only vehicle software speaking the wire protocol "
+                     "(exec:COMMAND, tcp://HOST:PORT, a vehicle connected to hil-serve) takes "
+                     "the plan and answers set-points" +
+                     instead);
+  }
+  try {
+    return make_wire_autopilot(*vehicle, lawnmower_waypoints(spec), spec.speed_mps);
+  } catch (const SetupError& e) {
+    throw SetupError(std::string(e.what()) + instead);
+  }
 }
 
 }  // namespace lblcheck::sim

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "scenarios/scenario.h"
 #include "sim/autopilot.h"
 #include "transport/wire_client.h"
 
@@ -17,5 +18,10 @@ namespace lblcheck::sim {
 std::unique_ptr<Autopilot> make_wire_autopilot(wire::WireClient& vehicle,
                                                const std::vector<Vec3>& waypoints_end_m,
                                                double speed_mps);
+
+// The same for any estimator client with the scenario's lawnmower plan:
+// SetupError, saying what to do instead, when `client` does not speak the
+// wire protocol (builtin:NAME, an in-process plugin) or refuses the plan.
+std::unique_ptr<Autopilot> make_vehicle_autopilot(EstimatorClient& client, const MissionSpec& spec);
 
 }  // namespace lblcheck::sim

@@ -10,6 +10,11 @@
  * line-of-sight guidance along the plan.
  *
  *     vehicle_tcp_client HOST PORT
+ *     vehicle_tcp_client --stdio
+ *
+ * With --stdio it speaks the same protocol on stdin and stdout instead, so the
+ * harness can start it itself: `lblcheck mission --loop closed --helm vehicle
+ * --estimator 'exec:vehicle_tcp_client --stdio'`.
  *
  * Everything a port to an embedded computer needs is in this file: the
  * checksum, the line framing, the tokens, and one reply per request, sent
@@ -37,10 +42,6 @@
 #define SOFTWARE "vehicle-example"
 #define SOFTWARE_VERSION "1.0"
 
-#ifndef MSG_NOSIGNAL
-#define MSG_NOSIGNAL 0 /* SIGPIPE is ignored in main() as well */
-#endif
-
 /* ---- checksum: CRC-32 (zlib/Ethernet), bitwise, no table ---- */
 static unsigned long crc32_of(const char* data, size_t len) {
   unsigned long crc = 0xFFFFFFFFUL;
@@ -54,7 +55,8 @@ static unsigned long crc32_of(const char* data, size_t len) {
 }
 
 /* ---- sending: one sealed line per reply ---- */
-static int g_socket = -1;
+static int g_in = -1;  /* the connection, or stdin with --stdio */
+static int g_out = -1; /* the connection, or stdout with --stdio */
 
 static int send_payload(const char* payload) {
   char line[MAX_LINE + 16];
@@ -64,7 +66,7 @@ static int send_payload(const char* payload) {
   sprintf(line + len, "*%08lx\n", crc32_of(payload, len));
   len += 10;
   while (done < len) {
-    ssize_t n = send(g_socket, line + done, len - done, MSG_NOSIGNAL);
+    ssize_t n = write(g_out, line + done, len - done); /* SIGPIPE is ignored */
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return -1;
     done += (size_t)n;
@@ -442,16 +444,20 @@ int main(int argc, char** argv) {
   static char buffer[2 * MAX_LINE];
   size_t used = 0;
   int discarding = 0;
-  if (argc != 3) {
-    fprintf(stderr, "usage: vehicle_tcp_client HOST PORT\n");
+  signal(SIGPIPE, SIG_IGN);
+  if (argc == 2 && strcmp(argv[1], "--stdio") == 0) {
+    g_in = STDIN_FILENO;
+    g_out = STDOUT_FILENO;
+  } else if (argc == 3) {
+    g_in = g_out = connect_to(argv[1], argv[2]);
+    if (g_in < 0) return 1;
+  } else {
+    fprintf(stderr, "usage: vehicle_tcp_client HOST PORT | vehicle_tcp_client --stdio\n");
     return 2;
   }
-  signal(SIGPIPE, SIG_IGN);
-  g_socket = connect_to(argv[1], argv[2]);
-  if (g_socket < 0) return 1;
   for (;;) {
     char* newline;
-    ssize_t n = recv(g_socket, buffer + used, sizeof buffer - used - 1, 0);
+    ssize_t n = read(g_in, buffer + used, sizeof buffer - used - 1);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break; /* the simulator closed the connection */
     used += (size_t)n;
@@ -470,7 +476,6 @@ int main(int argc, char** argv) {
       used -= line_len + 1;
       memmove(buffer, newline + 1, used);
       if (go_on <= 0) {
-        close(g_socket);
         return 0;
       }
     }
@@ -480,6 +485,5 @@ int main(int argc, char** argv) {
       used = 0;
     }
   }
-  close(g_socket);
   return 0;
 }

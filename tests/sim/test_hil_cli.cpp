@@ -14,6 +14,8 @@
 
 #include "reports/json_io.h"
 #include "tests/sim/hil_test_support.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
 
 namespace {
 
@@ -21,10 +23,9 @@ namespace fs = std::filesystem;
 using namespace lblcheck::test_support;  // NOLINT(google-build-using-namespace): the HIL helpers
 
 TEST(HilServe, ExampleVehicleClientFliesTheMissionOverTcp) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_full";
-  fs::remove_all(d);
+  const fs::path d = fresh_scratch_dir("hil_full");
   HilServer s = start_hil_server("--max-duration-s 120 --accept-timeout-s 20 -o " + d.string(),
-                                 fs::temp_directory_path() / "lblcheck_test_hil_full.log");
+                                 d.string() + ".log");
   ASSERT_FALSE(s.port.empty());
   const std::string client =
       std::string(LBLCHECK_TEST_VEHICLE_CLIENT) + " 127.0.0.1 " + s.port + " > /dev/null 2>&1";
@@ -39,9 +40,8 @@ TEST(HilServe, ExampleVehicleClientFliesTheMissionOverTcp) {
 }
 
 TEST(HilServe, ClientKilledMidMissionKeepsThePartialPingsAndSaysWhy) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_drop";
-  const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_drop.log";
-  fs::remove_all(d);
+  const fs::path d = fresh_scratch_dir("hil_drop");
+  const fs::path log = d.string() + ".log";
   // Realtime, a ping every 2 s; the client is killed after 3 s (2 pings answered).
   HilServer s = start_hil_server(
       "--realtime --max-duration-s 60 --accept-timeout-s 20 -o " + d.string(), log);
@@ -82,6 +82,28 @@ std::vector<std::pair<double, double>> true_positions(const fs::path& csv) {
   return out;
 }
 
+// The closed-loop mission in `closed` was steered by the vehicle software
+// (its summary's steered_by holds `steered_by_part`), complete, every ping
+// fixed, and along the path of the open-loop mission in `open` ping by ping.
+void expect_vehicle_flew_the_open_loop_path(const fs::path& closed, const fs::path& open,
+                                            const std::string& steered_by_part) {
+  const nlohmann::json c = lblcheck::reports::read_json(closed / "summary.json");
+  EXPECT_TRUE(c["complete"].get<bool>());
+  EXPECT_EQ(c["loop"], "closed");
+  EXPECT_NE(c["steered_by"].get<std::string>().find(steered_by_part), std::string::npos)
+      << c["steered_by"];
+  EXPECT_EQ(c["helm_failures"].get<int>(), 0);
+  EXPECT_EQ(c["pings"], c["fixes"]);
+  const auto cp = true_positions(closed / "pings.csv");
+  const auto op = true_positions(open / "pings.csv");
+  ASSERT_GT(op.size(), 300u);
+  ASSERT_EQ(cp.size(), op.size());
+  for (size_t i = 0; i < cp.size(); ++i) {
+    EXPECT_NEAR(cp[i].first, op[i].first, 0.05) << "ping " << i;
+    EXPECT_NEAR(cp[i].second, op[i].second, 0.05) << "ping " << i;
+  }
+}
+
 // Flies the whole paper mission with the plain-C vehicle client; returns hil-serve's exit code.
 int fly_example_client(const std::string& loop, const fs::path& dir) {
   fs::remove_all(dir);
@@ -98,32 +120,18 @@ TEST(HilServe, InClosedLoopTheVehicleSoftwareSteersAndFliesThePlan) {
   // The C client takes the plan (PLAN), dead-reckons from NAV and answers
   // HELM set-points with the same line-of-sight guidance as the simulator's:
   // with exact fixes its path must match the open-loop path ping by ping.
-  const fs::path closed = fs::temp_directory_path() / "lblcheck_test_hil_closed";
-  const fs::path open = fs::temp_directory_path() / "lblcheck_test_hil_open";
+  const fs::path closed = fresh_scratch_dir("hil_closed");
+  const fs::path open = fresh_scratch_dir("hil_open");
   EXPECT_EQ(fly_example_client("closed", closed), 0) << slurp(closed.string() + ".log");
   EXPECT_EQ(fly_example_client("open", open), 0) << slurp(open.string() + ".log");
-  const nlohmann::json c = lblcheck::reports::read_json(closed / "summary.json");
   const nlohmann::json o = lblcheck::reports::read_json(open / "summary.json");
-  EXPECT_TRUE(c["complete"].get<bool>());
-  EXPECT_EQ(c["loop"], "closed");
-  EXPECT_NE(c["steered_by"].get<std::string>().find("vehicle software"), std::string::npos);
   EXPECT_NE(o["steered_by"].get<std::string>().find("simulator"), std::string::npos);
-  EXPECT_EQ(c["helm_failures"].get<int>(), 0);
-  EXPECT_EQ(c["pings"], c["fixes"]);
-  const auto cp = true_positions(closed / "pings.csv");
-  const auto op = true_positions(open / "pings.csv");
-  ASSERT_GT(op.size(), 300u);
-  ASSERT_EQ(cp.size(), op.size());
-  for (size_t i = 0; i < cp.size(); ++i) {
-    EXPECT_NEAR(cp[i].first, op[i].first, 0.05) << "ping " << i;
-    EXPECT_NEAR(cp[i].second, op[i].second, 0.05) << "ping " << i;
-  }
+  expect_vehicle_flew_the_open_loop_path(closed, open, "vehicle software (tcp-accept://");
 }
 
 TEST(HilServe, AnyPluginFliesOverTcpThroughThePluginHostAndShowsTheCentralHole) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_host";
-  const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_host.log";
-  fs::remove_all(d);
+  const fs::path d = fresh_scratch_dir("hil_host");
+  const fs::path log = d.string() + ".log";
   HilServer s = start_hil_server("--accept-timeout-s 20 -o " + d.string(), log);
   ASSERT_FALSE(s.port.empty());
   const std::string host = std::string(LBLCHECK_TEST_PLUGIN_HOST) +
@@ -141,9 +149,8 @@ TEST(HilServe, AnyPluginFliesOverTcpThroughThePluginHostAndShowsTheCentralHole) 
 }
 
 TEST(HilServe, ClosedLoopWithSoftwareThatDoesNotSteerIsRefusedWithAWayOut) {
-  const fs::path d = fs::temp_directory_path() / "lblcheck_test_hil_nohelm";
-  const fs::path log = fs::temp_directory_path() / "lblcheck_test_hil_nohelm.log";
-  fs::remove_all(d);
+  const fs::path d = fresh_scratch_dir("hil_nohelm");
+  const fs::path log = d.string() + ".log";
   HilServer s = start_hil_server("--loop closed --accept-timeout-s 20 -o " + d.string(), log);
   ASSERT_FALSE(s.port.empty());
   const std::string host = std::string(LBLCHECK_TEST_PLUGIN_HOST) +
@@ -155,9 +162,50 @@ TEST(HilServe, ClosedLoopWithSoftwareThatDoesNotSteerIsRefusedWithAWayOut) {
   EXPECT_NE(err.find("--helm simulator"), std::string::npos) << err;
 }
 
+TEST(MissionHelm, VehicleSoftwareStartedByTheHarnessSteersTheClosedLoop) {
+  // The same C client as over TCP, started by `lblcheck mission` itself
+  // (exec:, stdin/stdout): it takes the plan and steers. With exact times its
+  // closed-loop path must match the open-loop path of the simulator's
+  // guidance ping by ping (same line-of-sight law, exact fixes).
+  const fs::path closed = fresh_scratch_dir("mission_helm_vehicle");
+  const fs::path open = fresh_scratch_dir("mission_helm_open");
+  const std::string vehicle = std::string("'exec:") + LBLCHECK_TEST_VEHICLE_CLIENT + " --stdio'";
+  const RunResult c = run_cli(
+      "mission --loop closed --helm vehicle --estimator " + vehicle + " -o " + closed.string(),
+      true);
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  const RunResult o = run_cli("mission --estimator builtin:reference -o " + open.string(), true);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  expect_vehicle_flew_the_open_loop_path(closed, open, "vehicle software (exec:");
+}
+
+TEST(MissionHelm, AnEstimatorThatCannotSteerIsRefusedBeforeTheFlight) {
+  const fs::path d = fresh_scratch_dir("mission_helm_builtin");
+  const RunResult r = run_cli(
+      "mission --loop closed --helm vehicle --estimator builtin:reference -o " + d.string(), true);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot steer"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--helm simulator"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "pings.csv")) << "refused before anything was flown";
+  // A plugin behind the plugin host speaks the wire protocol but only makes
+  // fixes: it refuses the plan.
+  const RunResult host =
+      run_cli("mission --loop closed --helm vehicle --estimator " +
+                  std::string(LBLCHECK_TEST_EXAMPLE_PLUGIN) + " -o " + d.string(),
+              true);
+  EXPECT_EQ(host.exit_code, 2) << host.output;
+  EXPECT_NE(host.output.find("refused the mission plan (ERROR unsupported"), std::string::npos)
+      << host.output;
+  // The vehicle steers only in closed loop.
+  const RunResult open = run_cli("mission --helm vehicle -o " + d.string(), true);
+  EXPECT_EQ(open.exit_code, 2) << open.output;
+  EXPECT_NE(open.output.find("only in closed loop"), std::string::npos) << open.output;
+  EXPECT_EQ(run_cli("mission --helm nobody -o " + d.string()).exit_code, 2);
+}
+
 TEST(HilServe, BadListenAddressExitsTwo) {
-  const std::string cmd =
-      std::string(LBLCHECK_CLI) + " hil-serve --listen nonsense -o /tmp/x > /dev/null 2>&1";
+  const std::string cmd = std::string(LBLCHECK_CLI) + " hil-serve --listen nonsense -o " +
+                          fresh_scratch_dir("hil_bad_listen").string() + " > /dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
 }
 
