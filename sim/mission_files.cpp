@@ -8,28 +8,6 @@
 #include "sim/wire_autopilot.h"
 
 namespace lblcheck::sim {
-namespace {
-
-// "paper-like, table 0.013.csv, closed loop": short enough for the figure
-// (a table's folder is in pings.csv's comment line).
-std::string trajectory_title(const MissionOptions& options, const std::string& estimator_label) {
-  std::string times = options.times;
-  if (times.starts_with("table:")) {
-    times = "table " + std::filesystem::path(times.substr(6)).filename().string();
-  }
-  std::string label = estimator_label;
-  if (label.starts_with("builtin:")) {
-    label = label.substr(8);
-  }
-  if (label.size() > 40) {
-    label = label.substr(0, 37) + "...";
-  }
-  return label + ", " + times + " times, " +
-         (options.loop == LoopMode::kClosed ? "closed" : "open") + " loop";
-}
-
-}  // namespace
-
 MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions& options,
                                  const std::string& estimator_spec,
                                  const EstimatorOptions& estimator_options,

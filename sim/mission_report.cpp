@@ -141,6 +141,33 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   return j;
 }
 
+std::string trajectory_title(const MissionOptions& options, const std::string& estimator_label) {
+  std::string times = options.times;
+  if (times.starts_with("table:")) {
+    times = std::filesystem::path(times.substr(6)).filename().string();
+  }
+  constexpr size_t npos = std::string::npos;
+  std::string label = estimator_label;
+  if (label.starts_with("builtin:")) {
+    label = label.substr(8);
+  } else if (label.starts_with("exec:")) {
+    const std::string command = label.substr(5);
+    label = std::filesystem::path(command.substr(0, command.find(' '))).filename().string();
+  } else if (const size_t via = label.find(" via "); label.starts_with("hil:") && via != npos) {
+    // "hil:tcp-accept://HOST:PORT via SOFTWARE: ESTIMATOR": the estimator's own name
+    const size_t colon = label.find(": ", via);
+    label = "HIL " + (colon != npos ? label.substr(colon + 2) : label.substr(via + 5));
+  } else if (label.ends_with(".so")) {
+    label = std::filesystem::path(label).filename().string();
+  }
+  constexpr std::size_t kMaxLabel = 28;
+  if (label.size() > kMaxLabel) {
+    label = label.substr(0, kMaxLabel - 3) + "...";
+  }
+  return label + ", " + times + " times, " +
+         (options.loop == LoopMode::kClosed ? "closed" : "open") + " loop";
+}
+
 void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
                           const std::string& title, const std::filesystem::path& png_path) {
   reports::LinePlot plot;

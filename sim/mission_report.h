@@ -59,6 +59,13 @@ double line_keeping_margin_m(const MissionSpec& spec, const MissionOptions& opti
 nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptions& options,
                                     const std::string& estimator, const MissionResult& result);
 
+// The trajectory figure's title, short enough to fit above it:
+// "paper-like, table_0.013.csv times, closed loop". The estimator is named by
+// what identifies it (a builtin's name, a plugin's file name, an exec:
+// command's program name), at most 28 characters; the full spec and the
+// table's folder are in pings.csv's comment line and summary.json.
+std::string trajectory_title(const MissionOptions& options, const std::string& estimator_label);
+
 // Trajectory figure; `title` goes on top. Throws InputError if it cannot be written.
 void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
                           const std::string& title, const std::filesystem::path& png_path);

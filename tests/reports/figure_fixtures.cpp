@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "reports/palette.h"
-#include "tests/support/scratch_dir.h"
 
 namespace lblcheck::reports::test {
 namespace {
@@ -17,12 +16,6 @@ Series beacons() {
 }
 
 }  // namespace
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = test_support::fresh_scratch_dir("reports_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 LinePlot signal_plot() {
   LinePlot p;

@@ -6,11 +6,16 @@
 #include <string>
 
 #include "reports/plot.h"
+#include "tests/support/scratch_dir.h"
 
 namespace lblcheck::reports::test {
 
-// A fresh empty folder under the system temp dir.
-std::filesystem::path fresh_dir(const std::string& name);
+// A fresh empty folder under the system temp dir (tests/support/scratch_dir.h).
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = test_support::fresh_scratch_dir("reports_" + name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 LinePlot signal_plot();      // decaying 12 kHz bursts, arrivals and trigger levels
 LinePlot trajectory_plot();  // lawnmower path, fixes, missing fixes, beacons; equal aspect

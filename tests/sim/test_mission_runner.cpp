@@ -192,5 +192,25 @@ TEST(MissionRunner, PingsCsvHeaderIsExact) {
   EXPECT_EQ(h, want);
 }
 
+TEST(MissionReport, TrajectoryTitlesNameTheEstimatorShortly) {
+  MissionOptions options;
+  options.times = "table:out/demo/tables/table_0.013.csv";
+  options.loop = LoopMode::kClosed;
+  EXPECT_EQ(trajectory_title(options, "builtin:paper-like"),
+            "paper-like, table_0.013.csv times, closed loop");
+  options.times = "exact";
+  options.loop = LoopMode::kOpen;
+  EXPECT_EQ(trajectory_title(options, "exec:/opt/nav/bin/vehicle_nav --stdio --verbose"),
+            "vehicle_nav, exact times, open loop");
+  EXPECT_EQ(trajectory_title(options, "/home/me/build/libmynav.so"),
+            "libmynav.so, exact times, open loop");
+  EXPECT_EQ(trajectory_title(options,
+                             "hil:tcp-accept://127.0.0.1:5555 via lblcheck-plugin-host "
+                             "0.1.0: paper-like 1.0.0"),
+            "HIL paper-like 1.0.0, exact times, open loop");
+  EXPECT_EQ(trajectory_title(options, "tcp://nav-computer.example.org:5555"),
+            "tcp://nav-computer.exampl..., exact times, open loop");
+}
+
 }  // namespace
 }  // namespace lblcheck::sim
