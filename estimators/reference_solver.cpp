@@ -1,7 +1,9 @@
 #include "estimators/reference_solver.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <optional>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -36,34 +38,63 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
   return a.z() <= b.z() ? a_local : b_local;
 }
 
-// The reflection of pos_local_m across the beacons' best-fit line (depth
-// known) or plane (3-D), when the beacons are thin across it: spread across
-// under kThinRatio of their extent along it. nullopt otherwise.
+// Extra starting points on a thin layout: beacons at a known depth nearly on
+// a line, or without a depth nearly on a plane (spread across it under
+// kThinRatio of their extent along it). Such a layout has a second, mirror
+// minimum across that line or plane, and the across-line offset is poorly
+// fixed by the linear start. Returned: the reflections of pos_local_m across
+// the layout's line (plane) and across its parallels through each beacon, and
+// pos_local_m's along-line part with the offset +-t from the mean of the
+// squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about the centroid),
+// as the benchmark's multi-start does. Empty for other layouts.
 constexpr double kThinRatio = 0.2;
-std::optional<Vec3> mirror_across_thin_layout(const CentredProblem& p, const Vec3& pos_local_m) {
-  if (!pos_local_m.allFinite()) return std::nullopt;
-  if (p.depth_known) {
-    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (int i = 0; i < p.count; ++i)
-      scatter += p.beacon_local_m[i].head<2>() * p.beacon_local_m[i].head<2>().transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
-    eig.computeDirect(scatter);
-    const Eigen::Vector2d lambda = eig.eigenvalues();
-    if (!(lambda(0) < kThinRatio * kThinRatio * lambda(1))) return std::nullopt;
-    const Eigen::Vector2d n = eig.eigenvectors().col(0);
-    Vec3 mirror = pos_local_m;
-    mirror.head<2>() -= 2.0 * n.dot(pos_local_m.head<2>()) * n;
-    return mirror;
+std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_local_m) {
+  if (!pos_local_m.allFinite()) {
+    return {};
   }
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < p.count; ++i)
-    scatter += p.beacon_local_m[i] * p.beacon_local_m[i].transpose();
+  double mean_b2 = 0.0, mean_r2 = 0.0;
+  for (int i = 0; i < p.count; ++i) {
+    Vec3 b = p.beacon_local_m[i];
+    double r2 = p.range_m[i] * p.range_m[i];
+    if (p.depth_known) {
+      r2 -= (p.z_local_m - b.z()) * (p.z_local_m - b.z());  // squared horizontal range
+      b.z() = 0.0;
+    }
+    scatter += b * b.transpose();
+    mean_b2 += b.squaredNorm() / p.count;
+    mean_r2 += r2 / p.count;
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(scatter);
-  const Eigen::Vector3d lambda = eig.eigenvalues();
-  if (!(lambda(0) < kThinRatio * kThinRatio * lambda(2))) return std::nullopt;
-  const Eigen::Vector3d n = eig.eigenvectors().col(0);
-  return Vec3(pos_local_m - 2.0 * n.dot(pos_local_m) * n);
+  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending; at known depth lambda(0) = 0
+  const int across = p.depth_known ? 1 : 0;
+  if (!(lambda(across) < kThinRatio * kThinRatio * lambda(2))) {
+    return {};
+  }
+  const Vec3 n = eig.eigenvectors().col(across);
+  std::vector<Vec3> out;
+  // Across the layout's own line (plane), and across the parallel through
+  // each beacon: near a beacon its range circle crosses the along-line
+  // constraint twice, on either side of that parallel.
+  out.emplace_back(pos_local_m - 2.0 * n.dot(pos_local_m) * n);
+  for (int i = 0; i < p.count; ++i) {
+    out.emplace_back(pos_local_m - 2.0 * n.dot(pos_local_m - p.beacon_local_m[i]) * n);
+  }
+  Vec3 q = pos_local_m;
+  if (p.depth_known) {
+    q.z() = 0.0;
+  }
+  const Vec3 along = q - n.dot(q) * n;
+  const double t = std::sqrt(std::max(mean_r2 - mean_b2 - along.squaredNorm(), 0.0));
+  for (const double sign : {1.0, -1.0}) {
+    Vec3 start = along + sign * t * n;
+    if (p.depth_known) {
+      start.z() = p.z_local_m;
+    }
+    out.push_back(start);
+  }
+  return out;
 }
 
 ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& settings) {
@@ -91,15 +122,16 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
   GaussNewtonSettings gn;
   gn.max_iterations = settings.max_iterations;
   GaussNewtonResult solved = gauss_newton(problem, initial, gn);
-  // A thin layout (beacons nearly on a line at a known depth, or nearly on a
-  // plane without one) has a second, mirror minimum across that line or
-  // plane, and with noisy ranges the linear start can land in the wrong one.
-  // Solve from the mirror too and keep the better fit (found by the fuzzer:
-  // near-collinear layouts, 80x the benchmark's error).
-  if (const std::optional<Vec3> mirror = mirror_across_thin_layout(problem, solved.pos_local_m)) {
-    const GaussNewtonResult other = gauss_newton(problem, *mirror, gn);
-    if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12)
+  // On a thin layout the linear start can land in the wrong one of the two
+  // minima, or in a spurious one near a beacon: solve from the extra starts
+  // too and keep the best fit (found by the fuzzer on near-collinear layouts:
+  // 80x the benchmark's error from the mirror minimum, then 55x from a
+  // minimum half a metre from a beacon).
+  for (const Vec3& start_local_m : thin_layout_starts(problem, solved.pos_local_m)) {
+    const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
+    if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
       solved = other;
+    }
   }
   out.rms_m = solved.rms_m;
   if (!solved.pos_local_m.allFinite()) {

@@ -160,6 +160,10 @@ PropertyResult check_reply_count(EstimatorClient& client, const Genome& g,
                   " replies: expected NO_FIX, never a made-up position");
 }
 
+// How many one-way sigmas of travel time every reply must be clear of its
+// turnaround for the noise property: a 6-sigma draw is about 1 in 10^9.
+constexpr double kNoiseClearSigmas = 6.0;
+
 PropertyResult check_noise(EstimatorClient& client, const Genome& g,
                            const PropertyTolerances& tol) {
   // The CRB is a linearised bound: valid inside the layout, not metres from a
@@ -170,6 +174,14 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   const Ping exact = exact_ping(c);
   OracleOptions oo;
   oo.timing_sigma_s = g[kNoiseSigmaS];
+  // Within a few sigma of a beacon the noise would make replies arrive before
+  // they were sent (found by the fuzzer: 14 of 32 noisy pings "declined"
+  // were negative reply times), and the CRB does not hold there either.
+  for (const double twtt_s : exact.twtt_s) {
+    if ((twtt_s - c.config.turnaround_s) / 2.0 < kNoiseClearSigmas * oo.timing_sigma_s) {
+      return discard();
+    }
+  }
   const OracleFix o = solve_fix(c.config, exact, oo);
   if (!o.usable || o.geometry != GeometryClass::kWellPosed) return discard();
   const double crb2 = o.crb_horizontal_m * o.crb_horizontal_m;

@@ -47,7 +47,9 @@ BeaconGeometry analyse_geometry(const CentredProblem& problem, double degenerate
 // Closed-form starts: the range equations minus their mean are linear in the
 // position; the degenerate direction (when rank == dims - 1) comes from the
 // mean equation as +-t, giving the two mirror starts. Full rank gives one
-// start, plus the two +-t starts along the weakest direction if multi_start.
+// start, plus, if multi_start, the two +-t starts along the weakest direction
+// and the reflections of the linear start across the parallel (line or plane)
+// through each beacon.
 std::vector<Vec3> closed_form_starts(const CentredProblem& problem, const BeaconGeometry& geometry,
                                      bool multi_start);
 

@@ -103,6 +103,17 @@ std::vector<Vec3> starts(const CentredProblem& problem, const BeaconGeometry& ge
     const double t = std::max(std::sqrt(std::max(t_sq, 0.0)), 1e-6 * problem.scale_m);
     out.push_back(embed(strong + t * dir));
     out.push_back(embed(strong - t * dir));
+    if (geometry.rank == D) {
+      // Near a beacon of a thin layout its range sphere crosses the
+      // along-layout constraint twice, on either side of the parallel through
+      // that beacon: a second minimum the two starts above can miss (found by
+      // lblcheck fuzz: a vehicle 6 m from the end beacon of an 870 m line,
+      // where noise made the far side the better fit).
+      for (const Vec3& b : problem.beacons_c_m) {
+        const VecD q = solved_part<D>(b);
+        out.push_back(embed(in_span - 2.0 * dir.dot(in_span - q) * dir));
+      }
+    }
   }
   return out;
 }

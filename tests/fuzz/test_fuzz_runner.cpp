@@ -68,6 +68,45 @@ RC_GTEST_PROP(FuzzReference, EveryPropertyHoldsOnRandomCases, (uint64_t seed)) {
   }
 }
 
+// The findings of earlier nightly runs against builtin:reference, kept as
+// regressions (genomes from the reproducers' first line). Each was a flaw of
+// the harness or of the reference, not of the geometry:
+// - a vehicle 2 mm from a beacon: the noise made reply times negative (the
+//   property now discards cases whose replies are within 6 sigma of zero);
+// - near-beacon second minima on thin layouts (the reference and the
+//   benchmark now start from the reflections across each beacon's parallel).
+TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
+  auto client = open_estimator("builtin:reference", {});
+  struct Finding {
+    Property property;
+    const char* genome;
+    CaseStatus expected;
+  };
+  const Finding findings[] = {
+      {Property::kNoise, "2,7,100,10,0,0,4,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0",
+       CaseStatus::kDiscard},
+      {Property::kNoise,
+       "2,7,100,10,0,448480,0,0.33698361317454417,0.0048623906453429955,10,1535,0,0,0,0,1e-05,0,"
+       "0,0.005,0,0,0,0",
+       CaseStatus::kPass},
+      {Property::kNoise,
+       "2,8,100,10,0.5036438254889264,286361,0,0.011778827421964344,0.09945529320468727,10,1535,"
+       "0,0,0,0,8.63145876460081e-05,0,0,0.005,0,0,0,0",
+       CaseStatus::kPass},
+      {Property::kOutlier,
+       "2,8,100,10,0.15054126169606974,673143,2,0.5,0.3289870222469451,10,1535,0,0,0,0,1e-05,0,"
+       "2,0.0024732600725806257,0,0,0,0",
+       CaseStatus::kPass},
+  };
+  for (const Finding& f : findings) {
+    Genome g;
+    ASSERT_TRUE(genome_from_text(f.genome, &g)) << f.genome;
+    const PropertyResult r = check_property(f.property, *client, g, {});
+    EXPECT_EQ(static_cast<int>(r.status), static_cast<int>(f.expected))
+        << to_string(f.property) << " " << f.genome << ": " << r.detail;
+  }
+}
+
 TEST(FuzzReference, RunWithEveryPropertyFindsNothing) {
   FuzzOptions o = options_for("builtin:reference", "reference");
   o.stop_at_first = false;

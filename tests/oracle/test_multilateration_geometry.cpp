@@ -229,5 +229,40 @@ TEST(MultilaterationGeometry, NearlyCollinearBeaconsNeverSilentlyOnTheWrongSide)
   EXPECT_GT(control_wrong, 0) << "the control never failed: the case is not hard enough";
 }
 
+// A vehicle 6 m from the end beacon of an 870 m, nearly straight line: that
+// beacon's range circle crosses the along-line constraint on both sides of
+// the parallel through it, and on this noisy ping (a lblcheck fuzz
+// reproducer) the far side fits better. The benchmark must return the better
+// least-squares fit (before the per-beacon starts it returned the worse one,
+// 3.7 m away, and counted a correct estimator as 3x worse than itself), and
+// must not call a ping with two minima this close WELL_POSED.
+TEST(MultilaterationGeometry, NearTheEndOfAThinLineTheBetterOfTheTwoNearBeaconFitsIsFound) {
+  LblConfig config;
+  config.sound_speed_mps = 1451.1232445421479;
+  config.beacons = {{"B1", {0, -0.51115781981979158, 10}},
+                    {"B2", {289.27349566664458, 7.9533249071617043, 10}},
+                    {"B3", {578.54699133328916, 8.4961559070902659, 10}},
+                    {"B4", {867.82048699993391, 8.5512549751491775, 10}}};
+  Ping ping;
+  ping.depth_m = 10;
+  ping.twtt_s = {0.0087001133276877265, 0.39058374257584777, 0.78914875176263577,
+                 1.1878558560673858};
+  const auto sum_sq_m2 = [&](const Vec3& p) {
+    double sum = 0.0;
+    for (size_t i = 0; i < config.beacons.size(); ++i) {
+      const double r = range_from_twtt_m(ping.twtt_s[i], config.sound_speed_mps, 0.0);
+      sum += std::pow((p - config.beacons[i].pos_end_m).norm() - r, 2);
+    }
+    return sum;
+  };
+  const Vec3 truth_side(5.985, 1.491, 10);  // the worse local minimum, next to the truth
+  const Vec3 far_side(6.055, -2.290, 10);   // the better one, across B1's parallel
+  const OracleFix fix = solve_fix(config, ping);
+  ASSERT_TRUE(fix.usable) << fix.message;
+  EXPECT_LT((fix.pos_end_m - far_side).head<2>().norm(), 0.01) << fix.pos_end_m.transpose();
+  EXPECT_LT(sum_sq_m2(fix.pos_end_m), sum_sq_m2(truth_side));
+  EXPECT_NE(fix.geometry, GeometryClass::kWellPosed) << fix.message;
+}
+
 }  // namespace
 }  // namespace lblcheck
