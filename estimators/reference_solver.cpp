@@ -1,6 +1,7 @@
 #include "estimators/reference_solver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -43,11 +44,13 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
 // kThinRatio of their extent along it). Such a layout has a second, mirror
 // minimum across that line or plane, and the across-line offset is poorly
 // fixed by the linear start. Returned: the reflections of pos_local_m across
-// the layout's line (plane) and across its parallels through each beacon, and
+// the layout's line (plane) and across its parallels through the two nearest
+// beacons, and
 // pos_local_m's along-line part with the offset +-t from the mean of the
 // squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about the centroid),
 // as the benchmark's multi-start does. Empty for other layouts.
 constexpr double kThinRatio = 0.2;
+constexpr double kExactFitM = 1e-6;  // residual RMS of consistent ranges (m)
 std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_local_m) {
   if (!pos_local_m.allFinite()) {
     return {};
@@ -74,12 +77,22 @@ std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_lo
   }
   const Vec3 n = eig.eigenvectors().col(across);
   std::vector<Vec3> out;
-  // Across the layout's own line (plane), and across the parallel through
-  // each beacon: near a beacon its range circle crosses the along-line
-  // constraint twice, on either side of that parallel.
+  // Across the layout's own line (plane), and across the parallels through
+  // the two beacons nearest the fix: a near beacon's tightly curved range
+  // circle crosses the along-line constraint twice, on either side of its
+  // parallel (a far beacon's circle is nearly straight there: no second
+  // crossing worth a solve).
   out.emplace_back(pos_local_m - 2.0 * n.dot(pos_local_m) * n);
+  std::array<int, LBLCHECK_MAX_BEACONS> order{};
   for (int i = 0; i < p.count; ++i) {
-    out.emplace_back(pos_local_m - 2.0 * n.dot(pos_local_m - p.beacon_local_m[i]) * n);
+    order[i] = i;
+  }
+  const auto distance_m = [&](int i) { return (pos_local_m - p.beacon_local_m[i]).norm(); };
+  const int nearest = std::min(p.count, 2);
+  std::partial_sort(order.begin(), order.begin() + nearest, order.begin() + p.count,
+                    [&](int a, int b) { return distance_m(a) < distance_m(b); });
+  for (int k = 0; k < nearest; ++k) {
+    out.emplace_back(pos_local_m - 2.0 * n.dot(pos_local_m - p.beacon_local_m[order[k]]) * n);
   }
   Vec3 q = pos_local_m;
   if (p.depth_known) {
@@ -127,7 +140,12 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
   // too and keep the best fit (found by the fuzzer on near-collinear layouts:
   // 80x the benchmark's error from the mirror minimum, then 55x from a
   // minimum half a metre from a beacon).
-  for (const Vec3& start_local_m : thin_layout_starts(problem, solved.pos_local_m)) {
+  // A fit to a micrometre is already the global minimum (no second minimum
+  // fits better than that on noisy ranges): skip the retries, which would
+  // double the cost of every exact ping on a thin layout.
+  const bool exact_fit = solved.rms_m < kExactFitM;
+  for (const Vec3& start_local_m :
+       exact_fit ? std::vector<Vec3>{} : thin_layout_starts(problem, solved.pos_local_m)) {
     const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
     if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
       solved = other;
