@@ -27,14 +27,18 @@ std::string printf_reason(const char* fmt, double a, double b = 0.0) {
 // receives the reason a fix from this root carries.
 Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_local,
                  const Vec3& b_local, std::string& note) {
-  if ((a_local - b_local).norm() < kCoincidentM) return a_local;  // vehicle in the beacon plane
+  if ((a_local - b_local).norm() < kCoincidentM) {
+    return a_local;  // vehicle in the beacon plane
+  }
   const Vec3 a = p.to_end(a_local), b = p.to_end(b_local);
   if (ranges.has_prior) {
     note = "coplanar beacons without depth: took the root nearer the prior";
     return (a - ranges.prior_end_m).norm() <= (b - ranges.prior_end_m).norm() ? a_local : b_local;
   }
   const bool a_in_water = a.z() >= -kSurfaceToleranceM, b_in_water = b.z() >= -kSurfaceToleranceM;
-  if (a_in_water != b_in_water) return a_in_water ? a_local : b_local;
+  if (a_in_water != b_in_water) {
+    return a_in_water ? a_local : b_local;
+  }
   note = "coplanar beacons without depth: took the shallower root (give depth or a prior)";
   return a.z() <= b.z() ? a_local : b_local;
 }
@@ -130,8 +134,9 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
   }
   std::string note;
   Vec3 initial = start.pos_local_m;
-  if (start.kind == StartKind::kTwoRoots)
+  if (start.kind == StartKind::kTwoRoots) {
     initial = choose_root(problem, ranges, start.pos_local_m, start.mirror_local_m, note);
+  }
   GaussNewtonSettings gn;
   gn.max_iterations = settings.max_iterations;
   GaussNewtonResult solved = gauss_newton(problem, initial, gn);
@@ -174,7 +179,9 @@ int replies_to_judge_a_subset(const RangeSet& ranges) {
 
 ReferenceSolution solve_reference(const RangeSet& ranges, const ReferenceSettings& settings) {
   ReferenceSolution best = solve_once(ranges, settings);
-  if (best.status != LBLCHECK_OK || best.rms_m <= settings.outlier_rms_m) return best;
+  if (best.status != LBLCHECK_OK || best.rms_m <= settings.outlier_rms_m) {
+    return best;
+  }
   const double all_rms_m = best.rms_m;
   if (ranges.count - 1 < replies_to_judge_a_subset(ranges)) {
     ReferenceSolution declined;
@@ -189,8 +196,12 @@ ReferenceSolution solve_reference(const RangeSet& ranges, const ReferenceSetting
   int left_out = -1, consistent_subsets = 0;
   for (int k = 0; k < ranges.count; ++k) {
     ReferenceSolution candidate = solve_once(without_reply(ranges, k), settings);
-    if (candidate.status != LBLCHECK_OK) continue;
-    if (candidate.rms_m <= settings.outlier_rms_m) ++consistent_subsets;
+    if (candidate.status != LBLCHECK_OK) {
+      continue;
+    }
+    if (candidate.rms_m <= settings.outlier_rms_m) {
+      ++consistent_subsets;
+    }
     if (candidate.rms_m < loo_best.rms_m) {
       loo_best = std::move(candidate);
       left_out = k;

@@ -17,7 +17,9 @@ constexpr const char* kNames[kPropertyCount] = {"exact",       "beacon-order", "
                                                 "determinism", "outlier"};
 
 double horizontal_error_m(const FixOutcome& f, const Vec3& truth) {
-  if (!f.valid) return std::numeric_limits<double>::quiet_NaN();
+  if (!f.valid) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   return (f.pos_end_m - truth).head<2>().norm();
 }
 bool usable_fix(const FixOutcome& f) {
@@ -65,9 +67,13 @@ PropertyResult expect_accurate_fix(EstimatorClient& client, const FuzzCase& c,
                                    const PropertyTolerances& tol, const char* what) {
   const FixOutcome f = fix_fresh(client, config, ping);
   const double err = horizontal_error_m(f, truth);
-  if (usable_fix(f) && err <= fix_tolerance_m(c, tol)) return pass();
-  if (f.kind != FixKind::kCrash && f.kind != FixKind::kTimeout && !oracle_well_posed(config, ping))
+  if (usable_fix(f) && err <= fix_tolerance_m(c, tol)) {
+    return pass();
+  }
+  if (f.kind != FixKind::kCrash && f.kind != FixKind::kTimeout &&
+      !oracle_well_posed(config, ping)) {
     return discard();  // the geometry, not the estimator
+  }
   return fail(config, ping, truth, f,
               std::string(what) + ": expected a fix within " +
                   std::to_string(fix_tolerance_m(c, tol)) + " m, horizontal error " +
@@ -82,8 +88,12 @@ PropertyResult check_exact(EstimatorClient& client, const Genome& g,
 }
 
 bool same_fix(const FixOutcome& a, const FixOutcome& b, double tol_m) {
-  if (a.kind != b.kind || a.valid != b.valid) return false;
-  if (!a.valid) return true;
+  if (a.kind != b.kind || a.valid != b.valid) {
+    return false;
+  }
+  if (!a.valid) {
+    return true;
+  }
   return (a.pos_end_m - b.pos_end_m).norm() <= tol_m;
 }
 
@@ -101,8 +111,9 @@ PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
     s = s * 6364136223846793005ull + 1442695040888963407ull;
     std::swap(order[i], order[(s >> 33) % (i + 1)]);
   }
-  if (std::is_sorted(order.begin(), order.end()))
+  if (std::is_sorted(order.begin(), order.end())) {
     std::rotate(order.begin(), order.begin() + 1, order.end());
+  }
   LblConfig permuted = c.config;
   Ping pp = ping;
   for (size_t i = 0; i < n; ++i) {
@@ -110,7 +121,9 @@ PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
     pp.twtt_s[i] = ping.twtt_s[order[i]];
   }
   const FixOutcome other = fix_fresh(client, permuted, pp);
-  if (same_fix(base, other, tol.invariance_m + tol.fix_relative * c.scale_m)) return pass();
+  if (same_fix(base, other, tol.invariance_m + tol.fix_relative * c.scale_m)) {
+    return pass();
+  }
   return fail(permuted, pp, c.truth_end_m, other,
               std::string("beacon order changed the fix: original order gave ") +
                   to_string(base.kind) + " at error " +
@@ -129,11 +142,17 @@ PropertyResult check_translation(EstimatorClient& client, const Genome& g,
                 std::sin(th) * p.x() + std::cos(th) * p.y() + offset.y(), p.z());
   };
   LblConfig moved = c.config;
-  for (Beacon& b : moved.beacons) b.pos_end_m = move(b.pos_end_m);
+  for (Beacon& b : moved.beacons) {
+    b.pos_end_m = move(b.pos_end_m);
+  }
   const FixOutcome other = fix_fresh(client, moved, ping);  // same reply times
   FixOutcome expected = base;
-  if (base.valid) expected.pos_end_m = move(base.pos_end_m);
-  if (same_fix(expected, other, tol.invariance_m + tol.fix_relative * c.scale_m)) return pass();
+  if (base.valid) {
+    expected.pos_end_m = move(base.pos_end_m);
+  }
+  if (same_fix(expected, other, tol.invariance_m + tol.fix_relative * c.scale_m)) {
+    return pass();
+  }
   return fail(moved, ping, move(c.truth_end_m), other,
               std::string("translated/rotated scene: the untransformed scene gave ") +
                   to_string(base.kind) + ", the fix did not move with the scene");
@@ -147,14 +166,18 @@ PropertyResult check_reply_count(EstimatorClient& client, const Genome& g,
   const int n = static_cast<int>(ping.twtt_s.size());
   const int drop = std::min(static_cast<int>(g[kDropouts]), n);
   const int first = static_cast<int>(g[kBadBeacon]) % n;
-  for (int k = 0; k < drop; ++k)
+  for (int k = 0; k < drop; ++k) {
     ping.twtt_s[(first + k) % n] = std::numeric_limits<double>::quiet_NaN();
+  }
   const int replies = n - drop;
-  if (replies >= 3)
+  if (replies >= 3) {
     return expect_accurate_fix(client, c, c.config, ping, c.truth_end_m, tol,
                                "known depth, 3+ replies");
+  }
   const FixOutcome f = fix_fresh(client, c.config, ping);
-  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) return pass();
+  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) {
+    return pass();
+  }
   return fail(c.config, ping, c.truth_end_m, f,
               "known depth, only " + std::to_string(replies) +
                   " replies: expected NO_FIX, never a made-up position");
@@ -169,7 +192,9 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   // The CRB is a linearised bound: valid inside the layout, not metres from a
   // beacon or on a baseline where the range geometry is strongly nonlinear.
   const int where = static_cast<int>(g[kVehicleKind]);
-  if (where != 0 && where != 4) return discard();
+  if (where != 0 && where != 4) {
+    return discard();
+  }
   const FuzzCase c = build_case(g);
   const Ping exact = exact_ping(c);
   OracleOptions oo;
@@ -183,7 +208,9 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
     }
   }
   const OracleFix o = solve_fix(c.config, exact, oo);
-  if (!o.usable || o.geometry != GeometryClass::kWellPosed) return discard();
+  if (!o.usable || o.geometry != GeometryClass::kWellPosed) {
+    return discard();
+  }
   const double crb2 = o.crb_horizontal_m * o.crb_horizontal_m;
   client.configure(c.config);
   NormalStream normal(static_cast<uint64_t>(g[kNoiseSeed]) * 7919 + 1);
@@ -197,11 +224,14 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   for (int i = 0; i < tol.noise_pings; ++i) {
     Ping p = exact;
     // One-way sigma: a round trip carries 2 sigma.
-    for (double& t : p.twtt_s) t += 2.0 * oo.timing_sigma_s * normal.next();
+    for (double& t : p.twtt_s) {
+      t += 2.0 * oo.timing_sigma_s * normal.next();
+    }
     const FixOutcome f = client.fix(p);
     if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout || f.kind == FixKind::kError ||
-        (f.kind == FixKind::kOk && !usable_fix(f)))
+        (f.kind == FixKind::kOk && !usable_fix(f))) {
       return fail(c.config, p, c.truth_end_m, f, "noisy replies: broken outcome");
+    }
     if (!usable_fix(f)) {
       ++declined;
       continue;
@@ -209,16 +239,21 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
     const double e = horizontal_error_m(f, c.truth_end_m);
     sum_err2 += e * e;
     ++fixes;
-    if (e > worst_err) worst_err = e, worst_ping = p, worst = f;
+    if (e > worst_err) {
+      worst_err = e, worst_ping = p, worst = f;
+    }
     noisy.push_back(p);  // fixed: judged against the benchmark on the same replies
   }
-  if (declined > tol.noise_pings / 10)
+  if (declined > tol.noise_pings / 10) {
     return fail(c.config, worst_ping, c.truth_end_m, worst,
                 "noisy replies: " + std::to_string(declined) + " of " +
                     std::to_string(tol.noise_pings) + " pings declined in WELL_POSED geometry");
+  }
   const double floor2 = tol.fix_floor_m * tol.fix_floor_m;
   const double mse = sum_err2 / std::max(fixes, 1);
-  if (mse / (crb2 + floor2) <= tol.noise_ratio_max) return pass();
+  if (mse / (crb2 + floor2) <= tol.noise_ratio_max) {
+    return pass();
+  }
   // Over the CRB, which is only the linearised limit: where the range
   // geometry is nonlinear at the noise scale (near-degenerate layouts), even
   // the least-squares optimum on the same noisy replies errs beyond it. The
@@ -231,7 +266,9 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   }
   const double oracle_mse = oracle_err2 / static_cast<double>(noisy.size());
   const double ratio = mse / (std::max(crb2, oracle_mse) + floor2);
-  if (ratio <= tol.noise_ratio_max) return pass();
+  if (ratio <= tol.noise_ratio_max) {
+    return pass();
+  }
   return fail(c.config, worst_ping, c.truth_end_m, worst,
               "noisy replies: mean squared error " + std::to_string(ratio) +
                   " x the oracle's bound (CRB " + std::to_string(o.crb_horizontal_m) +
@@ -297,19 +334,28 @@ PropertyResult check_bad_input(EstimatorClient& client, const Genome& g,
   } catch (const std::exception&) {
     return pass();  // the configuration was refused at create(): a clear refusal
   }
-  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) return pass();
-  // A correct fix that ignored the bad value is not a failure.
-  if (usable_fix(f) && horizontal_error_m(f, c.truth_end_m) <= fix_tolerance_m(c, tol))
+  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) {
     return pass();
+  }
+  // A correct fix that ignored the bad value is not a failure.
+  if (usable_fix(f) && horizontal_error_m(f, c.truth_end_m) <= fix_tolerance_m(c, tol)) {
+    return pass();
+  }
   return fail(config, ping, c.truth_end_m, f,
               std::string(what) + ": expected NO_FIX or INVALID_INPUT (or a correct fix)");
 }
 
 bool identical(const FixOutcome& a, const FixOutcome& b) {
-  if (a.kind != b.kind || a.valid != b.valid) return false;
+  if (a.kind != b.kind || a.valid != b.valid) {
+    return false;
+  }
   for (int i = 0; i < 3; ++i) {
     const double x = a.pos_end_m[i], y = b.pos_end_m[i];
-    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) return false;
+    // Bit for bit, not by value: determinism means the identical double.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) {
+      return false;
+    }
   }
   return true;
 }
@@ -327,7 +373,9 @@ PropertyResult check_determinism(EstimatorClient& client, const Genome& g,
   client.fix(other);
   client.reset();
   const FixOutcome again = client.fix(a);
-  if (identical(first, again)) return pass();
+  if (identical(first, again)) {
+    return pass();
+  }
   return fail(
       c.config, a, c.truth_end_m, again,
       std::string("same ping after reset gave a different answer: first ") + to_string(first.kind));
@@ -342,19 +390,29 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
   ping.twtt_s[b] += g[kOutlierDelayS];  // a late multipath trigger
   const double range_error_m = 0.5 * g[kOutlierDelayS] * c.config.sound_speed_mps;
   const FixOutcome f = fix_fresh(client, c.config, ping);
-  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) return pass();  // flagged
+  if (f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput) {
+    return pass();  // flagged
+  }
   if (usable_fix(f)) {
     const double err = horizontal_error_m(f, c.truth_end_m);
-    if (err <= fix_tolerance_m(c, tol) + 0.01 * range_error_m) return pass();  // robust
-    if (!f.reason.empty() && f.reason != "-") return pass();                   // flagged fix
+    if (err <= fix_tolerance_m(c, tol) + 0.01 * range_error_m) {
+      return pass();  // robust
+    }
+    if (!f.reason.empty() && f.reason != "-") {
+      return pass();  // flagged fix
+    }
     // Not robust and not flagged: it must at least not amplify the outlier
     // beyond what the benchmark least-squares solver does with the same replies.
     // Where the benchmark itself has no well-posed fix (near-collinear beacons,
     // a vehicle on their line: mirror roots), the geometry is to blame.
     const OracleFix o = solve_fix(c.config, ping);
-    if (!o.usable || o.geometry != GeometryClass::kWellPosed) return discard();
+    if (!o.usable || o.geometry != GeometryClass::kWellPosed) {
+      return discard();
+    }
     const double ls_err = (o.pos_end_m - c.truth_end_m).head<2>().norm();
-    if (err <= 1.5 * ls_err + fix_tolerance_m(c, tol)) return pass();
+    if (err <= 1.5 * ls_err + fix_tolerance_m(c, tol)) {
+      return pass();
+    }
     return fail(c.config, ping, c.truth_end_m, f,
                 "one reply late by " + std::to_string(range_error_m) +
                     " m of range: silent fix off by " + std::to_string(err) +
@@ -370,24 +428,38 @@ const char* to_string(Property p) {
 }
 
 std::optional<Property> parse_property(const std::string& name) {
-  for (int i = 0; i < kPropertyCount; ++i)
-    if (name == kNames[i] || name == std::to_string(i + 1)) return static_cast<Property>(i + 1);
+  for (int i = 0; i < kPropertyCount; ++i) {
+    if (name == kNames[i] || name == std::to_string(i + 1)) {
+      return static_cast<Property>(i + 1);
+    }
+  }
   return std::nullopt;
 }
 
 std::vector<Property> all_properties() {
   std::vector<Property> out;
-  for (int i = 1; i <= kPropertyCount; ++i) out.push_back(static_cast<Property>(i));
+  for (int i = 1; i <= kPropertyCount; ++i) {
+    out.push_back(static_cast<Property>(i));
+  }
   return out;
 }
 
 std::string PropertyTolerances::validate() const {
-  if (!(fix_floor_m > 0) || !std::isfinite(fix_floor_m)) return "fix_floor_m must be > 0";
-  if (!(fix_relative >= 0) || !std::isfinite(fix_relative)) return "fix_relative must be >= 0";
-  if (!(invariance_m > 0) || !std::isfinite(invariance_m)) return "invariance_m must be > 0";
-  if (!(noise_ratio_max > 0) || !std::isfinite(noise_ratio_max))
+  if (!(fix_floor_m > 0) || !std::isfinite(fix_floor_m)) {
+    return "fix_floor_m must be > 0";
+  }
+  if (!(fix_relative >= 0) || !std::isfinite(fix_relative)) {
+    return "fix_relative must be >= 0";
+  }
+  if (!(invariance_m > 0) || !std::isfinite(invariance_m)) {
+    return "invariance_m must be > 0";
+  }
+  if (!(noise_ratio_max > 0) || !std::isfinite(noise_ratio_max)) {
     return "noise_ratio_max must be > 0";
-  if (noise_pings < 2 || noise_pings > 10000) return "noise_pings must be in 2..10000";
+  }
+  if (noise_pings < 2 || noise_pings > 10000) {
+    return "noise_pings must be in 2..10000";
+  }
   return "";
 }
 

@@ -39,7 +39,9 @@ BeaconGeometry analyse(const CentredProblem& problem, double degenerate_toleranc
     const int col = D - 1 - k;  // largest first
     const auto dir = eig.eigenvectors().col(col);
     double sum_sq = 0.0;
-    for (const Vec3& b : problem.beacons_c_m) sum_sq += std::pow(dir.dot(solved_part<D>(b)), 2);
+    for (const Vec3& b : problem.beacons_c_m) {
+      sum_sq += std::pow(dir.dot(solved_part<D>(b)), 2);
+    }
     spread_m[k] = std::sqrt(sum_sq);
     g.spread_m2[k] = sum_sq;
     g.directions.col(k).template head<D>() = dir;
@@ -50,8 +52,11 @@ BeaconGeometry analyse(const CentredProblem& problem, double degenerate_toleranc
   const double floor_m = 1e-10 * std::max(1.0, problem.origin_end_m.norm());
   g.rank = 0;
   if (largest_m > floor_m) {
-    for (int k = 0; k < D; ++k)
-      if (spread_m[k] > degenerate_tolerance * largest_m) ++g.rank;
+    for (int k = 0; k < D; ++k) {
+      if (spread_m[k] > degenerate_tolerance * largest_m) {
+        ++g.rank;
+      }
+    }
   }
   g.spread_ratio = largest_m > 0.0 ? spread_m.minCoeff() / largest_m : 0.0;
   return g;
@@ -75,9 +80,10 @@ std::vector<Vec3> starts(const CentredProblem& problem, const BeaconGeometry& ge
   }
   // Q^T b with b_i = -1/2 [(s_i - mean s) - (|q_i|^2 - mean |q|^2)].
   VecD qtb = VecD::Zero();
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i = 0; i < n; ++i) {
     qtb +=
         solved_part<D>(problem.beacons_c_m[i]) * (-0.5 * ((s[i] - s_mean) - (q_sq[i] - q_sq_mean)));
+  }
   VecD in_span = VecD::Zero();  // least squares in the non-degenerate directions
   for (int k = 0; k < std::min(geometry.rank, D); ++k) {
     const VecD dir = geometry.directions.col(k).template head<D>();
@@ -86,17 +92,23 @@ std::vector<Vec3> starts(const CentredProblem& problem, const BeaconGeometry& ge
   const auto embed = [&](const VecD& p) {
     Vec3 out = Vec3::Zero();
     out.template head<D>() = p;
-    if (D == 2) out.z() = problem.depth_c_m;
+    if (D == 2) {
+      out.z() = problem.depth_c_m;
+    }
     return out;
   };
   std::vector<Vec3> out;
-  if (geometry.rank == D) out.push_back(embed(in_span));
+  if (geometry.rank == D) {
+    out.push_back(embed(in_span));
+  }
   if (geometry.rank == D - 1 || (geometry.rank == D && multi_start)) {
     // The weakest direction from the mean equation |p|^2 = mean s - mean |q|^2.
     const int k = D - 1;
     const VecD dir = geometry.directions.col(k).template head<D>();
     VecD strong = in_span;
-    if (geometry.rank == D) strong -= dir * dir.dot(in_span);
+    if (geometry.rank == D) {
+      strong -= dir * dir.dot(in_span);
+    }
     const double t_sq = (s_mean - q_sq_mean) - strong.squaredNorm();
     // Off the plane by a hair at least: exactly on it the gradient along the
     // normal vanishes by symmetry and a start there could never leave it.

@@ -11,7 +11,9 @@ namespace lblcheck::sim {
 
 std::vector<std::string> pings_csv_header(std::size_t beacon_count) {
   std::vector<std::string> h{"t_s", "true_x_m", "true_y_m", "fix_valid", "fix_x_m", "fix_y_m"};
-  for (std::size_t i = 1; i <= beacon_count; ++i) h.push_back("twtt_" + std::to_string(i) + "_s");
+  for (std::size_t i = 1; i <= beacon_count; ++i) {
+    h.push_back("twtt_" + std::to_string(i) + "_s");
+  }
   h.push_back("fix_kind");
   return h;
 }
@@ -65,14 +67,18 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
   s.pings = static_cast<int>(pings.size());
   double sum = 0.0, sum2 = 0.0;
   for (const PingRow& p : pings) {
-    if (!p.fix.valid) continue;
+    if (!p.fix.valid) {
+      continue;
+    }
     ++s.fixes;
     const double e = (p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
     sum += e;
     sum2 += e * e;
     s.error_max_m = std::max(s.error_max_m, e);
   }
-  if (s.pings > 0) s.fix_rate = static_cast<double>(s.fixes) / s.pings;
+  if (s.pings > 0) {
+    s.fix_rate = static_cast<double>(s.fixes) / s.pings;
+  }
   if (s.fixes > 0) {
     s.error_mean_m = sum / s.fixes;
     s.error_rms_m = std::sqrt(sum2 / s.fixes);
@@ -110,7 +116,9 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   }
   j["realtime"] = options.realtime;
   j["complete"] = result.complete;
-  if (!result.stop_reason.empty()) j["stop_reason"] = result.stop_reason;
+  if (!result.stop_reason.empty()) {
+    j["stop_reason"] = result.stop_reason;
+  }
   j["sim_duration_s"] = result.sim_duration_s;
   j["pings"] = s.pings;
   j["fixes"] = s.fixes;
@@ -119,8 +127,9 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   j["error_rms_m"] = s.error_rms_m;
   j["error_max_m"] = s.error_max_m;
   nlohmann::json kinds = nlohmann::json::object();
-  for (const PingRow& p : result.pings)
+  for (const PingRow& p : result.pings) {
     kinds[to_string(p.fix.kind)] = kinds.value(to_string(p.fix.kind), 0) + 1;
+  }
   j["fix_kinds"] = kinds;
   nlohmann::json gaps = nlohmann::json::array();
   for (const MissingInterval& m : missing_intervals(result.pings)) {
@@ -199,7 +208,9 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
     beacons.y.push_back(b.pos_end_m.y());
   }
   for (reports::Series* s : {&path, &fixes, &missing, &beacons}) {
-    if (!s->x.empty()) plot.series.push_back(*s);
+    if (!s->x.empty()) {
+      plot.series.push_back(*s);
+    }
   }
   render_line_plot(plot, png_path);
 }
