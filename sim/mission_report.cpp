@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reports/palette.h"
 #include "reports/plot.h"
 #include "sim/lawnmower.h"
 
@@ -186,13 +187,14 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
   plot.equal_aspect = true;
   plot.width_px = 900;
   plot.height_px = 850;
-  reports::Series path{"true path", {}, {}, reports::SeriesStyle::kLine};
+  reports::Series path{"true path", {}, {}, reports::SeriesStyle::kLine, reports::colour::kBlue};
   for (const Vec3& p : result.true_path_end_m) {
     path.x.push_back(p.x());
     path.y.push_back(p.y());
   }
-  reports::Series fixes{"fixes", {}, {}, reports::SeriesStyle::kPoints};
-  reports::Series missing{"no fix", {}, {}, reports::SeriesStyle::kCrosses};
+  reports::Series fixes{"fixes", {}, {}, reports::SeriesStyle::kPoints, reports::colour::kOrange};
+  reports::Series missing{
+      "no fix", {}, {}, reports::SeriesStyle::kCrosses, reports::colour::kGreen};
   for (const PingRow& p : result.pings) {
     if (p.fix.valid && p.fix.pos_end_m.allFinite()) {
       fixes.x.push_back(p.fix.pos_end_m.x());
@@ -202,11 +204,13 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
       missing.y.push_back(p.true_pos_end_m.y());
     }
   }
-  reports::Series beacons{"beacons", {}, {}, reports::SeriesStyle::kCircles};
+  reports::Series beacons{"beacons", {}, {}, reports::SeriesStyle::kCircles, reports::colour::kRed};
   for (const Beacon& b : scenario.beacons) {
     beacons.x.push_back(b.pos_end_m.x());
     beacons.y.push_back(b.pos_end_m.y());
   }
+  // Fixed colours: a series left out (no missing fix) must not shift the
+  // others' colours from one mission's figure to the next.
   for (reports::Series* s : {&path, &fixes, &missing, &beacons}) {
     if (!s->x.empty()) {
       plot.series.push_back(*s);

@@ -18,3 +18,10 @@ endif()
 lblcheck_add_test(NAME test_hil_faults SOURCES test_hil_faults.cpp
     LIBS lblcheck_reports lblcheck_transport)
 add_dependencies(test_hil_faults lblcheck)
+# Colours checked pixel by pixel: needs libpng, as tests/reports does.
+find_package(PNG QUIET)
+if(PNG_FOUND)
+  lblcheck_add_test(NAME test_trajectory_colours
+      SOURCES test_trajectory_colours.cpp ${PROJECT_SOURCE_DIR}/tests/reports/png_pixels.cpp
+      LIBS lblcheck_sim lblcheck_estimators PNG::PNG)
+endif()
