@@ -20,7 +20,9 @@ MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions&
                                  const MissionControl& control = {});
 
 // The same with a client already open and configured (hil-serve's accepted
-// vehicle); `estimator_label` names it in the outputs.
+// vehicle); `estimator_label` names it in the outputs. With options.helm ==
+// Helm::kVehicle (and no control.autopilot) the client is handed the plan and
+// steers; SetupError, before anything is written, when it cannot.
 MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOptions& options,
                                       EstimatorClient& client, const std::string& estimator_label,
                                       const std::filesystem::path& dir,
