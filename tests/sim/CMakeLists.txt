@@ -7,7 +7,7 @@ lblcheck_add_test(NAME test_demo_cli SOURCES test_demo_cli.cpp LIBS lblcheck_rep
 add_dependencies(test_demo_cli lblcheck)
 # The plain-C vehicle client and example plugin are built by tests/transport (from estimators/examples).
 if(TARGET lblcheck_example_vehicle_client)
-  lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports)
+  lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports lblcheck_transport)
   add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client lblcheck-plugin-host
       lblcheck_example_plugin)
   target_compile_definitions(test_hil_cli PRIVATE

@@ -1,7 +1,11 @@
 // `lblcheck hil-serve` with the plain-C vehicle client of estimators/examples:
 // a full mission over TCP, and a client killed mid-mission (clear error,
-// partial pings.csv kept).
+// partial pings.csv kept); `lblcheck mission --helm vehicle` with the same
+// client started by the harness (exec:) or listening for it (tcp://).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -16,6 +21,7 @@
 #include "tests/sim/hil_test_support.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
+#include "transport/tcp_client.h"
 
 namespace {
 
@@ -177,6 +183,47 @@ TEST(MissionHelm, VehicleSoftwareStartedByTheHarnessSteersTheClosedLoop) {
   const RunResult o = run_cli("mission --estimator builtin:reference -o " + open.string(), true);
   EXPECT_EQ(o.exit_code, 0) << o.output;
   expect_vehicle_flew_the_open_loop_path(closed, open, "vehicle software (exec:");
+}
+
+TEST(MissionHelm, VehicleSoftwareReachedOverTcpSteersTheClosedLoop) {
+  // Vehicle software on "another computer": it listens, lblcheck connects
+  // (tcp://). The C client speaks on the accepted socket as its stdin/stdout.
+  lblcheck::wire::TcpAcceptor acceptor;
+  std::thread vehicle([&acceptor] {
+    std::unique_ptr<lblcheck::wire::WireLink> link;
+    try {
+      link = acceptor.accept_link(20.0);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "lblcheck never connected: " << e.what();
+      return;
+    }
+    const int fd = link->read_fd();
+    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // the client reads blocking
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_adddup2(&io, fd, 0);
+    posix_spawn_file_actions_adddup2(&io, fd, 1);
+    std::string program = LBLCHECK_TEST_VEHICLE_CLIENT;
+    std::string stdio = "--stdio";
+    char* argv[] = {program.data(), stdio.data(), nullptr};
+    pid_t pid = -1;
+    EXPECT_EQ(posix_spawn(&pid, argv[0], &io, nullptr, argv, environ), 0);
+    posix_spawn_file_actions_destroy(&io);
+    int status = 0;
+    if (pid > 0) waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "vehicle client status " << status;
+  });
+  const fs::path closed = fresh_scratch_dir("mission_helm_tcp");
+  const fs::path open = fresh_scratch_dir("mission_helm_tcp_open");
+  const RunResult c = run_cli("mission --loop closed --helm vehicle --estimator tcp://127.0.0.1:" +
+                                  std::to_string(acceptor.port()) + " -o " + closed.string(),
+                              true);
+  vehicle.join();
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  const RunResult o = run_cli("mission --estimator builtin:reference -o " + open.string(), true);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  expect_vehicle_flew_the_open_loop_path(closed, open, "vehicle software (tcp://127.0.0.1:");
 }
 
 TEST(MissionHelm, AnEstimatorThatCannotSteerIsRefusedBeforeTheFlight) {
