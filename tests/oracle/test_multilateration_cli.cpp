@@ -1,37 +1,19 @@
 // End to end: `lblcheck fix` on the built-in paper scenario prints the
 // oracle's fix as JSON, and rejects bad --twtt / --depth with exit code 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tests/oracle/test_multilateration_util.h"
+#include "tests/support/cli_runner.h"
 
 namespace lblcheck {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout (stderr is merged when asked)
-};
-
-CliRun run_cli(const std::string& args, bool merge_stderr = false) {
-  const std::string command =
-      std::string(LBLCHECK_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buf{};
-  size_t got = 0;
-  while ((got = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.out.append(buf.data(), got);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using lblcheck::test_support::run_cli;
+using CliRun = lblcheck::test_support::RunResult;
 
 // The paper's beacons in scenario order, as the command must use them.
 std::string twtt_arg(const Vec3& truth, int no_reply = -1) {
@@ -60,8 +42,8 @@ class FixCli : public ::testing::Test {
 TEST_F(FixCli, PrintsTheFixAsJson) {
   const Vec3 truth(30, 70, 10);
   const CliRun run = run_cli("fix --scenario paper --depth 10 --twtt " + twtt_arg(truth));
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  const nlohmann::json fix = nlohmann::json::parse(run.out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json fix = nlohmann::json::parse(run.output);
   EXPECT_NEAR(fix["x_m"].get<double>(), truth.x(), 1e-6);
   EXPECT_NEAR(fix["y_m"].get<double>(), truth.y(), 1e-6);
   EXPECT_NEAR(fix["z_m"].get<double>(), truth.z(), 1e-9);
@@ -78,8 +60,8 @@ TEST_F(FixCli, PrintsTheFixAsJson) {
 TEST_F(FixCli, WithoutDepthThePaperSquareIsAmbiguousWithBothSolutions) {
   const Vec3 truth(30, 70, 15);
   const CliRun run = run_cli("fix --scenario paper --twtt " + twtt_arg(truth));
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  const nlohmann::json fix = nlohmann::json::parse(run.out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json fix = nlohmann::json::parse(run.output);
   EXPECT_EQ(fix["class"], "AMBIGUOUS");
   ASSERT_TRUE(fix["mirror"].is_object());
   const Vec3 a(fix["x_m"], fix["y_m"], fix["z_m"]);
@@ -89,8 +71,8 @@ TEST_F(FixCli, WithoutDepthThePaperSquareIsAmbiguousWithBothSolutions) {
 
 TEST_F(FixCli, NanIsNoReplyAndTwoRepliesAreNotEnoughIn3D) {
   const CliRun run = run_cli("fix --scenario paper --twtt nan,nan," + std::string("0.05,0.06"));
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  const nlohmann::json fix = nlohmann::json::parse(run.out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json fix = nlohmann::json::parse(run.output);
   EXPECT_EQ(fix["class"], "INSUFFICIENT");
   EXPECT_FALSE(fix["usable"].get<bool>());
   EXPECT_TRUE(fix["x_m"].is_null());
@@ -99,13 +81,13 @@ TEST_F(FixCli, NanIsNoReplyAndTwoRepliesAreNotEnoughIn3D) {
 TEST_F(FixCli, BadInputExitsTwoNamingTheOption) {
   const CliRun short_list = run_cli("fix --scenario paper --twtt 0.05,0.06,0.07", true);
   EXPECT_EQ(short_list.exit_code, 2);
-  EXPECT_NE(short_list.out.find("--twtt"), std::string::npos) << short_list.out;
+  EXPECT_NE(short_list.output.find("--twtt"), std::string::npos) << short_list.output;
   const CliRun negative = run_cli("fix --scenario paper --twtt 0.05,-0.06,0.07,0.08", true);
   EXPECT_EQ(negative.exit_code, 2);
-  EXPECT_NE(negative.out.find("--twtt"), std::string::npos) << negative.out;
+  EXPECT_NE(negative.output.find("--twtt"), std::string::npos) << negative.output;
   const CliRun depth = run_cli("fix --scenario paper --depth inf --twtt 0.05,0.06,0.07,0.08", true);
   EXPECT_EQ(depth.exit_code, 2);
-  EXPECT_NE(depth.out.find("--depth"), std::string::npos) << depth.out;
+  EXPECT_NE(depth.output.find("--depth"), std::string::npos) << depth.output;
 }
 
 }  // namespace

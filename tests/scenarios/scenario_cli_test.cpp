@@ -2,10 +2,7 @@
 // (0 valid, 2 bad input), the error's file:line:column and field on stderr,
 // and YAML on stdout that reads back as the same scenario.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,19 +31,12 @@ TEST(ScenarioCli, ShowPaperWorksFromAnyFolder) {
   const std::string tmp = ::testing::TempDir();
   const RunResult r = run_cli("scenario show --scenario paper", false);
   ASSERT_EQ(r.exit_code, 0);
-  const std::string elsewhere =
-      "cd '" + tmp + "' && '" + LBLCHECK_CLI + "' scenario show --scenario paper";
-  FILE* pipe = popen(elsewhere.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    out.append(buffer.data(), n);
-  }
-  EXPECT_EQ(pclose(pipe), 0);
-  EXPECT_EQ(out, r.output);
-  EXPECT_EQ(testing::scenario_differences(parse_scenario(out, "stdout"), load_scenario("paper")),
+  const RunResult elsewhere = lblcheck::test_support::run_command(
+      "cd '" + tmp + "' && '" + LBLCHECK_CLI + "' scenario show --scenario paper");
+  EXPECT_EQ(elsewhere.exit_code, 0);
+  EXPECT_EQ(elsewhere.output, r.output);
+  EXPECT_EQ(testing::scenario_differences(parse_scenario(elsewhere.output, "stdout"),
+                                          load_scenario("paper")),
             "");
 }
 

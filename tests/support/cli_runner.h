@@ -1,6 +1,6 @@
 // Runs the built lblcheck binary (path in LBLCHECK_CLI, defined for every test
-// target by cmake/LblcheckTesting.cmake) and captures its exit code and
-// output, for the end-to-end CLI tests of every folder.
+// target by cmake/LblcheckTesting.cmake), or any command line, and captures
+// its exit code and output, for the end-to-end CLI tests of every folder.
 #pragma once
 
 #include <fcntl.h>
@@ -21,10 +21,10 @@ struct RunResult {
   std::string output;  // stdout, then stderr when merged
 };
 
-// Runs `lblcheck ARGS` in the current folder (the source root under ctest).
-inline RunResult run_cli(const std::string& args, bool merge_stderr = false) {
-  const std::string command =
-      std::string("'") + LBLCHECK_CLI + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a shell command line and captures its exit code and stdout (stdout,
+// then stderr, with merge_stderr; else stderr is dropped).
+inline RunResult run_command(const std::string& command_line, bool merge_stderr = false) {
+  const std::string command = command_line + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   RunResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -35,6 +35,11 @@ inline RunResult run_cli(const std::string& args, bool merge_stderr = false) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs `lblcheck ARGS` in the current folder (the source root under ctest).
+inline RunResult run_cli(const std::string& args, bool merge_stderr = false) {
+  return run_command(std::string("'") + LBLCHECK_CLI + "' " + args, merge_stderr);
 }
 
 // Starts `lblcheck ARGS...` in the background (stdout and stderr to

@@ -5,14 +5,13 @@
 // protocol, a refused connection.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
@@ -105,17 +104,11 @@ TEST(TransportSetupErrors, PluginHostConnectRefusedNamesTheHarnessAndExits2) {
     wire::TcpAcceptor closed_again;
     port = closed_again.port();
   }
-  const std::string command = "'" + kPluginHost + "' --connect 127.0.0.1:" + std::to_string(port) +
-                              " builtin:reference 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string message;
-  char buffer[512];
-  size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) message.append(buffer, n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2) << message;
+  const test_support::RunResult run = test_support::run_command(
+      "'" + kPluginHost + "' --connect 127.0.0.1:" + std::to_string(port) + " builtin:reference",
+      true);
+  const std::string& message = run.output;
+  EXPECT_EQ(run.exit_code, 2) << message;
   EXPECT_MESSAGE_HAS(message, "connection refused");
   EXPECT_MESSAGE_HAS(message, "lblcheck hil-serve");
 }
