@@ -130,11 +130,12 @@ void mission_section(const Scenario& scenario, const DemoOptions& o, const std::
   progress("mission " + name + ": " + std::to_string(s.fixes) + "/" + std::to_string(s.pings) +
            " fixes, RMS error " + fmt(s.error_rms_m) + " m");
   page.heading("Mission: " + name, 3);
+  const size_t gaps = sim::missing_intervals(r.pings).size();
   page.paragraph(what + " Fix rate " + fmt(s.fix_rate) + " (" + std::to_string(s.fixes) + " of " +
                  std::to_string(s.pings) + " pings), error RMS " + fmt(s.error_rms_m) + " m, max " +
-                 fmt(s.error_max_m) + " m; " +
-                 std::to_string(sim::missing_intervals(r.pings).size()) +
-                 " stretches without a fix; away from the turns the true path keeps within " +
+                 fmt(s.error_max_m) + " m; " + std::to_string(gaps) +
+                 (gaps == 1 ? " stretch" : " stretches") +
+                 " without a fix; away from the turns the true path keeps within " +
                  fmt(sim::max_cross_track_m(r, sim::line_keeping_margin_m(*scenario.mission, mo))) +
                  " m of its lane.");
   page.figure(dir / name / "trajectory.png",

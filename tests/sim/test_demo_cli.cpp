@@ -47,6 +47,9 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   EXPECT_NE(html.find("containing the centre (50, 50)"), std::string::npos);
   EXPECT_NE(html.find("sweep/index.html"), std::string::npos);
   EXPECT_NE(html.find("mission-exact/pings.csv"), std::string::npos);
+  // The exact-times mission loses its fixes in one stretch, at the centre lane.
+  EXPECT_NE(html.find("; 1 stretch without a fix;"), std::string::npos);
+  EXPECT_EQ(html.find(" 1 stretches "), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "sweep" / "regions.json"));
   EXPECT_TRUE(fs::exists(d / "mission-exact" / "trajectory.png"));
   for (const char* level : {"0.005", "0.01", "0.013"}) {
