@@ -192,7 +192,7 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
     path.x.push_back(p.x());
     path.y.push_back(p.y());
   }
-  reports::Series fixes{"fixes", {}, {}, reports::SeriesStyle::kPoints, reports::colour::kOrange};
+  reports::Series fixes{"fixes", {}, {}, reports::SeriesStyle::kPoints, reports::colour::kBlack};
   reports::Series missing{
       "no fix", {}, {}, reports::SeriesStyle::kCrosses, reports::colour::kGreen};
   for (const PingRow& p : result.pings) {
@@ -209,8 +209,9 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
     beacons.x.push_back(b.pos_end_m.x());
     beacons.y.push_back(b.pos_end_m.y());
   }
-  // Fixed colours: a series left out (no missing fix) must not shift the
-  // others' colours from one mission's figure to the next.
+  // Fixed colours, the paper's (Figures 8 to 10 and 12: blue true path,
+  // black fixes, red beacons) and green crosses for missing fixes: a series
+  // left out (no missing fix) must not shift the others' colours.
   for (reports::Series* s : {&path, &fixes, &missing, &beacons}) {
     if (!s->x.empty()) {
       plot.series.push_back(*s);

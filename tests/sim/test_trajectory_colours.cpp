@@ -1,6 +1,7 @@
 // The trajectory figure keeps one colour per element from mission to
-// mission: beacons are the palette's red whether or not any fix was missing
-// (a figure without missing fixes once drew them in the "no fix" green).
+// mission, the paper's (blue path, black fixes, red beacons) plus green for
+// missing fixes: beacons are red whether or not any fix was missing (a
+// figure without missing fixes once drew them in the "no fix" green).
 #include <gtest/gtest.h>
 
 #include <array>
