@@ -5,16 +5,14 @@ lblcheck_add_test(NAME test_mission_cli SOURCES test_mission_cli.cpp LIBS lblche
 add_dependencies(test_mission_cli lblcheck)
 lblcheck_add_test(NAME test_demo_cli SOURCES test_demo_cli.cpp LIBS lblcheck_reports)
 add_dependencies(test_demo_cli lblcheck)
-# The plain-C vehicle client and example plugin are built by tests/transport (from estimators/examples).
-if(TARGET lblcheck_example_vehicle_client)
-  lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports lblcheck_transport)
-  add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client lblcheck-plugin-host
-      lblcheck_example_plugin)
-  target_compile_definitions(test_hil_cli PRIVATE
-      LBLCHECK_TEST_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>"
-      LBLCHECK_TEST_EXAMPLE_PLUGIN="$<TARGET_FILE:lblcheck_example_plugin>"
-      LBLCHECK_TEST_PLUGIN_HOST="$<TARGET_FILE:lblcheck-plugin-host>")
-endif()
+# The plain-C vehicle client and example plugin come from estimators/CMakeLists.txt.
+lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports lblcheck_transport)
+add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client lblcheck-plugin-host
+    lblcheck_example_plugin)
+target_compile_definitions(test_hil_cli PRIVATE
+    LBLCHECK_TEST_VEHICLE_CLIENT="$<TARGET_FILE:lblcheck_example_vehicle_client>"
+    LBLCHECK_TEST_EXAMPLE_PLUGIN="$<TARGET_FILE:lblcheck_example_plugin>"
+    LBLCHECK_TEST_PLUGIN_HOST="$<TARGET_FILE:lblcheck-plugin-host>")
 lblcheck_add_test(NAME test_hil_faults SOURCES test_hil_faults.cpp
     LIBS lblcheck_reports lblcheck_transport)
 add_dependencies(test_hil_faults lblcheck)

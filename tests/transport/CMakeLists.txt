@@ -9,16 +9,9 @@ set_target_properties(lblcheck_test_misbehaving_plugin PROPERTIES PREFIX ""
 # Never instrumented: its null write must be a real SIGSEGV, not a sanitizer report.
 target_compile_options(lblcheck_test_misbehaving_plugin PRIVATE -fno-sanitize=all)
 
-# The C examples, built in this tree as well (the packaging test also builds
-# them as their own project against the installed package).
-set(examples ${PROJECT_SOURCE_DIR}/estimators/examples)
-add_library(lblcheck_example_plugin MODULE ${examples}/example_plugin.c
-                                           ${examples}/simple_lbl_solver.c)
-target_link_libraries(lblcheck_example_plugin PRIVATE lblcheck_abi m lblcheck_warnings)
-set_target_properties(lblcheck_example_plugin PROPERTIES C_VISIBILITY_PRESET hidden)
-add_executable(lblcheck_example_vehicle_client ${examples}/vehicle_tcp_client.c
-                                               ${examples}/simple_lbl_solver.c)
-target_link_libraries(lblcheck_example_vehicle_client PRIVATE m lblcheck_warnings)
+# The C examples (lblcheck_example_plugin, lblcheck_example_vehicle_client)
+# are built by estimators/CMakeLists.txt; the packaging test also builds them
+# as their own project against the installed package.
 
 add_library(lblcheck_transport_test_support STATIC transport_test_support.cpp)
 target_link_libraries(lblcheck_transport_test_support
