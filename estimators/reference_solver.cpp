@@ -49,12 +49,10 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
 // minimum across that line or plane, and the across-line offset is poorly
 // fixed by the linear start. Returned: the reflections of pos_local_m across
 // the layout's line (plane) and across its parallels through the two nearest
-// beacons, and
-// pos_local_m's along-line part with the offset +-t from the mean of the
-// squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about the centroid),
-// as the benchmark's multi-start does. Empty for other layouts.
+// beacons, and pos_local_m's along-line part with the offset +-t from the
+// mean of the squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about
+// the centroid), as the benchmark's multi-start does. Empty for other layouts.
 constexpr double kThinRatio = 0.2;
-constexpr double kExactFitM = 1e-6;  // residual RMS of consistent ranges (m)
 std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_local_m) {
   if (!pos_local_m.allFinite()) {
     return {};
@@ -148,12 +146,13 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
   // A fit to a micrometre is already the global minimum (no second minimum
   // fits better than that on noisy ranges): skip the retries, which would
   // double the cost of every exact ping on a thin layout.
-  const bool exact_fit = solved.rms_m < kExactFitM;
-  for (const Vec3& start_local_m :
-       exact_fit ? std::vector<Vec3>{} : thin_layout_starts(problem, solved.pos_local_m)) {
-    const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
-    if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
-      solved = other;
+  constexpr double kExactFitM = 1e-6;  // residual RMS of consistent ranges (m)
+  if (!(solved.rms_m < kExactFitM)) {
+    for (const Vec3& start_local_m : thin_layout_starts(problem, solved.pos_local_m)) {
+      const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
+      if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
+        solved = other;
+      }
     }
   }
   out.rms_m = solved.rms_m;
