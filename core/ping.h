@@ -16,6 +16,9 @@ struct LblConfig {
   std::vector<Beacon> beacons;
   double sound_speed_mps = 1535.0;
   double turnaround_s = 0.0;  // transponder turn-around delay inside each round trip
+  // One-way timing noise the harness puts on the replies, told to the
+  // estimator (range sigma = sound_speed_mps * it); 0: not stated.
+  double timing_sigma_s = 0.0;
 };
 
 struct Ping {

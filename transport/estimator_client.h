@@ -29,12 +29,40 @@ enum class FixKind {
 
 const char* to_string(FixKind kind);
 
+// Bits of FixOutcome::flags: the ABI's LBLCHECK_FLAG_* (same values).
+enum FixFlag : uint32_t {
+  kFlagOutlier = 1u << 0,    // a reply was judged an outlier and left out or down-weighted
+  kFlagAmbiguous = 1u << 1,  // another position fits about as well; this is one of them
+  kFlagDegraded = 1u << 2,   // reduced quality; shown, never an excuse
+};
+// "OUTLIER|AMBIGUOUS", "" for none.
+std::string flags_to_string(uint32_t flags);
+
 struct FixOutcome {
   FixKind kind = FixKind::kError;
   bool valid = false;  // position holds a fix
   Vec3 pos_end_m = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   std::optional<Eigen::Matrix3d> covariance_m2;
-  std::string reason;
+  std::string reason;       // shown in reports, never judged
+  uint32_t flags = 0;       // FixFlag bits the estimator raised
+  uint32_t used_beacons = 0;  // bit b: reply b was used; 0 = not reported
+  // Wall time of this fix as the harness measured it (request to answer,
+  // transport included); NaN when not measured.
+  double latency_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+// What the estimator promises (the ABI's LBLCHECK_CAP_* bits, the wire's
+// READY capabilities). Nothing declared: judged by the defaults, which
+// promise nothing beyond what every estimator owes.
+struct EstimatorCapabilities {
+  bool declared = false;         // the estimator declared anything at all
+  bool stateless = false;        // a fix depends on its ping alone
+  bool uses_prior = false;       // picks the root nearer the prior
+  bool covariance = false;       // every OK fix carries a covariance
+  bool no_depth = false;         // solves in 3-D without a depth reading
+  bool flags = false;            // raises the FixFlag bits as documented
+  int max_beacons = 16;          // create() accepts layouts of up to this many beacons
+  std::string describe() const;  // "stateless, covariance, ..." or "none declared"
 };
 
 struct EstimatorOptions {
@@ -63,6 +91,11 @@ class EstimatorClient {
     return out;
   }
   virtual std::string describe() const = 0;  // spec and estimator name/version
+  // What the estimator declared (valid after the first configure()).
+  virtual EstimatorCapabilities capabilities() const { return {}; }
+  // Resident memory of the process running the estimator, in bytes, where it
+  // is a process of its own (isolated host, exec:); nullopt otherwise.
+  virtual std::optional<int64_t> resident_bytes() const { return std::nullopt; }
 };
 
 // Opens an estimator by spec: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT.

@@ -35,6 +35,34 @@ extern "C" {
 #define LBLCHECK_MAX_OPTIONS 32
 #define LBLCHECK_OPTION_LEN 128
 
+/*
+ * Appended fields. Structs grow only at their end; a field is present when the
+ * struct's struct_size (for the API table: its struct_size) covers it, so a
+ * plugin built against an older header keeps working unchanged. A host zeroes
+ * every fix field before the call: a plugin that does not know a field leaves
+ * it 0, which always means "nothing to say" (no flags, beacons not reported).
+ */
+
+/* lblcheck_fix.flags: what the estimator says about its own fix. The harness
+ * judges these bits, never the reason text (docs/estimators.md, "Flags"). */
+#define LBLCHECK_FLAG_OUTLIER (1u << 0)   /* a reply was judged an outlier and left out or
+                                             down-weighted; used_beacons says which were used */
+#define LBLCHECK_FLAG_AMBIGUOUS (1u << 1) /* another position fits the replies about as well
+                                             (mirror root): this fix is one of them */
+#define LBLCHECK_FLAG_DEGRADED (1u << 2)  /* a fix, of reduced quality (no redundancy left to
+                                             check it, weak geometry); shown, never an excuse */
+
+/* lblcheck_estimator_api.capabilities: what the estimator promises. A plugin
+ * that declares nothing (0, or a table too short to hold the field) is judged
+ * by the defaults: no promise beyond what every estimator owes. A declared
+ * promise turns a decline into a failure, never a wrong fix into a pass. */
+#define LBLCHECK_CAP_STATELESS (1u << 0)      /* a fix depends on its ping alone (not on t_s,
+                                                 not on earlier pings) */
+#define LBLCHECK_CAP_USES_PRIOR (1u << 1)     /* reads ping.prior_*: picks the root nearer it */
+#define LBLCHECK_CAP_COVARIANCE (1u << 2)     /* every OK fix carries a covariance */
+#define LBLCHECK_CAP_NO_DEPTH (1u << 3)       /* solves in 3-D when the ping has no depth */
+#define LBLCHECK_CAP_FLAGS (1u << 4)          /* raises LBLCHECK_FLAG_* as documented */
+
 #if defined(_WIN32)
 #define LBLCHECK_EXPORT __declspec(dllexport)
 #else
@@ -66,6 +94,9 @@ typedef struct lblcheck_config {
   uint64_t seed; /* for estimators with randomness: same seed, same answers */
   uint32_t num_options;
   lblcheck_option options[LBLCHECK_MAX_OPTIONS]; /* estimator-specific key=value settings */
+  /* Appended: the one-way timing noise the harness puts on the replies (s);
+   * range sigma = sound_speed_mps * timing_sigma_s. 0: not stated. */
+  double timing_sigma_s;
 } lblcheck_config;
 
 typedef struct lblcheck_ping {
@@ -86,7 +117,10 @@ typedef struct lblcheck_fix {
   double x_m, y_m, z_m;
   int32_t has_covariance;
   double covariance[9]; /* row-major 3x3, m^2 */
-  char reason[LBLCHECK_REASON_LEN]; /* NUL-terminated, human-readable */
+  char reason[LBLCHECK_REASON_LEN]; /* NUL-terminated, human-readable; never judged */
+  /* Appended (0 from a plugin that does not know them). */
+  uint32_t flags;        /* LBLCHECK_FLAG_* bits */
+  uint32_t used_beacons; /* bit b set: beacon b's reply was used; 0: not reported */
 } lblcheck_fix;
 
 typedef struct lblcheck_estimator lblcheck_estimator; /* opaque instance */
@@ -104,6 +138,10 @@ typedef struct lblcheck_estimator_api {
   /* Computes a fix for one ping into the caller-owned *out. Returns out->status. */
   int32_t (*fix)(lblcheck_estimator* self, const lblcheck_ping* ping, lblcheck_fix* out);
   void (*destroy)(lblcheck_estimator* self);
+  /* Appended: promises (LBLCHECK_CAP_* bits) and the most beacons create()
+   * accepts (0: LBLCHECK_MAX_BEACONS). */
+  uint32_t capabilities;
+  uint32_t max_beacons;
 } lblcheck_estimator_api;
 
 typedef const lblcheck_estimator_api* (*lblcheck_entry_fn)(uint32_t host_abi_version);
