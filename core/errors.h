@@ -43,4 +43,19 @@ class SetupError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The estimator under test failed while being configured for an input the
+// harness holds valid: its own fault, not the user's. Sweeps and fuzzing
+// record it (a crash or hang is a defect, a refusal a capability limit)
+// instead of ending the run as bad input.
+class EstimatorSetupFailure : public SetupError {
+ public:
+  enum class Kind { kRefused, kCrashed, kTimedOut };
+  EstimatorSetupFailure(Kind kind, const std::string& message)
+      : SetupError(message), kind_(kind) {}
+  Kind kind() const noexcept { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
 }  // namespace lblcheck
