@@ -105,17 +105,26 @@ void setup_fuzz(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "fuzz",
       "Property-based conformance fuzzing: seeded random cases (layouts, positions, depths, sound "
-      "speed, turnaround, noise, dropouts, outliers, bad input) checked against 8 properties; "
-      "each failure shrunk towards the paper's geometry, written as a replayable scenario file "
-      "(DIR/reproducers/, and the corpus), deduplicated by signature (property/outcome/cell). "
-      "Properties: 1 exact, 2 beacon-order, 3 translation, 4 reply-count, 5 noise, 6 bad-input, "
-      "7 determinism, 8 outlier. Exit 1 when a property fails.");
+      "speed, turnaround, noise, dropouts, outliers, bad input, priors, ping times, tracks) "
+      "checked against " + std::to_string(fuzz::kPropertyCount) +
+          " properties; each failure shrunk towards the paper's geometry, written as a "
+          "replayable scenario file (DIR/reproducers/, and the corpus), deduplicated by "
+          "signature (property/finding[/shape][/flags]: what is wrong, not where). The "
+          "estimator's flags (OUTLIER, AMBIGUOUS) and declared capabilities are judged, its "
+          "reason text never. Exit 1 when a property fails. docs/fuzz.md says what each "
+          "property sends and judges.");
+  std::string properties_help = "Properties:\n";
+  for (const fuzz::Property p : fuzz::all_properties()) {
+    properties_help += "  " + std::to_string(static_cast<int>(p)) + " " + fuzz::to_string(p) +
+                       ": " + fuzz::describe(p) + "\n";
+  }
+  cmd->footer(properties_help);
   cmd->add_option("--estimator", o->run.estimator_spec,
                   "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
       ->required();
   cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
   cmd->add_option("--properties", o->properties,
-                  "comma-separated names or numbers (1..8), or 'all'")
+                  "comma-separated names or numbers (1.." + std::to_string(fuzz::kPropertyCount) + "), or 'all'")
       ->capture_default_str();
   cmd->add_option("--time-budget-s", o->run.time_budget_s,
                   "wall-clock budget for new cases, seconds (the corpus replay comes first)")

@@ -11,6 +11,8 @@
 #include "cli/command_registry.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "fuzz/fuzz_runner.h"
+#include "fuzz/reproducer.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
 #include "sweep/replay.h"
@@ -57,6 +59,19 @@ void run(const ReplayCliOptions& o) {
   eo.in_process = o.in_process;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
   auto client = open_estimator(spec, eo);
+  // A fuzz reproducer is re-checked by its property, as `fuzz --replay`
+  // does, so that the two commands it suggests always agree (a sequence or a
+  // noisy ping is judged as the property judged it, not as a sweep cell).
+  if (fuzz::is_fuzz_reproducer(o.file)) {
+    const fuzz::ReplayOutcome r = fuzz::replay_reproducer(o.file, *client, {});
+    const bool failing = r.result.status == fuzz::CaseStatus::kFail;
+    std::cout << "replay: fuzz property " << fuzz::to_string(r.property)
+              << (failing ? " still FAILS (" + r.signature + "): " + r.result.detail
+                          : std::string(" now holds"))
+              << " with " << spec << "\n";
+    set_exit_code(failing ? kExitFailures : kExitOk);
+    return;
+  }
   client->configure(make_lbl_config(scenario));
   const sweep::ReplayResult result = sweep::replay_pings(scenario, *client, o.tolerance);
   for (size_t i = 0; i < result.pings.size(); ++i) {
@@ -84,7 +99,8 @@ void setup_replay(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "replay",
       "Replay the recorded pings of a scenario file (a reproducer) against an estimator, judged "
-      "by the oracle as a sweep judges a cell. Exit 1 while a ping still fails, 0 once fixed.");
+      "by the oracle as a sweep judges a cell (a fuzz reproducer: re-checked by its property, as "
+      "`fuzz --replay` does). Exit 1 while a ping still fails, 0 once fixed.");
   cmd->add_option("file", o->file, "scenario file with `pings:` (e.g. DIR/reproducers/R1.yaml)")
       ->required();
   cmd->add_option("--estimator", o->estimator,

@@ -28,6 +28,7 @@ struct SweepCliOptions {
   std::string estimator;  // empty: the scenario's, else builtin:paper-like
   std::vector<std::string> estimator_opts;
   std::string area;
+  std::string prior_offset;  // DX,DY[,DZ] (m)
   double fix_timeout_s = 1.0;
   bool in_process = false;
   bool no_depth = false;
@@ -69,6 +70,12 @@ void run(SweepCliOptions& o) {
     o.sweep.area = std::array<double, 4>{a[0], a[1], a[2], a[3]};
   }
   o.sweep.give_depth = !o.no_depth;
+  if (!o.prior_offset.empty()) {
+    const std::vector<double> d = parse_double_list(o.prior_offset, "--prior-offset-m", false);
+    if (d.size() != 2 && d.size() != 3)
+      throw InputError("--prior-offset-m", "expected DX,DY or DX,DY,DZ (metres from the truth)");
+    o.sweep.prior_offset_m = Vec3(d[0], d[1], d.size() == 3 ? d[2] : 0.0);
+  }
   if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
   if (const std::string why = o.sweep.validate(); !why.empty()) throw InputError("sweep", why);
@@ -163,6 +170,12 @@ void setup_sweep(CLI::App& app) {
                   "multiple k of the oracle's Cramer-Rao bound added to the tolerance")
       ->capture_default_str();
   cmd->add_flag("--no-depth", o->no_depth, "do not give the estimator the vehicle depth");
+  cmd->add_option("--prior-offset-m", o->prior_offset,
+                  "give every ping a dead-reckoning prior at the truth plus DX,DY[,DZ] (m); where "
+                  "two roots fit, the one nearer the prior is then the right one");
+  cmd->add_option("--ping-time-s", o->sweep.ping_time_s,
+                  "time of every ping (s; e.g. 1e8 for three years of uptime)")
+      ->capture_default_str();
   cmd->add_option("--threads", o->sweep.threads, "worker threads (0 = one per core)")
       ->capture_default_str();
   cmd->add_flag("--resume", o->sweep.resume,

@@ -1,11 +1,15 @@
-# Property-based conformance fuzzing (`lblcheck fuzz`, issue 8): genomes that
-# shrink towards the paper's geometry, the eight properties, the runner with
+# Property-based conformance fuzzing (`lblcheck fuzz`): genomes that
+# shrink towards the paper's geometry, the properties, the runner with
 # shrinking, signatures, reproducers, corpus and the nightly report.
 # The libFuzzer targets for the parsers live in fuzz/targets/ (clang only).
 add_library(lblcheck_fuzz STATIC
     genome.cpp
     fuzz_case.cpp
     properties.cpp
+    property_support.cpp
+    properties_single.cpp
+    properties_noise.cpp
+    properties_sequence.cpp
     reproducer.cpp
     fuzz_runner.cpp
     fuzz_report.cpp)

@@ -57,6 +57,12 @@ FuzzCase build_case(const Genome& g) {
   const double jitter = g[kLayoutJitter] * 0.2 * side;
   if (kind != 1 && jitter > 0)
     for (Vec3& p : pos) p += Vec3((unit(s) - 0.5) * jitter, (unit(s) - 0.5) * jitter, 0);
+  // Beacons at different depths (moored at several heights, or on a slope):
+  // the layout is then 3-D and a solve without depth has a unique answer.
+  // Drawn last, so the horizontal layout of a seed does not depend on it.
+  const double spread = g[kBeaconDepthSpreadM];
+  if (spread > 0)
+    for (Vec3& p : pos) p.z() = std::max(0.5, bz + spread * (unit(s) - 0.5));
   for (int i = 0; i < n; ++i) c.config.beacons.push_back({"B" + std::to_string(i + 1), pos[i]});
 
   Vec3 lo = pos[0], hi = pos[0], centroid = Vec3::Zero();
@@ -93,8 +99,16 @@ FuzzCase build_case(const Genome& g) {
   c.scale_m = std::max((hi - lo).head<2>().norm(), 1.0);
   c.config.sound_speed_mps = g[kSoundSpeedMps];
   c.config.turnaround_s = g[kTurnaroundS];
-  c.water_depth_m = std::max({20.0, bz + 5.0, vz + 5.0});
+  double deepest_beacon_m = bz;
+  for (const Vec3& p : pos) deepest_beacon_m = std::max(deepest_beacon_m, p.z());
+  c.water_depth_m = std::max({20.0, deepest_beacon_m + 5.0, vz + 5.0});
+  c.t0_s = ping_time_s(g);
   return c;
+}
+
+double ping_time_s(const Genome& g) {
+  const double e = g[kPingTimeLog10S];
+  return e > 0.0 ? std::pow(10.0, e) : 0.0;
 }
 
 std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_m) {
@@ -108,6 +122,7 @@ std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_
 
 Ping exact_ping(const FuzzCase& c) {
   Ping p;
+  p.t_s = c.t0_s;
   p.twtt_s = exact_twtt_s(c.config, c.truth_end_m);
   p.depth_m = c.truth_end_m.z();
   return p;

@@ -23,6 +23,8 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
   summary["corpus_replayed"] = report.corpus_replayed;
   summary["corpus_still_failing"] = report.corpus_still_failing;
   summary["passed"] = !report.failed();
+  summary["capabilities"] = report.capabilities;
+  summary["capability_limits"] = report.capability_limits;
   nlohmann::json props = nlohmann::json::array();
   std::vector<reports::JunitSuite> suites;
   std::vector<std::vector<std::string>> prop_rows, fail_rows;
@@ -68,6 +70,10 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
         {{"signature", f.signature},
          {"property", to_string(f.property)},
          {"outcome", to_string(f.result.outcome)},
+         {"finding", f.result.finding},
+         {"flags", flags_to_string(f.result.flags)},
+         {"reason", f.result.reason},
+         {"where", coarse_location(f.genome)},
          {"status", f.known ? "known" : "new"},
          {"detail", f.result.detail},
          {"truth_m",
@@ -89,6 +95,14 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
                  std::to_string(report.elapsed_s) +
                  " s; corpus: " + std::to_string(report.corpus_replayed) + " replayed, " +
                  std::to_string(report.corpus_still_failing) + " still failing.");
+  page.paragraph("Declared capabilities: " + report.capabilities + ".");
+  if (!report.capability_limits.empty()) {
+    std::vector<std::vector<std::string>> limit_rows;
+    for (const auto& [limit, cases] : report.capability_limits)
+      limit_rows.push_back({limit, std::to_string(cases)});
+    page.heading("Capability limits (create() refused layouts the harness holds valid)");
+    page.table({"the estimator", "cases"}, limit_rows);
+  }
   page.heading("Properties");
   page.table({"property", "cases", "passed", "discarded (precondition)", "failed"}, prop_rows);
   page.heading("Failures (one per signature)");

@@ -20,25 +20,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A check that cannot even configure a valid case is a failure of the
-// estimator (create() refused, the peer went away), recorded, not thrown.
-PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
-                             const PropertyTolerances& tol) {
-  try {
-    return check_property(p, client, g, tol);
-  } catch (const std::exception& e) {
-    PropertyResult r;
-    r.status = CaseStatus::kFail;
-    r.outcome = FixKind::kError;
-    const FuzzCase c = build_case(g);
-    r.config = c.config;
-    r.ping = exact_ping(c);
-    r.truth_end_m = c.truth_end_m;
-    r.detail = std::string("estimator could not be configured for a valid layout: ") + e.what();
-    return r;
-  }
-}
-
 std::string quote_arg(const std::string& s) {
   if (s.find_first_of(" '\"$\\") == std::string::npos) return s;
   std::string out = "'";
@@ -57,7 +38,64 @@ std::string reproduce_command(const FuzzOptions& o, const std::filesystem::path&
   return cmd + " --replay " + quote_arg(file.string());
 }
 
+// The paper's own layout (a 100 m square of 4 beacons): every LBL estimator
+// must accept it, so refusing it is a failure, not a capability limit.
+bool paper_layout(const Genome& g) {
+  return static_cast<int>(g[kLayoutKind]) == 0 && static_cast<int>(g[kBeaconCount]) == 4 &&
+         g[kBaselineM] == gene_spec(kBaselineM).nominal && g[kLayoutJitter] == 0.0 &&
+         g[kBeaconDepthSpreadM] == 0.0;
+}
+
 }  // namespace
+
+PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
+                             const PropertyTolerances& tol) {
+  const FuzzCase c = build_case(g);
+  const auto failed_setup = [&](FixKind kind, const std::string& finding, const std::string& why) {
+    PropertyResult r;
+    r.status = CaseStatus::kFail;
+    r.outcome = kind;
+    r.finding = finding;
+    r.config = c.config;
+    r.ping = exact_ping(c);
+    r.truth_end_m = c.truth_end_m;
+    r.detail = why;
+    return r;
+  };
+  const int beacons = static_cast<int>(c.config.beacons.size());
+  if (beacons > client.capabilities().max_beacons) {
+    PropertyResult r;  // beyond what the estimator declared: not sent
+    r.status = CaseStatus::kDiscard;
+    return r;
+  }
+  try {
+    return check_property(p, client, g, tol);
+  } catch (const EstimatorSetupFailure& e) {
+    const std::string layout = "layouts of " + std::to_string(beacons) + " beacons";
+    switch (e.kind()) {
+      case EstimatorSetupFailure::Kind::kCrashed:
+        return failed_setup(FixKind::kCrash, "CRASH",
+                            "create() crashed on a valid layout (" + layout + "): " + e.what());
+      case EstimatorSetupFailure::Kind::kTimedOut:
+        return failed_setup(FixKind::kTimeout, "TIMEOUT",
+                            "create() did not answer on a valid layout (" + layout + "): " +
+                                e.what());
+      case EstimatorSetupFailure::Kind::kRefused:
+        break;
+    }
+    if (paper_layout(g)) {
+      return failed_setup(FixKind::kError, "REFUSED_PAPER_LAYOUT",
+                          std::string("create() refused the paper's layout (4 beacons on a "
+                                      "100 m square), which every LBL estimator must take: ") +
+                              e.what());
+    }
+    PropertyResult r;
+    r.status = CaseStatus::kDiscard;
+    r.capability_limit = "refuses " + layout;
+    r.detail = e.what();
+    return r;
+  }
+}
 
 std::string FuzzOptions::validate() const {
   if (estimator_spec.empty()) return "--estimator is required";
@@ -78,10 +116,12 @@ uint64_t case_seed(uint64_t run_seed, uint64_t case_index) {
   return z ^ (z >> 29);
 }
 
-std::string failure_signature(Property p, const PropertyResult& r, const Genome& g) {
-  std::string kind = to_string(r.outcome);
-  if (r.outcome == FixKind::kOk && !r.fix_end_m.allFinite()) kind += "-NAN";
-  return std::string(to_string(p)) + "/" + kind + "/" + coarse_location(g);
+std::string failure_signature(Property p, const PropertyResult& r) {
+  std::string out = std::string(to_string(p)) + "/" +
+                    (r.finding.empty() ? std::string(to_string(r.outcome)) : r.finding);
+  if (!r.shape.empty()) out += "/" + r.shape;
+  if (r.flags != 0) out += "/" + flags_to_string(r.flags);
+  return out;
 }
 
 ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClient& client,
@@ -91,7 +131,7 @@ ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClie
   out.property = h.property;
   out.result = guarded_check(h.property, client, h.genome, tol);
   out.signature = out.result.status == CaseStatus::kFail
-                      ? failure_signature(h.property, out.result, h.genome)
+                      ? failure_signature(h.property, out.result)
                       : h.signature;
   return out;
 }
@@ -106,6 +146,11 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
   std::unique_ptr<EstimatorClient> client = open_estimator(o.estimator_spec, eo);
 
   FuzzReport report;
+  const auto note_limit = [&](const PropertyResult& r) {
+    if (r.capability_limit.empty()) return;
+    if (report.capability_limits[r.capability_limit]++ == 0)
+      log("capability limit: the estimator " + r.capability_limit + " (" + r.detail + ")");
+  };
   const auto t0 = Clock::now();
   std::set<std::string> known;  // signatures held by the corpus
   std::set<std::string> seen;   // signatures reported in this run
@@ -150,6 +195,9 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
   }
 
   // 2. New cases: case i uses case_seed(seed, i) and property i mod count.
+  // With --max-cases the clock decides nothing (neither when to stop nor how
+  // far to shrink), so the same cases and failures come out on any machine.
+  const bool counted = o.max_cases > 0;
   const auto loop0 = Clock::now();
   const size_t np = o.properties.size();
   for (uint64_t i = 0;; ++i) {
@@ -157,9 +205,8 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
       report.interrupted = true;
       break;
     }
-    if (o.max_cases > 0 && static_cast<int64_t>(i) >= o.max_cases) break;
-    if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s) break;
-    if (o.max_cases > 0 && o.time_budget_s > 0 && seconds_since(loop0) >= o.time_budget_s) break;
+    if (counted && static_cast<int64_t>(i) >= o.max_cases) break;
+    if (!counted && seconds_since(loop0) >= o.time_budget_s) break;
     const Property p = o.properties[i % np];
     const Genome g = random_genome(case_seed(o.seed, i));
     PropertyResult r = guarded_check(p, *client, g, o.tolerances);
@@ -172,20 +219,24 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     }
     if (r.status == CaseStatus::kDiscard) {
       ++st.discarded;
+      note_limit(r);
       continue;
     }
     ++st.failed;
-    // Shrink greedily: the first candidate that fails the same way wins.
+    // Shrink greedily: the first candidate that fails with the same
+    // signature wins (a candidate failing otherwise is another defect).
+    const std::string sig = failure_signature(p, r);
     Genome cur = g;
     int steps = 0;
     const auto s0 = Clock::now();
     for (bool improved = true; improved;) {
       improved = false;
       for (const Genome& cand : shrink_candidates(cur)) {
-        if (steps >= o.max_shrink_steps || seconds_since(s0) >= o.shrink_budget_s) break;
+        if (steps >= o.max_shrink_steps) break;
+        if (!counted && seconds_since(s0) >= o.shrink_budget_s) break;
         ++steps;
         PropertyResult rr = guarded_check(p, *client, cand, o.tolerances);
-        if (rr.status == CaseStatus::kFail && rr.outcome == r.outcome) {
+        if (rr.status == CaseStatus::kFail && failure_signature(p, rr) == sig) {
           cur = cand;
           r = std::move(rr);
           improved = true;
@@ -193,7 +244,6 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
         }
       }
     }
-    const std::string sig = failure_signature(p, r, cur);
     if (!seen.insert(sig).second) continue;  // deduplicated
     FailureRecord f;
     f.property = p;
@@ -223,6 +273,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     report.failures.push_back(std::move(f));
     if (o.stop_at_first) break;
   }
+  report.capabilities = client->capabilities().describe();
   report.elapsed_s = seconds_since(t0);
   return report;
 }

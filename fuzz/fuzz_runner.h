@@ -23,7 +23,8 @@ struct FuzzOptions {
   std::vector<Property> properties = all_properties();
   double time_budget_s = 10.0;       // wall clock for new cases (corpus replay comes first)
   uint64_t seed = 1;                 // same seed, same cases
-  int64_t max_cases = 0;             // 0: until the budget is spent
+  int64_t max_cases = 0;  // 0: until the budget is spent; else exactly this many cases,
+                          // shrunk by steps only: the same cases on any machine
   double shrink_budget_s = 5.0;      // per failure
   int max_shrink_steps = 400;        // per failure: candidate evaluations
   bool in_process = false;           // load shared-library estimators into this process
@@ -55,6 +56,10 @@ struct PropertyStats {
 };
 
 struct FuzzReport {
+  std::string capabilities;  // what the estimator declared (EstimatorCapabilities::describe)
+  // Layouts create() refused though the harness holds them valid: capability
+  // limits, not failures ("refuses layouts of 5 beacons: <its reason>" -> cases).
+  std::map<std::string, int64_t> capability_limits;
   std::map<Property, PropertyStats> stats;
   std::vector<FailureRecord> failures;  // one per signature
   int corpus_replayed = 0, corpus_still_failing = 0;
@@ -67,8 +72,16 @@ struct FuzzReport {
 // Seed of case i of a run (so that case i is reproducible on its own).
 uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 
-// Signature: "exact/NO_FIX/c2_2".
-std::string failure_signature(Property p, const PropertyResult& r, const Genome& g);
+// Signature: property/finding[/shape][/flags], e.g. "exact/NO_FIX",
+// "exact/WRONG_FIX/mirror", "outlier/COSTLIER_THAN_LS/OUTLIER". What the
+// failure is, never where: one defect gives one signature wherever it shows,
+// and shrinking keeps the signature it started from, so two defects do not fold.
+std::string failure_signature(Property p, const PropertyResult& r);
+
+// A property check that records, instead of throwing, an estimator that
+// crashed, hung or refused while being configured for a valid layout.
+PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
+                             const PropertyTolerances& tol);
 
 // Runs the fuzzer. `log` receives one line per failure and progress notes.
 // Throws SetupError when the estimator cannot be opened, InputError for bad options.

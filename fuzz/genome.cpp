@@ -35,6 +35,14 @@ constexpr GeneSpec kGenes[kGeneCount] = {
     {"bad_beacon", 0, 7, 0, true, 0.0},
     {"permutation_seed", 0, 1e6, 0, true, 0.0},
     {"noise_seed", 0, 1e6, 0, true, 0.0},
+    {"beacon_depth_spread_m", 0, 40, 0, false, 0.6},
+    {"prior_kind", 0, 5, 0, true, 0.3},
+    {"prior_u", 0, 1, 0.5, false, 0.0},
+    {"ping_time_log10_s", 0, 9.5, 0, false, 0.5},
+    {"heading_rad", -std::numbers::pi, std::numbers::pi, 0, false, 0.3},
+    {"streak_kind", 0, 2, 0, true, 0.0},
+    {"streak_start", 3, 12, 5, true, 0.3},
+    {"streak_length", 1, 10, 3, true, 0.3},
 };
 
 uint64_t splitmix64(uint64_t& state) {
@@ -122,7 +130,9 @@ bool genome_from_text(const std::string& text, Genome* out) {
     if (p < end && *p != ',') return false;
     if (p < end) ++p;
   }
-  if (g.size() != static_cast<size_t>(kGeneCount)) return false;
+  // Genes are only ever appended: an older, shorter genome keeps its meaning.
+  if (g.empty() || g.size() > static_cast<size_t>(kGeneCount)) return false;
+  for (size_t i = g.size(); i < static_cast<size_t>(kGeneCount); ++i) g.push_back(kGenes[i].nominal);
   for (int i = 0; i < kGeneCount; ++i)
     if (g[i] < kGenes[i].lo || g[i] > kGenes[i].hi) return false;
   *out = std::move(g);

@@ -39,6 +39,16 @@ enum Gene : int {
   kBadBeacon,        // which beacon carries it (mod beacon count)
   kPermutationSeed,  // beacon order, property 2
   kNoiseSeed,
+  // Appended genes (a genome text written before they existed reads back
+  // with them at their nominal values).
+  kBeaconDepthSpreadM,  // 0..40: beacon depths spread about kBeaconDepthM (3-D layouts)
+  kPriorKind,           // 0 none, 1 exact, 2 metres off, 3 far off, 4 on a beacon, 5 mirror root
+  kPriorU,              // 0..1: direction / size of the prior's offset
+  kPingTimeLog10S,      // 0: pings at t = 0; else at t = 10^gene s (up to ~30 years of uptime)
+  kHeadingRad,          // direction of travel of a ping sequence
+  kStreakKind,          // 0 every reply lost, 1 two replies only, 2 one reply late
+  kStreakStart,         // first ping of the streak in a sequence
+  kStreakLength,        // pings in the streak
   kGeneCount
 };
 
@@ -63,6 +73,8 @@ Genome random_genome(uint64_t seed);
 // first candidate that still fails and starts again.
 std::vector<Genome> shrink_candidates(const Genome& g);
 // "v0,v1,..." with round-trip precision, and back (false on malformed text).
+// A shorter genome (from a corpus written before genes were appended) reads
+// back with the missing genes at their nominal values.
 std::string genome_to_text(const Genome& g);
 bool genome_from_text(const std::string& text, Genome* out);
 

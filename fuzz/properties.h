@@ -1,4 +1,4 @@
-// The conformance properties of `lblcheck fuzz` (issue 8). Each property is
+// The conformance properties of `lblcheck fuzz`. Each property is
 // checked on one genome against a configured-per-case estimator; failures
 // are data (a PropertyResult), never exceptions. Where a property depends on
 // the geometry (a fix is owed only where the oracle says WELL_POSED), the
@@ -17,41 +17,76 @@
 namespace lblcheck::fuzz {
 
 enum class Property : int {
-  kExact = 1,    // 1 exact replies, WELL_POSED: a fix within tolerance
-  kBeaconOrder,  // 2 permuting the beacons does not change the fix
-  kTranslation,  // 3 translating (UTM-size) / rotating the scene moves the fix with it
-  kReplyCount,   // 4 at known depth: >= 3 replies fix, fewer give NO_FIX
-  kNoise,        // 5 noisy replies: error consistent with the oracle's bound
-  kBadInput,     // 6 NaN/inf/negative/zero/huge/duplicates: no crash, NO_FIX or INVALID_INPUT
-  kDeterminism,  // 7 the same ping after reset gives the same answer
-  kOutlier,      // 8 one late reply: flagged or robust, never a silent large error
+  kExact = 1,       // 1 exact replies, WELL_POSED: a fix within tolerance (z too), no false flag
+  kBeaconOrder,     // 2 permuting the beacons does not change the fix
+  kTranslation,     // 3 translating (UTM-size) / rotating the scene moves the fix with it
+  kReplyCount,      // 4 at known depth: >= 3 replies fix, fewer give NO_FIX
+  kNoise,           // 5 noisy replies: error and covariance consistent with the oracle's bound
+  kBadInput,        // 6 NaN/inf/negative/zero/huge/duplicates: no crash, NO_FIX or INVALID_INPUT
+  kDeterminism,     // 7 the same ping after reset gives the same answer
+  kOutlier,         // 8 one late reply: flagged, robust, or the least-squares answer
+  kPrior,           // 9 priors (exact, off, far, on a beacon, at the mirror root)
+  kNoDepth,         // 10 no depth reading, vehicle off the beacons' plane: a 3-D fix
+  kTimeInvariance,  // 11 the same sequence at t = 0 and after years of uptime
+  kSequence,        // 12 a track with a dropout or outlier streak: fixes return; reset works
 };
-inline constexpr int kPropertyCount = 8;
+inline constexpr int kPropertyCount = 12;
 
 const char* to_string(Property p);                                // "exact", "beacon-order", ...
 std::optional<Property> parse_property(const std::string& name);  // name or number
 std::vector<Property> all_properties();
+// One line: what the property sends and what it judges (for --help and reports).
+const char* describe(Property p);
 
 enum class CaseStatus { kPass, kFail, kDiscard };  // discard: precondition not met
 
 struct PropertyResult {
   CaseStatus status = CaseStatus::kPass;
   FixKind outcome = FixKind::kOk;  // the estimator's outcome on the failing ping
-  std::string detail;              // what was expected and what came back
-  // The failing ping and the configuration it was sent with (the reproducer).
+  // What is wrong, one word (docs/fuzz.md): WRONG_FIX, WRONG_DEPTH, NO_FIX,
+  // UNFLAGGED_AMBIGUITY, FALSE_FLAG, SILENT_OUTLIER, COSTLIER_THAN_LS,
+  // OVERCONFIDENT, NO_COVARIANCE, BAD_USED_BEACONS, MADE_UP_FIX,
+  // NOT_INVARIANT, NOT_RECOVERED, RESET_CHANGED, STATE_DEPENDENT, or the
+  // outcome itself (CRASH, TIMEOUT, ERROR, ...).
+  std::string finding;
+  // For wrong positions: "mirror" (the fix is a reflection of the truth
+  // across a beacon line or plane) or "off"; empty otherwise.
+  std::string shape;
+  uint32_t flags = 0;      // the estimator's flags on the failing fix
+  std::string reason;      // the estimator's own reason text on it (shown, never judged)
+  std::string detail;      // what was expected and what came back
+  // Set on a discard when create() refused a layout the harness holds valid:
+  // a capability limit of the estimator, reported apart ("refuses layouts of 5 beacons").
+  std::string capability_limit;
+  // The failing ping and the configuration it was sent with (the reproducer);
+  // for sequences, the pings sent before it, with their true positions.
   LblConfig config;
   Ping ping;
   Vec3 truth_end_m = Vec3::Zero();
   Vec3 fix_end_m = Vec3::Zero();
+  std::vector<Ping> earlier_pings;
+  std::vector<Vec3> earlier_truths_end_m;
 };
 
-// Tolerances shared by the properties (m). Options struct: validate() first.
+// Tolerances shared by the properties. Options struct: validate() first; its
+// messages name the field.
 struct PropertyTolerances {
   double fix_floor_m = 0.01;  // exact replies: |error| <= floor + relative * layout size
   double fix_relative = 1e-7;
-  double invariance_m = 0.01;    // properties 2 and 3: fixes agree within this
+  double invariance_m = 0.01;    // properties 2, 3, 11: fixes agree within this
   double noise_ratio_max = 3.0;  // property 5: mean squared error / CRB^2 at most this
   int noise_pings = 32;          // property 5: pings per case
+  // Property 5, covariance: OVERCONFIDENT when, in some direction, the
+  // reported covariance is below the Cramer-Rao bound / this factor, or the
+  // mean NEES exceeds this factor times its expectation (the solved dimensions).
+  double covariance_factor = 4.0;
+  // Property 8: residual RMS (m) at the least-squares optimum above which the
+  // replies are unmistakably inconsistent: a silent large error is then a defect.
+  double outlier_evidence_rms_m = 2.0;
+  // Property 12: pings after a streak within which fixes must be back, and
+  // how close (m) a fix of a moving vehicle must then be.
+  int recovery_pings = 3;
+  double sequence_tolerance_m = 0.1;
   double fix_timeout_s = 1.0;    // for messages only
   std::string validate() const;  // empty when valid
 };

@@ -28,6 +28,19 @@ std::string reproducer_text(const ReproducerHeader& header, const PropertyResult
   s.water.depth_m = deepest;
   s.estimator.spec = estimator_spec;
   s.estimator.options = estimator_options;
+  // A sequence's earlier pings come first: the estimator sees them in order.
+  for (size_t i = 0; i < result.earlier_pings.size(); ++i) {
+    const Ping& ping = result.earlier_pings[i];
+    PingRecord before;
+    before.t_s = ping.t_s;
+    before.twtt_s = ping.twtt_s;
+    before.depth_m = ping.depth_m;
+    before.prior_pos_end_m = ping.prior_pos_end_m;
+    if (i < result.earlier_truths_end_m.size()) before.true_pos_end_m = result.earlier_truths_end_m[i];
+    before.note = "fuzz " + std::string(to_string(header.property)) + ": earlier ping " +
+                  std::to_string(i + 1) + " of the sequence";
+    s.pings.push_back(before);
+  }
   PingRecord rec;
   rec.t_s = result.ping.t_s;
   rec.twtt_s = result.ping.twtt_s;
@@ -43,6 +56,12 @@ std::string reproducer_text(const ReproducerHeader& header, const PropertyResult
   out += "#     or: lblcheck replay THIS_FILE --estimator SPEC (judged like a sweep cell)\n";
   out += scenario_to_yaml(s);
   return out;
+}
+
+bool is_fuzz_reproducer(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  return in && std::getline(in, line) && line.rfind(kMagic, 0) == 0;
 }
 
 ReproducerHeader read_reproducer_header(const std::filesystem::path& file) {

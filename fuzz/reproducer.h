@@ -25,10 +25,13 @@ std::string reproducer_text(const ReproducerHeader& header, const PropertyResult
                             const std::string& estimator_spec,
                             const std::map<std::string, std::string>& estimator_options);
 
+// Whether the file starts with a fuzz reproducer's header line.
+bool is_fuzz_reproducer(const std::filesystem::path& file);
+
 // Reads the header line of a reproducer. Throws InputError naming the file.
 ReproducerHeader read_reproducer_header(const std::filesystem::path& file);
 
-// A file-name-safe form of a signature ("exact/NO_FIX/c2_2" -> "exact-NO_FIX-c2_2").
+// A file-name-safe form of a signature ("exact/WRONG_FIX/mirror" -> "exact-WRONG_FIX-mirror").
 std::string signature_slug(const std::string& signature);
 
 }  // namespace lblcheck::fuzz

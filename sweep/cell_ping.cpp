@@ -51,6 +51,8 @@ CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
     out.ping.twtt_s[b] = round_trip_s(one_way_s, settings.turnaround_s);
   }
   if (settings.give_depth) out.ping.depth_m = vehicle_end_m.z();
+  if (settings.prior_offset_m) out.ping.prior_pos_end_m = vehicle_end_m + *settings.prior_offset_m;
+  out.ping.t_s = settings.t_s;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct PingSettings {
   uint64_t seed = 1;
   bool give_depth = true;  // the estimator has a depth sensor
   double turnaround_s = 0.0;
+  // A dead-reckoning prior at the truth plus this offset (END, m); none when unset.
+  std::optional<Vec3> prior_offset_m;
+  double t_s = 0.0;  // the ping's time (long uptimes: where time counters wrap)
 };
 
 struct CellPing {

@@ -29,6 +29,11 @@ std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& opti
   id += "\nk=" + format_double(options.tolerance.k_sigma);
   id += "\nsigma=" + format_double(options.tolerance.noise_sigma_s);
   id += "\nseed=" + std::to_string(options.seed);
+  // Appended only when set, so that sweeps without them resume as before.
+  if (options.prior_offset_m) {
+    for (int i = 0; i < 3; ++i) id += "\nprior=" + format_double((*options.prior_offset_m)[i]);
+  }
+  if (options.ping_time_s != 0.0) id += "\nt=" + format_double(options.ping_time_s);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(id)));
   return hex;

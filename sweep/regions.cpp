@@ -19,6 +19,7 @@ int severity(Verdict v) {
     case Verdict::kInvalid:
       return 3;
     case Verdict::kWrongFix:
+    case Verdict::kUnflaggedAmbiguity:
       return 2;
     case Verdict::kNoFix:
       return 1;

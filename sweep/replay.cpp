@@ -39,7 +39,8 @@ ReplayResult replay_pings(const Scenario& scenario, EstimatorClient& client,
     Vec3 truth =
         rec.true_pos_end_m.value_or(oracle.usable ? oracle.pos_end_m : out.outcome.pos_end_m);
     if (!truth.allFinite()) truth = Vec3::Zero();
-    out.judgement = judge(truth, out.outcome, oracle, ping.twtt_s, {}, tolerance);
+    out.judgement =
+        judge(truth, out.outcome, oracle, ping.twtt_s, {}, tolerance, ping.prior_pos_end_m);
     result.pings.push_back(std::move(out));
   }
   return result;

@@ -186,6 +186,10 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
       "no_invalid_output", verdicts[static_cast<int>(Verdict::kInvalid)] == 0,
       JunitOutcome::kFailure,
       std::to_string(verdicts[static_cast<int>(Verdict::kInvalid)]) + " cells gave invalid output");
+  check("no_unflagged_ambiguity", verdicts[static_cast<int>(Verdict::kUnflaggedAmbiguity)] == 0,
+        JunitOutcome::kFailure,
+        std::to_string(verdicts[static_cast<int>(Verdict::kUnflaggedAmbiguity)]) +
+            " cells fixed at the wrong one of two roots without the AMBIGUOUS flag");
   reports::write_junit(path, {regions, checks}, "lblcheck sweep");
 }
 

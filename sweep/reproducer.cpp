@@ -8,14 +8,14 @@ PingRecord recorded_ping(const Scenario& scenario, const SweepOptions& options,
                          const CellResult& cell, const std::string& note) {
   const auto source =
       make_reply_source(options.times, scenario, trigger_level_for(scenario, options));
-  const PingSettings settings{options.tolerance.noise_sigma_s, options.seed, options.give_depth,
-                              scenario.turnaround_s};
+  const PingSettings settings = ping_settings_for(scenario, options);
   const CellPing cp =
       make_cell_ping(*source, settings, Vec3(cell.x_m, cell.y_m, scenario.grid.depth_m));
   PingRecord rec;
   rec.t_s = cp.ping.t_s;
   rec.twtt_s = cp.ping.twtt_s;
   rec.depth_m = cp.ping.depth_m;
+  rec.prior_pos_end_m = cp.ping.prior_pos_end_m;
   rec.true_pos_end_m = cp.truth_end_m;
   std::string arrivals;
   for (const std::string& label : cp.labels) arrivals += (arrivals.empty() ? "" : ",") + label;

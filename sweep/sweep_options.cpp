@@ -17,6 +17,8 @@ std::string SweepOptions::validate() const {
   if (threads < 0 || threads > 256) return "--threads must be 0 (one per core) .. 256";
   if (refine_levels < 0 || refine_levels > 6) return "--refine-levels must be 0..6";
   if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
+  if (prior_offset_m && !prior_offset_m->allFinite()) return "--prior-offset-m must be finite";
+  if (!std::isfinite(ping_time_s) || ping_time_s < 0.0) return "--ping-time-s must be >= 0";
   return tolerance.validate();
 }
 
@@ -42,6 +44,17 @@ double trigger_level_for(const Scenario& scenario, const SweepOptions& options) 
 int thread_count(const SweepOptions& options) {
   if (options.threads > 0) return options.threads;
   return std::max(1u, std::thread::hardware_concurrency());
+}
+
+PingSettings ping_settings_for(const Scenario& scenario, const SweepOptions& options) {
+  PingSettings settings;
+  settings.noise_sigma_s = options.tolerance.noise_sigma_s;
+  settings.seed = options.seed;
+  settings.give_depth = options.give_depth;
+  settings.turnaround_s = scenario.turnaround_s;
+  settings.prior_offset_m = options.prior_offset_m;
+  settings.t_s = options.ping_time_s;
+  return settings;
 }
 
 }  // namespace lblcheck::sweep

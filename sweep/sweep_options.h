@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "sweep/cell_ping.h"
 #include "sweep/verdict.h"
 
 namespace lblcheck {
@@ -25,6 +26,10 @@ struct SweepOptions {
   int refine_levels = 3;       // 3 x 3 splits where neighbouring verdicts differ; 3 = spacing / 27
   ToleranceOptions tolerance;  // includes the timing noise sigma actually added
   uint64_t seed = 1;           // noise seed (and the estimator's create() seed)
+  // Stimuli real estimators depend on: a dead-reckoning prior at the truth
+  // plus this offset (unset: no prior), and the pings' time.
+  std::optional<Vec3> prior_offset_m;
+  double ping_time_s = 0.0;
   bool resume = false;
   // Test hook: compute at most this many new cells, then stop as if interrupted.
   std::optional<uint64_t> stop_after_cells;
@@ -37,5 +42,7 @@ struct SweepOptions {
 std::array<double, 4> sweep_area(const Scenario& scenario, const SweepOptions& options);
 double trigger_level_for(const Scenario& scenario, const SweepOptions& options);
 int thread_count(const SweepOptions& options);
+// How each cell's ping is made (noise, depth, prior, time) for these options.
+PingSettings ping_settings_for(const Scenario& scenario, const SweepOptions& options);
 
 }  // namespace lblcheck::sweep

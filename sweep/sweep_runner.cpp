@@ -39,7 +39,8 @@ CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const 
   client.reset();  // every cell is a fresh start: no history leaks between cells
   const FixOutcome est = client.fix(cp.ping);
   const OracleFix oracle = solve_fix(ctx.config, cp.ping, ctx.oracle);
-  const Judgement j = judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance);
+  const Judgement j =
+      judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance, cp.ping.prior_pos_end_m);
   CellResult c;
   c.key = task.key;
   c.x_m = task.x_m, c.y_m = task.y_m;
@@ -179,8 +180,7 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
   ctx.config = make_lbl_config(scenario);
   ctx.source = make_reply_source(options.times, scenario, result.trigger_level);
   result.times_description = ctx.source->describe();
-  ctx.ping = {options.tolerance.noise_sigma_s, options.seed, options.give_depth,
-              scenario.turnaround_s};
+  ctx.ping = ping_settings_for(scenario, options);
   ctx.tolerance = options.tolerance;
   ctx.oracle = oracle_options_for(options.tolerance);
   ctx.depth_m = scenario.grid.depth_m;

@@ -6,8 +6,8 @@
 namespace lblcheck::sweep {
 
 namespace {
-constexpr const char* kVerdictNames[kVerdictCount] = {"PASS",  "NO_FIX",  "WRONG_FIX",
-                                                      "CRASH", "TIMEOUT", "INVALID"};
+constexpr const char* kVerdictNames[kVerdictCount] = {
+    "PASS", "NO_FIX", "WRONG_FIX", "CRASH", "TIMEOUT", "INVALID", "UNFLAGGED_AMBIGUITY"};
 constexpr const char* kAttributionNames[kAttributionCount] = {"", "ESTIMATOR_DEFECT",
                                                               "GEOMETRY_LIMIT", "SIGNAL"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -23,6 +23,20 @@ bool horizontally_well_posed(const OracleFix& oracle, double tolerance_m) {
   if (oracle.geometry == GeometryClass::kWellPosed) return true;
   if (oracle.geometry != GeometryClass::kAmbiguous || !oracle.mirror_pos_end_m) return false;
   return horizontal_m(*oracle.mirror_pos_end_m, oracle.pos_end_m) <= tolerance_m;
+}
+
+// The wrong one of two roots that fit, when the oracle found two distinct
+// ones: the root away from the truth, or with a prior the one farther from
+// it (the estimator has nothing else to choose by).
+std::optional<Vec3> wrong_root(const OracleFix& oracle, const Vec3& truth_end_m,
+                               const std::optional<Vec3>& prior_end_m, double tolerance_m) {
+  if (!oracle.usable || oracle.geometry != GeometryClass::kAmbiguous || !oracle.mirror_pos_end_m)
+    return std::nullopt;
+  const Vec3& a = oracle.pos_end_m;
+  const Vec3& b = *oracle.mirror_pos_end_m;
+  if ((a - b).norm() <= tolerance_m) return std::nullopt;
+  const Vec3& judge_by = prior_end_m ? *prior_end_m : truth_end_m;
+  return (a - judge_by).norm() <= (b - judge_by).norm() ? b : a;
 }
 }  // namespace
 
@@ -65,7 +79,7 @@ OracleOptions oracle_options_for(const ToleranceOptions& tolerance) {
 
 Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
                 const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
-                const ToleranceOptions& tolerance) {
+                const ToleranceOptions& tolerance, const std::optional<Vec3>& prior_end_m) {
   Judgement j;
   // The bound only widens the tolerance when noise is really added: with
   // exact times a correct solver is exact, and the floor is all it needs.
@@ -76,6 +90,10 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
   j.oracle_err_m = oracle.usable ? horizontal_m(oracle.pos_end_m, truth_end_m) : kNaN;
   const bool est_finite = estimate.pos_end_m.allFinite();
   j.est_err_m = estimate.valid && est_finite ? horizontal_m(estimate.pos_end_m, truth_end_m) : kNaN;
+  j.est_dz_m =
+      estimate.valid && est_finite ? std::fabs(estimate.pos_end_m.z() - truth_end_m.z()) : kNaN;
+  // With a depth reading (a 2-D solve) z is known exactly: judged too.
+  const bool depth_given = oracle.solved_dims == 2;
 
   switch (estimate.kind) {
     case FixKind::kCrash:
@@ -95,9 +113,21 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
       if (!estimate.valid || !est_finite) {
         j.verdict = Verdict::kInvalid;  // "OK" without a usable position breaks the contract
       } else {
-        j.verdict = j.est_err_m > j.tolerance_m ? Verdict::kWrongFix : Verdict::kPass;
+        const bool z_wrong = depth_given && j.est_dz_m > j.tolerance_m;
+        j.verdict = j.est_err_m > j.tolerance_m || z_wrong ? Verdict::kWrongFix : Verdict::kPass;
       }
       break;
+  }
+  // The wrong root, confidently: the estimator's own defect, whatever the
+  // reply times (both roots fit them) and the geometry (it could have said so).
+  if (estimate.kind == FixKind::kOk && estimate.valid && est_finite &&
+      (estimate.flags & kFlagAmbiguous) == 0) {
+    const std::optional<Vec3> wrong = wrong_root(oracle, truth_end_m, prior_end_m, j.tolerance_m);
+    if (wrong && (estimate.pos_end_m - *wrong).norm() <= j.tolerance_m) {
+      j.verdict = Verdict::kUnflaggedAmbiguity;
+      j.attribution = Attribution::kEstimatorDefect;
+      return j;
+    }
   }
   if (j.verdict == Verdict::kPass) return j;
 

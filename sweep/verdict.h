@@ -14,8 +14,19 @@
 
 namespace lblcheck::sweep {
 
-enum class Verdict : int { kPass = 0, kNoFix, kWrongFix, kCrash, kTimeout, kInvalid };
-inline constexpr int kVerdictCount = 6;
+// UNFLAGGED_AMBIGUITY: where two roots fit the replies, a confident fix at
+// the wrong one (the one away from the truth, or with a prior the one
+// farther from it) without the AMBIGUOUS flag: always the estimator's defect.
+enum class Verdict : int {
+  kPass = 0,
+  kNoFix,
+  kWrongFix,
+  kCrash,
+  kTimeout,
+  kInvalid,
+  kUnflaggedAmbiguity
+};
+inline constexpr int kVerdictCount = 7;
 const char* to_string(Verdict v);
 std::optional<Verdict> parse_verdict(const std::string& text);
 
@@ -26,7 +37,8 @@ const char* to_string(Attribution a);  // "" for kNone
 std::optional<Attribution> parse_attribution(const std::string& text);
 
 // WRONG_FIX when the horizontal error exceeds floor_m + k * (the oracle's
-// Cramer-Rao horizontal bound for the timing noise in use).
+// Cramer-Rao horizontal bound for the timing noise in use), or, with a depth
+// reading, when z is farther than that from it (a depth reading is exact).
 struct ToleranceOptions {
   double floor_m = 0.01;
   double k_sigma = 5.0;  // 5: a false alarm per ~1e10 cells for Gaussian noise (chi-square, 2 dof)
@@ -40,14 +52,17 @@ struct Judgement {
   double tolerance_m = 0.0;
   double est_err_m = 0.0;     // horizontal; NaN without a fix
   double oracle_err_m = 0.0;  // horizontal; NaN without an oracle fix
+  double est_dz_m = 0.0;      // |z - true z| of the estimator's fix; NaN without a fix
 };
 
 // `replies_direct[b]`: the reply of beacon b was the direct path (false for a
 // later arrival or none); empty = unknown, taken as direct when the ping has
 // a reply and as not direct when it has none.
+// `prior_end_m`: the ping's prior, which decides the right root where two fit.
 Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
                 const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
-                const ToleranceOptions& tolerance);
+                const ToleranceOptions& tolerance,
+                const std::optional<Vec3>& prior_end_m = std::nullopt);
 
 // Oracle options that match the noise in use (its covariance and bound are
 // for that sigma; with no noise, the oracle default sigma feeds only the HDOP).

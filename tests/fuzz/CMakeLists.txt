@@ -18,3 +18,7 @@ lblcheck_add_test(NAME test_fuzz_genome SOURCES test_fuzz_genome.cpp LIBS lblche
 lblcheck_add_test(NAME test_fuzz_runner SOURCES test_fuzz_runner.cpp
                   LIBS lblcheck_fuzz lblcheck_test_plugins)
 add_dependencies(test_fuzz_runner lblcheck lblcheck-plugin-host)
+# The whole-fix verdicts (z, flags, covariance, ambiguity, priors, time,
+# sequences), each against the planted defect it must find.
+lblcheck_add_test(NAME test_fuzz_verdicts SOURCES test_fuzz_verdicts.cpp
+                  LIBS lblcheck_fuzz lblcheck_test_plugins)

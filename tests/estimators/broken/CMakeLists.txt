@@ -4,7 +4,9 @@
 # Tests get their built paths from the generated header
 # lblcheck_test_plugins.h by linking the interface target lblcheck_test_plugins.
 set(LBLCHECK_DEFECT_PLUGINS
-    crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed)
+    crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
+    chatty_naive_solver surface_depth placeholder_covariance deep_root_unflagged prior_picks_root
+    float_time_gate sticky_gate short_ranges)
 # reference_plugin is the well-behaved control (builtin:reference as a plugin).
 set(LBLCHECK_CONTROL_PLUGINS reference_plugin)
 set(LBLCHECK_ABI_PLUGINS

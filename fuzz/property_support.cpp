@@ -1,0 +1,255 @@
+// The shared judgement of one fix (see property_support.h).
+#include "fuzz/property_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace lblcheck::fuzz::detail {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// AMBIGUOUS raised where the oracle finds one well-conditioned answer is a
+// false flag; in weak geometry (HDOP over this) an estimator may fairly see
+// a second minimum the oracle's threshold does not.
+constexpr double kFalseAmbiguityMaxHdop = 3.0;
+
+bool declined(const FixOutcome& f) {
+  return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;
+}
+
+// Reflection of p across the horizontal line through a and b.
+Vec3 reflect_across(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Eigen::Vector2d d = (b - a).head<2>();
+  const double len2 = d.squaredNorm();
+  if (len2 <= 0.0) return p;
+  const Eigen::Vector2d rel = (p - a).head<2>();
+  const Eigen::Vector2d foot = a.head<2>() + d * (rel.dot(d) / len2);
+  Vec3 out = p;
+  out.head<2>() = 2.0 * foot - p.head<2>();
+  return out;
+}
+
+// "mirror" when the fix is a reflection of the truth across a line through
+// two beacons (a wrong root of a range intersection) or across the beacons'
+// mean depth (the wrong root of a coplanar 3-D solve); "off" otherwise. With
+// exact replies a wrong root is exact, so the test is tight, and a reflection
+// counts only when it lies away from the truth.
+std::string wrong_fix_shape(const LblConfig& config, const Vec3& truth, const Vec3& fix,
+                            double tol_m) {
+  constexpr double kDistinctRoots = 3.0;  // reflection at least this many tolerances away
+  const auto is_mirror = [&](const Vec3& reflection) {
+    return (reflection - fix).norm() <= tol_m &&
+           (reflection - truth).norm() > kDistinctRoots * tol_m;
+  };
+  const auto& b = config.beacons;
+  for (size_t i = 0; i < b.size(); ++i) {
+    for (size_t j = i + 1; j < b.size(); ++j) {
+      if (is_mirror(reflect_across(truth, b[i].pos_end_m, b[j].pos_end_m))) return "mirror";
+    }
+  }
+  double mean_z = 0.0;
+  for (const Beacon& x : b) mean_z += x.pos_end_m.z() / static_cast<double>(b.size());
+  Vec3 flipped = truth;
+  flipped.z() = 2.0 * mean_z - truth.z();
+  return is_mirror(flipped) ? "mirror" : "off";
+}
+
+}  // namespace
+
+PropertyResult pass() {
+  return {};
+}
+
+PropertyResult discard() {
+  PropertyResult r;
+  r.status = CaseStatus::kDiscard;
+  return r;
+}
+
+PropertyResult fail(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,
+                    const FixOutcome& f, std::string finding, std::string detail) {
+  PropertyResult r;
+  r.status = CaseStatus::kFail;
+  r.outcome = f.kind;
+  r.finding = std::move(finding);
+  r.flags = f.flags;
+  r.reason = f.reason;
+  r.config = config;
+  r.ping = ping;
+  r.truth_end_m = truth_end_m;
+  r.fix_end_m = f.pos_end_m;
+  r.detail = std::move(detail) + " (got " + to_string(f.kind);
+  if (f.flags != 0) r.detail += " [" + flags_to_string(f.flags) + "]";
+  if (!f.reason.empty()) r.detail += ": " + f.reason;
+  r.detail += ")";
+  return r;
+}
+
+FixOutcome fix_fresh(EstimatorClient& client, const LblConfig& config, const Ping& ping) {
+  client.configure(config);
+  return client.fix(ping);
+}
+
+bool usable_fix(const FixOutcome& f) {
+  return f.kind == FixKind::kOk && f.valid && f.pos_end_m.allFinite();
+}
+
+bool identical(const FixOutcome& a, const FixOutcome& b) {
+  if (a.kind != b.kind || a.valid != b.valid || a.flags != b.flags) return false;
+  for (int i = 0; i < 3; ++i) {
+    const double x = a.pos_end_m[i], y = b.pos_end_m[i];
+    // Bit for bit, not by value.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) return false;
+  }
+  return true;
+}
+
+double fix_tolerance_m(const FuzzCase& c, const PropertyTolerances& tol) {
+  return tol.fix_floor_m + tol.fix_relative * c.scale_m;
+}
+
+double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
+  if (!f.valid) return kNaN;
+  return (f.pos_end_m - truth_end_m).head<2>().norm();
+}
+
+double position_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
+  if (!f.valid) return kNaN;
+  return (f.pos_end_m - truth_end_m).norm();
+}
+
+int reply_count(const Ping& ping) {
+  int n = 0;
+  for (const double t : ping.twtt_s) n += Ping::is_reply(t) ? 1 : 0;
+  return n;
+}
+
+std::optional<Vec3> mirror_root(const OracleFix& oracle, const Vec3& truth_end_m, double tol_m) {
+  if (!oracle.usable || oracle.geometry != GeometryClass::kAmbiguous || !oracle.mirror_pos_end_m)
+    return std::nullopt;
+  const Vec3& a = oracle.pos_end_m;
+  const Vec3& b = *oracle.mirror_pos_end_m;
+  if ((a - b).norm() <= tol_m) return std::nullopt;  // the roots coincide: nothing to pick
+  return (a - truth_end_m).norm() <= (b - truth_end_m).norm() ? b : a;
+}
+
+std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const LblConfig& config,
+                                                 const Ping& ping, const Vec3& truth_end_m,
+                                                 const FixOutcome& f) {
+  if (f.used_beacons != 0) {
+    for (size_t b = 0; b < 32; ++b) {
+      if ((f.used_beacons >> b & 1u) == 0) continue;
+      if (b >= ping.twtt_s.size() || !Ping::is_reply(ping.twtt_s[b])) {
+        return fail(config, ping, truth_end_m, f, "BAD_USED_BEACONS",
+                    "used_beacons names beacon " + std::to_string(b + 1) +
+                        ", which did not reply");
+      }
+    }
+  }
+  if (client.capabilities().covariance && !f.covariance_m2) {
+    return fail(config, ping, truth_end_m, f, "NO_COVARIANCE",
+                "the estimator declares a covariance with every fix; this OK fix has none");
+  }
+  return std::nullopt;
+}
+
+PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c,
+                               const LblConfig& config, const Ping& ping,
+                               const Vec3& truth_end_m, const FixOutcome& f,
+                               const PropertyTolerances& tol, const AccuracyCheck& check) {
+  const double tol_m = fix_tolerance_m(c, tol);
+  const std::string what = check.what;
+  if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout) {
+    return fail(config, ping, truth_end_m, f, to_string(f.kind), what + ": expected a fix");
+  }
+  if (usable_fix(f)) {
+    if (auto bad = check_fix_contract(client, config, ping, truth_end_m, f)) return *bad;
+  } else if (declined(f) && check.decline_ok) {
+    return pass();
+  }
+  const double err_m = position_error_m(f, truth_end_m);
+  const bool at_truth = usable_fix(f) && err_m <= tol_m;
+  // The oracle is asked only where the answer depends on it: a wrong or
+  // missing fix, a flag to confirm, or a prior that may pick the other root.
+  if (at_truth && f.flags == 0 && !ping.prior_pos_end_m) return pass();
+  const OracleFix oracle = solve_fix(config, ping);
+  const std::optional<Vec3> mirror = mirror_root(oracle, truth_end_m, tol_m);
+
+  if (mirror && usable_fix(f)) {
+    // Two roots fit. With a prior the nearer one is right: the estimator
+    // has nothing else to choose by. Without one the truth is.
+    Vec3 right = truth_end_m, wrong = *mirror;
+    // The prior decides only between roots the replies cannot tell apart:
+    // where the mirror misfits them by more than the floor, the truth is right.
+    const double mirror_rms_m =
+        std::sqrt(least_squares_cost_m2(config, ping, *mirror) / std::max(reply_count(ping), 1));
+    const bool prior_decides = ping.prior_pos_end_m && mirror_rms_m <= tol.fix_floor_m;
+    if (prior_decides &&
+        (*mirror - *ping.prior_pos_end_m).norm() < (truth_end_m - *ping.prior_pos_end_m).norm()) {
+      std::swap(right, wrong);
+    }
+    if ((f.pos_end_m - right).norm() <= tol_m) return pass();
+    if ((f.pos_end_m - wrong).norm() <= tol_m) {
+      if ((f.flags & kFlagAmbiguous) != 0) return pass();
+      PropertyResult r = fail(config, ping, truth_end_m, f, "UNFLAGGED_AMBIGUITY",
+                              what + ": two positions fit these replies and this fix is the " +
+                                  (prior_decides ? "one farther from the prior"
+                                                        : "one away from the truth") +
+                                  ", given without the AMBIGUOUS flag");
+      r.shape = "mirror";
+      return r;
+    }
+  }
+  if (at_truth) {
+    if ((f.flags & kFlagOutlier) != 0) {
+      return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
+                  what + ": every reply is exact, yet the fix flags an outlier");
+    }
+    if ((f.flags & kFlagAmbiguous) != 0 && !mirror && oracle.usable &&
+        oracle.geometry == GeometryClass::kWellPosed && oracle.hdop <= kFalseAmbiguityMaxHdop) {
+      return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
+                  what + ": the fix is flagged AMBIGUOUS where only one position fits (HDOP " +
+                      std::to_string(oracle.hdop) + ")");
+    }
+    return pass();
+  }
+  const bool owed = oracle.usable && oracle.geometry == GeometryClass::kWellPosed;
+  if (!owed && !mirror) return discard();  // the geometry, not the estimator
+  if (!usable_fix(f)) {
+    if (mirror && declined(f)) return pass();  // declining an ambiguous fix is fair
+    return fail(config, ping, truth_end_m, f, to_string(f.kind),
+                what + ": expected a fix within " + std::to_string(tol_m) + " m");
+  }
+  const bool horizontal_ok = horizontal_error_m(f, truth_end_m) <= tol_m;
+  const bool depth_known = ping.depth_m.has_value();
+  PropertyResult r =
+      fail(config, ping, truth_end_m, f, horizontal_ok ? "WRONG_DEPTH" : "WRONG_FIX",
+           what + ": expected a fix within " + std::to_string(tol_m) + " m, error " +
+               std::to_string(err_m) + " m" +
+               (horizontal_ok ? (depth_known ? " (z is not the depth reading)" : " (in z)") : ""));
+  if (!horizontal_ok || !depth_known) {
+    // A wrong root is exact to the solver's precision: the fix tolerance.
+    r.shape = wrong_fix_shape(config, truth_end_m, f.pos_end_m, tol_m);
+  }
+  return r;
+}
+
+double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m) {
+  Vec3 p = pos_end_m;
+  if (ping.depth_m) p.z() = *ping.depth_m;
+  double cost = 0.0;
+  for (size_t b = 0; b < config.beacons.size() && b < ping.twtt_s.size(); ++b) {
+    if (!Ping::is_reply(ping.twtt_s[b])) continue;
+    const double range_m =
+        range_from_twtt_m(ping.twtt_s[b], config.sound_speed_mps, config.turnaround_s);
+    const double r = (p - config.beacons[b].pos_end_m).norm() - range_m;
+    cost += r * r;
+  }
+  return cost;
+}
+
+}  // namespace lblcheck::fuzz::detail

@@ -1,0 +1,71 @@
+// What the properties share (internal to fuzz/): results, fresh fixes, and
+// the judgement of one fix against the truth that every property uses, so
+// that z, flags, used beacons and ambiguity are judged the same way
+// everywhere.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "fuzz/fuzz_case.h"
+#include "fuzz/properties.h"
+#include "oracle/multilateration.h"
+#include "transport/estimator_client.h"
+
+namespace lblcheck::fuzz::detail {
+
+PropertyResult pass();
+PropertyResult discard();
+
+// A failure on `ping`: the estimator's outcome, the finding and what was expected.
+PropertyResult fail(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,
+                    const FixOutcome& f, std::string finding, std::string detail);
+
+// configure() then fix(): a fresh estimator for this ping.
+FixOutcome fix_fresh(EstimatorClient& client, const LblConfig& config, const Ping& ping);
+
+bool usable_fix(const FixOutcome& f);  // OK, valid, finite
+// Same kind, validity and flags, and the bit-identical position: the same
+// inputs must give the identical doubles.
+bool identical(const FixOutcome& a, const FixOutcome& b);
+double fix_tolerance_m(const FuzzCase& c, const PropertyTolerances& tol);
+double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m);
+// 3-D error: with a depth reading the truth's z is that depth, and a fix
+// that puts the vehicle elsewhere in z is wrong however good x and y are.
+double position_error_m(const FixOutcome& f, const Vec3& truth_end_m);
+int reply_count(const Ping& ping);
+
+// The other root the replies allow: the oracle's mirror when it has one.
+// With exact replies the roots are the truth and this.
+std::optional<Vec3> mirror_root(const OracleFix& oracle, const Vec3& truth_end_m, double tol_m);
+
+// Judges an OK-or-not fix of exact replies against the truth:
+// - a usable fix within tolerance (3-D): pass, unless it raises a false
+//   flag (OUTLIER, or AMBIGUOUS where the oracle says the fix is unique);
+// - in AMBIGUOUS geometry, the right root is the one nearer the prior when
+//   the ping has one, else the truth; the other root is a pass only with the
+//   AMBIGUOUS flag (else UNFLAGGED_AMBIGUITY); declining is allowed;
+// - elsewhere a wrong fix, a decline or a broken outcome fails where the
+//   oracle says WELL_POSED (WRONG_FIX / WRONG_DEPTH / NO_FIX / CRASH ...),
+//   and is discarded where the geometry is to blame;
+// - `decline_ok`: a decline is a pass (the estimator promised nothing here).
+struct AccuracyCheck {
+  const char* what = "exact replies";
+  bool decline_ok = false;
+};
+PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c,
+                               const LblConfig& config, const Ping& ping,
+                               const Vec3& truth_end_m, const FixOutcome& f,
+                               const PropertyTolerances& tol, const AccuracyCheck& check);
+
+// The checks of a usable fix that need no truth: used_beacons names only
+// beacons that replied, a declared covariance is present. Empty when fine.
+std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const LblConfig& config,
+                                                 const Ping& ping, const Vec3& truth_end_m,
+                                                 const FixOutcome& f);
+
+// Sum of squared range residuals (m^2) of a position for a ping, the
+// oracle's cost: ranges from round-trip times, depth fixed when given.
+double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m);
+
+}  // namespace lblcheck::fuzz::detail
