@@ -30,6 +30,11 @@ class LeafIndex {
   template <typename Fn>
   void for_each_edge_neighbour(const CellKey& key, Fn&& fn) const;
 
+  // The same, plus the leaves touching only a corner of leaf `key` (a leaf
+  // may be reported twice; callers keep a seen set).
+  template <typename Fn>
+  void for_each_touching_neighbour(const CellKey& key, Fn&& fn) const;
+
   // Calls fn(side, t_begin, t_end, sample) for each run of one side of leaf
   // `key` that borders one leaf (sample -1: outside the grid). side: 0 south,
   // 1 north, 2 west, 3 east; t in finest-lattice units along x (south, north)
@@ -88,6 +93,22 @@ void LeafIndex::for_each_edge_neighbour(const CellKey& key, Fn&& fn) const {
   for_each_side_run(key, [&](int, int64_t, int64_t, int64_t sample) {
     if (sample >= 0) fn(sample);
   });
+}
+
+template <typename Fn>
+void LeafIndex::for_each_touching_neighbour(const CellKey& key, Fn&& fn) const {
+  for_each_edge_neighbour(key, fn);
+  const int L = grid_.max_level;
+  const int64_t s = SweepGrid::split(L - key.level);
+  const int64_t fx0 = key.ix * s, fy0 = key.iy * s;
+  for (const int64_t fx : {fx0 - 1, fx0 + s}) {
+    for (const int64_t fy : {fy0 - 1, fy0 + s}) {
+      if (fx < 0 || fy < 0 || fx >= grid_.nx_at(L) || fy >= grid_.ny_at(L)) continue;
+      CellKey leaf;
+      const int64_t sample = finest_leaf(fx, fy, &leaf);
+      if (sample >= 0) fn(sample);
+    }
+  }
 }
 
 }  // namespace lblcheck::sweep

@@ -97,7 +97,7 @@ std::vector<Region> find_regions(const SweepGrid& grid, const std::vector<CellRe
       const size_t s = stack.back();
       stack.pop_back();
       r.cells.push_back(s);
-      leaves.for_each_edge_neighbour(cells[s].key, [&](int64_t n) {
+      leaves.for_each_touching_neighbour(cells[s].key, [&](int64_t n) {
         const auto ni = static_cast<size_t>(n);
         if (!seen[ni] && cells[ni].failing() && cells[ni].attribution == r.attribution) {
           seen[ni] = 1;

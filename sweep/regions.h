@@ -1,5 +1,6 @@
-// Failure regions: connected components (edge neighbours, across refinement
-// levels) of failing leaves that share one attribution, each summarised by
+// Failure regions: connected components (leaves touching at an edge or a
+// corner, across refinement levels) of failing leaves that share one
+// attribution, each summarised by
 // its extent, its verdicts and its worst cell (the reproducer's ping).
 #pragma once
 

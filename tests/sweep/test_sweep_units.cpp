@@ -118,6 +118,42 @@ TEST(Judge, VerdictsFollowTheOutcomeAndTheTolerance) {
             Verdict::kInvalid);
 }
 
+TEST(Judge, WithADepthReadingZIsJudgedToo) {
+  const Vec3 truth(50, 50, 10);
+  const std::vector<double> twtt(4, 0.1);
+  OracleFix o = good_oracle(truth);
+  o.solved_dims = 2;  // the ping carried the depth
+  const Judgement surface = judge(truth, fix_at(Vec3(50, 50, 0)), o, twtt, {}, {});
+  EXPECT_EQ(surface.verdict, Verdict::kWrongFix);
+  EXPECT_EQ(surface.attribution, Attribution::kEstimatorDefect);
+  EXPECT_NEAR(surface.est_dz_m, 10.0, 1e-12);
+  o.solved_dims = 3;  // no depth reading: z is the estimator's to find, judged horizontally
+  EXPECT_EQ(judge(truth, fix_at(Vec3(50, 50, 9.5)), o, twtt, {}, {}).verdict, Verdict::kPass);
+}
+
+TEST(Judge, TheWrongOfTwoRootsUnflaggedIsAnEstimatorDefect) {
+  const Vec3 truth(50, 20, 10);
+  const Vec3 mirror(50, -20, 10);  // across the line of two beacons
+  const std::vector<double> twtt(2, 0.1);
+  OracleFix o = good_oracle(truth);
+  o.geometry = GeometryClass::kAmbiguous;
+  o.mirror_pos_end_m = mirror;
+  const Judgement wrong = judge(truth, fix_at(mirror), o, twtt, {}, {});
+  EXPECT_EQ(wrong.verdict, Verdict::kUnflaggedAmbiguity);
+  EXPECT_EQ(wrong.attribution, Attribution::kEstimatorDefect);
+  // Flagged, the same fix is the geometry's limit, as before.
+  FixOutcome flagged = fix_at(mirror);
+  flagged.flags = kFlagAmbiguous;
+  const Judgement told = judge(truth, flagged, o, twtt, {}, {});
+  EXPECT_EQ(told.verdict, Verdict::kWrongFix);
+  EXPECT_EQ(told.attribution, Attribution::kGeometryLimit);
+  // With a prior at the mirror, the mirror is the right root: the truth,
+  // unflagged, is then the wrong one.
+  EXPECT_EQ(judge(truth, fix_at(truth), o, twtt, {}, {}, mirror).verdict,
+            Verdict::kUnflaggedAmbiguity);
+  EXPECT_EQ(judge(truth, fix_at(mirror), o, twtt, {}, {}, mirror).verdict, Verdict::kWrongFix);
+}
+
 TEST(Judge, NoiseWidensTheToleranceByKTimesTheOracleBound) {
   const Vec3 truth(50, 50, 10);
   const std::vector<double> twtt(4, 0.1);
@@ -260,7 +296,7 @@ CellResult cell(const SweepGrid& g, CellKey k, Verdict v, Attribution a) {
   return c;
 }
 
-TEST(Regions, AreFourConnectedComponentsOfOneAttribution) {
+TEST(Regions, AreTouchingComponentsOfOneAttribution) {
   const SweepGrid g = SweepGrid::make(0, 0, 4, 4, 1, 0);
   std::vector<CellResult> cells;
   for (int ix = 0; ix < 4; ++ix) {
@@ -270,7 +306,7 @@ TEST(Regions, AreFourConnectedComponentsOfOneAttribution) {
       if ((ix == 0 && iy == 0) || (ix == 1 && iy == 0))
         v = Verdict::kNoFix, a = Attribution::kEstimatorDefect;
       if (ix == 2 && iy == 1)
-        v = Verdict::kNoFix, a = Attribution::kEstimatorDefect;  // diagonal only
+        v = Verdict::kNoFix, a = Attribution::kEstimatorDefect;  // touches at a corner: merges
       if (ix == 3 && iy == 3) v = Verdict::kWrongFix, a = Attribution::kGeometryLimit;
       if (ix == 3 && iy == 2)
         v = Verdict::kWrongFix, a = Attribution::kSignal;  // touches, other cause
@@ -278,23 +314,21 @@ TEST(Regions, AreFourConnectedComponentsOfOneAttribution) {
     }
   }
   const auto regions = find_regions(g, cells);
-  ASSERT_EQ(regions.size(), 4u);
+  ASSERT_EQ(regions.size(), 3u);
   EXPECT_EQ(regions[0].attribution, Attribution::kEstimatorDefect);
-  EXPECT_DOUBLE_EQ(regions[0].area_m2, 2.0);
-  EXPECT_EQ(regions[0].bbox_m, (std::array<double, 4>{0, 0, 2, 1}));
-  EXPECT_DOUBLE_EQ(regions[0].centroid_m[0], 1.0);
-  EXPECT_EQ(regions[0].verdict_counts[static_cast<int>(Verdict::kNoFix)], 2);
-  EXPECT_EQ(regions[1].attribution, Attribution::kEstimatorDefect);
-  EXPECT_DOUBLE_EQ(regions[1].area_m2, 1.0);
-  EXPECT_EQ(regions[2].attribution, Attribution::kSignal);
-  EXPECT_EQ(regions[3].attribution, Attribution::kGeometryLimit);
+  EXPECT_DOUBLE_EQ(regions[0].area_m2, 3.0);
+  EXPECT_EQ(regions[0].bbox_m, (std::array<double, 4>{0, 0, 3, 2}));
+  EXPECT_EQ(regions[0].verdict_counts[static_cast<int>(Verdict::kNoFix)], 3);
+  EXPECT_EQ(regions[1].attribution, Attribution::kSignal);
+  EXPECT_EQ(regions[2].attribution, Attribution::kGeometryLimit);
   EXPECT_EQ(regions[0].name(), "R1");
-  // The outline of the 2 x 1 region is its perimeter, shared side left out.
+  // The outline: the perimeters of the 2 x 1 block and of the corner cell,
+  // the side they share left out (a corner is no side).
   double length = 0;
   for (const auto& seg : region_outline(g, cells, regions[0])) {
     length += std::hypot(seg[2] - seg[0], seg[3] - seg[1]);
   }
-  EXPECT_DOUBLE_EQ(length, 6.0);
+  EXPECT_DOUBLE_EQ(length, 10.0);
 }
 
 TEST(Regions, ConnectAcrossRefinementLevelsAndPickTheWorstCell) {
