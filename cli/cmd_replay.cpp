@@ -11,6 +11,7 @@
 #include "cli/command_registry.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "core/parse_values.h"
 #include "fuzz/fuzz_runner.h"
 #include "fuzz/reproducer.h"
 #include "scenarios/lbl_config.h"
@@ -29,6 +30,8 @@ struct ReplayCliOptions {
   bool in_process = false;
   uint64_t seed = 1;
   sweep::ToleranceOptions tolerance;
+  std::string prior_offset;  // DX,DY[,DZ] (m)
+  double time_shift_s = 0.0;
 };
 
 std::string number(double v) {
@@ -73,7 +76,17 @@ void run(const ReplayCliOptions& o) {
     return;
   }
   client->configure(make_lbl_config(scenario));
-  const sweep::ReplayResult result = sweep::replay_pings(scenario, *client, o.tolerance);
+  sweep::ReplayStimuli stimuli;
+  stimuli.time_shift_s = o.time_shift_s;
+  if (!o.prior_offset.empty()) {
+    const std::vector<double> d = parse_double_list(o.prior_offset, "--prior-offset-m", false);
+    if (d.size() != 2 && d.size() != 3)
+      throw InputError("--prior-offset-m", "expected DX,DY or DX,DY,DZ (metres from the truth)");
+    stimuli.prior_offset_m = Vec3(d[0], d[1], d.size() == 3 ? d[2] : 0.0);
+  }
+  if (!std::isfinite(o.time_shift_s) || o.time_shift_s < 0.0)
+    throw InputError("--time-shift-s", "must be a finite time >= 0 s");
+  const sweep::ReplayResult result = sweep::replay_pings(scenario, *client, o.tolerance, stimuli);
   for (size_t i = 0; i < result.pings.size(); ++i) {
     const auto& p = result.pings[i];
     std::cout << "ping " << i + 1 << ": " << to_string(p.judgement.verdict);
@@ -114,6 +127,11 @@ void setup_replay(CLI::App& app) {
   cmd->add_option("--tolerance-k", o->tolerance.k_sigma, "multiple of the oracle's bound")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "the estimator's create() seed")->capture_default_str();
+  cmd->add_option("--prior-offset-m", o->prior_offset,
+                  "give every ping a dead-reckoning prior at its recorded truth plus DX,DY[,DZ] (m)");
+  cmd->add_option("--time-shift-s", o->time_shift_s,
+                  "add this time to every ping (s; e.g. 1e8: the same pings after three years)")
+      ->capture_default_str();
   cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
   cmd->add_option("--fix-timeout-s", o->fix_timeout_s, "per-fix deadline (s)")
       ->capture_default_str();

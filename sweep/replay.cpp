@@ -14,7 +14,7 @@ int ReplayResult::failing() const {
 }
 
 ReplayResult replay_pings(const Scenario& scenario, EstimatorClient& client,
-                          const ToleranceOptions& tolerance) {
+                          const ToleranceOptions& tolerance, const ReplayStimuli& stimuli) {
   if (const std::string why = tolerance.validate(); !why.empty()) throw InputError("replay", why);
   if (scenario.pings.empty()) {
     throw InputError(scenario.source, "pings", "no pings to replay (a reproducer holds `pings:`)");
@@ -29,7 +29,15 @@ ReplayResult replay_pings(const Scenario& scenario, EstimatorClient& client,
                        "has " + std::to_string(rec.twtt_s.size()) + " reply times for " +
                            std::to_string(scenario.beacons.size()) + " beacons");
     }
-    const Ping ping = to_ping(rec);
+    Ping ping = to_ping(rec);
+    ping.t_s += stimuli.time_shift_s;
+    if (stimuli.prior_offset_m) {
+      if (!rec.true_pos_end_m) {
+        throw InputError(scenario.source, "pings[" + std::to_string(i) + "].true_m",
+                         "a prior offset needs the ping's recorded truth");
+      }
+      ping.prior_pos_end_m = *rec.true_pos_end_m + *stimuli.prior_offset_m;
+    }
     client.reset();  // as in a sweep: each recorded ping is a fresh start
     ReplayedPing out;
     out.outcome = client.fix(ping);

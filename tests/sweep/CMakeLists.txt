@@ -13,7 +13,8 @@ if(TARGET lblcheck_test_plugins)
   endif()
 endif()
 
-lblcheck_add_test(NAME test_sweep_cli SOURCES test_sweep_cli.cpp LIBS lblcheck_sweep)
+lblcheck_add_test(NAME test_sweep_cli SOURCES test_sweep_cli.cpp
+                  LIBS lblcheck_sweep lblcheck_test_plugins)
 add_dependencies(test_sweep_cli lblcheck)
 if(TARGET lblcheck-plugin-host)
   add_dependencies(test_sweep_cli lblcheck-plugin-host)

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lblcheck_test_plugins.h"
 #include "reports/json_io.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
@@ -101,6 +102,29 @@ TEST(SweepCli, BadInputExitsTwo) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }
   fs::remove_all(dir);
+}
+
+TEST(SweepCli, APriorOffsetExposesAnEstimatorThatTrustsItsPrior) {
+  // prior_picks_root fixes right without a prior; with one 150 m south, past
+  // the baseline of beacons 1 and 2, it takes the mirrored root everywhere.
+  const fs::path dir = temp_dir("prior");
+  const std::string plugin = lblcheck::test_plugins::kPriorPicksRoot;
+  const std::string common = "sweep --estimator " + plugin + " --spacing-m 10 --refine-levels 0";
+  const RunResult plain = lblcheck(common + " -o " + (dir / "plain").string());
+  EXPECT_EQ(plain.exit_code, 0) << plain.output;
+  const RunResult prior =
+      lblcheck(common + " --prior-offset-m 0,-150 -o " + (dir / "prior").string());
+  ASSERT_EQ(prior.exit_code, 1) << prior.output;
+  const auto regions = lblcheck::reports::read_json(dir / "prior/regions.json");
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_EQ(regions[0]["attribution"], "ESTIMATOR_DEFECT");
+  // The reproducer carries the prior, so replay fails the same way.
+  const std::string repro = (dir / "prior/reproducers/R1.yaml").string();
+  EXPECT_NE(slurp(repro).find("prior_m"), std::string::npos);
+  EXPECT_EQ(lblcheck("replay " + repro + " --estimator " + plugin).exit_code, 1);
+  EXPECT_EQ(lblcheck("replay " + repro + " --estimator builtin:reference").exit_code, 0);
+  EXPECT_EQ(lblcheck(common + " --prior-offset-m 1 -o " + (dir / "bad").string()).exit_code, 2);
+  EXPECT_EQ(lblcheck(common + " --ping-time-s -5 -o " + (dir / "bad").string()).exit_code, 2);
 }
 
 TEST(SweepCli, StoppedSweepResumesToTheSameCellsCsv) {
