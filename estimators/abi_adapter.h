@@ -9,8 +9,15 @@
 // No exception crosses the C boundary (that would be undefined behaviour in a
 // C caller): create() reports it as a failure with the reason, fix() as
 // LBLCHECK_ERROR.
+//
+// A host built against an older header passes smaller config and fix
+// structs (their struct_size says so): T always sees the full current
+// structs, the config's missing fields zero, and only the part of the fix the
+// host's struct holds is written back.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -38,15 +45,21 @@ struct AbiAdapter {
         copy_c_string("no configuration given", error, error_len);
         return nullptr;
       }
-      // A caller built against an older, smaller struct must not be read past its end.
-      if (config->struct_size < sizeof(lblcheck_config)) {
+      // A caller built against an older, smaller struct must not be read past
+      // its end: ABI 1 as first published ends before timing_sigma_s.
+      if (config->struct_size < kFirstConfigSize) {
         copy_c_string("configuration struct is " + std::to_string(config->struct_size) +
-                          " bytes, this estimator needs " + std::to_string(sizeof(lblcheck_config)),
+                          " bytes, this estimator needs at least " +
+                          std::to_string(kFirstConfigSize),
                       error, error_len);
         return nullptr;
       }
+      lblcheck_config full;
+      std::memset(&full, 0, sizeof(full));
+      std::memcpy(&full, config, std::min<size_t>(config->struct_size, sizeof(full)));
+      full.struct_size = sizeof(full);
       std::string reason;
-      std::unique_ptr<T> instance = T::create(*config, reason);
+      std::unique_ptr<T> instance = T::create(full, reason);
       if (!instance) {
         copy_c_string(reason.empty() ? std::string("create failed") : reason, error, error_len);
         return nullptr;
@@ -71,26 +84,39 @@ struct AbiAdapter {
 
   static int32_t fix(lblcheck_estimator* self, const lblcheck_ping* ping,
                      lblcheck_fix* out) noexcept {
-    if (out == nullptr || out->struct_size < sizeof(lblcheck_fix)) return LBLCHECK_ERROR;
-    clear_fix(*out);
-    if (self == nullptr) return decline(*out, LBLCHECK_ERROR, "no estimator instance");
-    if (ping == nullptr || ping->struct_size < sizeof(lblcheck_ping))
-      return decline(*out, LBLCHECK_INVALID_INPUT, "ping struct missing or too small");
-    try {
-      reinterpret_cast<T*>(self)->fix(*ping, *out);
-    } catch (const std::exception& e) {
-      clear_fix(*out);
-      decline(*out, LBLCHECK_ERROR, std::string("internal error: ") + e.what());
-    } catch (...) {
-      clear_fix(*out);
-      decline(*out, LBLCHECK_ERROR, "internal error: unknown exception");
+    if (out == nullptr || out->struct_size < kFirstFixSize) return LBLCHECK_ERROR;
+    lblcheck_fix full;
+    full.struct_size = sizeof(full);
+    clear_fix(full);
+    if (self == nullptr) {
+      decline(full, LBLCHECK_ERROR, "no estimator instance");
+    } else if (ping == nullptr || ping->struct_size < sizeof(lblcheck_ping)) {
+      decline(full, LBLCHECK_INVALID_INPUT, "ping struct missing or too small");
+    } else {
+      try {
+        reinterpret_cast<T*>(self)->fix(*ping, full);
+      } catch (const std::exception& e) {
+        clear_fix(full);
+        decline(full, LBLCHECK_ERROR, std::string("internal error: ") + e.what());
+      } catch (...) {
+        clear_fix(full);
+        decline(full, LBLCHECK_ERROR, "internal error: unknown exception");
+      }
     }
-    return out->status;
+    // Write back only what the host's struct holds; its struct_size stays its own.
+    const uint32_t host_size = out->struct_size;
+    std::memcpy(out, &full, std::min<size_t>(host_size, sizeof(full)));
+    out->struct_size = host_size;
+    return full.status;
   }
 
   static void destroy(lblcheck_estimator* self) noexcept { delete reinterpret_cast<T*>(self); }
 
-  static constexpr lblcheck_estimator_api table(const char* name, const char* version) {
+  // capabilities: LBLCHECK_CAP_* bits; max_beacons 0 means LBLCHECK_MAX_BEACONS.
+  // Both 0 (the two-argument form): nothing declared.
+  static constexpr lblcheck_estimator_api table(const char* name, const char* version,
+                                                uint32_t capabilities = 0,
+                                                uint32_t max_beacons = 0) {
     return lblcheck_estimator_api{sizeof(lblcheck_estimator_api),
                                   LBLCHECK_ABI_VERSION,
                                   name,
@@ -98,8 +124,15 @@ struct AbiAdapter {
                                   &AbiAdapter::create,
                                   &AbiAdapter::reset,
                                   &AbiAdapter::fix,
-                                  &AbiAdapter::destroy};
+                                  &AbiAdapter::destroy,
+                                  capabilities,
+                                  max_beacons};
   }
+
+ private:
+  // The structs as ABI 1 first published them, before the appended fields.
+  static constexpr size_t kFirstConfigSize = offsetof(lblcheck_config, timing_sigma_s);
+  static constexpr size_t kFirstFixSize = offsetof(lblcheck_fix, flags);
 };
 
 }  // namespace lblcheck::estimators

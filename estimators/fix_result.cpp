@@ -13,6 +13,14 @@ void clear_fix(lblcheck_fix& out) {
   out.x_m = out.y_m = out.z_m = std::numeric_limits<double>::quiet_NaN();
 }
 
+void raise_flags(lblcheck_fix& out, uint32_t flags) {
+  out.flags |= flags;
+}
+
+void set_used_beacons(lblcheck_fix& out, uint32_t used_beacons) {
+  out.used_beacons = used_beacons;
+}
+
 void set_reason(lblcheck_fix& out, std::string_view reason) {
   const size_t n =
       reason.size() < LBLCHECK_REASON_LEN - 1 ? reason.size() : LBLCHECK_REASON_LEN - 1;
@@ -24,6 +32,9 @@ int32_t decline(lblcheck_fix& out, lblcheck_status status, std::string_view reas
   out.status = status;
   out.valid = 0;
   out.has_covariance = 0;
+  // A declined fix says nothing about replies or quality (the host ignores it anyway).
+  out.flags = 0;
+  out.used_beacons = 0;
   out.x_m = out.y_m = out.z_m = std::numeric_limits<double>::quiet_NaN();
   set_reason(out, reason);
   return status;

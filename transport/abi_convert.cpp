@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/errors.h"
 
@@ -33,7 +36,81 @@ FixOutcome violation(const std::string& what, const std::string& estimator_reaso
   return out;
 }
 
+// A field of a struct written by the other side is there only when the
+// struct_size it declared covers the whole field.
+#define LBLCHECK_COVERS(size, Struct, field) \
+  ((size) >= offsetof(Struct, field) + sizeof(Struct::field))
+
+// A covariance must be what a covariance can be: symmetric (to 1e-9 of its
+// largest entry, for rounding) and positive semi-definite (no eigenvalue
+// below -1e-9 times the largest). Returns what is wrong, or empty.
+std::string covariance_defect(const Eigen::Matrix3d& cov) {
+  const double largest = cov.cwiseAbs().maxCoeff();
+  if (largest == 0.0) return {};
+  constexpr double kRelativeTolerance = 1e-9;
+  const double asymmetry = (cov - cov.transpose()).cwiseAbs().maxCoeff();
+  char text[160];
+  if (asymmetry > kRelativeTolerance * largest) {
+    std::snprintf(
+        text, sizeof(text),
+        "a covariance that is not symmetric (entries differ by %.3g m^2, largest %.3g m^2)",
+        asymmetry, largest);
+    return text;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+  const double scale = std::max(std::abs(lambda(0)), std::abs(lambda(2)));
+  if (lambda(0) < -kRelativeTolerance * scale) {
+    std::snprintf(text, sizeof(text),
+                  "a covariance that is not positive semi-definite (eigenvalue %.3g m^2)",
+                  lambda(0));
+    return text;
+  }
+  return {};
+}
+
 }  // namespace
+
+void clear_abi_fix(lblcheck_fix& fix) {
+  std::memset(&fix, 0, sizeof(fix));
+  fix.struct_size = sizeof(fix);
+  fix.status = LBLCHECK_ERROR;
+}
+
+EstimatorCapabilities capabilities_from_bits(uint32_t capabilities, uint32_t max_beacons) {
+  EstimatorCapabilities out;
+  out.declared = capabilities != 0 || max_beacons != 0;
+  out.stateless = (capabilities & LBLCHECK_CAP_STATELESS) != 0;
+  out.uses_prior = (capabilities & LBLCHECK_CAP_USES_PRIOR) != 0;
+  out.covariance = (capabilities & LBLCHECK_CAP_COVARIANCE) != 0;
+  out.no_depth = (capabilities & LBLCHECK_CAP_NO_DEPTH) != 0;
+  out.flags = (capabilities & LBLCHECK_CAP_FLAGS) != 0;
+  out.max_beacons = max_beacons == 0
+                        ? LBLCHECK_MAX_BEACONS
+                        : static_cast<int>(std::min<uint32_t>(max_beacons, LBLCHECK_MAX_BEACONS));
+  return out;
+}
+
+uint32_t capability_bits(const EstimatorCapabilities& c) {
+  if (!c.declared) return 0;
+  return (c.stateless ? LBLCHECK_CAP_STATELESS : 0u) |
+         (c.uses_prior ? LBLCHECK_CAP_USES_PRIOR : 0u) |
+         (c.covariance ? LBLCHECK_CAP_COVARIANCE : 0u) | (c.no_depth ? LBLCHECK_CAP_NO_DEPTH : 0u) |
+         (c.flags ? LBLCHECK_CAP_FLAGS : 0u);
+}
+
+uint32_t declared_max_beacons(const EstimatorCapabilities& c) {
+  return c.declared ? static_cast<uint32_t>(c.max_beacons) : 0u;
+}
+
+EstimatorCapabilities capabilities_of(const lblcheck_estimator_api& api) {
+  const uint32_t bits = LBLCHECK_COVERS(api.struct_size, lblcheck_estimator_api, capabilities)
+                            ? api.capabilities
+                            : 0u;
+  const uint32_t max_beacons =
+      LBLCHECK_COVERS(api.struct_size, lblcheck_estimator_api, max_beacons) ? api.max_beacons : 0u;
+  return capabilities_from_bits(bits, max_beacons);
+}
 
 lblcheck_config to_abi_config(const LblConfig& config, const EstimatorOptions& options) {
   if (config.beacons.empty()) throw SetupError("the configuration has no beacons");
@@ -56,6 +133,7 @@ lblcheck_config to_abi_config(const LblConfig& config, const EstimatorOptions& o
   out.sound_speed_mps = config.sound_speed_mps;
   out.turnaround_s = config.turnaround_s;
   out.seed = options.seed;
+  out.timing_sigma_s = config.timing_sigma_s;
   out.num_options = static_cast<uint32_t>(options.options.size());
   size_t o = 0;
   for (const auto& [key, value] : options.options) {
@@ -77,6 +155,8 @@ AbiConfigContents from_abi_config(const lblcheck_config& config) {
   out.config.sound_speed_mps = config.sound_speed_mps;
   out.config.turnaround_s = config.turnaround_s;
   out.seed = config.seed;
+  if (LBLCHECK_COVERS(config.struct_size, lblcheck_config, timing_sigma_s))
+    out.config.timing_sigma_s = config.timing_sigma_s;
   const uint32_t num_options = std::min<uint32_t>(config.num_options, LBLCHECK_MAX_OPTIONS);
   for (uint32_t o = 0; o < num_options; ++o)
     out.options[bounded(config.options[o].key, LBLCHECK_OPTION_LEN)] =
@@ -150,8 +230,19 @@ FixOutcome from_abi_fix(const lblcheck_fix& fix) {
     const Eigen::Matrix3d cov =
         Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix.covariance);
     if (!cov.allFinite()) return violation("a non-finite covariance", out.reason);
+    if (const std::string defect = covariance_defect(cov); !defect.empty())
+      return violation(defect, out.reason);
     out.covariance_m2 = cov;
   }
+  const uint32_t flags = LBLCHECK_COVERS(fix.struct_size, lblcheck_fix, flags) ? fix.flags : 0u;
+  if ((flags & ~kKnownFixFlags) != 0) {
+    char text[80];
+    std::snprintf(text, sizeof(text), "unknown flag bits 0x%x", flags & ~kKnownFixFlags);
+    return violation(text, out.reason);
+  }
+  out.flags = flags;
+  out.used_beacons =
+      LBLCHECK_COVERS(fix.struct_size, lblcheck_fix, used_beacons) ? fix.used_beacons : 0u;
   out.valid = true;
   out.pos_end_m = pos;
   return out;

@@ -32,10 +32,13 @@ void check_estimator_api(const lblcheck_estimator_api* api, const std::string& o
   if (api->abi_version != LBLCHECK_ABI_VERSION)
     throw SetupError(origin + " was built for " + describe_version(api->abi_version) +
                      ", this lblcheck speaks ABI " + std::to_string(LBLCHECK_ABI_VERSION));
-  if (api->struct_size < sizeof(lblcheck_estimator_api))
+  // A table from a plugin built against the header before capabilities were
+  // appended ends at destroy: it declares nothing, and is fine.
+  constexpr size_t kFunctions = offsetof(lblcheck_estimator_api, capabilities);
+  if (api->struct_size < kFunctions)
     throw SetupError(origin + ": the estimator table is " + std::to_string(api->struct_size) +
-                     " bytes, " + describe_version(LBLCHECK_ABI_VERSION) + " needs " +
-                     std::to_string(sizeof(lblcheck_estimator_api)));
+                     " bytes, " + describe_version(LBLCHECK_ABI_VERSION) + " needs at least " +
+                     std::to_string(kFunctions));
   if (api->create == nullptr || api->reset == nullptr || api->fix == nullptr ||
       api->destroy == nullptr)
     throw SetupError(origin +
@@ -81,7 +84,8 @@ InProcessClient::InProcessClient(const lblcheck_estimator_api* api, std::shared_
     : library_(std::move(library)),
       api_(api),
       spec_(std::move(spec)),
-      options_(std::move(options)) {}
+      options_(std::move(options)),
+      capabilities_(capabilities_of(*api)) {}
 
 InProcessClient::~InProcessClient() {
   destroy_instance();
@@ -123,11 +127,7 @@ FixOutcome InProcessClient::fix(const Ping& ping) {
     out.reason = std::move(*refused);
     return out;
   }
-  fix_.struct_size = sizeof(fix_);
-  fix_.status = LBLCHECK_ERROR;
-  fix_.valid = 0;
-  fix_.has_covariance = 0;
-  fix_.reason[0] = '\0';
+  clear_abi_fix(fix_);
   const int32_t returned = api_->fix(instance_, &ping_, &fix_);
   if (returned != fix_.status) {
     FixOutcome out;

@@ -15,8 +15,9 @@ namespace lblcheck {
 
 // Checks a table before any call through it. Throws SetupError naming
 // `origin` when the table is NULL, smaller than its header, of another ABI
-// version (naming both versions), smaller than this ABI's table, or missing
-// a function.
+// version (naming both versions), too small to hold the four functions, or
+// missing a function. A table that ends before `capabilities` (built against
+// the header before it was appended) is accepted: it declares nothing.
 void check_estimator_api(const lblcheck_estimator_api* api, const std::string& origin);
 
 // `builtin:NAME`. Throws SetupError for an unknown name (listing the builtins).
@@ -42,6 +43,7 @@ class InProcessClient final : public EstimatorClient {
   void reset() override;
   FixOutcome fix(const Ping& ping) override;
   std::string describe() const override;
+  EstimatorCapabilities capabilities() const override { return capabilities_; }
 
  private:
   void destroy_instance();
@@ -50,6 +52,7 @@ class InProcessClient final : public EstimatorClient {
   const lblcheck_estimator_api* api_;
   std::string spec_;
   EstimatorOptions options_;
+  EstimatorCapabilities capabilities_;  // from the table, read once
   lblcheck_estimator* instance_ = nullptr;
   uint32_t num_beacons_ = 0;
   // Reused between fixes so that a fix allocates nothing.

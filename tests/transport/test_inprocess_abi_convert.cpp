@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <set>
@@ -116,15 +117,70 @@ TEST(AbiConvert, FixWithCovarianceBecomesAnOkOutcome) {
   fix.y_m = 5;
   fix.z_m = 6;
   fix.has_covariance = 1;
-  for (int i = 0; i < 9; ++i) fix.covariance[i] = i;
+  const double cov[9] = {4, 1, 0.25, 1, 3, 0.5, 0.25, 0.5, 2};  // symmetric, positive definite
+  std::memcpy(fix.covariance, cov, sizeof(cov));
   std::strcpy(fix.reason, "note");
+  fix.flags = LBLCHECK_FLAG_OUTLIER | LBLCHECK_FLAG_DEGRADED;
+  fix.used_beacons = 0b1011;
   const FixOutcome out = from_abi_fix(fix);
   EXPECT_EQ(out.kind, FixKind::kOk);
   EXPECT_EQ(out.pos_end_m, Vec3(4, 5, 6));
   ASSERT_TRUE(out.covariance_m2.has_value());
-  EXPECT_EQ((*out.covariance_m2)(0, 1), 1.0);  // row-major
-  EXPECT_EQ((*out.covariance_m2)(1, 0), 3.0);
+  EXPECT_EQ((*out.covariance_m2)(0, 1), 1.0);
+  EXPECT_EQ((*out.covariance_m2)(1, 2), 0.5);
+  EXPECT_EQ((*out.covariance_m2)(2, 0), 0.25);
   EXPECT_EQ(out.reason, "note");
+  EXPECT_EQ(out.flags, kFlagOutlier | kFlagDegraded);
+  EXPECT_EQ(out.used_beacons, 0b1011u);
+}
+
+TEST(AbiConvert, FlagsBeyondTheStructSizeThePluginWroteAreNotRead) {
+  // A plugin built against the previous header that sets struct_size to its
+  // own sizeof: the bytes after its reason are not its fields.
+  lblcheck_fix fix{};
+  fix.struct_size = offsetof(lblcheck_fix, flags);
+  fix.status = LBLCHECK_OK;
+  fix.valid = 1;
+  fix.flags = 0xdead;
+  fix.used_beacons = 0xbeef;
+  const FixOutcome out = from_abi_fix(fix);
+  EXPECT_EQ(out.kind, FixKind::kOk) << out.reason;
+  EXPECT_EQ(out.flags, 0u);
+  EXPECT_EQ(out.used_beacons, 0u);
+}
+
+TEST(AbiConvert, TimingSigmaTravelsWhenTheStructHoldsIt) {
+  LblConfig config = config_with(3);
+  config.timing_sigma_s = 2.5e-5;
+  lblcheck_config packed = to_abi_config(config, EstimatorOptions{});
+  EXPECT_EQ(packed.timing_sigma_s, 2.5e-5);
+  EXPECT_EQ(from_abi_config(packed).config.timing_sigma_s, 2.5e-5);
+  packed.struct_size = offsetof(lblcheck_config, timing_sigma_s);  // an older caller's struct
+  EXPECT_EQ(from_abi_config(packed).config.timing_sigma_s, 0.0);
+}
+
+TEST(AbiConvert, CapabilitiesAreReadWithinTheTableAndRoundTripAsBits) {
+  lblcheck_estimator_api api{};
+  api.struct_size = sizeof(api);
+  api.capabilities = LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_FLAGS | (1u << 20);  // unknown bit
+  api.max_beacons = 8;
+  const EstimatorCapabilities caps = capabilities_of(api);
+  EXPECT_TRUE(caps.declared);
+  EXPECT_TRUE(caps.stateless);
+  EXPECT_TRUE(caps.flags);
+  EXPECT_FALSE(caps.covariance);
+  EXPECT_EQ(caps.max_beacons, 8);
+  EXPECT_EQ(capability_bits(caps), LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_FLAGS);
+  EXPECT_EQ(declared_max_beacons(caps), 8u);
+  api.struct_size = offsetof(lblcheck_estimator_api, capabilities);  // the previous table
+  const EstimatorCapabilities none = capabilities_of(api);
+  EXPECT_FALSE(none.declared);
+  EXPECT_EQ(none.describe(), "none declared");
+  EXPECT_EQ(none.max_beacons, 16);
+  EXPECT_EQ(capability_bits(none), 0u);
+  EXPECT_EQ(declared_max_beacons(none), 0u);
+  // Only max_beacons declared still counts as a declaration.
+  EXPECT_TRUE(capabilities_from_bits(0, 4).declared);
 }
 
 TEST(AbiConvert, DeclinedFixesKeepTheirKindAndNoPosition) {

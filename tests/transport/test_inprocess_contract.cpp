@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "tests/estimators/conformance_battery.h"
+#include "transport/abi_convert.h"
 #include "transport/inprocess_client.h"
 
 namespace lblcheck {
@@ -19,7 +20,11 @@ enum class Misdeed {
   kReturnMismatch,
   kUnterminatedReason,
   kPositionWithNoFix,
-  kNanCovariance
+  kNanCovariance,
+  kAsymmetricCovariance,
+  kNonPsdCovariance,
+  kUnknownFlag,
+  kFlagsOnNoFix
 };
 Misdeed g_misdeed = Misdeed::kNone;
 int g_instance = 0;
@@ -59,6 +64,29 @@ int32_t fake_fix(lblcheck_estimator*, const lblcheck_ping*, lblcheck_fix* out) {
       out->has_covariance = 1;
       out->covariance[4] = std::numeric_limits<double>::infinity();
       break;
+    case Misdeed::kAsymmetricCovariance: {
+      // A plausible covariance, but xy and yx differ by 1e-6 of the largest entry.
+      const double cov[9] = {4, 1, 0, 1 + 4e-6, 3, 0, 0, 0, 2};
+      out->has_covariance = 1;
+      std::memcpy(out->covariance, cov, sizeof(cov));
+      break;
+    }
+    case Misdeed::kNonPsdCovariance: {
+      // Symmetric, positive diagonal, but eigenvalues 3 and -1 in the xy block.
+      const double cov[9] = {1, 2, 0, 2, 1, 0, 0, 0, 1};
+      out->has_covariance = 1;
+      std::memcpy(out->covariance, cov, sizeof(cov));
+      break;
+    }
+    case Misdeed::kUnknownFlag:
+      out->flags = LBLCHECK_FLAG_OUTLIER | (1u << 7);
+      break;
+    case Misdeed::kFlagsOnNoFix:
+      out->status = LBLCHECK_NO_FIX;
+      out->valid = 0;
+      out->flags = 0xffffffffu;
+      out->used_beacons = 0xf;
+      break;
   }
   return out->status;
 }
@@ -93,6 +121,9 @@ TEST(InProcessContract, EachViolationIsAnErrorThatSaysWhat) {
       {Misdeed::kReturnMismatch, "returned 1 but wrote status 0"},
       {Misdeed::kPositionWithNoFix, "a position with a status other than OK"},
       {Misdeed::kNanCovariance, "non-finite covariance"},
+      {Misdeed::kAsymmetricCovariance, "not symmetric"},
+      {Misdeed::kNonPsdCovariance, "not positive semi-definite"},
+      {Misdeed::kUnknownFlag, "unknown flag bits 0x80"},
   };
   for (const auto& [misdeed, words] : cases) {
     const FixOutcome fix = fix_with(misdeed);
@@ -101,6 +132,27 @@ TEST(InProcessContract, EachViolationIsAnErrorThatSaysWhat) {
     EXPECT_NE(fix.reason.find("contract violation"), std::string::npos) << fix.reason;
     EXPECT_NE(fix.reason.find(words), std::string::npos) << fix.reason;
   }
+}
+
+TEST(InProcessContract, FlagsOnAFixThatIsNotOkAreIgnored) {
+  const FixOutcome fix = fix_with(Misdeed::kFlagsOnNoFix);
+  EXPECT_EQ(fix.kind, FixKind::kNoFix) << fix.reason;
+  EXPECT_EQ(fix.flags, 0u);
+  EXPECT_EQ(fix.used_beacons, 0u);
+}
+
+TEST(InProcessContract, ASymmetricCovarianceWithinRoundingAndAZeroEigenvaluePass) {
+  // Asymmetry of 1e-12 of the largest entry (rounding), and a singular but
+  // positive semi-definite matrix (a fix with no information along z).
+  lblcheck_fix fix{};
+  fix.struct_size = sizeof(fix);
+  fix.status = LBLCHECK_OK;
+  fix.valid = 1;
+  fix.has_covariance = 1;
+  const double cov[9] = {4, 1, 0, 1 + 4e-12, 3, 0, 0, 0, 0};
+  std::memcpy(fix.covariance, cov, sizeof(cov));
+  const FixOutcome out = from_abi_fix(fix);
+  EXPECT_EQ(out.kind, FixKind::kOk) << out.reason;
 }
 
 TEST(InProcessContract, AReasonWithoutItsNulIsReadWithinTheBuffer) {

@@ -2,6 +2,7 @@
 // usable plugin is a SetupError that says which.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <fstream>
 
@@ -53,7 +54,9 @@ TEST(InProcessPluginErrors, AnEntryThatReturnsNoTable) {
 TEST(InProcessPluginErrors, ATableTooSmallForItsFunctions) {
   const std::string message = load_error(test_plugins::kAbiShortTable);
   EXPECT_HAS(message, "8 bytes");
-  EXPECT_HAS(message, std::to_string(sizeof(lblcheck_estimator_api)));
+  // The four functions are what is needed; the appended capabilities are not.
+  EXPECT_HAS(message,
+             "needs at least " + std::to_string(offsetof(lblcheck_estimator_api, capabilities)));
 }
 
 TEST(InProcessPluginErrors, AnotherAbiVersionNamesBoth) {
