@@ -116,7 +116,10 @@ class PaperLikeEstimator {
 };
 
 constexpr lblcheck_estimator_api kTable =
-    AbiAdapter<PaperLikeEstimator>::table("paper-like", "1.0.0");
+    // Declares only what is true: no state between pings. It needs the depth,
+    // never reads the prior, gives no covariance and raises no flags.
+    AbiAdapter<PaperLikeEstimator>::table("paper-like", "1.0.0", LBLCHECK_CAP_STATELESS,
+                                          LBLCHECK_MAX_BEACONS);
 
 }  // namespace
 

@@ -24,18 +24,21 @@ std::string printf_reason(const char* fmt, double a, double b = 0.0) {
 }
 
 // Picks one of two mirror roots (see the header for the rule). `note`
-// receives the reason a fix from this root carries.
+// receives the reason a fix from this root carries; `ambiguous` is set when
+// both roots are in the water, so that the choice is a convention (the
+// prior, the shallower root) and not physics.
 Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_local,
-                 const Vec3& b_local, std::string& note) {
+                 const Vec3& b_local, std::string& note, bool& ambiguous) {
   if ((a_local - b_local).norm() < kCoincidentM) {
     return a_local;  // vehicle in the beacon plane
   }
   const Vec3 a = p.to_end(a_local), b = p.to_end(b_local);
+  const bool a_in_water = a.z() >= -kSurfaceToleranceM, b_in_water = b.z() >= -kSurfaceToleranceM;
+  ambiguous = a_in_water && b_in_water;
   if (ranges.has_prior) {
     note = "coplanar beacons without depth: took the root nearer the prior";
     return (a - ranges.prior_end_m).norm() <= (b - ranges.prior_end_m).norm() ? a_local : b_local;
   }
-  const bool a_in_water = a.z() >= -kSurfaceToleranceM, b_in_water = b.z() >= -kSurfaceToleranceM;
   if (a_in_water != b_in_water) {
     return a_in_water ? a_local : b_local;
   }
@@ -131,9 +134,11 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
     return out;
   }
   std::string note;
+  bool ambiguous = false;
   Vec3 initial = start.pos_local_m;
   if (start.kind == StartKind::kTwoRoots) {
-    initial = choose_root(problem, ranges, start.pos_local_m, start.mirror_local_m, note);
+    initial =
+        choose_root(problem, ranges, start.pos_local_m, start.mirror_local_m, note, ambiguous);
   }
   GaussNewtonSettings gn;
   gn.max_iterations = settings.max_iterations;
@@ -164,6 +169,10 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
   out.status = LBLCHECK_OK;
   out.pos_end_m = problem.to_end(solved.pos_local_m);
   out.covariance_m2 = settings.range_sigma_m * settings.range_sigma_m * solved.normal_inverse;
+  for (int i = 0; i < ranges.count; ++i) {
+    out.used_beacons |= 1u << ranges.beacon[i];
+  }
+  out.ambiguous = ambiguous;
   out.reason = std::move(note);
   return out;
 }

@@ -39,9 +39,13 @@ struct ReferenceSolution {
   lblcheck_status status = LBLCHECK_NO_FIX;
   Vec3 pos_end_m = Vec3::Zero();  // when status == LBLCHECK_OK
   Eigen::Matrix3d covariance_m2 = Eigen::Matrix3d::Zero();
-  double rms_m = 0.0;        // residual RMS of the ranges used
-  int rejected_beacon = -1;  // config index of an outlier left out, else -1
-  std::string reason;        // empty for a plain fix
+  double rms_m = 0.0;         // residual RMS of the ranges used
+  int rejected_beacon = -1;   // config index of an outlier left out, else -1
+  uint32_t used_beacons = 0;  // bit b: config beacon b's reply was used
+  // One of two mirror roots, both in the water, picked by the prior or by
+  // the shallower-root convention rather than forced by the surface.
+  bool ambiguous = false;
+  std::string reason;  // empty for a plain fix
 };
 
 ReferenceSolution solve_reference(const RangeSet& ranges, const ReferenceSettings& settings);

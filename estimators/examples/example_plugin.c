@@ -112,14 +112,26 @@ static void example_destroy(lblcheck_estimator* self) {
   free(self);
 }
 
-static const lblcheck_estimator_api kExampleApi = {sizeof(lblcheck_estimator_api),
-                                                   LBLCHECK_ABI_VERSION,
-                                                   "example-c",
-                                                   "1.0",
-                                                   example_create,
-                                                   example_reset,
-                                                   example_fix,
-                                                   example_destroy};
+/* What it promises (docs/estimators.md, "Flags and capabilities"): no state
+ * between pings; it starts from the prior, so of two mirror roots it lands on
+ * the one nearer the prior; it solves in 3-D without a depth. It gives no
+ * covariance and raises no flags, so it declares neither. */
+#define EXAMPLE_CAPABILITIES \
+  (LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_USES_PRIOR | LBLCHECK_CAP_NO_DEPTH)
+
+/* clang-format off */
+static const lblcheck_estimator_api kExampleApi = {
+    sizeof(lblcheck_estimator_api),
+    LBLCHECK_ABI_VERSION,
+    "example-c",
+    "1.0",
+    example_create,
+    example_reset,
+    example_fix,
+    example_destroy,
+    EXAMPLE_CAPABILITIES,
+    SIMPLE_LBL_MAX_BEACONS};
+/* clang-format on */
 
 LBLCHECK_EXPORT const lblcheck_estimator_api* lblcheck_estimator_entry(uint32_t host_abi_version) {
   /* A host of another ABI version gets the table anyway: it reads our

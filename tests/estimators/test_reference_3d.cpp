@@ -44,6 +44,20 @@ TEST(Reference3d, CoplanarBeaconsTakeTheShallowerRootAndSaySo) {
   ASSERT_EQ(fix.kind, FixKind::kOk);
   EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 15)).norm(), 1e-6);
   EXPECT_NE(fix.reason.find("shallower root"), std::string::npos) << fix.reason;
+  EXPECT_EQ(fix.flags, kFlagAmbiguous) << "a convention chose, not the data";
+  EXPECT_EQ(fix.used_beacons, 0b1111u);
+}
+
+TEST(Reference3d, OnlyAChoiceThePhysicsDidNotForceIsAmbiguous) {
+  // The mirror root in the air: the surface decides, nothing is ambiguous.
+  EXPECT_EQ(fix_without_depth(square_at_depth(5), Vec3(30, 60, 15)).flags, 0u);
+  // Both roots in the water, the prior decides: still ambiguous.
+  EXPECT_EQ(fix_without_depth(square_at_depth(40), Vec3(30, 60, 70), Vec3(25, 55, 60)).flags,
+            kFlagAmbiguous);
+  // Beacons off one plane: a unique answer.
+  LblConfig config = square_at_depth(40);
+  config.beacons[1].pos_end_m.z() = 5;
+  EXPECT_EQ(fix_without_depth(config, Vec3(50, 50, 30)).flags, 0u);
 }
 
 TEST(Reference3d, ARootAboveTheSurfaceIsNeverChosen) {
