@@ -40,6 +40,7 @@ class ProcessLink final : public WireLink {
   void close_gracefully() override;
 
   pid_t pid() const { return pid_; }
+  int process_id() const override { return reaped_ ? -1 : pid_; }
 
  private:
   // Waits up to timeout_s for the child to end; true when it was reaped.

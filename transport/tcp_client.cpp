@@ -209,6 +209,10 @@ std::unique_ptr<WireClient> accept_tcp_estimator(const std::shared_ptr<TcpAccept
   settings.spec = "tcp-accept://" + address_text(acceptor->host(), acceptor->port());
   settings.options = options;
   settings.restart_verb = "reconnect";
+  // The vehicle connects here, so it cannot be asked to connect again: a
+  // version-1 vehicle would refuse HELLO 2 and close for good. Vehicles are
+  // greeted in version 1, which every vehicle speaks.
+  settings.offered_protocol_version = kOldestProtocolVersion;
   const double again_s = reconnect_timeout_s < 0.0 ? accept_timeout_s : reconnect_timeout_s;
   settings.open_link = [acceptor, accept_timeout_s, again_s,
                         first = std::make_shared<bool>(true)]() {

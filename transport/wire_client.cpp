@@ -1,5 +1,7 @@
 #include "transport/wire_client.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -62,6 +64,8 @@ FixOutcome judge_by_contract(const FixOutcome& received) {
       }
     }
   }
+  fix.flags = received.flags;
+  fix.used_beacons = received.used_beacons;
   const std::string clipped = received.reason.substr(0, LBLCHECK_REASON_LEN - 1);
   std::copy(clipped.begin(), clipped.end(), fix.reason);
   FixOutcome judged = from_abi_fix(fix);
@@ -86,7 +90,8 @@ struct WireClient::Reply {
   std::string reason;
 };
 
-WireClient::WireClient(WireClientSettings settings) : settings_(std::move(settings)) {
+WireClient::WireClient(WireClientSettings settings)
+    : settings_(std::move(settings)), offer_version_(settings_.offered_protocol_version) {
   connect_session();
 }
 
@@ -142,10 +147,31 @@ WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
 }
 
 void WireClient::connect_session() {
+  std::string refusal;
+  if (shake_hands(offer_version_, &refusal)) {
+    return;
+  }
+  if (offer_version_ > kOldestProtocolVersion) {
+    // A version-1 peer refuses HELLO 2 and closes: open it again and offer
+    // version 1, and keep offering that after a restart.
+    offer_version_ = kOldestProtocolVersion;
+    if (shake_hands(offer_version_, &refusal)) {
+      return;
+    }
+  }
+  if (refusal.starts_with(settings_.spec)) {
+    throw SetupError(refusal);
+  }
+  throw SetupError(settings_.spec + ": " + refusal);
+}
+
+bool WireClient::shake_hands(uint32_t version, std::string* refusal) {
   drop_session();
   link_ = settings_.open_link();
+  ++links_opened_;
   channel_ = std::make_unique<WireChannel>(link_->read_fd(), link_->write_fd(), link_->is_socket());
   Hello mine;
+  mine.protocol_version = version;
   mine.role = "harness";
   mine.software = "lblcheck";
   mine.software_version = LBLCHECK_VERSION;
@@ -171,6 +197,11 @@ void WireClient::connect_session() {
   ErrorReply error;
   if (message_type(reply.payload) == MessageType::kError &&
       decode_error(reply.payload, &error, &reason)) {
+    if (error.code == "version") {
+      drop_session();
+      *refusal = error.text;
+      return false;
+    }
     // The host's message usually names the plugin already.
     if (error.text.starts_with(settings_.spec)) {
       throw_after_drop(error.text);
@@ -182,8 +213,10 @@ void WireClient::connect_session() {
     fail("the peer does not speak the lblcheck wire protocol: expected HELLO, got " +
          quote_for_reason(reply.payload));
   }
-  if (theirs.protocol_version != kProtocolVersion || theirs.abi_version != LBLCHECK_ABI_VERSION) {
-    fail("version mismatch: lblcheck speaks wire protocol " + std::to_string(kProtocolVersion) +
+  // The peer answers with the newest version it speaks up to the offer.
+  if (theirs.protocol_version < kOldestProtocolVersion || theirs.protocol_version > version ||
+      theirs.abi_version != LBLCHECK_ABI_VERSION) {
+    fail("version mismatch: lblcheck speaks wire protocol " + std::to_string(version) +
          " with ABI " + std::to_string(LBLCHECK_ABI_VERSION) + ", the peer (" + theirs.software +
          " " + theirs.software_version + ") speaks wire protocol " +
          std::to_string(theirs.protocol_version) + " with ABI " +
@@ -192,7 +225,9 @@ void WireClient::connect_session() {
   if (theirs.role != "estimator") {
     fail("the peer introduced itself as '" + theirs.role + "', not as an estimator");
   }
+  session_version_ = theirs.protocol_version;
   peer_software_ = theirs.software + " " + theirs.software_version;
+  return true;
 }
 
 void WireClient::configure_session() {
@@ -203,7 +238,8 @@ void WireClient::configure_session() {
   header.turnaround_s = config.turnaround_s;
   header.num_beacons = static_cast<uint32_t>(config.beacons.size());
   header.num_options = static_cast<uint32_t>(settings_.options.options.size());
-  encode_config(header, &payload_);
+  header.timing_sigma_s = config.timing_sigma_s;
+  encode_config(header, &payload_, session_version_);
   channel_->send(payload_);
   for (uint32_t i = 0; i < header.num_beacons; ++i) {
     encode_beacon({i, config.beacons[i]}, &payload_);
@@ -213,13 +249,15 @@ void WireClient::configure_session() {
     encode_option({key, value}, &payload_);
     channel_->send(payload_);
   }
-  ready_description_ = await_ready("CONFIG", [](const ErrorReply& error) {
+  const ReadyReply ready = await_ready("CONFIG", [](const ErrorReply& error) {
     return "the estimator could not be created: " + error.text;
   });
+  ready_description_ = ready.description;
+  capabilities_ = capabilities_from_bits(ready.capabilities, ready.max_beacons);
 }
 
-std::string WireClient::await_ready(const char* request,
-                                    const std::function<std::string(const ErrorReply&)>& refused) {
+ReadyReply WireClient::await_ready(const char* request,
+                                   const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
   auto fail = [&](const std::string& why) {
     drop_session();
@@ -236,14 +274,18 @@ std::string WireClient::await_ready(const char* request,
   ErrorReply error;
   if (message_type(reply.payload) == MessageType::kError &&
       decode_error(reply.payload, &error, &reason)) {
-    fail(refused(error));
+    // A refusal is the one reply to the request: the stream is still in
+    // step and the peer alive, so the session is kept for the next request
+    // (restarting a plugin host for every refused layout would make an
+    // estimator that refuses many of them hundreds of times slower).
+    throw SetupError(settings_.spec + ": " + refused(error));
   }
-  std::string description;
-  if (!decode_ready(reply.payload, &description, &reason)) {
+  ReadyReply ready;
+  if (!decode_ready(reply.payload, &ready, &reason)) {
     fail("protocol error: expected READY after " + name + ", got " +
          quote_for_reason(reply.payload));
   }
-  return description;
+  return ready;
 }
 
 void WireClient::configure(const LblConfig& config) {
@@ -520,6 +562,26 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
   }
   answer.kind = FixKind::kOk;
   return answer;
+}
+
+std::optional<int64_t> WireClient::resident_bytes() const {
+  const int pid = peer_process_id();
+  if (pid <= 0) {
+    return std::nullopt;
+  }
+  // /proc/PID/statm: sizes in pages, the second is the resident set.
+  std::FILE* statm = std::fopen(("/proc/" + std::to_string(pid) + "/statm").c_str(), "r");
+  if (statm == nullptr) {
+    return std::nullopt;
+  }
+  long long size_pages = 0;
+  long long resident_pages = 0;
+  const int read = std::fscanf(statm, "%lld %lld", &size_pages, &resident_pages);
+  std::fclose(statm);
+  if (read != 2) {
+    return std::nullopt;
+  }
+  return static_cast<int64_t>(resident_pages) * static_cast<int64_t>(sysconf(_SC_PAGESIZE));
 }
 
 std::string WireClient::describe() const {

@@ -32,6 +32,8 @@ class WireLink {
   virtual std::string closed_reason() = 0;
   // After BYE: lets the peer end on its own for a moment, then forces it.
   virtual void close_gracefully() = 0;
+  // The process at the other end when it is a child of this one, else -1.
+  virtual int process_id() const { return -1; }
 };
 
 // Opens a fresh link (starts the process, connects the socket); throws
@@ -45,6 +47,10 @@ struct WireClientSettings {
   double setup_timeout_s = 10.0;         // deadline for HELLO, CONFIG and RESET replies
   size_t pipeline_depth = 64;            // PINGs in flight during fix_batch
   std::string restart_verb = "restart";  // "reconnect" for tcp:// peers
+  // The newest protocol version offered in HELLO. A peer that answers with
+  // an older one it is spoken to in that one; one that refuses the offer
+  // with ERROR version is opened again and offered version 1.
+  uint32_t offered_protocol_version = kProtocolVersion;
 };
 
 // The vehicle software's answer to NAV in closed-loop HIL.
@@ -69,6 +75,18 @@ class WireClient final : public EstimatorClient {
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
   std::string describe() const override;
+  // What the peer's READY declared (version 2); none declared from a version-1 peer.
+  EstimatorCapabilities capabilities() const override { return capabilities_; }
+  // Of a child process (isolated host, exec:) from /proc; nullopt for a socket peer.
+  std::optional<int64_t> resident_bytes() const override;
+
+  // The protocol version of the current session (0 before the first).
+  uint32_t protocol_version() const { return session_version_; }
+  // How many links were opened so far (process starts, connections): a
+  // restart opens one, a refused CONFIG does not.
+  uint64_t links_opened() const { return links_opened_; }
+  // The peer's process id when it is a child process, else -1.
+  int peer_process_id() const { return link_ ? link_->process_id() : -1; }
 
   // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): the peer is vehicle
   // software that steers. send_plan() gives it the mission plan (PLAN and its
@@ -86,13 +104,16 @@ class WireClient final : public EstimatorClient {
  private:
   struct Reply;
   Reply await_reply(Clock::time_point deadline);
-  void connect_session();    // throws SetupError
+  void connect_session();  // throws SetupError
+  // One handshake offering `version`; false when the peer refused it with
+  // ERROR version (the link is then dropped), *refusal holding its text.
+  bool shake_hands(uint32_t version, std::string* refusal);
   void configure_session();  // throws SetupError
   void plan_session();       // throws SetupError
   // Waits for READY after a setup request and returns its description; else
   // drops the session and throws SetupError (`refused` words an ERROR reply).
-  std::string await_ready(const char* request,
-                          const std::function<std::string(const ErrorReply&)>& refused);
+  ReadyReply await_ready(const char* request,
+                         const std::function<std::string(const ErrorReply&)>& refused);
   bool restart(std::string* why);
   void drop_session();
   FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync);
@@ -107,6 +128,10 @@ class WireClient final : public EstimatorClient {
   std::vector<Vec3> plan_waypoints_end_m_;
   std::string peer_software_;
   std::string ready_description_;
+  EstimatorCapabilities capabilities_;
+  uint32_t offer_version_ = kProtocolVersion;  // lowered to 1 once a peer refused 2
+  uint32_t session_version_ = 0;
+  uint64_t links_opened_ = 0;
   uint64_t next_id_ = 1;
   std::string payload_;
 };

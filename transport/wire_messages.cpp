@@ -34,6 +34,9 @@ bool expect_name(TokenReader& reader, std::string_view name) {
   return reader.ok();
 }
 
+// used_beacons has one bit per beacon.
+constexpr uint64_t kAllBeacons = (uint64_t{1} << kMaxBeacons) - 1;
+
 bool done(TokenReader& reader, std::string* reason) {
   if (reader.finish()) {
     return true;
@@ -116,7 +119,7 @@ bool decode_hello(std::string_view payload, Hello* out, std::string* reason) {
   return done(r, reason);
 }
 
-void encode_config(const ConfigHeader& config, std::string* payload) {
+void encode_config(const ConfigHeader& config, std::string* payload, uint32_t version) {
   std::string& out = *payload;
   out = "CONFIG ";
   append_uint(out, config.seed);
@@ -128,6 +131,10 @@ void encode_config(const ConfigHeader& config, std::string* payload) {
   append_uint(out, config.num_beacons);
   out += ' ';
   append_uint(out, config.num_options);
+  if (version >= 2) {
+    out += ' ';
+    append_number(out, config.timing_sigma_s);
+  }
 }
 
 bool decode_config(std::string_view payload, ConfigHeader* out, std::string* reason) {
@@ -138,6 +145,10 @@ bool decode_config(std::string_view payload, ConfigHeader* out, std::string* rea
   out->turnaround_s = r.number("turnaround_s");
   out->num_beacons = static_cast<uint32_t>(r.u64("num_beacons", kMaxBeacons));
   out->num_options = static_cast<uint32_t>(r.u64("num_options", kMaxOptions));
+  out->timing_sigma_s = 0.0;
+  if (r.has_more()) {  // version 2
+    out->timing_sigma_s = r.number("timing_sigma_s");
+  }
   return done(r, reason);
 }
 
@@ -189,11 +200,35 @@ void encode_ready(std::string_view description, std::string* payload) {
   append_text(out, description);
 }
 
-bool decode_ready(std::string_view payload, std::string* description, std::string* reason) {
+void encode_ready(const ReadyReply& ready, std::string* payload, uint32_t version) {
+  encode_ready(ready.description, payload);
+  if (version >= 2) {
+    std::string& out = *payload;
+    out += ' ';
+    append_uint(out, ready.capabilities);
+    out += ' ';
+    append_uint(out, ready.max_beacons);
+  }
+}
+
+bool decode_ready(std::string_view payload, ReadyReply* out, std::string* reason) {
   TokenReader r(payload, "READY");
   expect_name(r, "READY");
-  *description = r.text("description");
+  out->description = r.text("description");
+  out->capabilities = 0;
+  out->max_beacons = 0;
+  if (r.has_more()) {  // version 2
+    out->capabilities = static_cast<uint32_t>(r.u64("capabilities", UINT32_MAX));
+    out->max_beacons = static_cast<uint32_t>(r.u64("max_beacons", kMaxBeacons));
+  }
   return done(r, reason);
+}
+
+bool decode_ready(std::string_view payload, std::string* description, std::string* reason) {
+  ReadyReply ready;
+  const bool ok = decode_ready(payload, &ready, reason);
+  *description = std::move(ready.description);
+  return ok;
 }
 
 void encode_ping(const PingRequest& request, std::string* payload) {
@@ -254,7 +289,7 @@ bool decode_ping(std::string_view payload, PingRequest* out, std::string* reason
   return done(r, reason);
 }
 
-void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload) {
+void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload, uint32_t version) {
   std::string& out = *payload;
   out = "FIX ";
   append_uint(out, id);
@@ -282,6 +317,12 @@ void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload) {
       outcome.kind == FixKind::kCrash || outcome.kind == FixKind::kTimeout;
   append_text(out, transport_failure ? std::string(to_string(outcome.kind)) + ": " + outcome.reason
                                      : outcome.reason);
+  if (version >= 2) {
+    out += ' ';
+    append_uint(out, outcome.flags);
+    out += ' ';
+    append_uint(out, outcome.used_beacons);
+  }
 }
 
 bool decode_fix(std::string_view payload, FixReply* out, std::string* reason) {
@@ -319,6 +360,12 @@ bool decode_fix(std::string_view payload, FixReply* out, std::string* reason) {
     fix.covariance_m2 = cov;
   }
   fix.reason = r.text("reason");
+  fix.flags = 0;
+  fix.used_beacons = 0;
+  if (r.has_more()) {  // version 2
+    fix.flags = static_cast<uint32_t>(r.u64("flags", UINT32_MAX));
+    fix.used_beacons = static_cast<uint32_t>(r.u64("used_beacons", kAllBeacons));
+  }
   return done(r, reason);
 }
 
@@ -449,8 +496,8 @@ bool decode_as_named(std::string_view payload, std::string* reason) {
       return decode_option(payload, &m, reason);
     }
     case MessageType::kReady: {
-      std::string description;
-      return decode_ready(payload, &description, reason);
+      ReadyReply m;
+      return decode_ready(payload, &m, reason);
     }
     case MessageType::kPing: {
       PingRequest m;

@@ -15,7 +15,11 @@
 
 namespace lblcheck::wire {
 
-inline constexpr uint32_t kProtocolVersion = 1;
+// The newest protocol version spoken here, and the oldest still spoken (a
+// version-1 peer gets the version-1 messages: no timing sigma in CONFIG, no
+// capabilities in READY, no flags in FIX). docs/protocol.md, "Versions".
+inline constexpr uint32_t kProtocolVersion = 2;
+inline constexpr uint32_t kOldestProtocolVersion = 1;
 // Longest message including "*XXXXXXXX\n"; a longer line is a protocol error.
 inline constexpr size_t kMaxLineBytes = 4096;
 inline constexpr uint32_t kMaxBeacons = LBLCHECK_MAX_BEACONS;
@@ -61,6 +65,15 @@ struct ConfigHeader {
   double turnaround_s = 0.0;
   uint32_t num_beacons = 0;
   uint32_t num_options = 0;
+  double timing_sigma_s = 0.0;  // version 2; 0 = not stated (and from a version-1 CONFIG)
+};
+
+// READY: the estimator is configured. Version 2 adds what it declared, as the
+// ABI's raw values (both 0: nothing declared; see capabilities_from_bits).
+struct ReadyReply {
+  std::string description;
+  uint32_t capabilities = 0;  // LBLCHECK_CAP_* bits
+  uint32_t max_beacons = 0;   // 0: not declared
 };
 
 struct BeaconLine {
@@ -80,7 +93,9 @@ struct PingRequest {
 
 struct FixReply {
   uint64_t id = 0;
-  FixOutcome outcome;  // kind is one of kOk, kNoFix, kInvalidInput, kError
+  // kind is one of kOk, kNoFix, kInvalidInput, kError; flags and
+  // used_beacons travel in version 2 (0 from a version-1 FIX).
+  FixOutcome outcome;
 };
 
 // PLAN is followed by num_waypoints WAYPOINT messages, like CONFIG.
@@ -118,15 +133,23 @@ struct ErrorReply {
   std::string text;
 };
 
-// Encoders clear *payload and write the message into it.
+// Encoders clear *payload and write the message into it, in the form of
+// protocol `version` where the versions differ (CONFIG, READY, FIX).
+// Decoders accept the forms of every version spoken (they differ only by
+// trailing fields), so they need no version.
 void encode_hello(const Hello& hello, std::string* payload);
-void encode_config(const ConfigHeader& config, std::string* payload);
+void encode_config(const ConfigHeader& config, std::string* payload,
+                   uint32_t version = kProtocolVersion);
 void encode_beacon(const BeaconLine& beacon, std::string* payload);
 void encode_option(const OptionLine& option, std::string* payload);
+// The version-1 form: a description only.
 void encode_ready(std::string_view description, std::string* payload);
+void encode_ready(const ReadyReply& ready, std::string* payload,
+                  uint32_t version = kProtocolVersion);
 void encode_ping(const PingRequest& ping, std::string* payload);
 // kCrash and kTimeout outcomes travel as ERROR status, their kind named in the reason.
-void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload);
+void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload,
+                uint32_t version = kProtocolVersion);
 void encode_error(const ErrorReply& error, std::string* payload);
 void encode_plan(const PlanHeader& plan, std::string* payload);
 void encode_waypoint(const WaypointLine& waypoint, std::string* payload);
@@ -144,6 +167,7 @@ bool decode_config(std::string_view payload, ConfigHeader* out, std::string* rea
 bool decode_beacon(std::string_view payload, BeaconLine* out, std::string* reason);
 bool decode_option(std::string_view payload, OptionLine* out, std::string* reason);
 bool decode_ready(std::string_view payload, std::string* description, std::string* reason);
+bool decode_ready(std::string_view payload, ReadyReply* out, std::string* reason);
 bool decode_ping(std::string_view payload, PingRequest* out, std::string* reason);
 bool decode_fix(std::string_view payload, FixReply* out, std::string* reason);
 bool decode_error(std::string_view payload, ErrorReply* out, std::string* reason);

@@ -4,8 +4,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <exception>
 
+#include "transport/abi_convert.h"
 #include "transport/inprocess_client.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
@@ -48,6 +50,16 @@ class WireServer::Session {
   void handle_ping(std::string_view payload);
 
   void reply(const std::string& payload);
+  // READY naming the estimator, with what it declared in version 2.
+  void reply_ready() {
+    ReadyReply ready;
+    ready.description = estimator_->describe();
+    const EstimatorCapabilities declared = estimator_->capabilities();
+    ready.capabilities = capability_bits(declared);
+    ready.max_beacons = declared_max_beacons(declared);
+    encode_ready(ready, &payload_, version_);
+    reply(payload_);
+  }
   void reply_error(const std::string& code, const std::string& text) {
     encode_error({code, text}, &payload_);
     reply(payload_);
@@ -58,6 +70,7 @@ class WireServer::Session {
   int out_fd_;
   bool is_socket_;
   bool greeted_ = false;
+  uint32_t version_ = kProtocolVersion;  // agreed at HELLO
   std::unique_ptr<EstimatorClient> estimator_;
 
   // CONFIG group in progress: the next `group_lines_left_` lines belong to it.
@@ -152,6 +165,7 @@ bool WireServer::Session::handle_payload(std::string_view payload) {
       group_config_ = LblConfig{};
       group_config_.sound_speed_mps = group_header_.sound_speed_mps;
       group_config_.turnaround_s = group_header_.turnaround_s;
+      group_config_.timing_sigma_s = group_header_.timing_sigma_s;
       group_config_.beacons.assign(group_header_.num_beacons, Beacon{});
       group_options_ = EstimatorOptions{};
       group_options_.seed = group_header_.seed;
@@ -167,8 +181,7 @@ bool WireServer::Session::handle_payload(std::string_view payload) {
         reply_error("sequence", "RESET before CONFIG");
       } else {
         estimator_->reset();
-        encode_ready(estimator_->describe(), &payload_);
-        reply(payload_);
+        reply_ready();
       }
       return true;
     case MessageType::kPlan: {
@@ -240,8 +253,7 @@ void WireServer::Session::finish_config() {
     auto estimator = factory_(group_options_);
     estimator->configure(group_config_);
     estimator_ = std::move(estimator);
-    encode_ready(estimator_->describe(), &payload_);
-    reply(payload_);
+    reply_ready();
   } catch (const std::exception& e) {
     estimator_.reset();
     reply_error("create", e.what());
@@ -258,7 +270,10 @@ bool WireServer::Session::handle_hello(std::string_view payload) {
     reply_error("syntax", reason);
     return true;
   }
-  if (hello.protocol_version != kProtocolVersion || hello.abi_version != LBLCHECK_ABI_VERSION) {
+  // A harness offers its newest version; this side answers with the newest
+  // it speaks up to that one (docs/protocol.md, "Versions").
+  if (hello.protocol_version < kOldestProtocolVersion ||
+      hello.abi_version != LBLCHECK_ABI_VERSION) {
     reply_error("version", "version mismatch: " + identity_.software + " speaks wire protocol " +
                                std::to_string(kProtocolVersion) + " with ABI " +
                                std::to_string(LBLCHECK_ABI_VERSION) + ", " + hello.software +
@@ -273,7 +288,9 @@ bool WireServer::Session::handle_hello(std::string_view payload) {
     return false;
   }
   greeted_ = true;
+  version_ = std::min(hello.protocol_version, kProtocolVersion);
   Hello mine;
+  mine.protocol_version = version_;
   mine.role = "estimator";
   mine.software = identity_.software;
   mine.software_version = identity_.software_version;
@@ -304,7 +321,7 @@ void WireServer::Session::handle_ping(std::string_view payload) {
     outcome.kind = FixKind::kError;
     outcome.reason = "estimator threw a non-standard exception";
   }
-  encode_fix(ping_.id, outcome, &payload_);
+  encode_fix(ping_.id, outcome, &payload_, version_);
   reply(payload_);
 }
 

@@ -39,6 +39,9 @@ class TokenReader {
   std::string text(const char* field);
   // Fails unless every token was read.
   bool finish();
+  // Tokens remain (and no failure so far): where a later protocol version
+  // appended fields, the decoder reads them only then.
+  bool has_more() const { return ok() && !rest_.empty(); }
 
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }

@@ -32,20 +32,31 @@ void decode_all(std::string_view payload) {
   (void)message_type(payload);
   (void)decode_as_named(payload, &reason);
   round_trip<Hello>(payload, decode_hello, encode_hello);
-  round_trip<ConfigHeader>(payload, decode_config, encode_config);
+  // Messages whose form depends on the version: either form decodes, and
+  // re-encoding in either version must decode again.
+  for (const uint32_t version : {kOldestProtocolVersion, kProtocolVersion}) {
+    round_trip<ConfigHeader>(payload, decode_config,
+                             [version](const ConfigHeader& config, std::string* out) {
+                               encode_config(config, out, version);
+                             });
+    round_trip<ReadyReply>(
+        payload,
+        [](std::string_view p, ReadyReply* m, std::string* r) { return decode_ready(p, m, r); },
+        [version](const ReadyReply& ready, std::string* out) {
+          encode_ready(ready, out, version);
+        });
+    round_trip<FixReply>(payload, decode_fix, [version](const FixReply& fix, std::string* out) {
+      encode_fix(fix.id, fix.outcome, out, version);
+    });
+  }
   round_trip<BeaconLine>(payload, decode_beacon, encode_beacon);
   round_trip<OptionLine>(payload, decode_option, encode_option);
   round_trip<PingRequest>(payload, decode_ping, encode_ping);
-  round_trip<FixReply>(payload, decode_fix, [](const FixReply& fix, std::string* out) {
-    encode_fix(fix.id, fix.outcome, out);
-  });
   round_trip<ErrorReply>(payload, decode_error, encode_error);
   round_trip<PlanHeader>(payload, decode_plan, encode_plan);
   round_trip<WaypointLine>(payload, decode_waypoint, encode_waypoint);
   round_trip<NavRequest>(payload, decode_nav, encode_nav);
   round_trip<HelmReply>(payload, decode_helm, encode_helm);
-  std::string description;
-  (void)decode_ready(payload, &description, &reason);
 }
 
 }  // namespace

@@ -75,15 +75,16 @@ TEST(TransportSetupErrors, ExecOfACommandThatDoesNotSpeakTheProtocol) {
 }
 
 TEST(TransportSetupErrors, ExecOfAPeerWithAnotherProtocolVersion) {
-  // A fake estimator written in shell: answers HELLO with protocol 2.
-  const std::string hello = "HELLO 2 1 estimator future 9.0";
+  // A fake estimator written in shell: answers HELLO with protocol 3 (newer
+  // than offered: against the protocol, which answers at most the offer).
+  const std::string hello = "HELLO 3 1 estimator future 9.0";
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x", wire::crc32(hello));
   const std::string message =
       setup_error_of("exec:read line; printf '%s*%s\\n' '" + hello + "' " + crc);
   EXPECT_MESSAGE_HAS(message, "version mismatch");
-  EXPECT_MESSAGE_HAS(message, "lblcheck speaks wire protocol 1 with ABI 1");
-  EXPECT_MESSAGE_HAS(message, "(future 9.0) speaks wire protocol 2 with ABI 1");
+  EXPECT_MESSAGE_HAS(message, "lblcheck speaks wire protocol 2 with ABI 1");
+  EXPECT_MESSAGE_HAS(message, "(future 9.0) speaks wire protocol 3 with ABI 1");
 }
 
 TEST(TransportSetupErrors, TcpConnectionRefused) {

@@ -188,6 +188,48 @@ TEST(WireMessages, FixRoundTripsWithCovarianceAndReason) {
   EXPECT_EQ(out.outcome.reason, in.reason);
 }
 
+TEST(WireMessages, FixFlagsAndUsedBeaconsTravelInVersion2Only) {
+  FixOutcome in;
+  in.kind = FixKind::kOk;
+  in.valid = true;
+  in.pos_end_m = Vec3(1, 2, 3);
+  in.flags = kFlagOutlier | kFlagAmbiguous;
+  in.used_beacons = 0b11011;
+  std::string payload;
+  encode_fix(5, in, &payload);
+  EXPECT_EQ(payload, "FIX 5 OK 1 1 2 3 0 - 3 27");
+  FixReply out;
+  std::string reason;
+  ASSERT_TRUE(decode_fix(payload, &out, &reason)) << reason;
+  EXPECT_EQ(out.outcome.flags, in.flags);
+  EXPECT_EQ(out.outcome.used_beacons, in.used_beacons);
+  encode_fix(5, in, &payload, 1);
+  EXPECT_EQ(payload, "FIX 5 OK 1 1 2 3 0 -");
+  ASSERT_TRUE(decode_fix(payload, &out, &reason)) << reason;
+  EXPECT_EQ(out.outcome.flags, 0u) << "a version-1 FIX says nothing";
+  EXPECT_EQ(out.outcome.used_beacons, 0u);
+  EXPECT_FALSE(decode_fix("FIX 5 OK 1 1 2 3 0 - 3", &out, &reason)) << "both or neither";
+  EXPECT_FALSE(decode_fix("FIX 5 OK 1 1 2 3 0 - 3 65536", &out, &reason)) << "16 beacons";
+}
+
+TEST(WireMessages, ReadyCarriesCapabilitiesInVersion2) {
+  ReadyReply in{"builtin:reference", 31, 16};
+  std::string payload;
+  encode_ready(in, &payload);
+  EXPECT_EQ(payload, "READY builtin:reference 31 16");
+  ReadyReply out;
+  std::string reason;
+  ASSERT_TRUE(decode_ready(payload, &out, &reason)) << reason;
+  EXPECT_EQ(out.capabilities, 31u);
+  EXPECT_EQ(out.max_beacons, 16u);
+  encode_ready(in, &payload, 1);
+  EXPECT_EQ(payload, "READY builtin:reference");
+  ASSERT_TRUE(decode_ready(payload, &out, &reason)) << reason;
+  EXPECT_EQ(out.capabilities, 0u);
+  EXPECT_EQ(out.max_beacons, 0u);
+  EXPECT_FALSE(decode_ready("READY x 1 17", &out, &reason)) << "at most 16 beacons";
+}
+
 TEST(WireMessages, FixStatusesAndTransportFailures) {
   FixOutcome crash;
   crash.kind = FixKind::kCrash;
@@ -212,7 +254,7 @@ TEST(WireMessages, HandshakeConfigAndErrorRoundTrip) {
   hello.software_version = "0.1.0";
   std::string payload;
   encode_hello(hello, &payload);
-  EXPECT_EQ(payload, "HELLO 1 1 harness lblcheck 0.1.0");
+  EXPECT_EQ(payload, "HELLO 2 1 harness lblcheck 0.1.0");
   Hello back;
   std::string reason;
   ASSERT_TRUE(decode_hello(payload, &back, &reason)) << reason;
@@ -224,11 +266,17 @@ TEST(WireMessages, HandshakeConfigAndErrorRoundTrip) {
   config.turnaround_s = 0.0125;
   config.num_beacons = 4;
   config.num_options = 2;
-  encode_config(config, &payload);
-  EXPECT_EQ(payload, "CONFIG 42 1535 0.0125 4 2");
+  config.timing_sigma_s = 1e-5;
+  encode_config(config, &payload, 1);
+  EXPECT_EQ(payload, "CONFIG 42 1535 0.0125 4 2") << "version 1: no timing sigma";
   ConfigHeader config_back;
   ASSERT_TRUE(decode_config(payload, &config_back, &reason)) << reason;
   EXPECT_EQ(config_back.num_options, 2u);
+  EXPECT_EQ(config_back.timing_sigma_s, 0.0);
+  encode_config(config, &payload);
+  EXPECT_EQ(payload, "CONFIG 42 1535 0.0125 4 2 1e-05");
+  ASSERT_TRUE(decode_config(payload, &config_back, &reason)) << reason;
+  EXPECT_EQ(config_back.timing_sigma_s, 1e-5);
   EXPECT_FALSE(decode_config("CONFIG 42 1535 0 17 0", &config_back, &reason));
 
   BeaconLine beacon{2, Beacon{"B 3", Vec3(100, 100, 10)}};
@@ -346,6 +394,8 @@ TEST(WireMessages, LongestMessagesFitTheBound) {
   fix.pos_end_m = Vec3::Constant(-1.2345678901234567e-300);
   fix.covariance_m2 = Eigen::Matrix3d::Constant(-1.2345678901234567e-300);
   fix.reason = std::string(5000, '\x01');  // worst case: every byte escaped, then cut
+  fix.flags = UINT32_MAX;
+  fix.used_beacons = UINT32_MAX;
   encode_fix(UINT64_MAX, fix, &payload);
   EXPECT_LT(payload.size() + 10, kMaxLineBytes);
 }

@@ -28,6 +28,7 @@ class FakeEstimator final : public EstimatorClient {
       throw SetupError("sound speed must be positive");
     }
     num_beacons_ = config.beacons.size();
+    timing_sigma_s_ = config.timing_sigma_s;
   }
   void reset() override {}
   FixOutcome fix(const Ping& ping) override {
@@ -41,13 +42,28 @@ class FakeEstimator final : public EstimatorClient {
     out.pos_end_m = Vec3(ping.t_s, static_cast<double>(num_beacons_),
                          it == options_.options.end() ? 0.0 : std::stod(it->second));
     out.reason = "seed " + std::to_string(options_.seed);
+    // Flags and used beacons that show they travel (version 2 only).
+    out.flags = kFlagOutlier;
+    out.used_beacons = 0b10;
+    if (timing_sigma_s_ > 0) {
+      out.reason += " sigma " + std::to_string(timing_sigma_s_);
+    }
     return out;
   }
   std::string describe() const override { return "fake"; }
+  EstimatorCapabilities capabilities() const override {
+    EstimatorCapabilities caps;
+    caps.declared = true;
+    caps.stateless = true;
+    caps.flags = true;
+    caps.max_beacons = 4;
+    return caps;
+  }
 
  private:
   EstimatorOptions options_;
   size_t num_beacons_ = 0;
+  double timing_sigma_s_ = 0.0;
 };
 
 class WireServerTest : public ::testing::Test {
@@ -133,6 +149,29 @@ TEST_F(WireServerTest, AnswersPipelinedPingsInOrderWithOptionsAndSeed) {
   EXPECT_EQ(finish(), SessionEnd::kBye);
 }
 
+// Version 2: CONFIG carries the timing sigma, READY the declared
+// capabilities (raw ABI bits and max_beacons), FIX the flags and used beacons.
+TEST_F(WireServerTest, Version2CarriesTimingSigmaCapabilitiesAndFlags) {
+  send("HELLO 2 1 harness test 0");
+  ASSERT_EQ(reply(), "HELLO 2 1 estimator test-server 9");
+  send("CONFIG 5 1500 0 2 0 2.5e-05");
+  send("BEACON 0 A 0 0 10");
+  send("BEACON 1 B 100 0 10");
+  // stateless (1) | flags (16) = 17, up to 4 beacons.
+  ASSERT_EQ(reply(), "READY fake 17 4");
+  send("PING 7 3 - - - - 2 0.1 -");
+  EXPECT_EQ(reply(), "FIX 7 OK 1 3 2 0 0 seed%205%20sigma%200.000025 1 2");
+  send("RESET");
+  EXPECT_EQ(reply(), "READY fake 17 4");
+}
+
+// A harness newer than this server is answered with the newest version it
+// speaks; a version-1 harness gets version-1 messages only (the v1 tests above).
+TEST_F(WireServerTest, ANewerHarnessIsAnsweredWithVersion2) {
+  send("HELLO 3 1 harness future 0");
+  EXPECT_EQ(reply(), "HELLO 2 1 estimator test-server 9");
+}
+
 TEST_F(WireServerTest, GarbageGetsOneErrorEachAndTheStreamStaysInStep) {
   handshake_and_configure();
   send_raw("garbage without checksum\n");
@@ -198,7 +237,7 @@ TEST_F(WireServerTest, VersionMismatchIsRefusedNamingBothVersions) {
   send("HELLO 2 7 harness future-lblcheck 9.9");
   const std::string r = reply();
   EXPECT_EQ(r.rfind("ERROR version", 0), 0u) << r;
-  EXPECT_NE(r.find("protocol%201%20with%20ABI%201"), std::string::npos) << r;
+  EXPECT_NE(r.find("protocol%202%20with%20ABI%201"), std::string::npos) << r;
   EXPECT_NE(r.find("protocol%202%20with%20ABI%207"), std::string::npos) << r;
   EXPECT_EQ(finish(), SessionEnd::kRefused);
 }

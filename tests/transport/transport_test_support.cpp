@@ -101,14 +101,16 @@ std::string show(const FixOutcome& f) {
   std::snprintf(text, sizeof text, "%s valid=%d (%.17g, %.17g, %.17g) cov=%d", to_string(f.kind),
                 f.valid ? 1 : 0, f.pos_end_m.x(), f.pos_end_m.y(), f.pos_end_m.z(),
                 f.covariance_m2 ? 1 : 0);
-  return std::string(text) + " reason='" + f.reason + "'";
+  return std::string(text) + " flags=" + std::to_string(f.flags) +
+         " used_beacons=" + std::to_string(f.used_beacons) + " reason='" + f.reason + "'";
 }
 
 }  // namespace
 
 ::testing::AssertionResult same_outcome(const FixOutcome& expected, const FixOutcome& actual) {
   bool same = expected.kind == actual.kind && expected.valid == actual.valid &&
-              expected.reason == actual.reason &&
+              expected.reason == actual.reason && expected.flags == actual.flags &&
+              expected.used_beacons == actual.used_beacons &&
               expected.covariance_m2.has_value() == actual.covariance_m2.has_value();
   for (int i = 0; i < 3 && same; ++i) {
     same = same_bits(expected.pos_end_m[i], actual.pos_end_m[i]);

@@ -42,7 +42,8 @@ class ListeningHost {
   uint16_t port_ = 0;
 };
 
-// Equal kinds, validity, reasons, and bit-identical positions and covariances.
+// Equal kinds, validity, reasons, flags, used beacons, and bit-identical
+// positions and covariances.
 ::testing::AssertionResult same_outcome(const FixOutcome& expected, const FixOutcome& actual);
 
 // True when this process has no child left to reap (no zombie, no survivor).
