@@ -60,8 +60,12 @@ std::unique_ptr<EstimatorClient> open_estimator(const std::string& spec,
     throw SetupError(spec + ": no such plugin file" + hint +
                      "; an estimator is builtin:NAME, PATH.so, exec:COMMAND or tcp://HOST:PORT");
   }
-  if (options.in_process) return open_inprocess_plugin(spec, options);
-  return open_isolated_plugin(spec, options);
+  // dlopen searches the library path for a name without a '/', not the
+  // current directory: `--estimator libmynav.so` names this file, so load it
+  // as ./libmynav.so (which messages then name).
+  const std::string path = spec.find('/') == std::string::npos ? "./" + spec : spec;
+  if (options.in_process) return open_inprocess_plugin(path, options);
+  return open_isolated_plugin(path, options);
 }
 
 }  // namespace lblcheck

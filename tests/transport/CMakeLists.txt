@@ -30,7 +30,7 @@ lblcheck_add_test(NAME test_wire
 
 lblcheck_add_test(NAME test_out_of_process
     SOURCES test_transport_equivalence.cpp test_isolation.cpp test_transport_setup_errors.cpp
-            test_tcp_faults.cpp test_vehicle_client.cpp
+            test_tcp_faults.cpp test_vehicle_client.cpp test_flags_and_capabilities.cpp
     LIBS lblcheck_transport_test_support lblcheck_test_plugins)
 
 # Installs this build tree into a temporary prefix and builds the examples

@@ -9,9 +9,12 @@ set(LBLCHECK_DEFECT_PLUGINS
 set(LBLCHECK_CONTROL_PLUGINS reference_plugin)
 set(LBLCHECK_ABI_PLUGINS
     abi_version_2 abi_null_table abi_short_table abi_missing_function abi_no_entry)
+# Well-behaved, but against the previous header (no flags, no capabilities).
+set(LBLCHECK_COMPAT_PLUGINS abi_old_header)
 
 set(plugin_paths "")
-foreach(plugin IN LISTS LBLCHECK_DEFECT_PLUGINS LBLCHECK_CONTROL_PLUGINS LBLCHECK_ABI_PLUGINS)
+foreach(plugin IN LISTS LBLCHECK_DEFECT_PLUGINS LBLCHECK_CONTROL_PLUGINS LBLCHECK_ABI_PLUGINS
+                        LBLCHECK_COMPAT_PLUGINS)
   set(target lblcheck_test_plugin_${plugin})
   add_library(${target} MODULE ${plugin}.cpp)
   target_link_libraries(${target} PRIVATE lblcheck_estimators lblcheck_abi lblcheck_warnings)
