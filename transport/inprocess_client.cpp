@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cstddef>
 
 #include "core/errors.h"
@@ -128,15 +129,20 @@ FixOutcome InProcessClient::fix(const Ping& ping) {
     return out;
   }
   clear_abi_fix(fix_);
+  const auto started = std::chrono::steady_clock::now();
   const int32_t returned = api_->fix(instance_, &ping_, &fix_);
+  const double latency_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  FixOutcome out;
   if (returned != fix_.status) {
-    FixOutcome out;
     out.kind = FixKind::kError;
     out.reason = "contract violation: fix() returned " + std::to_string(returned) +
                  " but wrote status " + std::to_string(fix_.status);
-    return out;
+  } else {
+    out = from_abi_fix(fix_);
   }
-  return from_abi_fix(fix_);
+  out.latency_s = latency_s;
+  return out;
 }
 
 std::string InProcessClient::describe() const {

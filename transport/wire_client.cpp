@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -154,9 +156,17 @@ void WireClient::connect_session() {
   if (offer_version_ > kOldestProtocolVersion) {
     // A version-1 peer refuses HELLO 2 and closes: open it again and offer
     // version 1, and keep offering that after a restart.
+    const std::string first_refusal = refusal;
     offer_version_ = kOldestProtocolVersion;
-    if (shake_hands(offer_version_, &refusal)) {
-      return;
+    try {
+      if (shake_hands(offer_version_, &refusal)) {
+        return;
+      }
+    } catch (const SetupError& e) {
+      // A listener that served one connection only: say why there was a second.
+      throw SetupError(std::string(e.what()) + " (after the peer refused wire protocol " +
+                       std::to_string(settings_.offered_protocol_version) + ": " + first_refusal +
+                       "; a version-1 peer is opened again and offered 1)");
     }
   }
   if (refusal.starts_with(settings_.spec)) {
@@ -402,6 +412,11 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   size_t answered = 0;  // results of todo[0, answered) are final
   size_t sent = 0;      // todo[answered, sent) are in flight, their ids in `ids`
   std::deque<uint64_t> ids;
+  // A fix's latency runs from when its PING was sent or the previous answer
+  // arrived, whichever is later: in a pipeline, the time the peer spent on it
+  // plus the transport, not the time it waited behind the others.
+  std::deque<Clock::time_point> sent_at;
+  Clock::time_point previous_answer{};
   Clock::time_point deadline{};
   PingRequest request;
   while (answered < todo.size()) {
@@ -426,6 +441,7 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
       encode_ping(request, &payload_);
       channel_->send(payload_);
       ids.push_back(request.id);
+      sent_at.push_back(Clock::now());
       ++sent;
     }
     const Reply reply = await_reply(deadline);
@@ -448,13 +464,20 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
         lost_sync = true;
         break;
     }
+    const Clock::time_point answered_at = Clock::now();
+    result.latency_s =
+        std::chrono::duration<double>(answered_at - std::max(sent_at.front(), previous_answer))
+            .count();
+    previous_answer = answered_at;
     ++answered;
     ids.pop_front();
+    sent_at.pop_front();
     deadline = fix_deadline();  // the next fix gets its own full deadline
     if (lost_sync) {
       // Pings still in flight are sent again to the restarted estimator.
       drop_session();
       ids.clear();
+      sent_at.clear();
       sent = answered;
     }
   }

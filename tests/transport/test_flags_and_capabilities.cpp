@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/errors.h"
@@ -111,10 +112,14 @@ TEST(FlagsAndCapabilities, EveryTransportGivesTheSameFlagsUsedBeaconsAndCapabili
     EXPECT_EQ(expected.used_beacons, c.used_beacons);
     for (auto& [name, client] : clients) {
       client->configure(c.config);
-      EXPECT_TRUE(same_outcome(expected, client->fix(c.ping))) << name;
+      const FixOutcome single = client->fix(c.ping);
+      EXPECT_TRUE(same_outcome(expected, single)) << name;
+      // The harness measures every fix's wall time, whatever the transport.
+      EXPECT_TRUE(std::isfinite(single.latency_s) && single.latency_s >= 0) << name;
       const std::vector<FixOutcome> batch = client->fix_batch(std::vector<Ping>(3, c.ping));
       for (const FixOutcome& fix : batch) {
         EXPECT_TRUE(same_outcome(expected, fix)) << name << " (batch)";
+        EXPECT_TRUE(std::isfinite(fix.latency_s) && fix.latency_s >= 0) << name << " (batch)";
       }
     }
   }
