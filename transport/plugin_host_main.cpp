@@ -11,6 +11,8 @@
 //                                                          serve that one session
 // With --listen, the first line on stdout is "listening on HOST:PORT" (PORT 0
 // picks a free port, which this line reports).
+// It speaks protocol version 2 (and 1 to a harness that offers 1): READY
+// carries what the estimator's table declared, FIX its flags and used beacons.
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>

@@ -187,32 +187,38 @@ TEST(MissionHelm, VehicleSoftwareStartedByTheHarnessSteersTheClosedLoop) {
 
 TEST(MissionHelm, VehicleSoftwareReachedOverTcpSteersTheClosedLoop) {
   // Vehicle software on "another computer": it listens, lblcheck connects
-  // (tcp://). The C client speaks on the accepted socket as its stdin/stdout.
+  // (tcp://). Each accepted socket is served by a fresh C client on its
+  // stdin/stdout, as inetd would. The client speaks wire protocol 1 only: it
+  // refuses lblcheck's HELLO 2 and closes, lblcheck connects again and offers
+  // version 1, so two connections are served (docs/protocol.md, "Versions").
   lblcheck::wire::TcpAcceptor acceptor;
   std::thread vehicle([&acceptor] {
-    std::unique_ptr<lblcheck::wire::WireLink> link;
-    try {
-      link = acceptor.accept_link(20.0);
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "lblcheck never connected: " << e.what();
-      return;
+    for (int connection = 0; connection < 2; ++connection) {
+      std::unique_ptr<lblcheck::wire::WireLink> link;
+      try {
+        link = acceptor.accept_link(20.0);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "lblcheck never made connection " << connection + 1 << ": " << e.what();
+        return;
+      }
+      const int fd = link->read_fd();
+      fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // the client reads blocking
+      posix_spawn_file_actions_t io;
+      posix_spawn_file_actions_init(&io);
+      posix_spawn_file_actions_adddup2(&io, fd, 0);
+      posix_spawn_file_actions_adddup2(&io, fd, 1);
+      std::string program = LBLCHECK_TEST_VEHICLE_CLIENT;
+      std::string stdio = "--stdio";
+      char* argv[] = {program.data(), stdio.data(), nullptr};
+      pid_t pid = -1;
+      EXPECT_EQ(posix_spawn(&pid, argv[0], &io, nullptr, argv, environ), 0);
+      posix_spawn_file_actions_destroy(&io);
+      link.reset();  // the client holds the socket now: its exit closes it
+      int status = 0;
+      if (pid > 0) waitpid(pid, &status, 0);
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+          << "vehicle client status " << status << " on connection " << connection + 1;
     }
-    const int fd = link->read_fd();
-    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // the client reads blocking
-    posix_spawn_file_actions_t io;
-    posix_spawn_file_actions_init(&io);
-    posix_spawn_file_actions_adddup2(&io, fd, 0);
-    posix_spawn_file_actions_adddup2(&io, fd, 1);
-    std::string program = LBLCHECK_TEST_VEHICLE_CLIENT;
-    std::string stdio = "--stdio";
-    char* argv[] = {program.data(), stdio.data(), nullptr};
-    pid_t pid = -1;
-    EXPECT_EQ(posix_spawn(&pid, argv[0], &io, nullptr, argv, environ), 0);
-    posix_spawn_file_actions_destroy(&io);
-    int status = 0;
-    if (pid > 0) waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        << "vehicle client status " << status;
   });
   const fs::path closed = fresh_scratch_dir("mission_helm_tcp");
   const fs::path open = fresh_scratch_dir("mission_helm_tcp_open");
