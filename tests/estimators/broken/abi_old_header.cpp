@@ -6,8 +6,8 @@
 //   - read no capabilities past the table's struct_size (the bytes after it
 //     here look like a declaration: a host that reads them is caught), and
 //   - report flags 0 and used beacons "not reported" for fixes whose appended
-//     fields the plugin never wrote (the reference raises OUTLIER on the same
-//     pings, so a host that did not zero them, or read stale ones, is caught).
+//     fields the plugin never writes (the reference it wraps raises OUTLIER
+//     on the same pings: those flags must not leak through).
 #include <cstddef>
 #include <cstring>
 
@@ -30,6 +30,9 @@ static_assert(sizeof(previous_fix) == offsetof(lblcheck_fix, flags),
               "the previous fix struct is the current one up to flags");
 
 // lblcheck_estimator_api as the previous header declared it: ends at destroy.
+// Its fix() took that header's lblcheck_fix, the struct above under the same
+// name: the signature keeps the name (so that the call type matches, for
+// -fsanitize=function), and the body writes through previous_fix.
 struct previous_api {
   uint32_t struct_size;
   uint32_t abi_version;
@@ -37,7 +40,7 @@ struct previous_api {
   const char* version;
   lblcheck_estimator* (*create)(const lblcheck_config* config, char* error, size_t error_len);
   void (*reset)(lblcheck_estimator* self);
-  int32_t (*fix)(lblcheck_estimator* self, const lblcheck_ping* ping, previous_fix* out);
+  int32_t (*fix)(lblcheck_estimator* self, const lblcheck_ping* ping, lblcheck_fix* out);
   void (*destroy)(lblcheck_estimator* self);
 };
 static_assert(sizeof(previous_api) == offsetof(lblcheck_estimator_api, capabilities),
@@ -53,7 +56,8 @@ lblcheck_estimator* old_create(const lblcheck_config* config, char* error, size_
 void old_reset(lblcheck_estimator* self) {
   reference()->reset(self);
 }
-int32_t old_fix(lblcheck_estimator* self, const lblcheck_ping* ping, previous_fix* out) {
+int32_t old_fix(lblcheck_estimator* self, const lblcheck_ping* ping, lblcheck_fix* host_fix) {
+  previous_fix* out = reinterpret_cast<previous_fix*>(host_fix);
   lblcheck_fix full;
   std::memset(&full, 0, sizeof(full));
   full.struct_size = sizeof(full);
