@@ -1,5 +1,9 @@
 #include "transport/wire_client.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -62,6 +66,8 @@ FixOutcome judge_by_contract(const FixOutcome& received) {
       }
     }
   }
+  fix.flags = received.flags;
+  fix.used_beacons = received.used_beacons;
   const std::string clipped = received.reason.substr(0, LBLCHECK_REASON_LEN - 1);
   std::copy(clipped.begin(), clipped.end(), fix.reason);
   FixOutcome judged = from_abi_fix(fix);
@@ -86,7 +92,8 @@ struct WireClient::Reply {
   std::string reason;
 };
 
-WireClient::WireClient(WireClientSettings settings) : settings_(std::move(settings)) {
+WireClient::WireClient(WireClientSettings settings)
+    : settings_(std::move(settings)), offer_version_(settings_.offered_protocol_version) {
   connect_session();
 }
 
@@ -142,10 +149,39 @@ WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
 }
 
 void WireClient::connect_session() {
+  std::string refusal;
+  if (shake_hands(offer_version_, &refusal)) {
+    return;
+  }
+  if (offer_version_ > kOldestProtocolVersion) {
+    // A version-1 peer refuses HELLO 2 and closes: open it again and offer
+    // version 1, and keep offering that after a restart.
+    const std::string first_refusal = refusal;
+    offer_version_ = kOldestProtocolVersion;
+    try {
+      if (shake_hands(offer_version_, &refusal)) {
+        return;
+      }
+    } catch (const SetupError& e) {
+      // A listener that served one connection only: say why there was a second.
+      throw SetupError(std::string(e.what()) + " (after the peer refused wire protocol " +
+                       std::to_string(settings_.offered_protocol_version) + ": " + first_refusal +
+                       "; a version-1 peer is opened again and offered 1)");
+    }
+  }
+  if (refusal.starts_with(settings_.spec)) {
+    throw SetupError(refusal);
+  }
+  throw SetupError(settings_.spec + ": " + refusal);
+}
+
+bool WireClient::shake_hands(uint32_t version, std::string* refusal) {
   drop_session();
   link_ = settings_.open_link();
+  ++links_opened_;
   channel_ = std::make_unique<WireChannel>(link_->read_fd(), link_->write_fd(), link_->is_socket());
   Hello mine;
+  mine.protocol_version = version;
   mine.role = "harness";
   mine.software = "lblcheck";
   mine.software_version = LBLCHECK_VERSION;
@@ -171,6 +207,11 @@ void WireClient::connect_session() {
   ErrorReply error;
   if (message_type(reply.payload) == MessageType::kError &&
       decode_error(reply.payload, &error, &reason)) {
+    if (error.code == "version") {
+      drop_session();
+      *refusal = error.text;
+      return false;
+    }
     // The host's message usually names the plugin already.
     if (error.text.starts_with(settings_.spec)) {
       throw_after_drop(error.text);
@@ -182,8 +223,10 @@ void WireClient::connect_session() {
     fail("the peer does not speak the lblcheck wire protocol: expected HELLO, got " +
          quote_for_reason(reply.payload));
   }
-  if (theirs.protocol_version != kProtocolVersion || theirs.abi_version != LBLCHECK_ABI_VERSION) {
-    fail("version mismatch: lblcheck speaks wire protocol " + std::to_string(kProtocolVersion) +
+  // The peer answers with the newest version it speaks up to the offer.
+  if (theirs.protocol_version < kOldestProtocolVersion || theirs.protocol_version > version ||
+      theirs.abi_version != LBLCHECK_ABI_VERSION) {
+    fail("version mismatch: lblcheck speaks wire protocol " + std::to_string(version) +
          " with ABI " + std::to_string(LBLCHECK_ABI_VERSION) + ", the peer (" + theirs.software +
          " " + theirs.software_version + ") speaks wire protocol " +
          std::to_string(theirs.protocol_version) + " with ABI " +
@@ -192,7 +235,9 @@ void WireClient::connect_session() {
   if (theirs.role != "estimator") {
     fail("the peer introduced itself as '" + theirs.role + "', not as an estimator");
   }
+  session_version_ = theirs.protocol_version;
   peer_software_ = theirs.software + " " + theirs.software_version;
+  return true;
 }
 
 void WireClient::configure_session() {
@@ -203,7 +248,8 @@ void WireClient::configure_session() {
   header.turnaround_s = config.turnaround_s;
   header.num_beacons = static_cast<uint32_t>(config.beacons.size());
   header.num_options = static_cast<uint32_t>(settings_.options.options.size());
-  encode_config(header, &payload_);
+  header.timing_sigma_s = config.timing_sigma_s;
+  encode_config(header, &payload_, session_version_);
   channel_->send(payload_);
   for (uint32_t i = 0; i < header.num_beacons; ++i) {
     encode_beacon({i, config.beacons[i]}, &payload_);
@@ -213,13 +259,15 @@ void WireClient::configure_session() {
     encode_option({key, value}, &payload_);
     channel_->send(payload_);
   }
-  ready_description_ = await_ready("CONFIG", [](const ErrorReply& error) {
+  const ReadyReply ready = await_ready("CONFIG", [](const ErrorReply& error) {
     return "the estimator could not be created: " + error.text;
   });
+  ready_description_ = ready.description;
+  capabilities_ = capabilities_from_bits(ready.capabilities, ready.max_beacons);
 }
 
-std::string WireClient::await_ready(const char* request,
-                                    const std::function<std::string(const ErrorReply&)>& refused) {
+ReadyReply WireClient::await_ready(const char* request,
+                                   const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
   auto fail = [&](const std::string& why) {
     drop_session();
@@ -236,14 +284,18 @@ std::string WireClient::await_ready(const char* request,
   ErrorReply error;
   if (message_type(reply.payload) == MessageType::kError &&
       decode_error(reply.payload, &error, &reason)) {
-    fail(refused(error));
+    // A refusal is the one reply to the request: the stream is still in
+    // step and the peer alive, so the session is kept for the next request
+    // (restarting a plugin host for every refused layout would make an
+    // estimator that refuses many of them hundreds of times slower).
+    throw SetupError(settings_.spec + ": " + refused(error));
   }
-  std::string description;
-  if (!decode_ready(reply.payload, &description, &reason)) {
+  ReadyReply ready;
+  if (!decode_ready(reply.payload, &ready, &reason)) {
     fail("protocol error: expected READY after " + name + ", got " +
          quote_for_reason(reply.payload));
   }
-  return description;
+  return ready;
 }
 
 void WireClient::configure(const LblConfig& config) {
@@ -360,6 +412,11 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   size_t answered = 0;  // results of todo[0, answered) are final
   size_t sent = 0;      // todo[answered, sent) are in flight, their ids in `ids`
   std::deque<uint64_t> ids;
+  // A fix's latency runs from when its PING was sent or the previous answer
+  // arrived, whichever is later: in a pipeline, the time the peer spent on it
+  // plus the transport, not the time it waited behind the others.
+  std::deque<Clock::time_point> sent_at;
+  Clock::time_point previous_answer{};
   Clock::time_point deadline{};
   PingRequest request;
   while (answered < todo.size()) {
@@ -384,6 +441,7 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
       encode_ping(request, &payload_);
       channel_->send(payload_);
       ids.push_back(request.id);
+      sent_at.push_back(Clock::now());
       ++sent;
     }
     const Reply reply = await_reply(deadline);
@@ -406,13 +464,20 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
         lost_sync = true;
         break;
     }
+    const Clock::time_point answered_at = Clock::now();
+    result.latency_s =
+        std::chrono::duration<double>(answered_at - std::max(sent_at.front(), previous_answer))
+            .count();
+    previous_answer = answered_at;
     ++answered;
     ids.pop_front();
+    sent_at.pop_front();
     deadline = fix_deadline();  // the next fix gets its own full deadline
     if (lost_sync) {
       // Pings still in flight are sent again to the restarted estimator.
       drop_session();
       ids.clear();
+      sent_at.clear();
       sent = answered;
     }
   }
@@ -520,6 +585,26 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
   }
   answer.kind = FixKind::kOk;
   return answer;
+}
+
+std::optional<int64_t> WireClient::resident_bytes() const {
+  const int pid = peer_process_id();
+  if (pid <= 0) {
+    return std::nullopt;
+  }
+  // /proc/PID/statm: sizes in pages, the second is the resident set.
+  std::FILE* statm = std::fopen(("/proc/" + std::to_string(pid) + "/statm").c_str(), "r");
+  if (statm == nullptr) {
+    return std::nullopt;
+  }
+  long long size_pages = 0;
+  long long resident_pages = 0;
+  const int read = std::fscanf(statm, "%lld %lld", &size_pages, &resident_pages);
+  std::fclose(statm);
+  if (read != 2) {
+    return std::nullopt;
+  }
+  return static_cast<int64_t>(resident_pages) * static_cast<int64_t>(sysconf(_SC_PAGESIZE));
 }
 
 std::string WireClient::describe() const {
