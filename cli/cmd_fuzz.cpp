@@ -106,7 +106,8 @@ void setup_fuzz(CLI::App& app) {
       "fuzz",
       "Property-based conformance fuzzing: seeded random cases (layouts, positions, depths, sound "
       "speed, turnaround, noise, dropouts, outliers, bad input, priors, ping times, tracks) "
-      "checked against " + std::to_string(fuzz::kPropertyCount) +
+      "checked against " +
+          std::to_string(fuzz::kPropertyCount) +
           " properties; each failure shrunk towards the paper's geometry, written as a "
           "replayable scenario file (DIR/reproducers/, and the corpus), deduplicated by "
           "signature (property/finding[/shape][/flags]: what is wrong, not where). The "
@@ -124,7 +125,8 @@ void setup_fuzz(CLI::App& app) {
       ->required();
   cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
   cmd->add_option("--properties", o->properties,
-                  "comma-separated names or numbers (1.." + std::to_string(fuzz::kPropertyCount) + "), or 'all'")
+                  "comma-separated names or numbers (1.." + std::to_string(fuzz::kPropertyCount) +
+                      "), or 'all'")
       ->capture_default_str();
   cmd->add_option("--time-budget-s", o->run.time_budget_s,
                   "wall-clock budget for new cases, seconds (the corpus replay comes first)")

@@ -127,8 +127,9 @@ void setup_replay(CLI::App& app) {
   cmd->add_option("--tolerance-k", o->tolerance.k_sigma, "multiple of the oracle's bound")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "the estimator's create() seed")->capture_default_str();
-  cmd->add_option("--prior-offset-m", o->prior_offset,
-                  "give every ping a dead-reckoning prior at its recorded truth plus DX,DY[,DZ] (m)");
+  cmd->add_option(
+      "--prior-offset-m", o->prior_offset,
+      "give every ping a dead-reckoning prior at its recorded truth plus DX,DY[,DZ] (m)");
   cmd->add_option("--time-shift-s", o->time_shift_s,
                   "add this time to every ping (s; e.g. 1e8: the same pings after three years)")
       ->capture_default_str();

@@ -50,8 +50,7 @@ class SetupError : public std::runtime_error {
 class EstimatorSetupFailure : public SetupError {
  public:
   enum class Kind { kRefused, kCrashed, kTimedOut };
-  EstimatorSetupFailure(Kind kind, const std::string& message)
-      : SetupError(message), kind_(kind) {}
+  EstimatorSetupFailure(Kind kind, const std::string& message) : SetupError(message), kind_(kind) {}
   Kind kind() const noexcept { return kind_; }
 
  private:

@@ -81,7 +81,8 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
          {"reproducer", f.reproducer.string()},
          {"command", f.command},
          {"case", f.case_index},
-         {"shrink_steps", f.shrink_steps}});
+         {"shrink_steps", f.shrink_steps},
+         {"found_after_s", f.found_after_s}});
     fail_rows.push_back({f.known ? "known" : "NEW", f.signature, f.result.detail,
                          f.reproducer.string(), f.command});
   }

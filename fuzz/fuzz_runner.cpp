@@ -77,9 +77,9 @@ PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& 
         return failed_setup(FixKind::kCrash, "CRASH",
                             "create() crashed on a valid layout (" + layout + "): " + e.what());
       case EstimatorSetupFailure::Kind::kTimedOut:
-        return failed_setup(FixKind::kTimeout, "TIMEOUT",
-                            "create() did not answer on a valid layout (" + layout + "): " +
-                                e.what());
+        return failed_setup(
+            FixKind::kTimeout, "TIMEOUT",
+            "create() did not answer on a valid layout (" + layout + "): " + e.what());
       case EstimatorSetupFailure::Kind::kRefused:
         break;
     }
@@ -130,9 +130,8 @@ ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClie
   ReplayOutcome out;
   out.property = h.property;
   out.result = guarded_check(h.property, client, h.genome, tol);
-  out.signature = out.result.status == CaseStatus::kFail
-                      ? failure_signature(h.property, out.result)
-                      : h.signature;
+  out.signature = out.result.status == CaseStatus::kFail ? failure_signature(h.property, out.result)
+                                                         : h.signature;
   return out;
 }
 
@@ -253,6 +252,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     f.original = g;
     f.case_index = i;
     f.shrink_steps = steps;
+    f.found_after_s = seconds_since(t0);
     f.known = known.count(sig) > 0;
     const std::string text =
         reproducer_text({p, sig, cur}, r, o.estimator_spec, o.estimator_options);
@@ -265,9 +265,9 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     f.command = reproduce_command(o, f.reproducer);
     std::ostringstream line;
     line << (f.known ? "KNOWN FAIL " : "NEW FAIL ") << sig << " seed=" << o.seed << " case=" << i
-         << " shrunk in " << steps << " steps: " << r.detail << "\n  truth (" << r.truth_end_m.x()
-         << ", " << r.truth_end_m.y() << ", " << r.truth_end_m.z()
-         << ") m; reproduce: " << f.command << "\n  or: lblcheck replay "
+         << " after " << f.found_after_s << " s, shrunk in " << steps << " steps: " << r.detail
+         << "\n  truth (" << r.truth_end_m.x() << ", " << r.truth_end_m.y() << ", "
+         << r.truth_end_m.z() << ") m; reproduce: " << f.command << "\n  or: lblcheck replay "
          << quote_arg(f.reproducer.string()) << " --estimator " << quote_arg(o.estimator_spec);
     log(line.str());
     report.failures.push_back(std::move(f));

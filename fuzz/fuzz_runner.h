@@ -23,8 +23,8 @@ struct FuzzOptions {
   std::vector<Property> properties = all_properties();
   double time_budget_s = 10.0;       // wall clock for new cases (corpus replay comes first)
   uint64_t seed = 1;                 // same seed, same cases
-  int64_t max_cases = 0;  // 0: until the budget is spent; else exactly this many cases,
-                          // shrunk by steps only: the same cases on any machine
+  int64_t max_cases = 0;             // 0: until the budget is spent; else exactly this many cases,
+                                     // shrunk by steps only: the same cases on any machine
   double shrink_budget_s = 5.0;      // per failure
   int max_shrink_steps = 400;        // per failure: candidate evaluations
   bool in_process = false;           // load shared-library estimators into this process
@@ -45,7 +45,8 @@ struct FailureRecord {
   Genome original;        // as generated
   uint64_t case_index = 0;
   int shrink_steps = 0;
-  bool known = false;  // the corpus already held this signature
+  double found_after_s = 0.0;  // wall time from the start of the run (timing, not a result)
+  bool known = false;          // the corpus already held this signature
   bool from_corpus = false;
   std::filesystem::path reproducer;  // written file
   std::string command;               // exact reproducing command

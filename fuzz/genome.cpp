@@ -132,7 +132,8 @@ bool genome_from_text(const std::string& text, Genome* out) {
   }
   // Genes are only ever appended: an older, shorter genome keeps its meaning.
   if (g.empty() || g.size() > static_cast<size_t>(kGeneCount)) return false;
-  for (size_t i = g.size(); i < static_cast<size_t>(kGeneCount); ++i) g.push_back(kGenes[i].nominal);
+  for (size_t i = g.size(); i < static_cast<size_t>(kGeneCount); ++i)
+    g.push_back(kGenes[i].nominal);
   for (int i = 0; i < kGeneCount; ++i)
     if (g[i] < kGenes[i].lo || g[i] > kGenes[i].hi) return false;
   *out = std::move(g);

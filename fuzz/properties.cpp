@@ -11,8 +11,8 @@ namespace lblcheck::fuzz {
 namespace {
 
 constexpr const char* kNames[kPropertyCount] = {
-    "exact",   "beacon-order", "translation", "reply-count",     "noise",   "bad-input",
-    "determinism", "outlier",  "prior",       "no-depth", "time-invariance", "sequence"};
+    "exact",       "beacon-order", "translation", "reply-count", "noise",           "bad-input",
+    "determinism", "outlier",      "prior",       "no-depth",    "time-invariance", "sequence"};
 
 constexpr const char* kDescriptions[kPropertyCount] = {
     "exact replies at known depth: a fix within 1 cm of the truth, z the depth reading, no "

@@ -52,9 +52,9 @@ struct PropertyResult {
   // For wrong positions: "mirror" (the fix is a reflection of the truth
   // across a beacon line or plane) or "off"; empty otherwise.
   std::string shape;
-  uint32_t flags = 0;      // the estimator's flags on the failing fix
-  std::string reason;      // the estimator's own reason text on it (shown, never judged)
-  std::string detail;      // what was expected and what came back
+  uint32_t flags = 0;  // the estimator's flags on the failing fix
+  std::string reason;  // the estimator's own reason text on it (shown, never judged)
+  std::string detail;  // what was expected and what came back
   // Set on a discard when create() refused a layout the harness holds valid:
   // a capability limit of the estimator, reported apart ("refuses layouts of 5 beacons").
   std::string capability_limit;

@@ -12,7 +12,7 @@ namespace lblcheck::fuzz::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kSpeedMps = 1.5;      // a survey AUV
+constexpr double kSpeedMps = 1.5;       // a survey AUV
 constexpr double kPingIntervalS = 2.0;  // a typical LBL cycle
 // Dead reckoning drifts: the prior a sequence carries walks off the truth by
 // this much per ping, so an estimator that returns its prior is caught.
@@ -46,8 +46,8 @@ Track make_track(const FuzzCase& c, const Genome& g, int count, double t0_s) {
 
 PropertyResult fail_at(const FuzzCase& c, const Track& t, size_t k, const FixOutcome& f,
                        std::string finding, std::string detail) {
-  PropertyResult r = fail(c.config, t.pings[k], t.truths_end_m[k], f, std::move(finding),
-                          std::move(detail));
+  PropertyResult r =
+      fail(c.config, t.pings[k], t.truths_end_m[k], f, std::move(finding), std::move(detail));
   r.earlier_pings.assign(t.pings.begin(), t.pings.begin() + static_cast<std::ptrdiff_t>(k));
   r.earlier_truths_end_m.assign(t.truths_end_m.begin(),
                                 t.truths_end_m.begin() + static_cast<std::ptrdiff_t>(k));
@@ -81,14 +81,13 @@ PropertyResult check_time_invariance(EstimatorClient& client, const Genome& g,
   const double tol_m = tol.invariance_m + tol.fix_relative * c.scale_m;
   for (size_t k = 0; k < a.size() && k < b.size(); ++k) {
     const bool same_kind = a[k].kind == b[k].kind && a[k].valid == b[k].valid;
-    const bool same_place =
-        !a[k].valid || (a[k].pos_end_m - b[k].pos_end_m).norm() <= tol_m;
+    const bool same_place = !a[k].valid || (a[k].pos_end_m - b[k].pos_end_m).norm() <= tol_m;
     if (same_kind && same_place) continue;
     return fail_at(c, late, k, b[k], "NOT_INVARIANT",
-                   "the same " + std::to_string(k + 1) + " pings started at t = " +
-                       std::to_string(late_t0_s) + " s instead of t = 0 gave " +
-                       describe(b[k], late.truths_end_m[k]) + " instead of " +
-                       describe(a[k], early.truths_end_m[k]));
+                   "the same " + std::to_string(k + 1) +
+                       " pings started at t = " + std::to_string(late_t0_s) +
+                       " s instead of t = 0 gave " + describe(b[k], late.truths_end_m[k]) +
+                       " instead of " + describe(a[k], early.truths_end_m[k]));
   }
   return pass();
 }
@@ -105,7 +104,9 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
   const int n = static_cast<int>(c.config.beacons.size());
   const int late_beacon = static_cast<int>(g[kOutlierBeacon]) % n;
   const int kind = static_cast<int>(g[kStreakKind]);
-  const char* streak = kind == 0 ? "every reply lost" : kind == 1 ? "two replies only" : "one reply late";
+  const char* streak = kind == 0   ? "every reply lost"
+                       : kind == 1 ? "two replies only"
+                                   : "one reply late";
   for (int k = start; k < end; ++k) {
     std::vector<double>& twtt = t.pings[static_cast<size_t>(k)].twtt_s;
     if (kind == 0) {
@@ -128,9 +129,7 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
   }
   // Fixes are owed from the recovery allowance on, before the streak and
   // again once it has been over for as long.
-  const auto judged = [&](int k) {
-    return (k >= recovery && k < start) || k >= end + recovery;
-  };
+  const auto judged = [&](int k) { return (k >= recovery && k < start) || k >= end + recovery; };
   for (int k = 0; k < count; ++k) {
     if (!judged(k)) continue;
     const size_t i = static_cast<size_t>(k);
@@ -141,9 +140,9 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
     if (!owed_fix(c.config, t.pings[i])) continue;  // the track left good geometry
     if (k < start) {
       return fail_at(c, t, i, f, usable_fix(f) ? "WRONG_FIX" : to_string(f.kind),
-                     "ping " + std::to_string(k + 1) + " of a track with exact replies: " +
-                         describe(f, t.truths_end_m[i]) + ", expected within " +
-                         std::to_string(tol.sequence_tolerance_m) + " m");
+                     "ping " + std::to_string(k + 1) +
+                         " of a track with exact replies: " + describe(f, t.truths_end_m[i]) +
+                         ", expected within " + std::to_string(tol.sequence_tolerance_m) + " m");
     }
     return fail_at(c, t, i, f, "NOT_RECOVERED",
                    std::string("after ") + std::to_string(length) + " pings with " + streak +

@@ -215,9 +215,9 @@ PropertyResult check_determinism(EstimatorClient& client, const Genome& g,
   client.reset();
   const FixOutcome again = client.fix(a);
   if (identical(first, again)) return pass();
-  return fail(c.config, a, c.truth_end_m, again, "RESET_CHANGED",
-              std::string("same ping after reset gave a different answer: first ") +
-                  to_string(first.kind));
+  return fail(
+      c.config, a, c.truth_end_m, again, "RESET_CHANGED",
+      std::string("same ping after reset gave a different answer: first ") + to_string(first.kind));
 }
 
 PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
@@ -293,9 +293,10 @@ PropertyResult check_prior(EstimatorClient& client, const Genome& g,
       what = "a prior three layout sizes off";
       break;
     case 4: {
-      const size_t k = std::min(beacons.size() - 1, static_cast<size_t>(g[kPriorU] * beacons.size()));
-      ping.prior_pos_end_m = Vec3(beacons[k].pos_end_m.x(), beacons[k].pos_end_m.y(),
-                                  c.truth_end_m.z());
+      const size_t k =
+          std::min(beacons.size() - 1, static_cast<size_t>(g[kPriorU] * beacons.size()));
+      ping.prior_pos_end_m =
+          Vec3(beacons[k].pos_end_m.x(), beacons[k].pos_end_m.y(), c.truth_end_m.z());
       what = "a prior on a beacon";
       break;
     }
@@ -312,8 +313,8 @@ PropertyResult check_prior(EstimatorClient& client, const Genome& g,
         const Vec3 rel = c.truth_end_m - beacons[0].pos_end_m;
         const double len2 = d.head<2>().squaredNorm();
         if (len2 > 0) {
-          const Eigen::Vector2d foot =
-              beacons[0].pos_end_m.head<2>() + d.head<2>() * (rel.head<2>().dot(d.head<2>()) / len2);
+          const Eigen::Vector2d foot = beacons[0].pos_end_m.head<2>() +
+                                       d.head<2>() * (rel.head<2>().dot(d.head<2>()) / len2);
           p.head<2>() = 2.0 * foot - c.truth_end_m.head<2>();
         }
       }

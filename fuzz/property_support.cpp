@@ -145,8 +145,7 @@ std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const 
       if ((f.used_beacons >> b & 1u) == 0) continue;
       if (b >= ping.twtt_s.size() || !Ping::is_reply(ping.twtt_s[b])) {
         return fail(config, ping, truth_end_m, f, "BAD_USED_BEACONS",
-                    "used_beacons names beacon " + std::to_string(b + 1) +
-                        ", which did not reply");
+                    "used_beacons names beacon " + std::to_string(b + 1) + ", which did not reply");
       }
     }
   }
@@ -157,9 +156,8 @@ std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const 
   return std::nullopt;
 }
 
-PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c,
-                               const LblConfig& config, const Ping& ping,
-                               const Vec3& truth_end_m, const FixOutcome& f,
+PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const LblConfig& config,
+                               const Ping& ping, const Vec3& truth_end_m, const FixOutcome& f,
                                const PropertyTolerances& tol, const AccuracyCheck& check) {
   const double tol_m = fix_tolerance_m(c, tol);
   const std::string what = check.what;
@@ -195,11 +193,11 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c,
     if ((f.pos_end_m - right).norm() <= tol_m) return pass();
     if ((f.pos_end_m - wrong).norm() <= tol_m) {
       if ((f.flags & kFlagAmbiguous) != 0) return pass();
-      PropertyResult r = fail(config, ping, truth_end_m, f, "UNFLAGGED_AMBIGUITY",
-                              what + ": two positions fit these replies and this fix is the " +
-                                  (prior_decides ? "one farther from the prior"
-                                                        : "one away from the truth") +
-                                  ", given without the AMBIGUOUS flag");
+      PropertyResult r =
+          fail(config, ping, truth_end_m, f, "UNFLAGGED_AMBIGUITY",
+               what + ": two positions fit these replies and this fix is the " +
+                   (prior_decides ? "one farther from the prior" : "one away from the truth") +
+                   ", given without the AMBIGUOUS flag");
       r.shape = "mirror";
       return r;
     }

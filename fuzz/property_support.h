@@ -53,9 +53,8 @@ struct AccuracyCheck {
   const char* what = "exact replies";
   bool decline_ok = false;
 };
-PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c,
-                               const LblConfig& config, const Ping& ping,
-                               const Vec3& truth_end_m, const FixOutcome& f,
+PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const LblConfig& config,
+                               const Ping& ping, const Vec3& truth_end_m, const FixOutcome& f,
                                const PropertyTolerances& tol, const AccuracyCheck& check);
 
 // The checks of a usable fix that need no truth: used_beacons names only

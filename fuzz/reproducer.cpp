@@ -36,7 +36,8 @@ std::string reproducer_text(const ReproducerHeader& header, const PropertyResult
     before.twtt_s = ping.twtt_s;
     before.depth_m = ping.depth_m;
     before.prior_pos_end_m = ping.prior_pos_end_m;
-    if (i < result.earlier_truths_end_m.size()) before.true_pos_end_m = result.earlier_truths_end_m[i];
+    if (i < result.earlier_truths_end_m.size())
+      before.true_pos_end_m = result.earlier_truths_end_m[i];
     before.note = "fuzz " + std::string(to_string(header.property)) + ": earlier ping " +
                   std::to_string(i + 1) + " of the sequence";
     s.pings.push_back(before);

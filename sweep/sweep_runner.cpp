@@ -178,6 +178,9 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
 
   CellContext ctx;
   ctx.config = make_lbl_config(scenario);
+  // The estimator is told the noise the sweep adds, as a real one is
+  // configured with its sensor's timing accuracy.
+  ctx.config.timing_sigma_s = options.tolerance.noise_sigma_s;
   ctx.source = make_reply_source(options.times, scenario, result.trigger_level);
   result.times_description = ctx.source->describe();
   ctx.ping = ping_settings_for(scenario, options);

@@ -43,8 +43,8 @@ struct FixOutcome {
   bool valid = false;  // position holds a fix
   Vec3 pos_end_m = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   std::optional<Eigen::Matrix3d> covariance_m2;
-  std::string reason;       // shown in reports, never judged
-  uint32_t flags = 0;       // FixFlag bits the estimator raised
+  std::string reason;         // shown in reports, never judged
+  uint32_t flags = 0;         // FixFlag bits the estimator raised
   uint32_t used_beacons = 0;  // bit b: reply b was used; 0 = not reported
   // Wall time of this fix as the harness measured it (request to answer,
   // transport included); NaN when not measured.

@@ -38,9 +38,8 @@ void log_nothing(const std::string&) {}
 // gives exactly the expected finding (once), the control nothing.
 FailureRecord expect_found(const std::string& defect, Property p, const std::string& finding,
                            int64_t cases) {
-  const FuzzReport control =
-      run_fuzz(run_options(test_plugins::kReferencePlugin, p, finding + "_control", cases),
-               log_nothing);
+  const FuzzReport control = run_fuzz(
+      run_options(test_plugins::kReferencePlugin, p, finding + "_control", cases), log_nothing);
   for (const FailureRecord& f : control.failures)
     ADD_FAILURE() << "control flagged: " << f.signature << ": " << f.result.detail;
   EXPECT_GT(control.stats.at(p).passed, cases / 10) << "the property was exercised";
@@ -74,8 +73,8 @@ TEST(FuzzVerdicts, DepthOfTheFixIsJudged) {
 }
 
 TEST(FuzzVerdicts, CovarianceBelowTheBoundIsOverconfident) {
-  const FailureRecord f = expect_found(test_plugins::kPlaceholderCovariance, Property::kNoise,
-                                       "OVERCONFIDENT", 200);
+  const FailureRecord f =
+      expect_found(test_plugins::kPlaceholderCovariance, Property::kNoise, "OVERCONFIDENT", 200);
   EXPECT_EQ(f.result.config.timing_sigma_s > 0.0, true) << "the noise is stated to the estimator";
 }
 
@@ -97,8 +96,8 @@ TEST(FuzzVerdicts, PriorMustNotOutvoteTheBeacons) {
 }
 
 TEST(FuzzVerdicts, LongUptimeBreaksAFloatClock) {
-  const FailureRecord f = expect_found(test_plugins::kFloatTimeGate, Property::kTimeInvariance,
-                                       "NOT_INVARIANT", 60);
+  const FailureRecord f =
+      expect_found(test_plugins::kFloatTimeGate, Property::kTimeInvariance, "NOT_INVARIANT", 60);
   EXPECT_GE(f.result.ping.t_s, 1e6);
   EXPECT_FALSE(f.result.earlier_pings.empty()) << "the sequence is in the reproducer";
 }
@@ -129,8 +128,8 @@ TEST(FuzzVerdicts, DistinctDefectsKeepDistinctSignatures) {
 
 TEST(FuzzVerdicts, MaxCasesIgnoresTheClock) {
   FuzzOptions o = run_options("builtin:paper-like", Property::kExact, "clock", 200);
-  o.time_budget_s = 1e-9;     // would stop a clocked run at once
-  o.shrink_budget_s = 1e-9;   // would stop clocked shrinking at once
+  o.time_budget_s = 1e-9;    // would stop a clocked run at once
+  o.shrink_budget_s = 1e-9;  // would stop clocked shrinking at once
   const FuzzReport a = run_fuzz(o, log_nothing);
   EXPECT_EQ(a.cases, 200);
   ASSERT_FALSE(a.failures.empty());
@@ -181,8 +180,8 @@ TEST(FuzzVerdicts, RefusedLayoutIsACapabilityLimitExceptThePapers) {
 
 TEST(FuzzVerdicts, OldGenomesReadWithNominalAppendedGenes) {
   Genome g;
-  ASSERT_TRUE(genome_from_text("0,4,100,10,0,0,4,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0",
-                               &g));
+  ASSERT_TRUE(
+      genome_from_text("0,4,100,10,0,0,4,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0", &g));
   ASSERT_EQ(g.size(), static_cast<size_t>(kGeneCount));
   EXPECT_EQ(g[kPriorKind], gene_spec(kPriorKind).nominal);
   EXPECT_EQ(g[kStreakLength], gene_spec(kStreakLength).nominal);

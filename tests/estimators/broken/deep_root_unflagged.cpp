@@ -17,7 +17,8 @@ class DeepRootUnflagged {
     auto self = std::make_unique<DeepRootUnflagged>();
     self->plane_z_m_ = config.beacons[0].z_m;
     for (uint32_t i = 1; i < config.num_beacons; ++i)
-      self->one_plane_ = self->one_plane_ && std::fabs(config.beacons[i].z_m - self->plane_z_m_) < 1e-6;
+      self->one_plane_ =
+          self->one_plane_ && std::fabs(config.beacons[i].z_m - self->plane_z_m_) < 1e-6;
     if (!self->reference_.open(config, error)) return nullptr;
     return self;
   }
@@ -26,7 +27,7 @@ class DeepRootUnflagged {
     reference_.reference_fix(ping, out);
     if (out.status != LBLCHECK_OK || ping.has_depth != 0 || !one_plane_) return;
     if (out.z_m < plane_z_m_) out.z_m = 2.0 * plane_z_m_ - out.z_m;  // THE DEFECT: always deeper
-    out.flags &= ~LBLCHECK_FLAG_AMBIGUOUS;                            // ... and "resolved"
+    out.flags &= ~LBLCHECK_FLAG_AMBIGUOUS;                           // ... and "resolved"
   }
 
  private:

@@ -10,8 +10,7 @@ namespace {
 
 class PriorPicksRoot {
  public:
-  static std::unique_ptr<PriorPicksRoot> create(const lblcheck_config& config,
-                                                std::string& error) {
+  static std::unique_ptr<PriorPicksRoot> create(const lblcheck_config& config, std::string& error) {
     auto self = std::make_unique<PriorPicksRoot>();
     if (config.num_beacons < 2) {
       error = "prior_picks_root needs at least 2 beacons";
@@ -34,7 +33,8 @@ class PriorPicksRoot {
     const double other_x = 2.0 * (a_.x_m + t * dx) - out.x_m;
     const double other_y = 2.0 * (a_.y_m + t * dy) - out.y_m;
     const auto d2 = [&](double x, double y) {
-      return (x - ping.prior_x_m) * (x - ping.prior_x_m) + (y - ping.prior_y_m) * (y - ping.prior_y_m);
+      return (x - ping.prior_x_m) * (x - ping.prior_x_m) +
+             (y - ping.prior_y_m) * (y - ping.prior_y_m);
     };
     if (d2(other_x, other_y) < d2(out.x_m, out.y_m)) {  // THE DEFECT: the prior outvotes beacons 3+
       out.x_m = other_x;
