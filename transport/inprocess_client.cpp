@@ -105,8 +105,9 @@ void InProcessClient::configure(const LblConfig& config) {
   instance_ = api_->create(&packed, error, sizeof(error));
   if (instance_ == nullptr) {
     error[sizeof(error) - 1] = '\0';
-    throw SetupError(spec_ + ": the estimator refused the configuration: " +
-                     (error[0] ? error : "no reason given"));
+    throw EstimatorSetupFailure(EstimatorSetupFailure::Kind::kRefused,
+                                spec_ + ": the estimator refused the configuration: " +
+                                    (error[0] ? error : "no reason given"));
   }
   num_beacons_ = packed.num_beacons;
 }

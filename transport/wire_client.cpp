@@ -269,16 +269,21 @@ void WireClient::configure_session() {
 ReadyReply WireClient::await_ready(const char* request,
                                    const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
-  auto fail = [&](const std::string& why) {
+  // The estimator's own failures while it sets up (it hung, died or broke
+  // the protocol) are typed, so that sweeps and fuzzing record them as the
+  // estimator's defects instead of ending the run as bad input.
+  using Kind = EstimatorSetupFailure::Kind;
+  auto fail = [&](Kind kind, const std::string& why) {
     drop_session();
-    throw SetupError(settings_.spec + ": " + why);
+    throw EstimatorSetupFailure(kind, settings_.spec + ": " + why);
   };
   const std::string name = request;
   if (reply.status == Reply::Status::kTimeout) {
-    fail("no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
+    fail(Kind::kTimedOut,
+         "no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
   }
   if (reply.status != Reply::Status::kMessage) {
-    fail(name + " failed: " + reply.reason);
+    fail(Kind::kCrashed, name + " failed: " + reply.reason);
   }
   std::string reason;
   ErrorReply error;
@@ -288,12 +293,15 @@ ReadyReply WireClient::await_ready(const char* request,
     // step and the peer alive, so the session is kept for the next request
     // (restarting a plugin host for every refused layout would make an
     // estimator that refuses many of them hundreds of times slower).
+    if (error.code == "create") {
+      throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
+    }
     throw SetupError(settings_.spec + ": " + refused(error));
   }
   ReadyReply ready;
   if (!decode_ready(reply.payload, &ready, &reason)) {
-    fail("protocol error: expected READY after " + name + ", got " +
-         quote_for_reason(reply.payload));
+    fail(Kind::kCrashed, "protocol error: expected READY after " + name + ", got " +
+                             quote_for_reason(reply.payload));
   }
   return ready;
 }
