@@ -1,7 +1,9 @@
 // `lblcheck fuzz`: property-based conformance fuzzing of an estimator (issue
 // 8): seeded cases within a time budget, failures shrunk towards the paper's
 // geometry, written as replayable scenario files, deduplicated by signature
-// and kept in a corpus replayed first next time; --nightly adds the report.
+// and kept in a corpus replayed first next time. Every run writes its report
+// (index.html, summary.json, junit.xml) into -o DIR; --nightly replays and
+// keeps a corpus and meters at least kNightlyMeteredFixes fixes.
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -16,6 +18,10 @@
 
 namespace lblcheck::cli {
 namespace {
+
+// A leak of 1 KiB per fix is 100 MiB over the nightly run: far above
+// malloc's arena noise, so the verdict is sure either way.
+constexpr int64_t kNightlyMeteredFixes = 100000;
 
 struct FuzzCliOptions {
   fuzz::FuzzOptions run;
@@ -74,6 +80,7 @@ void run(FuzzCliOptions c) {
   c.run.corpus_dir = c.corpus_dir;
   if (c.nightly && c.corpus_dir.empty())
     throw InputError("--nightly", "needs --corpus DIR (the failures to replay and keep)");
+  if (c.nightly) c.run.min_metered_fixes = kNightlyMeteredFixes;
   if (const std::string bad = c.run.validate(); !bad.empty())
     throw InputError("lblcheck fuzz", bad);
   const SigintFlag interrupt;  // Ctrl-C ends the run early, with its report
@@ -85,7 +92,7 @@ void run(FuzzCliOptions c) {
     std::cerr << "lblcheck fuzz: interrupted after " << report.cases
               << " cases; the report below covers them, and every reproducer found is written\n";
   }
-  if (c.nightly) fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
+  fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
   int news = 0;
   for (const auto& f : report.failures) news += f.known ? 0 : 1;
   std::cout << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
@@ -93,6 +100,7 @@ void run(FuzzCliOptions c) {
             << " new), corpus " << report.corpus_replayed << " replayed / "
             << report.corpus_still_failing << " still failing; "
             << (report.failed() ? "FAILED" : "all properties hold") << "\n";
+  std::cout << "  resources: " << describe_resources(report.resources) << "\n";
   for (const auto& [p, st] : report.stats)
     std::cout << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases
               << " cases, " << st.passed << " passed, " << st.discarded << " discarded, "
@@ -109,7 +117,9 @@ void setup_fuzz(CLI::App& app) {
       "each failure shrunk towards the paper's geometry, written as a replayable scenario file "
       "(DIR/reproducers/, and the corpus), deduplicated by signature (property/outcome/cell). "
       "Properties: 1 exact, 2 beacon-order, 3 translation, 4 reply-count, 5 noise, 6 bad-input, "
-      "7 determinism, 8 outlier. Exit 1 when a property fails.");
+      "7 determinism, 8 outlier. Latency and resident memory of every fix are measured: "
+      "DEADLINE_MISS (--fix-deadline-ms) and LEAK fail the run too. Writes index.html, "
+      "summary.json and junit.xml into -o DIR. Exit 1 when a property or a resource check fails.");
   cmd->add_option("--estimator", o->run.estimator_spec,
                   "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
       ->required();
@@ -130,17 +140,28 @@ void setup_fuzz(CLI::App& app) {
   cmd->add_option("--corpus", o->corpus_dir,
                   "corpus folder: its reproducers are replayed first, new failures added");
   cmd->add_flag("--nightly", o->nightly,
-                "replay the corpus, run every property, write index.html, summary.json, "
-                "junit.xml into -o DIR (failures marked new or known); needs --corpus");
+                "replay the corpus (failures marked new or known in the report), run every "
+                "property, and go on past the time budget until 100000 fixes were metered (the "
+                "leak check's long run); needs --corpus");
   cmd->add_flag("--in-process", o->run.in_process,
                 "load a shared-library estimator into this process (fast; a crash kills lblcheck)");
   cmd->add_option("--fix-timeout-s", o->run.fix_timeout_s,
                   "per-fix deadline of out-of-process transports, seconds (a hang is TIMEOUT)")
       ->capture_default_str();
+  cmd->add_option("--fix-deadline-ms", o->run.resources.fix_deadline_ms,
+                  "real-time budget per fix, ms: any fix over it is a DEADLINE_MISS, a failure of "
+                  "the run (0 = no deadline; latency is always measured and reported)")
+      ->capture_default_str();
+  cmd->add_option("--leak-threshold-bytes-per-fix", o->run.resources.leak_threshold_bytes_per_fix,
+                  "LEAK when the estimator process's resident memory grows faster than this, "
+                  "judged over at least 2000 fixes and 4 MiB of growth (isolated plugins and "
+                  "exec: only)")
+      ->capture_default_str();
   cmd->add_flag("--stop-at-first", o->run.stop_at_first, "stop after the first failure signature");
   cmd->add_option("--replay", o->replay_file,
                   "re-check one reproducer file's property (exit 1 while it still fails)");
-  cmd->add_option("-o,--out", o->out_dir, "output folder (reproducers/, and the nightly report)");
+  cmd->add_option("-o,--out", o->out_dir,
+                  "output folder: reproducers/, index.html, summary.json, junit.xml");
   cmd->callback([o] { run(*o); });
 }
 

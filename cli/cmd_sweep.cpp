@@ -1,7 +1,7 @@
 // `lblcheck sweep`: every vehicle position of a grid, one ping each to the
 // estimator under test and to the oracle; verdicts, attribution, failure
 // regions with reproducers, and the report folder (see sweep/report.h).
-// Exit 1 when an ESTIMATOR_DEFECT region is found.
+// Exit 1 when an ESTIMATOR_DEFECT region is found or a resource check fails.
 #include <iostream>
 #include <map>
 #include <string>
@@ -79,6 +79,8 @@ void run(SweepCliOptions& o) {
   eo.fix_timeout_s = o.fix_timeout_s;
   eo.in_process = o.in_process;
   const sweep::ClientFactory factory = [&] { return open_estimator(estimator.spec, eo); };
+  EstimatorOptions without_options = eo;
+  without_options.options.clear();
 
   const std::filesystem::path dir = o.output_dir;
   ensure_directory(dir);
@@ -87,6 +89,8 @@ void run(SweepCliOptions& o) {
   const SigintFlag interrupt;
   control.stop = interrupt.flag();
   control.on_progress = [&](const sweep::SweepProgress& p) { bar.update(p); };
+  if (!eo.options.empty())
+    control.open_without_options = [&] { return open_estimator(estimator.spec, without_options); };
   sweep::SweepResult result;
   try {
     result = sweep::run_sweep(scenario, o.sweep, factory, identity(estimator, o.fix_timeout_s),
@@ -120,8 +124,13 @@ void run(SweepCliOptions& o) {
               << w.y_m << "), reproducer " << (dir / "reproducers" / (r.name() + ".yaml")).string()
               << "\n";
   }
+  if (result.create_failure)
+    std::cout << "  estimator not created: " << result.create_failure->reason << "\n";
+  std::cout << "  resources: " << describe_resources(result.resources) << "\n";
+  for (const ResourceFailure& f : sweep::resource_failures(inputs))
+    std::cout << "  FAIL " << f.signature << ": " << f.detail << "\n";
   std::cout << "report: " << (dir / "index.html").string() << "\n";
-  set_exit_code(sweep::has_estimator_defect(regions) ? kExitFailures : kExitOk);
+  set_exit_code(sweep::sweep_failed(inputs) ? kExitFailures : kExitOk);
 }
 
 void setup_sweep(CLI::App& app) {
@@ -131,8 +140,10 @@ void setup_sweep(CLI::App& app) {
       "Sweep a grid of vehicle positions: one ping per cell to the estimator and to the oracle, "
       "verdicts (PASS NO_FIX WRONG_FIX CRASH TIMEOUT INVALID), attribution (ESTIMATOR_DEFECT "
       "GEOMETRY_LIMIT SIGNAL), failure regions with reproducers, and a report folder "
-      "(index.html, cells.csv, regions.json, summary.json, junit.xml). Exit 1 when an "
-      "ESTIMATOR_DEFECT region is found.");
+      "(index.html, cells.csv, regions.json, summary.json, junit.xml). Latency and resident "
+      "memory of every fix are measured (summary.json `resources`). Exit 1 when an "
+      "ESTIMATOR_DEFECT region is found (a create() that crashes, hangs or refuses the layout "
+      "is one, over the whole area) or a resource check fails (DEADLINE_MISS, LEAK).");
   cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
       ->capture_default_str();
   cmd->add_option("--estimator", o->estimator,
@@ -170,6 +181,15 @@ void setup_sweep(CLI::App& app) {
   cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
   cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
                   "per-fix deadline for out-of-process estimators (s)")
+      ->capture_default_str();
+  cmd->add_option("--fix-deadline-ms", o->sweep.resources.fix_deadline_ms,
+                  "real-time budget per fix, ms: any fix over it is a DEADLINE_MISS, a failure of "
+                  "the sweep (0 = no deadline; latency is always measured and reported)")
+      ->capture_default_str();
+  cmd->add_option("--leak-threshold-bytes-per-fix", o->sweep.resources.leak_threshold_bytes_per_fix,
+                  "LEAK when the estimator processes' resident memory grows faster than this, "
+                  "judged over at least 2000 fixes and 4 MiB of growth (isolated plugins and "
+                  "exec: only)")
       ->capture_default_str();
   cmd->add_option("--stop-after-cells", o->stop_after_cells,
                   "testing: stop as if interrupted after computing N cells")

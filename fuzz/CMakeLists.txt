@@ -7,6 +7,8 @@ add_library(lblcheck_fuzz STATIC
     fuzz_case.cpp
     properties.cpp
     reproducer.cpp
+    option_check.cpp
+    resource_report.cpp
     fuzz_runner.cpp
     fuzz_report.cpp)
 target_link_libraries(lblcheck_fuzz

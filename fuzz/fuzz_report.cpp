@@ -1,6 +1,9 @@
-// The nightly report folder: the same three files as a sweep's report
-// (index.html, summary.json, junit.xml), failures marked new or known.
+// The report folder: the same three files as a sweep's report (index.html,
+// summary.json, junit.xml), failures marked new or known, and what the
+// estimator cost (latency, resident memory) with the resource verdicts.
 #include <nlohmann/json.hpp>
+
+#include "fuzz/resource_report.h"
 
 #include "core/atomic_file.h"
 #include "fuzz/fuzz_runner.h"
@@ -80,6 +83,9 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
                          f.reproducer.string(), f.command});
   }
   summary["failures"] = fails;
+  summary["resources"] = resources_json(report.resources, o.resources);
+  summary["resource_failures"] = resource_failures_json(report.resource_failures);
+  suites.push_back(resources_junit_suite(report.resources, report.resource_failures));
   reports::write_json(dir / "summary.json", summary);
   reports::write_junit(dir / "junit.xml", suites);
 
@@ -96,6 +102,7 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
     page.paragraph("No property failed.");
   else
     page.table({"status", "signature", "what", "reproducer", "reproduce with"}, fail_rows);
+  add_resources_section(page, report.resources, o.resources, report.resource_failures);
   page.write(dir / "index.html");
 }
 

@@ -10,7 +10,9 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "fuzz/option_check.h"
 #include "fuzz/reproducer.h"
+#include "transport/metered_client.h"
 
 namespace lblcheck::fuzz {
 namespace {
@@ -69,6 +71,8 @@ std::string FuzzOptions::validate() const {
   if (max_shrink_steps < 0) return "shrink steps must be >= 0";
   if (!(fix_timeout_s > 0) || !std::isfinite(fix_timeout_s)) return "--fix-timeout-s must be > 0";
   if (out_dir.empty()) return "-o DIR is required";
+  if (min_metered_fixes < 0) return "the metered-fix minimum must be >= 0";
+  if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerances.validate();
 }
 
@@ -103,7 +107,11 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
   eo.seed = o.seed;
   eo.fix_timeout_s = o.fix_timeout_s;
   eo.in_process = o.in_process;
-  std::unique_ptr<EstimatorClient> client = open_estimator(o.estimator_spec, eo);
+  // Every call goes through the meter: latency and resident memory of each fix.
+  auto metered = std::make_unique<MeteredClient>(open_estimator(o.estimator_spec, eo));
+  MeteredClient& meter = *metered;
+  std::unique_ptr<EstimatorClient> client = std::move(metered);
+  check_estimator_options(o.estimator_spec, eo, *client);
 
   FuzzReport report;
   const auto t0 = Clock::now();
@@ -158,7 +166,9 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
       break;
     }
     if (o.max_cases > 0 && static_cast<int64_t>(i) >= o.max_cases) break;
-    if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s) break;
+    if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s &&
+        meter.meter().fixes() >= o.min_metered_fixes)
+      break;
     if (o.max_cases > 0 && o.time_budget_s > 0 && seconds_since(loop0) >= o.time_budget_s) break;
     const Property p = o.properties[i % np];
     const Genome g = random_genome(case_seed(o.seed, i));
@@ -223,6 +233,13 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     report.failures.push_back(std::move(f));
     if (o.stop_at_first) break;
   }
+  // 3. Resources over every fix of the run (corpus, cases, shrinking).
+  meter.sample_now();
+  const ResourceMeter* meters[] = {&meter.meter()};
+  report.resources = summarize_resources(meters, o.resources);
+  report.resource_failures = judge_resources(report.resources, o.resources);
+  for (const ResourceFailure& f : report.resource_failures)
+    log("FAIL " + f.signature + ": " + f.detail);
   report.elapsed_s = seconds_since(t0);
   return report;
 }

@@ -14,6 +14,7 @@
 #include "fuzz/genome.h"
 #include "fuzz/properties.h"
 #include "transport/estimator_client.h"
+#include "transport/resource_meter.h"
 
 namespace lblcheck::fuzz {
 
@@ -32,6 +33,10 @@ struct FuzzOptions {
   std::filesystem::path corpus_dir;  // empty: no corpus
   std::filesystem::path out_dir;     // reproducers/ and (nightly) the report
   PropertyTolerances tolerances;
+  ResourceLimits resources;  // DEADLINE_MISS and LEAK (latency and memory are always measured)
+  // Without max_cases, the run goes on past the time budget until this many
+  // fixes were metered (the nightly profile: a leak is judged over 1e5 fixes).
+  int64_t min_metered_fixes = 0;
   const std::atomic<bool>* stop = nullptr;  // set to interrupt: the report covers the cases run
   std::string validate() const;             // empty when valid
 };
@@ -57,11 +62,16 @@ struct PropertyStats {
 struct FuzzReport {
   std::map<Property, PropertyStats> stats;
   std::vector<FailureRecord> failures;  // one per signature
+  // What the estimator cost (latency, resident memory) over every fix of the
+  // run, and the resource verdicts: failures of the run as a whole, with no
+  // genome or reproducer.
+  ResourceSummary resources;
+  std::vector<ResourceFailure> resource_failures;
   int corpus_replayed = 0, corpus_still_failing = 0;
   int64_t cases = 0;
   double elapsed_s = 0.0;
   bool interrupted = false;  // the stop flag ended the run early
-  bool failed() const { return !failures.empty(); }
+  bool failed() const { return !failures.empty() || !resource_failures.empty(); }
 };
 
 // Seed of case i of a run (so that case i is reproducible on its own).
@@ -85,7 +95,7 @@ struct ReplayOutcome {
 ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClient& client,
                                 const PropertyTolerances& tol);
 
-// Writes the nightly report folder (index.html, summary.json, junit.xml).
+// Writes the report folder (index.html, summary.json, junit.xml).
 void write_fuzz_report(const FuzzOptions& options, const FuzzReport& report,
                        const std::filesystem::path& dir);
 

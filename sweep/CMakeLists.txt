@@ -3,6 +3,7 @@
 add_library(lblcheck_sweep STATIC
     cell_ping.cpp
     cell_record.cpp
+    create_failure.cpp
     fingerprint.cpp
     grid.cpp
     leaf_index.cpp
@@ -12,6 +13,7 @@ add_library(lblcheck_sweep STATIC
     regions.cpp
     replay.cpp
     report_html.cpp
+    report_resources.cpp
     report_tables.cpp
     reproducer.cpp
     sweep_options.cpp

@@ -17,7 +17,8 @@ uint64_t fnv1a64(const std::string& text) {
 
 std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& options,
                               const std::string& estimator_identity) {
-  // Thread count and the resume flag are deliberately absent: they never change a cell.
+  // Thread count, the resume flag and the resource limits are deliberately
+  // absent: they never change a cell.
   std::string id = scenario_to_yaml(scenario);
   id += "\nestimator=" + estimator_identity + "\ntimes=" + options.times;
   id += "\ntrigger=" + format_double(trigger_level_for(scenario, options));

@@ -3,7 +3,8 @@
 //                   oracle error, HDOP) with colour bars, beacons, regions
 //   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop
 //   regions.json    one object per failure region, with its reproducer
-//   summary.json    cells, failing_cells, regions per attribution, settings
+//   summary.json    cells, failing_cells, regions per attribution, settings,
+//                   resources (latency, resident memory: timing) and their verdicts
 //   junit.xml       a test case per region and per check
 //   reproducers/    R<id>.yaml, one failing ping each
 //   figures/        the heatmap PNGs embedded in index.html
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/html_page.h"
 #include "scenarios/scenario.h"
 #include "sweep/regions.h"
 #include "sweep/sweep_options.h"
@@ -43,7 +45,17 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
 void write_html_report(const std::filesystem::path& dir, const SweepReportInputs& in,
                        const nlohmann::json& regions);
 
-// True when any region is attributed to the estimator (the sweep's exit 1).
+// True when any region is attributed to the estimator.
 bool has_estimator_defect(const std::vector<Region>& regions);
+
+// The resources part (report_resources.cpp): the resource verdicts of the
+// run (DEADLINE_MISS, LEAK: failures of the sweep as a whole, with no cell),
+// the `resources` object of summary.json, and the index.html section.
+std::vector<ResourceFailure> resource_failures(const SweepReportInputs& in);
+nlohmann::json resources_json(const SweepReportInputs& in);
+void add_resources_section(reports::HtmlPage& page, const SweepReportInputs& in);
+
+// The sweep's exit 1: an ESTIMATOR_DEFECT region or a resource failure.
+bool sweep_failed(const SweepReportInputs& in);
 
 }  // namespace lblcheck::sweep

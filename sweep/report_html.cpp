@@ -149,10 +149,20 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
   page.paragraph(std::to_string(r.cells.size()) + " cells, " + std::to_string(failing) +
                  " failing, " + std::to_string(in.regions.size()) + " regions." +
                  (r.complete ? "" : " The sweep is INCOMPLETE: rerun with --resume."));
-  page.paragraph(has_estimator_defect(in.regions)
-                     ? "RESULT: the estimator fails where the oracle fixes accurately "
-                       "(ESTIMATOR_DEFECT regions below)."
-                     : "RESULT: no estimator defect found.");
+  if (r.create_failure) {
+    page.paragraph(
+        "RESULT: the estimator could not be created for this scenario's layout, so "
+        "every cell is " +
+        std::string(to_string(r.create_failure->verdict)) +
+        " (ESTIMATOR_DEFECT): " + r.create_failure->reason);
+  } else {
+    page.paragraph(has_estimator_defect(in.regions)
+                       ? "RESULT: the estimator fails where the oracle fixes accurately "
+                         "(ESTIMATOR_DEFECT regions below)."
+                       : "RESULT: no estimator defect found.");
+  }
+  for (const ResourceFailure& f : resource_failures(in))
+    page.paragraph("RESULT: " + f.signature + ": " + f.detail + " (see Resources).");
   std::vector<std::vector<std::string>> rows;
   for (size_t i = 0; i < in.regions.size(); ++i) {
     const Region& reg = in.regions[i];
@@ -191,6 +201,7 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
   page.figure(figures / "oracle_error.png",
               "Horizontal error of the Ceres oracle on the same pings (the best achievable).");
   page.figure(figures / "hdop.png", "Oracle HDOP (clipped at 20).");
+  add_resources_section(page, in);
   page.heading("Files");
   page.link("cells.csv", "cells.csv: every cell");
   page.link("regions.json", "regions.json: the regions and their reproducers");

@@ -70,6 +70,10 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
   for (int v = 0; v < kVerdictCount; ++v)
     verdict_json[to_string(static_cast<Verdict>(v))] = verdicts[v];
   const auto& g = r.grid;
+  nlohmann::json create_failure = nullptr;
+  if (r.create_failure)
+    create_failure = {{"verdict", to_string(r.create_failure->verdict)},
+                      {"reason", r.create_failure->reason}};
   return {
       {"cells", r.cells.size()},
       {"failing_cells", failing},
@@ -93,6 +97,9 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
       {"tolerance",
        {{"floor_m", in.options.tolerance.floor_m}, {"k_sigma", in.options.tolerance.k_sigma}}},
       {"fingerprint", r.fingerprint},
+      {"estimator_create_failure", create_failure},
+      {"resource_failure_found", !resource_failures(in).empty()},
+      {"resources", resources_json(in)},
   };
 }
 
@@ -186,6 +193,17 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
       "no_invalid_output", verdicts[static_cast<int>(Verdict::kInvalid)] == 0,
       JunitOutcome::kFailure,
       std::to_string(verdicts[static_cast<int>(Verdict::kInvalid)]) + " cells gave invalid output");
+  check("estimator_created", !in.result.create_failure, JunitOutcome::kFailure,
+        in.result.create_failure ? in.result.create_failure->reason : "");
+  const std::vector<ResourceFailure> resources = resource_failures(in);
+  for (const auto& [name, verdict] :
+       {std::pair<const char*, const char*>{"no_deadline_miss", "DEADLINE_MISS"},
+        {"no_leak", "LEAK"}}) {
+    std::string why;
+    for (const ResourceFailure& f : resources)
+      if (f.verdict == verdict) why = f.signature + ": " + f.detail;
+    check(name, why.empty(), JunitOutcome::kFailure, why);
+  }
   reports::write_junit(path, {regions, checks}, "lblcheck sweep");
 }
 

@@ -17,6 +17,7 @@ std::string SweepOptions::validate() const {
   if (threads < 0 || threads > 256) return "--threads must be 0 (one per core) .. 256";
   if (refine_levels < 0 || refine_levels > 6) return "--refine-levels must be 0..6";
   if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
+  if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerance.validate();
 }
 

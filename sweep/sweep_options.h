@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sweep/verdict.h"
+#include "transport/resource_meter.h"
 
 namespace lblcheck {
 struct Scenario;
@@ -26,6 +27,9 @@ struct SweepOptions {
   ToleranceOptions tolerance;  // includes the timing noise sigma actually added
   uint64_t seed = 1;           // noise seed (and the estimator's create() seed)
   bool resume = false;
+  // DEADLINE_MISS and LEAK: judged from timing, so they never change a cell
+  // and are left out of the fingerprint.
+  ResourceLimits resources;
   // Test hook: compute at most this many new cells, then stop as if interrupted.
   std::optional<uint64_t> stop_after_cells;
 

@@ -16,6 +16,7 @@
 #include "sweep/leaf_index.h"
 #include "sweep/partial_log.h"
 #include "sweep/refinement.h"
+#include "transport/metered_client.h"
 
 namespace lblcheck::sweep {
 
@@ -31,15 +32,24 @@ struct CellContext {
   ToleranceOptions tolerance;
   OracleOptions oracle;
   double depth_m = 0.0;
+  const CreateFailure* create_failure = nullptr;  // set: no estimator to call
 };
 
 CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const CellTask& task) {
   const Vec3 pos(task.x_m, task.y_m, ctx.depth_m);
   const CellPing cp = make_cell_ping(*ctx.source, ctx.ping, pos);
-  client.reset();  // every cell is a fresh start: no history leaks between cells
-  const FixOutcome est = client.fix(cp.ping);
+  FixOutcome est;
+  if (ctx.create_failure != nullptr) {
+    est = create_failure_outcome(*ctx.create_failure);
+  } else {
+    client.reset();  // every cell is a fresh start: no history leaks between cells
+    est = client.fix(cp.ping);
+  }
   const OracleFix oracle = solve_fix(ctx.config, cp.ping, ctx.oracle);
-  const Judgement j = judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance);
+  Judgement j = judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance);
+  // create() failed whatever the vehicle position: the estimator's fault
+  // everywhere, even where the geometry or the signal would excuse a fix.
+  if (ctx.create_failure != nullptr) j.attribution = Attribution::kEstimatorDefect;
   CellResult c;
   c.key = task.key;
   c.x_m = task.x_m, c.y_m = task.y_m;
@@ -185,12 +195,17 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
   ctx.oracle = oracle_options_for(options.tolerance);
   ctx.depth_m = scenario.grid.depth_m;
 
-  // Open every worker's client up front, so a bad spec fails before any work.
+  // Open every worker's client up front, so a bad spec fails before any
+  // work; each is metered (latency, resident memory) on its own.
   std::vector<std::unique_ptr<EstimatorClient>> clients;
+  std::vector<MeteredClient*> metered;
   for (int w = 0; w < thread_count(options); ++w) {
-    clients.push_back(make_client());
-    clients.back()->configure(ctx.config);
+    auto client = std::make_unique<MeteredClient>(make_client());
+    metered.push_back(client.get());
+    clients.push_back(std::move(client));
   }
+  result.create_failure = configure_workers(clients, ctx.config, control.open_without_options);
+  if (result.create_failure) ctx.create_failure = &*result.create_failure;
 
   result.fingerprint = sweep_fingerprint(scenario, options, estimator_identity);
   std::optional<PartialLog> log;
@@ -236,6 +251,12 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
   }
   result.computed_cells = runner.computed();
   if (log) log->flush();
+  std::vector<const ResourceMeter*> meters;
+  for (MeteredClient* m : metered) {
+    m->sample_now();
+    meters.push_back(&m->meter());
+  }
+  result.resources = summarize_resources(meters, options.resources);
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -10,19 +10,19 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scenarios/scenario.h"
 #include "sweep/cell_result.h"
+#include "sweep/create_failure.h"
 #include "sweep/grid.h"
 #include "sweep/sweep_options.h"
 #include "transport/estimator_client.h"
+#include "transport/resource_meter.h"
 
 namespace lblcheck::sweep {
-
-// Opens a fresh client for one worker (called once per worker, on the calling thread).
-using ClientFactory = std::function<std::unique_ptr<EstimatorClient>()>;
 
 struct SweepProgress {
   int level = 0;
@@ -34,6 +34,11 @@ struct SweepProgress {
 struct SweepControl {
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): finish in-flight cells, stop
   std::function<void(const SweepProgress&)> on_progress;  // called from the calling thread
+  // Opens the estimator without the user's --estimator-opt options. When
+  // create() refuses the scenario's layout, a client that accepts it without
+  // them shows the options were at fault: bad input (InputError, exit 2).
+  // Unset: a refusal is the estimator's (see CreateFailure).
+  ClientFactory open_without_options;
 };
 
 struct SweepResult {
@@ -47,11 +52,17 @@ struct SweepResult {
   std::string times_description;
   std::string fingerprint;
   double elapsed_s = 0.0;
+  std::optional<CreateFailure> create_failure;
+  // Latency and resident memory of the cells computed by this run (resumed
+  // cells were not timed), over every worker's estimator. Timing: not
+  // reproducible, never in cells.csv.
+  ResourceSummary resources;
 };
 
 // `estimator_identity` (spec and options) enters the resume fingerprint.
 // `partial_path` empty: nothing streamed (and options.resume ignored).
-// Throws InputError / SetupError for bad input or an estimator that cannot be opened.
+// Throws InputError / SetupError for bad input or an estimator that cannot be
+// opened; create() crashing, hanging or refusing the layout is a CreateFailure.
 SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
                       const ClientFactory& make_client, const std::string& estimator_identity,
                       const std::filesystem::path& partial_path, const SweepControl& control = {});

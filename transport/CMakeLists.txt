@@ -6,6 +6,9 @@ add_library(lblcheck_transport STATIC
     estimator_client.cpp
     inprocess_client.cpp
     open_estimator.cpp
+    # what a fix costs: latency and resident memory (fuzz and sweep meter with them)
+    metered_client.cpp resident_memory.cpp resource_meter.cpp
+    option_blame.cpp  # a refused create(): the options or the estimator
     # out-of-process transports:
     process_client.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
     wire_messages.cpp wire_server.cpp wire_text.cpp

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/ping.h"
 
 namespace lblcheck {
@@ -72,11 +73,28 @@ struct EstimatorOptions {
   bool in_process = false;     // shared libraries: load into this process (speed, debugging)
 };
 
+// configure() failed inside the estimator's create(): it refused the
+// configuration (an ERROR or an unreadable answer to CONFIG, or a NULL from
+// create() in process), died, or did not answer in time. A SetupError still,
+// so callers that do not care see no change; a sweep or a fuzz run tells it
+// from the harness's own setup failures (an unreachable peer, a layout the
+// ABI cannot carry) to blame the estimator for a valid layout.
+class CreateError : public SetupError {
+ public:
+  enum class Cause { kRefused, kCrash, kTimeout };
+  CreateError(Cause cause, const std::string& message) : SetupError(message), cause_(cause) {}
+  Cause cause() const { return cause_; }
+
+ private:
+  Cause cause_;
+};
+
 class EstimatorClient {
  public:
   virtual ~EstimatorClient() = default;
   // (Re)creates the estimator for this configuration. Throws SetupError when
-  // the estimator cannot be created at all (bad options, unreachable peer).
+  // the estimator cannot be created at all (bad options, unreachable peer);
+  // CreateError when create() itself refused, crashed or hung.
   virtual void configure(const LblConfig& config) = 0;
   virtual void reset() = 0;
   virtual FixOutcome fix(const Ping& ping) = 0;

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cstddef>
 
 #include "core/errors.h"
@@ -100,8 +101,9 @@ void InProcessClient::configure(const LblConfig& config) {
   instance_ = api_->create(&packed, error, sizeof(error));
   if (instance_ == nullptr) {
     error[sizeof(error) - 1] = '\0';
-    throw SetupError(spec_ + ": the estimator refused the configuration: " +
-                     (error[0] ? error : "no reason given"));
+    throw CreateError(CreateError::Cause::kRefused,
+                      spec_ + ": the estimator refused the configuration: " +
+                          (error[0] ? error : "no reason given"));
   }
   num_beacons_ = packed.num_beacons;
 }
@@ -111,6 +113,15 @@ void InProcessClient::reset() {
 }
 
 FixOutcome InProcessClient::fix(const Ping& ping) {
+  // The wall time of the whole call (conversion and checks included), as the
+  // out-of-process clients time theirs from request to answer.
+  const auto start = std::chrono::steady_clock::now();
+  FixOutcome out = fix_untimed(ping);
+  out.latency_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+FixOutcome InProcessClient::fix_untimed(const Ping& ping) {
   if (instance_ == nullptr) {
     FixOutcome out;
     out.kind = FixKind::kError;

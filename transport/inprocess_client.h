@@ -45,6 +45,7 @@ class InProcessClient final : public EstimatorClient {
 
  private:
   void destroy_instance();
+  FixOutcome fix_untimed(const Ping& ping);
 
   std::shared_ptr<void> library_;  // declared first: destroyed last
   const lblcheck_estimator_api* api_;

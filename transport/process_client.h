@@ -38,6 +38,7 @@ class ProcessLink final : public WireLink {
   bool is_socket() const override { return false; }
   std::string closed_reason() override;
   void close_gracefully() override;
+  pid_t process_id() const override { return reaped_ ? -1 : pid_; }
 
   pid_t pid() const { return pid_; }
 

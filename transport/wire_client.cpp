@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "lblcheck/estimator_abi.h"
 #include "transport/abi_convert.h"
+#include "transport/resident_memory.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
 
@@ -221,16 +222,24 @@ void WireClient::configure_session() {
 std::string WireClient::await_ready(const char* request,
                                     const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
-  auto fail = [&](const std::string& why) {
+  // A failed CONFIG is the estimator's create() refusing, dying or hanging:
+  // a CreateError, so that a sweep can blame the estimator for it.
+  const std::string name = request;
+  const bool creating = name == "CONFIG";
+  auto fail_as = [&](CreateError::Cause cause, const std::string& why) {
     drop_session();
+    if (creating) throw CreateError(cause, settings_.spec + ": " + why);
     throw SetupError(settings_.spec + ": " + why);
   };
-  const std::string name = request;
+  auto fail = [&](const std::string& why) { fail_as(CreateError::Cause::kRefused, why); };
   if (reply.status == Reply::Status::kTimeout) {
-    fail("no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
+    fail_as(CreateError::Cause::kTimeout,
+            "no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
   }
   if (reply.status != Reply::Status::kMessage) {
-    fail(name + " failed: " + reply.reason);
+    fail_as(
+        reply.kind == FixKind::kCrash ? CreateError::Cause::kCrash : CreateError::Cause::kRefused,
+        name + " failed: " + reply.reason);
   }
   std::string reason;
   ErrorReply error;
@@ -351,8 +360,10 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   lblcheck_ping packed{};
   const auto num_beacons = static_cast<uint32_t>(config_->beacons.size());
   for (size_t i = 0; i < pings.size(); ++i) {
+    const Clock::time_point checked = Clock::now();
     if (std::optional<std::string> refused = to_abi_ping(pings[i], num_beacons, packed)) {
       results[i] = failure(FixKind::kInvalidInput, std::move(*refused));
+      results[i].latency_s = std::chrono::duration<double>(Clock::now() - checked).count();
     } else {
       todo.push_back(i);
     }
@@ -360,6 +371,9 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   size_t answered = 0;  // results of todo[0, answered) are final
   size_t sent = 0;      // todo[answered, sent) are in flight, their ids in `ids`
   std::deque<uint64_t> ids;
+  // When each ping in flight was sent: a fix's latency runs from its own
+  // PING to its FIX (a restart before the send is not the estimator's time).
+  std::deque<Clock::time_point> sent_at;
   Clock::time_point deadline{};
   PingRequest request;
   while (answered < todo.size()) {
@@ -384,16 +398,20 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
       encode_ping(request, &payload_);
       channel_->send(payload_);
       ids.push_back(request.id);
+      sent_at.push_back(Clock::now());
       ++sent;
     }
     const Reply reply = await_reply(deadline);
+    const double latency_s = std::chrono::duration<double>(Clock::now() - sent_at.front()).count();
     bool lost_sync = false;
     switch (reply.status) {
       case Reply::Status::kMessage:
         result = interpret_fix(reply.payload, ids.front(), &lost_sync);
+        result.latency_s = latency_s;
         break;
       case Reply::Status::kCorrupt:
         result = failure(FixKind::kError, reply.reason);
+        result.latency_s = latency_s;
         break;
       case Reply::Status::kTimeout:
         result = failure(FixKind::kTimeout,
@@ -408,11 +426,13 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     }
     ++answered;
     ids.pop_front();
+    sent_at.pop_front();
     deadline = fix_deadline();  // the next fix gets its own full deadline
     if (lost_sync) {
       // Pings still in flight are sent again to the restarted estimator.
       drop_session();
       ids.clear();
+      sent_at.clear();
       sent = answered;
     }
   }
@@ -520,6 +540,11 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
   }
   answer.kind = FixKind::kOk;
   return answer;
+}
+
+std::optional<int64_t> WireClient::resident_bytes() const {
+  if (!link_) return std::nullopt;
+  return resident_bytes_of(link_->process_id());
 }
 
 std::string WireClient::describe() const {

@@ -6,6 +6,8 @@
 // on the next request.
 #pragma once
 
+#include <sys/types.h>
+
 #include <functional>
 #include <memory>
 #include <optional>
@@ -32,6 +34,9 @@ class WireLink {
   virtual std::string closed_reason() = 0;
   // After BYE: lets the peer end on its own for a moment, then forces it.
   virtual void close_gracefully() = 0;
+  // The estimator's process, where the link is a child of the harness (its
+  // resident memory is then measurable); -1 otherwise.
+  virtual pid_t process_id() const { return -1; }
 };
 
 // Opens a fresh link (starts the process, connects the socket); throws
@@ -69,6 +74,8 @@ class WireClient final : public EstimatorClient {
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
   std::string describe() const override;
+  // Resident memory of the estimator's process (a child process link only).
+  std::optional<int64_t> resident_bytes() const override;
 
   // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): the peer is vehicle
   // software that steers. send_plan() gives it the mission plan (PLAN and its

@@ -18,3 +18,9 @@ lblcheck_add_test(NAME test_fuzz_genome SOURCES test_fuzz_genome.cpp LIBS lblche
 lblcheck_add_test(NAME test_fuzz_runner SOURCES test_fuzz_runner.cpp
                   LIBS lblcheck_fuzz lblcheck_test_plugins)
 add_dependencies(test_fuzz_runner lblcheck lblcheck-plugin-host)
+
+# Latency and resident memory of every fix: DEADLINE_MISS and LEAK against
+# the planted slow_fix and leak_per_fix plugins, with the reference as control.
+lblcheck_add_test(NAME test_fuzz_resources SOURCES test_fuzz_resources.cpp
+                  LIBS lblcheck_fuzz lblcheck_reports lblcheck_test_plugins)
+add_dependencies(test_fuzz_resources lblcheck lblcheck-plugin-host)

@@ -18,3 +18,11 @@ add_dependencies(test_sweep_cli lblcheck)
 if(TARGET lblcheck-plugin-host)
   add_dependencies(test_sweep_cli lblcheck-plugin-host)
 endif()
+
+# A create() that crashes for a valid layout, a refused option, and the
+# resource verdicts of a sweep (planted crash_in_create_5plus and slow_fix).
+if(TARGET lblcheck_test_plugins)
+  lblcheck_add_test(NAME test_sweep_resources SOURCES test_sweep_resources.cpp
+                    LIBS lblcheck_reports lblcheck_test_plugins)
+  add_dependencies(test_sweep_resources lblcheck lblcheck-plugin-host)
+endif()

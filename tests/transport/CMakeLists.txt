@@ -52,3 +52,9 @@ lblcheck_add_test(NAME test_inprocess
     SOURCES test_inprocess_client.cpp test_inprocess_contract.cpp test_inprocess_abi_convert.cpp
             test_inprocess_plugin_errors.cpp test_inprocess_open_estimator.cpp
     LIBS lblcheck_transport lblcheck_conformance lblcheck_test_plugins)
+
+# What a fix costs: the resource meter, per-fix latency from every transport,
+# resident memory of the estimator's child process.
+lblcheck_add_test(NAME test_resources
+    SOURCES test_resource_meter.cpp
+    LIBS lblcheck_transport_test_support lblcheck_test_plugins)

@@ -4,7 +4,8 @@
 # Tests get their built paths from the generated header
 # lblcheck_test_plugins.h by linking the interface target lblcheck_test_plugins.
 set(LBLCHECK_DEFECT_PLUGINS
-    crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed)
+    crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
+    leak_per_fix slow_fix crash_in_create_5plus)
 # reference_plugin is the well-behaved control (builtin:reference as a plugin).
 set(LBLCHECK_CONTROL_PLUGINS reference_plugin)
 set(LBLCHECK_ABI_PLUGINS

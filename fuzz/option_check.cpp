@@ -1,0 +1,27 @@
+#include "fuzz/option_check.h"
+
+#include "fuzz/fuzz_case.h"
+#include "fuzz/genome.h"
+#include "transport/option_blame.h"
+
+namespace lblcheck::fuzz {
+
+void check_estimator_options(const std::string& spec, const EstimatorOptions& options,
+                             EstimatorClient& client) {
+  if (options.options.empty()) return;
+  const LblConfig nominal = build_case(nominal_genome()).config;
+  try {
+    client.configure(nominal);
+  } catch (const CreateError& e) {
+    if (e.cause() != CreateError::Cause::kRefused) return;
+    EstimatorOptions plain = options;
+    plain.options.clear();
+    if (!options_were_refused([&] { return open_estimator(spec, plain); }, nominal)) return;
+    throw InputError("--estimator-opt",
+                     std::string(e.what()) +
+                         " (the estimator accepts the nominal layout without the "
+                         "--estimator-opt options: check their names and values)");
+  }
+}
+
+}  // namespace lblcheck::fuzz

@@ -1,0 +1,75 @@
+#include "transport/metered_client.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace lblcheck {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool process_replaced(FixKind kind) {
+  // The out-of-process clients end a crashed or hung estimator and start a
+  // fresh one for the next request.
+  return kind == FixKind::kCrash || kind == FixKind::kTimeout;
+}
+
+}  // namespace
+
+MeteredClient::MeteredClient(std::unique_ptr<EstimatorClient> inner) : inner_(std::move(inner)) {}
+
+void MeteredClient::configure(const LblConfig& config) {
+  try {
+    inner_->configure(config);
+  } catch (const CreateError& e) {
+    if (e.cause() != CreateError::Cause::kRefused) meter_.process_restarted();
+    throw;
+  }
+}
+
+FixOutcome MeteredClient::fix(const Ping& ping) {
+  const auto t0 = Clock::now();
+  FixOutcome out = inner_->fix(ping);
+  record(out, seconds_since(t0));
+  return out;
+}
+
+std::vector<FixOutcome> MeteredClient::fix_batch(std::span<const Ping> pings) {
+  const auto t0 = Clock::now();
+  std::vector<FixOutcome> out = inner_->fix_batch(pings);
+  // A client that does not time its fixes: each fix of the batch is charged
+  // an equal share of the batch's wall time.
+  const double share_s = out.empty() ? 0.0 : seconds_since(t0) / static_cast<double>(out.size());
+  for (const FixOutcome& f : out) record(f, share_s);
+  return out;
+}
+
+void MeteredClient::record(const FixOutcome& outcome, double fallback_latency_s) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (process_replaced(outcome.kind)) {
+    meter_.record_fix(nan);  // a verdict already; its time is the deadline's
+    meter_.process_restarted();
+    return;
+  }
+  meter_.record_fix(std::isfinite(outcome.latency_s) ? outcome.latency_s : fallback_latency_s);
+  if (meter_.rss_sample_due()) sample();
+}
+
+void MeteredClient::sample() {
+  if (const std::optional<int64_t> bytes = inner_->resident_bytes()) meter_.add_rss_sample(*bytes);
+}
+
+void MeteredClient::sample_now() {
+  // A run shorter than the warm-up gets its one sample here: its resident
+  // size is reported, and a lone sample is no growth.
+  const auto& samples = meter_.rss_samples();
+  if (samples.empty() || samples.back().fix < meter_.fixes() ||
+      samples.back().series != meter_.series())
+    sample();
+}
+
+}  // namespace lblcheck
