@@ -13,6 +13,7 @@
 #include "core/exit_codes.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
+#include "sweep/create_failure.h"
 #include "sweep/replay.h"
 #include "transport/estimator_client.h"
 
@@ -56,8 +57,23 @@ void run(const ReplayCliOptions& o) {
   eo.fix_timeout_s = o.fix_timeout_s;
   eo.in_process = o.in_process;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
-  auto client = open_estimator(spec, eo);
-  client->configure(make_lbl_config(scenario));
+  std::vector<std::unique_ptr<EstimatorClient>> clients;
+  clients.push_back(open_estimator(spec, eo));
+  // As in the sweep: a create() that crashes, hangs or refuses the layout
+  // fails every ping (exit 1); only a refused option is bad input.
+  EstimatorOptions without_options = eo;
+  without_options.options.clear();
+  sweep::ClientFactory open_without_options;
+  if (!eo.options.empty())
+    open_without_options = [&] { return open_estimator(spec, without_options); };
+  if (const auto failure =
+          sweep::configure_workers(clients, make_lbl_config(scenario), open_without_options)) {
+    std::cout << "replay: every ping fails: " << to_string(failure->verdict)
+              << " (ESTIMATOR_DEFECT): " << failure->reason << "\n";
+    set_exit_code(kExitFailures);
+    return;
+  }
+  EstimatorClient* client = clients.front().get();
   const sweep::ReplayResult result = sweep::replay_pings(scenario, *client, o.tolerance);
   for (size_t i = 0; i < result.pings.size(); ++i) {
     const auto& p = result.pings[i];

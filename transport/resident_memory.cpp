@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <string>
+#include <vector>
 
 namespace lblcheck {
 
@@ -28,6 +29,40 @@ std::optional<int64_t> resident_bytes_of(pid_t pid) {
   if (r.ec != std::errc() || resident_pages < 0) return std::nullopt;
   static const long page_bytes = ::sysconf(_SC_PAGESIZE);
   return resident_pages * static_cast<int64_t>(page_bytes > 0 ? page_bytes : 4096);
+}
+
+std::optional<int64_t> resident_bytes_of_tree(pid_t pid) {
+  std::optional<int64_t> total = resident_bytes_of(pid);
+  if (!total) return std::nullopt;
+  // Depth-limited: an estimator's tree is a shell and its command, seldom more.
+  std::vector<pid_t> todo = {pid};
+  for (int depth = 0; depth < 4 && !todo.empty(); ++depth) {
+    std::vector<pid_t> next;
+    for (const pid_t parent : todo) {
+      const std::string path =
+          "/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children";
+      const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd < 0) continue;
+      char text[256];
+      const ssize_t n = ::read(fd, text, sizeof text);
+      ::close(fd);
+      const char* p = text;
+      const char* end = text + (n > 0 ? n : 0);
+      while (p < end) {
+        pid_t child = 0;
+        const auto r = std::from_chars(p, end, child);
+        if (r.ec != std::errc()) break;
+        if (const std::optional<int64_t> bytes = resident_bytes_of(child)) {
+          *total += *bytes;
+          next.push_back(child);
+        }
+        p = r.ptr;
+        while (p < end && *p == ' ') ++p;
+      }
+    }
+    todo = std::move(next);
+  }
+  return total;
 }
 
 }  // namespace lblcheck

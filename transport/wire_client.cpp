@@ -544,7 +544,7 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
 
 std::optional<int64_t> WireClient::resident_bytes() const {
   if (!link_) return std::nullopt;
-  return resident_bytes_of(link_->process_id());
+  return resident_bytes_of_tree(link_->process_id());
 }
 
 std::string WireClient::describe() const {

@@ -61,6 +61,10 @@ TEST(SweepCreateFailure, CrashInCreateIsAWholeAreaCrashRegion) {
   const std::string junit = slurp(d / "junit.xml");
   EXPECT_NE(junit.find("estimator_created"), std::string::npos);
   EXPECT_NE(slurp(d / "index.html").find("could not be created"), std::string::npos);
+  // Its reproducer still fails in replay (create() crashes again), not bad input.
+  const RunResult replay = lblcheck("replay " + (d / "reproducers/R1.yaml").string());
+  EXPECT_EQ(replay.exit_code, 1) << replay.output;
+  EXPECT_NE(replay.output.find("CRASH"), std::string::npos) << replay.output;
 
   // The same plugin on the paper's 4 beacons is the reference: no finding.
   const fs::path four = temp_dir("crash4");

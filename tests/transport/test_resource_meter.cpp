@@ -155,5 +155,22 @@ TEST(ClientResources, EveryTransportTimesItsFixesAndChildProcessesReportMemory) 
   }
 }
 
+// exec: runs /bin/sh -c COMMAND, and a shell need not exec its command (dash
+// does not): the estimator is the shell's child, and its memory is counted.
+TEST(ClientResources, AnExecEstimatorsLeakIsMeasuredThroughItsShell) {
+  const LblConfig config = conformance::standard_config();
+  const Ping ping = conformance::exact_ping(config, Vec3(30, 40, 10));
+  auto client = std::make_unique<MeteredClient>(
+      open_estimator("exec:" + transport_test::kPluginHost + " " + test_plugins::kLeakPerFix,
+                     transport_test::options_with_timeout(5.0)));
+  client->configure(config);
+  for (int i = 0; i < 2500; ++i) ASSERT_EQ(client->fix(ping).kind, FixKind::kOk);
+  client->sample_now();
+  const ResourceSummary s = summary_of(client->meter());
+  EXPECT_GT(s.rss_growth_bytes_per_fix, 4096.0);  // 8 KiB planted per fix
+  ASSERT_EQ(judge_resources(s, {}).size(), 1u);
+  EXPECT_EQ(judge_resources(s, {}).front().verdict, "LEAK");
+}
+
 }  // namespace
 }  // namespace lblcheck
