@@ -97,9 +97,9 @@ void run(FuzzCliOptions c) {
   for (const auto& f : report.failures) news += f.known ? 0 : 1;
   std::cout << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
             << c.run.seed << ", " << report.failures.size() << " failure signatures (" << news
-            << " new), corpus " << report.corpus_replayed << " replayed / "
-            << report.corpus_still_failing << " still failing; "
-            << (report.failed() ? "FAILED" : "all properties hold") << "\n";
+            << " new), " << report.resource_failures.size() << " resource failures, corpus "
+            << report.corpus_replayed << " replayed / " << report.corpus_still_failing
+            << " still failing; " << (report.failed() ? "FAILED" : "all properties hold") << "\n";
   std::cout << "  resources: " << describe_resources(report.resources) << "\n";
   for (const auto& [p, st] : report.stats)
     std::cout << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases

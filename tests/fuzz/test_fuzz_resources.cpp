@@ -77,6 +77,15 @@ TEST(FuzzResources, LeakPerFixIsALeakAndTheReferenceIsNot) {
   }
 }
 
+TEST(FuzzResources, TheNightlyMinimumOfMeteredFixesOutlastsTheBudget) {
+  FuzzOptions o = bounded("builtin:reference", "nightly-min", 0);
+  o.properties = {Property::kExact};
+  o.min_metered_fixes = 3000;  // the nightly profile's is 100000
+  const FuzzReport r = run_fuzz(o, log_nothing);
+  EXPECT_GE(r.resources.fixes, 3000);
+  EXPECT_TRUE(r.failures.empty());
+}
+
 TEST(FuzzResources, EveryRunWritesItsReportWithTheResources) {
   const fs::path d = test_support::fresh_scratch_dir("fuzz_resources_plain");
   const auto r = test_support::run_cli(

@@ -23,6 +23,7 @@ endif()
 # resource verdicts of a sweep (planted crash_in_create_5plus and slow_fix).
 if(TARGET lblcheck_test_plugins)
   lblcheck_add_test(NAME test_sweep_resources SOURCES test_sweep_resources.cpp
-                    LIBS lblcheck_reports lblcheck_test_plugins)
+                    LIBS lblcheck_sweep lblcheck_test_plugins)
+  target_include_directories(test_sweep_resources PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(test_sweep_resources lblcheck lblcheck-plugin-host)
 endif()

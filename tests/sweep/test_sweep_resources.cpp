@@ -9,10 +9,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/errors.h"
 #include "lblcheck_test_plugins.h"
 #include "reports/json_io.h"
+#include "scenarios/scenario.h"
+#include "sweep/regions.h"
+#include "sweep/sweep_runner.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/sweep/fake_estimators.h"
 
 namespace {
 
@@ -89,6 +94,44 @@ TEST(SweepCreateFailure, ARefusedOptionIsBadInputButACrashIsNot) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_EQ(lblcheck::reports::read_json(d / "summary.json")["estimator_create_failure"]["verdict"],
             "CRASH");
+}
+
+// An estimator whose create() refuses every layout (a capability it lacks).
+class RefusingEstimator final : public lblcheck::EstimatorClient {
+ public:
+  void configure(const lblcheck::LblConfig&) override {
+    throw lblcheck::CreateError(lblcheck::CreateError::Cause::kRefused,
+                                "test:refusing: the estimator refused the configuration: "
+                                "only 3 beacons supported");
+  }
+  void reset() override {}
+  lblcheck::FixOutcome fix(const lblcheck::Ping&) override { return {}; }
+  std::string describe() const override { return "test:refusing"; }
+};
+
+TEST(SweepCreateFailure, ARefusedLayoutIsAWholeAreaInvalidRegionUnlessTheOptionsAreAtFault) {
+  using namespace lblcheck::sweep;
+  const lblcheck::Scenario paper = lblcheck::load_scenario("paper");
+  SweepOptions o;
+  o.spacing_m = 25;
+  o.refine_levels = 1;
+  o.threads = 2;
+  const ClientFactory refusing = [] { return std::make_unique<RefusingEstimator>(); };
+  const SweepResult r = run_sweep(paper, o, refusing, "refusing", {});
+  ASSERT_TRUE(r.create_failure.has_value());
+  EXPECT_EQ(r.create_failure->verdict, Verdict::kInvalid);
+  EXPECT_NE(r.create_failure->reason.find("refused the configuration"), std::string::npos);
+  EXPECT_NE(r.create_failure->reason.find("only 3 beacons supported"), std::string::npos);
+  ASSERT_EQ(r.cells.size(), 16u);  // no refinement: every cell alike
+  for (const CellResult& c : r.cells) {
+    EXPECT_EQ(c.verdict, Verdict::kInvalid);
+    EXPECT_EQ(c.attribution, Attribution::kEstimatorDefect);
+  }
+  EXPECT_EQ(find_regions(r.grid, r.cells).size(), 1u);
+  // Accepted without the user's options: the options were refused, bad input.
+  SweepControl control;
+  control.open_without_options = lblcheck::sweep::testing::disc_factory({});
+  EXPECT_THROW(run_sweep(paper, o, refusing, "refusing", {}, control), lblcheck::InputError);
 }
 
 TEST(SweepResources, ASlowFixMissesTheDeadlineAndCellsStayTheSame) {
