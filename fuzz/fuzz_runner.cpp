@@ -167,7 +167,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     }
     if (o.max_cases > 0 && static_cast<int64_t>(i) >= o.max_cases) break;
     if (o.max_cases == 0 && seconds_since(loop0) >= o.time_budget_s &&
-        meter.meter().fixes() >= o.min_metered_fixes)
+        (meter.meter().fixes() >= o.min_metered_fixes || meter.meter().leak_evident(o.resources)))
       break;
     if (o.max_cases > 0 && o.time_budget_s > 0 && seconds_since(loop0) >= o.time_budget_s) break;
     const Property p = o.properties[i % np];

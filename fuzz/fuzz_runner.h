@@ -35,7 +35,8 @@ struct FuzzOptions {
   PropertyTolerances tolerances;
   ResourceLimits resources;  // DEADLINE_MISS and LEAK (latency and memory are always measured)
   // Without max_cases, the run goes on past the time budget until this many
-  // fixes were metered (the nightly profile: a leak is judged over 1e5 fixes).
+  // fixes were metered, or a leak is already evident (the nightly profile: a
+  // leak is judged over 1e5 fixes).
   int64_t min_metered_fixes = 0;
   const std::atomic<bool>* stop = nullptr;  // set to interrupt: the report covers the cases run
   std::string validate() const;             // empty when valid

@@ -120,6 +120,18 @@ void ResourceMeter::add_rss_sample(int64_t bytes) {
   next_sample_at_ = fixes_ + kSampleEveryFixes;
 }
 
+bool ResourceMeter::leak_evident(const ResourceLimits& limits) const {
+  if (samples_.size() == leak_checked_samples_) return leak_evident_;
+  leak_checked_samples_ = samples_.size();
+  const int64_t spanned = spanned_fixes(samples_);
+  const double slope = robust_slope(samples_);
+  leak_evident_ =
+      fixes_ >= limits.leak_min_fixes && spanned > 0 && std::isfinite(slope) &&
+      slope > limits.leak_threshold_bytes_per_fix &&
+      slope * static_cast<double>(spanned) > static_cast<double>(limits.leak_min_growth_bytes);
+  return leak_evident_;
+}
+
 void ResourceMeter::process_restarted() {
   ++series_;
   next_sample_at_ = fixes_ + kWarmupFixes;

@@ -52,6 +52,10 @@ class ResourceMeter {
 
   int64_t fixes() const { return fixes_; }
   int series() const { return series_; }
+  // True once this meter's samples already give a LEAK verdict, so that a
+  // run meant to be long for the leak check can stop (and a leaking
+  // estimator grow no further). Recomputed only when a sample was added.
+  bool leak_evident(const ResourceLimits& limits) const;
   const std::vector<double>& latencies_s() const { return latencies_s_; }
 
   struct RssSample {
@@ -67,6 +71,8 @@ class ResourceMeter {
   int series_ = 0;
   std::vector<double> latencies_s_;
   std::vector<RssSample> samples_;
+  mutable size_t leak_checked_samples_ = 0;
+  mutable bool leak_evident_ = false;
 };
 
 // The resources of a run, over one or more meters (a sweep's workers).

@@ -86,6 +86,15 @@ TEST(FuzzResources, TheNightlyMinimumOfMeteredFixesOutlastsTheBudget) {
   EXPECT_TRUE(r.failures.empty());
 }
 
+TEST(FuzzResources, ALongRunStopsOnceALeakIsEvident) {
+  FuzzOptions o = bounded(test_plugins::kLeakPerFix, "nightly-leak", 0);
+  o.properties = {Property::kExact};
+  o.min_metered_fixes = 100000;  // 800 MiB of leak if it went on
+  const FuzzReport r = run_fuzz(o, log_nothing);
+  EXPECT_TRUE(has_verdict(r, "LEAK"));
+  EXPECT_LT(r.resources.fixes, 100000);
+}
+
 TEST(FuzzResources, EveryRunWritesItsReportWithTheResources) {
   const fs::path d = test_support::fresh_scratch_dir("fuzz_resources_plain");
   const auto r = test_support::run_cli(
