@@ -132,9 +132,10 @@ TEST(ClientResources, EveryTransportTimesItsFixesAndChildProcessesReportMemory) 
     bool has_memory;
   };
   const std::string plugin = test_plugins::kReferencePlugin;
+  const transport_test::ListeningHost peer("builtin:reference");  // tcp://: not our process
   for (const Case& c :
        {Case{"builtin:reference", false, false}, Case{plugin, true, false},
-        Case{plugin, false, true},
+        Case{peer.url(), false, false}, Case{plugin, false, true},
         Case{"exec:" + transport_test::kPluginHost + " builtin:reference", false, true}}) {
     EstimatorOptions options = transport_test::options_with_timeout(5.0);
     options.in_process = c.in_process;
