@@ -16,6 +16,7 @@
 #include "fuzz/reproducer.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
+#include "sweep/create_failure.h"
 #include "sweep/replay.h"
 #include "transport/estimator_client.h"
 
@@ -61,7 +62,9 @@ void run(const ReplayCliOptions& o) {
   eo.fix_timeout_s = o.fix_timeout_s;
   eo.in_process = o.in_process;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
-  auto client = open_estimator(spec, eo);
+  std::vector<std::unique_ptr<EstimatorClient>> clients;
+  clients.push_back(open_estimator(spec, eo));
+  EstimatorClient* client = clients.front().get();
   // A fuzz reproducer is re-checked by its property, as `fuzz --replay`
   // does, so that the two commands it suggests always agree (a sequence or a
   // noisy ping is judged as the property judged it, not as a sweep cell).
@@ -75,7 +78,20 @@ void run(const ReplayCliOptions& o) {
     set_exit_code(failing ? kExitFailures : kExitOk);
     return;
   }
-  client->configure(make_lbl_config(scenario));
+  // As in the sweep: a create() that crashes, hangs or refuses the layout
+  // fails every ping (exit 1); only a refused option is bad input.
+  EstimatorOptions without_options = eo;
+  without_options.options.clear();
+  sweep::ClientFactory open_without_options;
+  if (!eo.options.empty())
+    open_without_options = [&] { return open_estimator(spec, without_options); };
+  if (const auto failure =
+          sweep::configure_workers(clients, make_lbl_config(scenario), open_without_options)) {
+    std::cout << "replay: every ping fails: " << to_string(failure->verdict)
+              << " (ESTIMATOR_DEFECT): " << failure->reason << "\n";
+    set_exit_code(kExitFailures);
+    return;
+  }
   sweep::ReplayStimuli stimuli;
   stimuli.time_shift_s = o.time_shift_s;
   if (!o.prior_offset.empty()) {

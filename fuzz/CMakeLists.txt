@@ -11,6 +11,8 @@ add_library(lblcheck_fuzz STATIC
     properties_noise.cpp
     properties_sequence.cpp
     reproducer.cpp
+    option_check.cpp
+    resource_report.cpp
     fuzz_runner.cpp
     fuzz_report.cpp)
 target_link_libraries(lblcheck_fuzz

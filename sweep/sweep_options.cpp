@@ -19,6 +19,7 @@ std::string SweepOptions::validate() const {
   if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
   if (prior_offset_m && !prior_offset_m->allFinite()) return "--prior-offset-m must be finite";
   if (!std::isfinite(ping_time_s) || ping_time_s < 0.0) return "--ping-time-s must be >= 0";
+  if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerance.validate();
 }
 

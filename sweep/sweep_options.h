@@ -9,6 +9,7 @@
 
 #include "sweep/cell_ping.h"
 #include "sweep/verdict.h"
+#include "transport/resource_meter.h"
 
 namespace lblcheck {
 struct Scenario;
@@ -31,6 +32,9 @@ struct SweepOptions {
   std::optional<Vec3> prior_offset_m;
   double ping_time_s = 0.0;
   bool resume = false;
+  // DEADLINE_MISS and LEAK: judged from timing, so they never change a cell
+  // and are left out of the fingerprint.
+  ResourceLimits resources;
   // Test hook: compute at most this many new cells, then stop as if interrupted.
   std::optional<uint64_t> stop_after_cells;
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/ping.h"
 
 namespace lblcheck {
@@ -76,7 +77,9 @@ class EstimatorClient {
  public:
   virtual ~EstimatorClient() = default;
   // (Re)creates the estimator for this configuration. Throws SetupError when
-  // the estimator cannot be created at all (bad options, unreachable peer).
+  // the estimator cannot be created at all (bad options, unreachable peer);
+  // EstimatorSetupFailure (core/errors.h) when create() itself refused,
+  // crashed or hung.
   virtual void configure(const LblConfig& config) = 0;
   virtual void reset() = 0;
   virtual FixOutcome fix(const Ping& ping) = 0;

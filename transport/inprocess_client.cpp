@@ -117,6 +117,15 @@ void InProcessClient::reset() {
 }
 
 FixOutcome InProcessClient::fix(const Ping& ping) {
+  // The wall time of the whole call (conversion and checks included), as the
+  // out-of-process clients time theirs from request to answer.
+  const auto start = std::chrono::steady_clock::now();
+  FixOutcome out = fix_untimed(ping);
+  out.latency_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+FixOutcome InProcessClient::fix_untimed(const Ping& ping) {
   if (instance_ == nullptr) {
     FixOutcome out;
     out.kind = FixKind::kError;

@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "lblcheck/estimator_abi.h"
 #include "transport/abi_convert.h"
+#include "transport/resident_memory.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
 
@@ -269,21 +270,24 @@ void WireClient::configure_session() {
 ReadyReply WireClient::await_ready(const char* request,
                                    const std::function<std::string(const ErrorReply&)>& refused) {
   const Reply reply = await_reply(setup_deadline());
-  // The estimator's own failures while it sets up (it hung, died or broke
-  // the protocol) are typed, so that sweeps and fuzzing record them as the
-  // estimator's defects instead of ending the run as bad input.
+  // The estimator's own failures while it is created (it refused, hung,
+  // died or broke the protocol) are typed, so that sweeps and fuzzing record
+  // them as the estimator's defects instead of ending the run as bad input.
   using Kind = EstimatorSetupFailure::Kind;
-  auto fail = [&](Kind kind, const std::string& why) {
-    drop_session();
-    throw EstimatorSetupFailure(kind, settings_.spec + ": " + why);
-  };
   const std::string name = request;
+  const bool creating = name == "CONFIG";
+  auto fail_as = [&](Kind kind, const std::string& why) {
+    drop_session();
+    if (creating) throw EstimatorSetupFailure(kind, settings_.spec + ": " + why);
+    throw SetupError(settings_.spec + ": " + why);
+  };
   if (reply.status == Reply::Status::kTimeout) {
-    fail(Kind::kTimedOut,
-         "no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
+    fail_as(Kind::kTimedOut,
+            "no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
   }
   if (reply.status != Reply::Status::kMessage) {
-    fail(Kind::kCrashed, name + " failed: " + reply.reason);
+    fail_as(reply.kind == FixKind::kCrash ? Kind::kCrashed : Kind::kRefused,
+            name + " failed: " + reply.reason);
   }
   std::string reason;
   ErrorReply error;
@@ -293,15 +297,14 @@ ReadyReply WireClient::await_ready(const char* request,
     // step and the peer alive, so the session is kept for the next request
     // (restarting a plugin host for every refused layout would make an
     // estimator that refuses many of them hundreds of times slower).
-    if (error.code == "create") {
-      throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
-    }
+    if (creating) throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
     throw SetupError(settings_.spec + ": " + refused(error));
   }
   ReadyReply ready;
   if (!decode_ready(reply.payload, &ready, &reason)) {
-    fail(Kind::kCrashed, "protocol error: expected READY after " + name + ", got " +
-                             quote_for_reason(reply.payload));
+    // An unreadable answer to CONFIG: the estimator is broken, not refusing.
+    fail_as(Kind::kCrashed, "protocol error: expected READY after " + name + ", got " +
+                                quote_for_reason(reply.payload));
   }
   return ready;
 }
@@ -411,8 +414,10 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   lblcheck_ping packed{};
   const auto num_beacons = static_cast<uint32_t>(config_->beacons.size());
   for (size_t i = 0; i < pings.size(); ++i) {
+    const Clock::time_point checked = Clock::now();
     if (std::optional<std::string> refused = to_abi_ping(pings[i], num_beacons, packed)) {
       results[i] = failure(FixKind::kInvalidInput, std::move(*refused));
+      results[i].latency_s = std::chrono::duration<double>(Clock::now() - checked).count();
     } else {
       todo.push_back(i);
     }
@@ -472,10 +477,13 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
         lost_sync = true;
         break;
     }
+    // Timed only when an answer came: a crash or a timeout is a verdict.
     const Clock::time_point answered_at = Clock::now();
-    result.latency_s =
-        std::chrono::duration<double>(answered_at - std::max(sent_at.front(), previous_answer))
-            .count();
+    if (reply.status == Reply::Status::kMessage || reply.status == Reply::Status::kCorrupt) {
+      result.latency_s =
+          std::chrono::duration<double>(answered_at - std::max(sent_at.front(), previous_answer))
+              .count();
+    }
     previous_answer = answered_at;
     ++answered;
     ids.pop_front();
@@ -596,23 +604,8 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
 }
 
 std::optional<int64_t> WireClient::resident_bytes() const {
-  const int pid = peer_process_id();
-  if (pid <= 0) {
-    return std::nullopt;
-  }
-  // /proc/PID/statm: sizes in pages, the second is the resident set.
-  std::FILE* statm = std::fopen(("/proc/" + std::to_string(pid) + "/statm").c_str(), "r");
-  if (statm == nullptr) {
-    return std::nullopt;
-  }
-  long long size_pages = 0;
-  long long resident_pages = 0;
-  const int read = std::fscanf(statm, "%lld %lld", &size_pages, &resident_pages);
-  std::fclose(statm);
-  if (read != 2) {
-    return std::nullopt;
-  }
-  return static_cast<int64_t>(resident_pages) * static_cast<int64_t>(sysconf(_SC_PAGESIZE));
+  if (!link_) return std::nullopt;
+  return resident_bytes_of_tree(link_->process_id());
 }
 
 std::string WireClient::describe() const {

@@ -6,6 +6,8 @@
 // on the next request.
 #pragma once
 
+#include <sys/types.h>
+
 #include <functional>
 #include <memory>
 #include <optional>
@@ -32,8 +34,9 @@ class WireLink {
   virtual std::string closed_reason() = 0;
   // After BYE: lets the peer end on its own for a moment, then forces it.
   virtual void close_gracefully() = 0;
-  // The process at the other end when it is a child of this one, else -1.
-  virtual int process_id() const { return -1; }
+  // The estimator's process, where the link is a child of the harness (its
+  // resident memory is then measurable); -1 otherwise.
+  virtual pid_t process_id() const { return -1; }
 };
 
 // Opens a fresh link (starts the process, connects the socket); throws
@@ -86,7 +89,7 @@ class WireClient final : public EstimatorClient {
   // restart opens one, a refused CONFIG does not.
   uint64_t links_opened() const { return links_opened_; }
   // The peer's process id when it is a child process, else -1.
-  int peer_process_id() const { return link_ ? link_->process_id() : -1; }
+  pid_t peer_process_id() const { return link_ ? link_->process_id() : -1; }
 
   // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): the peer is vehicle
   // software that steers. send_plan() gives it the mission plan (PLAN and its

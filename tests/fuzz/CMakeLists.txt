@@ -22,3 +22,9 @@ add_dependencies(test_fuzz_runner lblcheck lblcheck-plugin-host)
 # sequences), each against the planted defect it must find.
 lblcheck_add_test(NAME test_fuzz_verdicts SOURCES test_fuzz_verdicts.cpp
                   LIBS lblcheck_fuzz lblcheck_test_plugins)
+
+# Latency and resident memory of every fix: DEADLINE_MISS and LEAK against
+# the planted slow_fix and leak_per_fix plugins, with the reference as control.
+lblcheck_add_test(NAME test_fuzz_resources SOURCES test_fuzz_resources.cpp
+                  LIBS lblcheck_fuzz lblcheck_reports lblcheck_test_plugins)
+add_dependencies(test_fuzz_resources lblcheck lblcheck-plugin-host)
