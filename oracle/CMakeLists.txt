@@ -12,4 +12,6 @@ target_link_libraries(lblcheck_oracle PUBLIC lblcheck_core Ceres::ceres PRIVATE 
 target_sources(lblcheck_oracle PRIVATE
     multilateration.cpp multilateration_options.cpp multilateration_input.cpp
     multilateration_linear.cpp multilateration_ceres.cpp multilateration_dop.cpp
-    multilateration_classify.cpp multilateration_mirror.cpp)
+    multilateration_classify.cpp multilateration_mirror.cpp
+    multilateration_cost.cpp multilateration_global.cpp
+    multilateration_newton.cpp)

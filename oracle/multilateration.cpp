@@ -10,6 +10,9 @@
 namespace lblcheck {
 namespace {
 
+// Grid starts solved at most, lowest grid cost first.
+constexpr int kGridStarts = 8;
+
 std::string format_dop(const char* name, double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%s %.3g", name, v);
@@ -41,6 +44,64 @@ void fill_covariance(OracleFix& fix, const mlat::Dop& dop, mlat::RangeSolver& so
     fix.message += "; ceres::Covariance failed, analytic covariance reported";
   }
   fix.covariance_m2 = sigma2 * dop.g;
+}
+
+// Converged first, then the lower cost; the earlier on a tie (deterministic).
+bool better(const mlat::Refined& a, const mlat::Refined& b) {
+  if (a.converged != b.converged) return a.converged;
+  return a.sum_sq_m2 < b.sum_sq_m2;
+}
+
+// Lowest converged cost among the candidates (any when none converged).
+double best_cost_m2(const mlat::Candidates& candidates) {
+  const mlat::Refined* best = &candidates.solutions.front();
+  for (const auto& s : candidates.solutions)
+    if (better(s, *best)) best = &s;
+  return best->sum_sq_m2;
+}
+
+// Full-rank geometry whose fit is not proven global: the leave-one-out and
+// reflection starts, then grid starts over what could still cost less; every
+// solution becomes a candidate (so a second minimum that fits equally is seen).
+void search_globally(const mlat::CentredProblem& problem, const mlat::BeaconGeometry& geometry,
+                     bool weak, const OracleOptions& options, mlat::RangeSolver& solver,
+                     mlat::Candidates& candidates) {
+  std::vector<Vec3> starts = mlat::leave_one_out_starts(problem, options);
+  if (!weak) {
+    // The reflection starts weak geometry has already had.
+    const std::vector<Vec3> reflections = mlat::closed_form_starts(problem, geometry, true);
+    starts.insert(starts.end(), reflections.begin() + 1, reflections.end());
+  }
+  for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
+  const double cost_m2 = best_cost_m2(candidates);
+  if (mlat::proven_global(problem, geometry, cost_m2)) return;
+  std::vector<Vec3> known_c_m;
+  for (const auto& s : candidates.solutions) known_c_m.push_back(s.pos_c_m);
+  for (const Vec3& start : mlat::grid_starts(problem, geometry, cost_m2, known_c_m, kGridStarts))
+    candidates.solutions.push_back(solver.solve(start));
+}
+
+// The same for mirror-symmetric geometry, where each start gives a pair: the
+// lowest-cost solution of all starts (the other mirror start, leave-one-out,
+// grid), from `first` on.
+mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
+                               const mlat::BeaconGeometry& geometry, const OracleOptions& options,
+                               mlat::Refined first, int& extra_iterations) {
+  mlat::Refined best = std::move(first);
+  std::vector<Vec3> known_c_m{best.pos_c_m};
+  const auto solve_from = [&](const Vec3& start) {
+    mlat::Refined s = mlat::solve_mirror_symmetric(problem, geometry, start, options);
+    extra_iterations += s.iterations;
+    known_c_m.push_back(s.pos_c_m);
+    if (better(s, best)) best = std::move(s);
+  };
+  // (The other mirror start is the same start to the symmetric solver.)
+  for (const Vec3& start : mlat::leave_one_out_starts(problem, options)) solve_from(start);
+  if (best.converged && mlat::proven_global(problem, geometry, best.sum_sq_m2)) return best;
+  for (const Vec3& start :
+       mlat::grid_starts(problem, geometry, best.sum_sq_m2, known_c_m, kGridStarts))
+    solve_from(start);
+  return best;
 }
 
 }  // namespace
@@ -80,9 +141,13 @@ OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptio
   // local minimum on the wrong side is never taken silently.
   const bool weak = !deficient && geometry.spread_ratio < options.weak_geometry_ratio;
   const std::vector<Vec3> starts = mlat::closed_form_starts(problem, geometry, weak);
+  int extra_iterations = 0;  // of starts whose solutions are not candidates
   if (deficient) {
     // Exact mirror symmetry: solve once, reflect for the other solution.
     mlat::Refined plus = mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options);
+    if (!(plus.converged && mlat::proven_global(problem, geometry, plus.sum_sq_m2))) {
+      plus = global_symmetric(problem, geometry, options, plus, extra_iterations);
+    }
     mlat::Refined minus = plus;
     minus.pos_c_m = mlat::mirror_about(plus.pos_c_m, geometry.weakest_direction());
     minus.sum_sq_m2 = 0.0;
@@ -107,6 +172,14 @@ OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptio
     selection = mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
     dop = mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);
   }
+  if (!deficient) {
+    const mlat::Refined& found = candidates.solutions[selection.primary];
+    if (!(found.converged && mlat::proven_global(problem, geometry, found.sum_sq_m2))) {
+      search_globally(problem, geometry, weak, options, solver, candidates);
+      selection = mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
+      dop = mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);
+    }
+  }
 
   const mlat::Refined& best = candidates.solutions[selection.primary];
   fix.pos_end_m = best.pos_c_m + problem.origin_end_m;
@@ -114,8 +187,10 @@ OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptio
     fix.mirror_pos_end_m = candidates.solutions[*selection.mirror].pos_c_m + problem.origin_end_m;
   fix.residuals_m = mlat::range_residuals_m(problem, best.pos_c_m);
   const double sigma2 = problem.range_sigma_m * problem.range_sigma_m;
+  fix.cost_m2 = best.sum_sq_m2;
   fix.chi2 = best.sum_sq_m2 / sigma2;
   fix.dof = n - dims;
+  fix.iterations = extra_iterations;
   for (const auto& s : candidates.solutions) fix.iterations += s.iterations;
   fix.hdop = dop.hdop;
   fix.vdop = dop.vdop;

@@ -87,7 +87,8 @@ struct OracleFix {
   double crb_horizontal_m = 0.0;              // sqrt of the Cramer-Rao bound on horizontal error
   double crb_position_m = 0.0;  // sqrt of the Cramer-Rao bound on the solved coordinates
   double range_sigma_m = 0.0;   // c * timing_sigma_s, the sigma behind covariance and CRB
-  double chi2 = 0.0;            // sum of squared residuals / range_sigma^2
+  double cost_m2 = 0.0;         // sum of squared residuals (plain, even with a robust loss)
+  double chi2 = 0.0;            // cost_m2 / range_sigma^2
   int dof = 0;                  // replies_used - solved coordinates
   int replies_used = 0;
   int solved_dims = 0;  // 2 (depth given) or 3
@@ -97,5 +98,17 @@ struct OracleFix {
 // Solves one ping. Never throws for bad pings: they are statuses in the result.
 // Deterministic: same inputs give bit-identical outputs.
 OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options = {});
+
+// The least-squares cost the oracle minimises, at any position: the sum over
+// the replying beacons of (|pos - beacon| - range)^2 in m^2, with the oracle's
+// ranges (range_from_twtt_m: turnaround removed, config sound speed). When the
+// ping has a depth the oracle solves in 2-D at that depth, so the cost is
+// evaluated at (pos.x, pos.y, ping depth): the z of pos_end_m is ignored.
+// Computed about the replying beacons' centroid, like the oracle, so that
+// UTM-sized coordinates keep their precision. NaN when the ping or config is
+// invalid (what solve_fix reports as kInvalidInput) or pos_end_m is not
+// finite; 0 when no beacon replied. Use it to judge an estimator's fix as "no
+// costlier than the oracle's fix" (compare with OracleFix::cost_m2).
+double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m);
 
 }  // namespace lblcheck

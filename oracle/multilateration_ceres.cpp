@@ -134,13 +134,26 @@ RangeSolver::~RangeSolver() {
 Refined RangeSolver::solve(const Vec3& start_c_m) {
   impl_->set_params(start_c_m);
   ceres::Solver::Summary summary;
-  ceres::Solve(impl_->solver_options, &impl_->ceres_problem, &summary);
   Refined out;
+  // A start that runs out of iterations still descending (a curved valley
+  // near a beacon, with a late reply) is resumed from where it stopped.
+  for (int round = 0; round < kSolveRounds; ++round) {
+    ceres::Solve(impl_->solver_options, &impl_->ceres_problem, &summary);
+    out.iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    if (summary.termination_type != ceres::NO_CONVERGENCE) break;
+  }
   out.pos_c_m = impl_->get_params();
   out.converged = summary.termination_type == ceres::CONVERGENCE ||
                   summary.termination_type == ceres::USER_SUCCESS;
+  if (summary.termination_type == ceres::NO_CONVERGENCE && !impl_->loss) {
+    // Still descending: the exact Hessian finishes the plain least squares.
+    Vec3 pos_c_m = out.pos_c_m;
+    if (newton_polish(impl_->problem, pos_c_m)) {
+      out.pos_c_m = pos_c_m;
+      out.converged = true;
+    }
+  }
   if (!out.converged) out.message = summary.message;
-  out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
   for (double r : range_residuals_m(impl_->problem, out.pos_c_m)) out.sum_sq_m2 += r * r;
   if (!std::isfinite(out.sum_sq_m2) || !out.pos_c_m.allFinite()) {
     out.converged = false;

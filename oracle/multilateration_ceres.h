@@ -10,6 +10,10 @@
 
 namespace lblcheck::mlat {
 
+// Solves per start at most (each of max_iterations): one that runs out of
+// iterations while still descending is resumed from where it stopped.
+constexpr int kSolveRounds = 4;
+
 // Dense, single-threaded, silent, with tolerances tight enough for
 // micrometre fixes from exact replies.
 ceres::Solver::Options make_solver_options(const OracleOptions& options);

@@ -90,8 +90,27 @@ class RangeSolver {
 Refined solve_mirror_symmetric(const CentredProblem& problem, const BeaconGeometry& geometry,
                                const Vec3& start_c_m, const OracleOptions& options);
 
+// The global search (multilateration_global.cpp). proven_global: whether a
+// local minimum of this cost is certainly the global one (every point
+// costing no more lies in a ball over which the cost is strictly convex), or
+// the cost is below cost_bound_m2 (an exact fit). Otherwise the starts below
+// are solved too: the closed-form solutions of each leave-one-out subset, and
+// up to max_starts discrete local minima of the cost on a grid over the
+// region where points cost no more than cost_m2, away from known_c_m.
+double cost_bound_m2(const CentredProblem& problem);
+bool proven_global(const CentredProblem& problem, const BeaconGeometry& geometry, double cost_m2);
+std::vector<Vec3> leave_one_out_starts(const CentredProblem& problem, const OracleOptions& options);
+std::vector<Vec3> grid_starts(const CentredProblem& problem, const BeaconGeometry& geometry,
+                              double cost_m2, const std::vector<Vec3>& known_c_m, int max_starts);
+
+// Newton's method with the exact Hessian from pos_c_m (for a start Ceres
+// leaves still descending); true when it converged to a minimum.
+bool newton_polish(const CentredProblem& problem, Vec3& pos_c_m);
+
 // Range residuals |pos - beacon| - range at a centred position.
 std::vector<double> range_residuals_m(const CentredProblem& problem, const Vec3& pos_c_m);
+// Their sum of squares (the least-squares cost), without allocating.
+double sum_sq_residuals_m2(const CentredProblem& problem, const Vec3& pos_c_m);
 
 // Analytic diagnostics at a centred position from the unit line-of-sight Jacobian.
 // When H^T H is singular at the point (e.g. on the beacon plane in 3-D) the

@@ -68,6 +68,15 @@ std::vector<double> range_residuals_m(const CentredProblem& problem, const Vec3&
   return out;
 }
 
+double sum_sq_residuals_m2(const CentredProblem& problem, const Vec3& pos_c_m) {
+  double sum_m2 = 0.0;
+  for (size_t i = 0; i < problem.beacons_c_m.size(); ++i) {
+    const double r = offset_to(problem, pos_c_m, i).norm() - problem.ranges_m[i];
+    sum_m2 += r * r;
+  }
+  return sum_m2;
+}
+
 Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m) {
   return problem.dims == 2 ? dop<2>(problem, pos_c_m) : dop<3>(problem, pos_c_m);
 }

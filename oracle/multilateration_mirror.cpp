@@ -82,14 +82,20 @@ Refined solve_symmetric(const CentredProblem& problem, const BeaconGeometry& geo
   }
   const ceres::Solver::Options solver_options = make_solver_options(options);
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &ceres_problem, &summary);
-  int iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  int iterations = 0;
+  const auto solve = [&] {
+    for (int round = 0; round < kSolveRounds; ++round) {
+      ceres::Solve(solver_options, &ceres_problem, &summary);
+      iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+      if (summary.termination_type != ceres::NO_CONVERGENCE) break;
+    }
+  };
+  solve();
   if (params[D - 1] < 0.0) {
     params[D - 1] = 0.0;
     ceres_problem.SetManifold(params,
                               new ceres::SubsetManifold(D, {D - 1}));  // owned by the problem
-    ceres::Solve(solver_options, &ceres_problem, &summary);
-    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    solve();
   }
 
   Refined out;

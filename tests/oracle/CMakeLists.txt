@@ -18,3 +18,10 @@ lblcheck_add_test(NAME test_multilateration_cli
     SOURCES test_multilateration_cli.cpp
     LIBS lblcheck_oracle nlohmann_json::nlohmann_json)
 add_dependencies(test_multilateration_cli lblcheck)
+# The oracle's fix against a dense brute-force least-squares search.
+lblcheck_add_test(NAME test_multilateration_global
+    SOURCES test_multilateration_global.cpp dense_least_squares.cpp
+    LIBS lblcheck_oracle)
+if(LBLCHECK_SANITIZE)
+  target_compile_definitions(test_multilateration_global PRIVATE LBLCHECK_SANITIZED_BUILD)
+endif()
