@@ -233,7 +233,7 @@ bool convex_symmetric_slice(const CentredProblem& problem, const BeaconGeometry&
     a_i[i] = in_span(q);
     fixed[i] = std::pow(normal.dot(solved(q)), 2);
     if (d == 2) fixed[i] += std::pow(problem.depth_c_m - q.z(), 2);
-    const double dist_a = (a_c - a_i[i]).head(span).norm();
+    const double dist_a = (a_c - a_i[i]).norm();  // unused in-span components are zero
     rho_c[i] = std::sqrt(dist_a * dist_a + u_c + fixed[i]);
     ds[i] = 2.0 * dist_a * ra + ra * ra + du;          // how far rho^2 can move
     if (!(rho_c[i] * rho_c[i] > ds[i])) return false;  // a beacon may be inside
@@ -252,7 +252,7 @@ bool convex_symmetric_slice(const CentredProblem& problem, const BeaconGeometry&
     for (size_t i = 0; i < n; ++i) {
       // g in (a, u / scale): (2 (a - a_i), scale); weight r / (4 rho^3).
       Eigen::Vector3d g = Eigen::Vector3d::Zero();
-      g.head(span) = 2.0 * (a_c - a_i[i]).head(span);
+      g.head<2>() = 2.0 * (a_c - a_i[i]);  // (at known depth g[1] is set next)
       g[span] = scale;
       const double r = problem.ranges_m[i];
       const double rho_lo = std::sqrt(rho_c[i] * rho_c[i] - ds[i]);
