@@ -12,6 +12,8 @@ namespace {
 
 // Grid starts solved at most, lowest grid cost first.
 constexpr int kGridStarts = 8;
+// Grids at most, each over what could still cost less than the best so far.
+constexpr int kGridRounds = 3;
 
 std::string format_dop(const char* name, double v) {
   char buf[48];
@@ -73,34 +75,55 @@ void search_globally(const mlat::CentredProblem& problem, const mlat::BeaconGeom
     starts.insert(starts.end(), reflections.begin() + 1, reflections.end());
   }
   for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
-  const double cost_m2 = best_cost_m2(candidates);
-  if (mlat::proven_global(problem, geometry, cost_m2)) return;
-  std::vector<Vec3> known_c_m;
-  for (const auto& s : candidates.solutions) known_c_m.push_back(s.pos_c_m);
-  for (const Vec3& start : mlat::grid_starts(problem, geometry, cost_m2, known_c_m, kGridStarts))
-    candidates.solutions.push_back(solver.solve(start));
+  // Grid rounds: a lower cost found shrinks the region, so grid it again.
+  for (int round = 0; round < kGridRounds; ++round) {
+    const double cost_m2 = best_cost_m2(candidates);
+    if (mlat::proven_global(problem, geometry, cost_m2)) return;
+    std::vector<Vec3> known_c_m;
+    for (const auto& s : candidates.solutions) known_c_m.push_back(s.pos_c_m);
+    const std::vector<Vec3> grid =
+        mlat::grid_starts(problem, geometry, cost_m2, known_c_m, kGridStarts);
+    for (const Vec3& start : grid) candidates.solutions.push_back(solver.solve(start));
+    if (!(best_cost_m2(candidates) < cost_m2)) return;
+  }
 }
 
-// The same for mirror-symmetric geometry, where each start gives a pair: the
-// lowest-cost solution of all starts (the other mirror start, leave-one-out,
-// grid), from `first` on.
+// The same for mirror-symmetric geometry, where each solution stands for a
+// pair: the lowest-cost solution on the +normal side of all starts, from
+// `first` on. Each start is solved by the symmetric solver and by the plain
+// one (reflected to that side): in a thin plane the symmetric solver's
+// in-span problem can wander off where the plain one does not.
 mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
                                const mlat::BeaconGeometry& geometry, const OracleOptions& options,
+                               const Vec3& first_start_c_m, mlat::RangeSolver& solver,
                                mlat::Refined first, int& extra_iterations) {
+  const Eigen::Vector3d normal = geometry.weakest_direction();
   mlat::Refined best = std::move(first);
   std::vector<Vec3> known_c_m{best.pos_c_m};
-  const auto solve_from = [&](const Vec3& start) {
-    mlat::Refined s = mlat::solve_mirror_symmetric(problem, geometry, start, options);
+  const auto keep = [&](mlat::Refined s) {
     extra_iterations += s.iterations;
     known_c_m.push_back(s.pos_c_m);
     if (better(s, best)) best = std::move(s);
   };
+  const auto solve_plain = [&](const Vec3& start) {
+    mlat::Refined s = solver.solve(start);
+    if (normal.dot(s.pos_c_m) < 0.0) s.pos_c_m = mlat::mirror_about(s.pos_c_m, normal);
+    keep(std::move(s));
+  };
+  const auto solve_from = [&](const Vec3& start) {
+    keep(mlat::solve_mirror_symmetric(problem, geometry, start, options));
+    solve_plain(start);
+  };
+  solve_plain(first_start_c_m);
   // (The other mirror start is the same start to the symmetric solver.)
   for (const Vec3& start : mlat::leave_one_out_starts(problem, options)) solve_from(start);
-  if (best.converged && mlat::proven_global(problem, geometry, best.sum_sq_m2)) return best;
-  for (const Vec3& start :
-       mlat::grid_starts(problem, geometry, best.sum_sq_m2, known_c_m, kGridStarts))
-    solve_from(start);
+  for (int round = 0; round < kGridRounds; ++round) {
+    const double cost_m2 = best.sum_sq_m2;
+    if (best.converged && mlat::proven_global(problem, geometry, cost_m2)) break;
+    for (const Vec3& start : mlat::grid_starts(problem, geometry, cost_m2, known_c_m, kGridStarts))
+      solve_from(start);
+    if (!(best.sum_sq_m2 < cost_m2)) break;
+  }
   return best;
 }
 
@@ -146,7 +169,8 @@ OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptio
     // Exact mirror symmetry: solve once, reflect for the other solution.
     mlat::Refined plus = mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options);
     if (!(plus.converged && mlat::proven_global(problem, geometry, plus.sum_sq_m2))) {
-      plus = global_symmetric(problem, geometry, options, plus, extra_iterations);
+      plus = global_symmetric(problem, geometry, options, starts.front(), solver, plus,
+                              extra_iterations);
     }
     mlat::Refined minus = plus;
     minus.pos_c_m = mlat::mirror_about(plus.pos_c_m, geometry.weakest_direction());

@@ -20,7 +20,8 @@ lblcheck_add_test(NAME test_multilateration_cli
 add_dependencies(test_multilateration_cli lblcheck)
 # The oracle's fix against a dense brute-force least-squares search.
 lblcheck_add_test(NAME test_multilateration_global
-    SOURCES test_multilateration_global.cpp dense_least_squares.cpp
+    SOURCES test_multilateration_global.cpp test_multilateration_local_minimum.cpp
+            dense_least_squares.cpp
     LIBS lblcheck_oracle)
 if(LBLCHECK_SANITIZE)
   target_compile_definitions(test_multilateration_global PRIVATE LBLCHECK_SANITIZED_BUILD)

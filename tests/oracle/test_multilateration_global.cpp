@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "oracle/multilateration.h"
@@ -146,6 +147,15 @@ Case make_case(int kind, bool with_depth, std::mt19937_64& rng) {
       }
       break;
     }
+    case 7:
+      // Paper-sized arrays: a late reply moves the fit by much of the array.
+      c.what = "100 m layout, one late reply";
+      beacons = random_layout(rng, n);
+      for (Vec3& b : beacons) b = Vec3(b.x() / 8, b.y() / 8, b.z() / 4);
+      truth = random_vehicle(rng, 90);
+      late = std::uniform_int_distribution<int>(0, n - 1)(rng);
+      late_s = uniform(rng, 2e-3, 50e-3);
+      break;
     default: {
       c.what = "vehicle on a baseline";
       beacons = uniform(rng, 0, 1) < 0.5 ? random_layout(rng, n)
@@ -172,6 +182,20 @@ Case make_case(int kind, bool with_depth, std::mt19937_64& rng) {
   return c;
 }
 
+// The case as C++ (to make a hand-picked test of it).
+std::string as_code(const Case& c) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "\n  beacons {";
+  for (const Beacon& b : c.config.beacons)
+    out << "{" << b.pos_end_m.x() << ", " << b.pos_end_m.y() << ", " << b.pos_end_m.z() << "}, ";
+  out << "}\n  twtt_s {";
+  for (double t : c.ping.twtt_s) out << t << ", ";
+  out << "}";
+  if (c.ping.depth_m) out << "\n  depth_m " << *c.ping.depth_m;
+  return out.str();
+}
+
 // The oracle's cost is the dense minimum's or lower; returns false (with a
 // message) when not.
 ::testing::AssertionResult oracle_is_global(const Case& c) {
@@ -186,7 +210,7 @@ Case make_case(int kind, bool with_depth, std::mt19937_64& rng) {
            << c.what << ": " << fix.message << "; cost " << fix.cost_m2 << " at "
            << (fix.pos_end_m - c.config.beacons[0].pos_end_m).transpose() << ", dense minimum "
            << dense.cost_m2 << " at "
-           << (dense.pos_end_m - c.config.beacons[0].pos_end_m).transpose();
+           << (dense.pos_end_m - c.config.beacons[0].pos_end_m).transpose() << as_code(c);
   const double own_cost_m2 = dense_ls::cost_m2(c.config, c.ping, fix.pos_end_m);
   const double api_cost_m2 = least_squares_cost_m2(c.config, c.ping, fix.pos_end_m);
   if (!(std::abs(api_cost_m2 - own_cost_m2) <= 1e-9 * own_cost_m2 + 1e-12) ||
@@ -200,7 +224,7 @@ Case make_case(int kind, bool with_depth, std::mt19937_64& rng) {
          << (fix.pos_end_m - c.config.beacons[0].pos_end_m).transpose() << ", dense minimum "
          << dense.cost_m2 << " m^2 at "
          << (dense.pos_end_m - c.config.beacons[0].pos_end_m).transpose() << " (" << fix.message
-         << ")";
+         << ")" << as_code(c);
 }
 
 class MultilaterationGlobal : public ::testing::TestWithParam<int> {};
@@ -222,7 +246,7 @@ TEST_P(MultilaterationGlobal, OracleCostIsTheDenseMinimum) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, MultilaterationGlobal, ::testing::Range(0, 7));
+INSTANTIATE_TEST_SUITE_P(Kinds, MultilaterationGlobal, ::testing::Range(0, 8));
 
 }  // namespace
 }  // namespace lblcheck
