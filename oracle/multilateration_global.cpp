@@ -34,6 +34,9 @@
 namespace lblcheck::mlat {
 namespace {
 
+// Times the convexity check may halve its pieces (at most 8^2 of them in 3-D).
+constexpr int kCubeSplits = 2;
+
 // Solved coordinates' horizontal distance reach of beacon i's sphere of
 // radius range + eps at the solve depth (2-D), or its radius (3-D).
 double reach_m(const CentredProblem& problem, size_t i, double eps_m) {
@@ -196,6 +199,24 @@ bool convex_over(const CentredProblem& problem, const Vec3& centre_c_m, double r
   return eig.eigenvalues()[0] > loss * (1.0 + 1e-9) + 1e-12;
 }
 
+// The same over the cube of half-width half_m about centre_c_m (which holds
+// the ball of that radius), cut into 2^dims sub-cubes, and again, up to
+// `depth` times where the bound fails: a positive definite Hessian on every
+// piece is one on the whole, and the bound's losses shrink with the piece
+// while its smallest eigenvalue does not (weakly observed depth).
+bool convex_over_cube(const CentredProblem& problem, const Vec3& centre_c_m, double half_m,
+                      int depth) {
+  const int d = problem.dims;
+  if (convex_over(problem, centre_c_m, half_m * std::sqrt(static_cast<double>(d)))) return true;
+  if (depth == 0) return false;
+  for (int corner = 0; corner < (1 << d); ++corner) {
+    Vec3 sub = centre_c_m;
+    for (int k = 0; k < d; ++k) sub[k] += ((corner >> k) & 1 ? 0.5 : -0.5) * half_m;
+    if (!convex_over_cube(problem, sub, 0.5 * half_m, depth - 1)) return false;
+  }
+  return true;
+}
+
 // Degenerate geometry: whether the cost is strictly convex in (a, u), the
 // in-span coordinates and the squared offset from the line/plane, over the
 // region's in-span ball times its u interval (the mirror-symmetric solver's
@@ -329,7 +350,8 @@ bool proven_global(const CentredProblem& problem, const BeaconGeometry& geometry
     return convex_symmetric(problem, geometry, region) ||
            (region.u_lo_m2 > 0.0 && convex_over(problem, region.centre_c_m, region.radius_m));
   }
-  return convex_over(problem, region.centre_c_m, region.radius_m);
+  return convex_over(problem, region.centre_c_m, region.radius_m) ||
+         convex_over_cube(problem, region.centre_c_m, region.radius_m, kCubeSplits);
 }
 
 std::vector<Vec3> leave_one_out_starts(const CentredProblem& problem,
@@ -419,9 +441,18 @@ std::vector<Vec3> grid_starts(const CentredProblem& problem, const BeaconGeometr
   double diag_m = 0.0;
   for (int k = 0; k < d; ++k) diag_m += std::pow(extent[k] / count[k], 2);
   diag_m = std::sqrt(diag_m);
+  // A lower minimum p_g (all |e_i| <= eps) has a grid point within half a
+  // diagonal delta, where each |e_i| grows by delta at most: it costs at most
+  // C + 2 delta sum|e_i| + n delta^2 <= C + 2 delta sqrt(n C) + n delta^2, and
+  // the discrete local minimum it leads down to no more. Costlier seeds (the
+  // region's rim) are no lower minimum's.
+  const double n = static_cast<double>(problem.beacons_c_m.size());
+  const double delta_m = 0.5 * diag_m;
+  const double seed_bound_m2 =
+      cost_m2 + 2.0 * delta_m * std::sqrt(n * cost_m2) + n * delta_m * delta_m;
   std::vector<Vec3> out;
   for (const Seed& s : seeds) {
-    if (static_cast<int>(out.size()) >= max_starts) break;
+    if (static_cast<int>(out.size()) >= max_starts || s.cost_m2 > seed_bound_m2) break;
     bool known = false;
     for (const Vec3& k : known_c_m) known = known || (k - s.pos_c_m).norm() <= 1.5 * diag_m;
     if (!known) out.push_back(s.pos_c_m);
