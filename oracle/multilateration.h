@@ -16,9 +16,27 @@
 //   ILL_CONDITIONED when HDOP > hdop_threshold. One direction short (two
 //   beacons or collinear at known depth, coplanar without depth): AMBIGUOUS,
 //   mirror solutions about the beacons' line/plane. Two or more short: a
-//   circle of solutions, INSUFFICIENT. Weak but full-rank geometry is solved
-//   from two starts; if two distinct minima both fit (within ambiguity_chi2)
-//   it is AMBIGUOUS too.
+//   circle of solutions, INSUFFICIENT. Weak but full-rank geometry is always
+//   solved from the mirror and reflection starts too; if two distinct minima
+//   found by any of the starts both fit (within ambiguity_chi2) the fix is
+//   AMBIGUOUS too.
+// - The fix is the GLOBAL minimum of the least-squares cost (sum over the
+//   replying beacons of (|p - b| - r)^2; least_squares_cost_m2 below), not just
+//   the minimum nearest the closed-form start. The local solution is first
+//   tried for a proof: every point costing no more than it lies within a ball
+//   about the closed-form solution (the differenced range equations are
+//   exactly linear in p), and where a lower bound of the cost's Hessian is
+//   positive definite over that ball (or over sub-cubes of it; for mirror
+//   layouts in the symmetric solver's coordinates) the minimum is unique, so
+//   it is the one found. A fit within 1e-24 scale^2 of zero is taken as
+//   proven. Otherwise (a late reply, thin or near-collinear geometry) the
+//   oracle also solves from the closed-form solution of every leave-one-out
+//   subset of the replies, the reflections across the beacons' principal
+//   line/plane and each beacon's parallel, and the discrete local minima of
+//   the cost on a grid over the region that could still cost less, and keeps
+//   the lowest cost (tested against a dense brute-force search on
+//   hundreds of random layouts). A start that runs out of iterations is
+//   resumed and finished by Newton's method with the exact Hessian.
 // - The CRB is sigma_r^2 (H^T H)^-1 with H the unit line-of-sight Jacobian,
 //   evaluated at the fix (the oracle does not know the truth); GDOP is the DOP
 //   of all solved coordinates (no clock term: round-trip ranging).
