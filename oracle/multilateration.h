@@ -36,7 +36,9 @@
 //   the cost on a grid over the region that could still cost less, and keeps
 //   the lowest cost (tested against a dense brute-force search on
 //   hundreds of random layouts). A start that runs out of iterations is
-//   resumed and finished by Newton's method with the exact Hessian.
+//   resumed and finished by Newton's method with the exact Hessian. With a
+//   robust loss the same starts are solved and the proof is still made on
+//   the plain cost, so it is a guarantee for RobustLoss::kNone only.
 // - The CRB is sigma_r^2 (H^T H)^-1 with H the unit line-of-sight Jacobian,
 //   evaluated at the fix (the oracle does not know the truth); GDOP is the DOP
 //   of all solved coordinates (no clock term: round-trip ranging).
