@@ -227,6 +227,19 @@ std::string as_code(const Case& c) {
          << ")" << as_code(c);
 }
 
+// Exactly collinear beacons at known depth: AMBIGUOUS, and both mirror
+// solutions cost the same (the dense minimum, checked above, is either).
+void expect_equal_mirror(const Case& c) {
+  OracleOptions options;
+  options.timing_sigma_s = kTimingSigmaS;
+  const OracleFix fix = solve_fix(c.config, c.ping, options);
+  if (fix.geometry == GeometryClass::kInsufficient) return;
+  EXPECT_EQ(fix.geometry, GeometryClass::kAmbiguous) << c.what << ": " << fix.message;
+  ASSERT_TRUE(fix.mirror_pos_end_m.has_value()) << c.what;
+  const double mirror_m2 = dense_ls::cost_m2(c.config, c.ping, *fix.mirror_pos_end_m);
+  EXPECT_NEAR(mirror_m2, fix.cost_m2, 1e-9 * fix.cost_m2 + 1e-9) << c.what;
+}
+
 class MultilaterationGlobal : public ::testing::TestWithParam<int> {};
 
 TEST_P(MultilaterationGlobal, OracleCostIsTheDenseMinimum) {
@@ -242,6 +255,7 @@ TEST_P(MultilaterationGlobal, OracleCostIsTheDenseMinimum) {
       const auto result = oracle_is_global(c);
       EXPECT_TRUE(result) << "case " << i;
       if (!result && ++failures >= 20) break;
+      if (kind == 4 && with_depth) expect_equal_mirror(c);
     }
   }
 }

@@ -36,6 +36,11 @@ TEST(MultilaterationLocalMinimum, FourBeaconsOneLateReplyGetTheLowerOfTwoMinima)
       << "oracle fix " << (fix.pos_end_m - config.beacons[0].pos_end_m).transpose()
       << " (from B0), the minimum " << (dense.pos_end_m - config.beacons[0].pos_end_m).transpose();
   EXPECT_LE((fix.pos_end_m - dense.pos_end_m).norm(), 1e-3);
+  // The search (leave-one-out, reflections, grid) is as deterministic as one start.
+  const OracleFix again = solve_fix(config, ping, options);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(again.pos_end_m[k], fix.pos_end_m[k]);
+  EXPECT_EQ(again.iterations, fix.iterations);
+  EXPECT_EQ(again.geometry, fix.geometry);
 }
 
 }  // namespace
