@@ -54,12 +54,12 @@ bool better(const mlat::Refined& a, const mlat::Refined& b) {
   return a.sum_sq_m2 < b.sum_sq_m2;
 }
 
-// Lowest converged cost among the candidates (any when none converged).
-double best_cost_m2(const mlat::Candidates& candidates) {
+// The lowest-cost converged candidate (any when none converged).
+const mlat::Refined& best_of(const mlat::Candidates& candidates) {
   const mlat::Refined* best = &candidates.solutions.front();
   for (const auto& s : candidates.solutions)
     if (better(s, *best)) best = &s;
-  return best->sum_sq_m2;
+  return *best;
 }
 
 // Full-rank geometry whose fit is not proven global: the leave-one-out and
@@ -77,14 +77,16 @@ void search_globally(const mlat::CentredProblem& problem, const mlat::BeaconGeom
   for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
   // Grid rounds: a lower cost found shrinks the region, so grid it again.
   for (int round = 0; round < kGridRounds; ++round) {
-    const double cost_m2 = best_cost_m2(candidates);
-    if (mlat::proven_global(problem, geometry, cost_m2)) return;
+    const mlat::Refined& best = best_of(candidates);
+    const double cost_m2 = best.sum_sq_m2;
+    // (Only a converged solution is a minimum the proof can be about.)
+    if (best.converged && mlat::proven_global(problem, geometry, cost_m2)) return;
     std::vector<Vec3> known_c_m;
     for (const auto& s : candidates.solutions) known_c_m.push_back(s.pos_c_m);
     const std::vector<Vec3> grid =
         mlat::grid_starts(problem, geometry, cost_m2, known_c_m, kGridStarts);
     for (const Vec3& start : grid) candidates.solutions.push_back(solver.solve(start));
-    if (!(best_cost_m2(candidates) < cost_m2)) return;
+    if (!(best_of(candidates).sum_sq_m2 < cost_m2)) return;
   }
 }
 
