@@ -16,9 +16,29 @@
 //   ILL_CONDITIONED when HDOP > hdop_threshold. One direction short (two
 //   beacons or collinear at known depth, coplanar without depth): AMBIGUOUS,
 //   mirror solutions about the beacons' line/plane. Two or more short: a
-//   circle of solutions, INSUFFICIENT. Weak but full-rank geometry is solved
-//   from two starts; if two distinct minima both fit (within ambiguity_chi2)
-//   it is AMBIGUOUS too.
+//   circle of solutions, INSUFFICIENT. Weak but full-rank geometry is always
+//   solved from the mirror and reflection starts too; if two distinct minima
+//   found by any of the starts both fit (within ambiguity_chi2) the fix is
+//   AMBIGUOUS too.
+// - The fix is the GLOBAL minimum of the least-squares cost (sum over the
+//   replying beacons of (|p - b| - r)^2; least_squares_cost_m2 below), not just
+//   the minimum nearest the closed-form start. The local solution is first
+//   tried for a proof: every point costing no more than it lies within a ball
+//   about the closed-form solution (the differenced range equations are
+//   exactly linear in p), and where a lower bound of the cost's Hessian is
+//   positive definite over that ball (or over sub-cubes of it; for mirror
+//   layouts in the symmetric solver's coordinates) the minimum is unique, so
+//   it is the one found. A fit within 1e-24 scale^2 of zero is taken as
+//   proven. Otherwise (a late reply, thin or near-collinear geometry) the
+//   oracle also solves from the closed-form solution of every leave-one-out
+//   subset of the replies, the reflections across the beacons' principal
+//   line/plane and each beacon's parallel, and the discrete local minima of
+//   the cost on a grid over the region that could still cost less, and keeps
+//   the lowest cost (tested against a dense brute-force search on
+//   hundreds of random layouts). A start that runs out of iterations is
+//   resumed and finished by Newton's method with the exact Hessian. With a
+//   robust loss the same starts are solved and the proof is still made on
+//   the plain cost, so it is a guarantee for RobustLoss::kNone only.
 // - The CRB is sigma_r^2 (H^T H)^-1 with H the unit line-of-sight Jacobian,
 //   evaluated at the fix (the oracle does not know the truth); GDOP is the DOP
 //   of all solved coordinates (no clock term: round-trip ranging).
@@ -87,7 +107,8 @@ struct OracleFix {
   double crb_horizontal_m = 0.0;              // sqrt of the Cramer-Rao bound on horizontal error
   double crb_position_m = 0.0;  // sqrt of the Cramer-Rao bound on the solved coordinates
   double range_sigma_m = 0.0;   // c * timing_sigma_s, the sigma behind covariance and CRB
-  double chi2 = 0.0;            // sum of squared residuals / range_sigma^2
+  double cost_m2 = 0.0;         // sum of squared residuals (plain, even with a robust loss)
+  double chi2 = 0.0;            // cost_m2 / range_sigma^2
   int dof = 0;                  // replies_used - solved coordinates
   int replies_used = 0;
   int solved_dims = 0;  // 2 (depth given) or 3
@@ -97,5 +118,17 @@ struct OracleFix {
 // Solves one ping. Never throws for bad pings: they are statuses in the result.
 // Deterministic: same inputs give bit-identical outputs.
 OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options = {});
+
+// The least-squares cost the oracle minimises, at any position: the sum over
+// the replying beacons of (|pos - beacon| - range)^2 in m^2, with the oracle's
+// ranges (range_from_twtt_m: turnaround removed, config sound speed). When the
+// ping has a depth the oracle solves in 2-D at that depth, so the cost is
+// evaluated at (pos.x, pos.y, ping depth): the z of pos_end_m is ignored.
+// Computed about the replying beacons' centroid, like the oracle, so that
+// UTM-sized coordinates keep their precision. NaN when the ping or config is
+// invalid (what solve_fix reports as kInvalidInput) or pos_end_m is not
+// finite; 0 when no beacon replied. Use it to judge an estimator's fix as "no
+// costlier than the oracle's fix" (compare with OracleFix::cost_m2).
+double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m);
 
 }  // namespace lblcheck
