@@ -41,7 +41,6 @@ class ProcessLink final : public WireLink {
   pid_t process_id() const override { return reaped_ ? -1 : pid_; }
 
   pid_t pid() const { return pid_; }
-  int process_id() const override { return reaped_ ? -1 : pid_; }
 
  private:
   // Waits up to timeout_s for the child to end; true when it was reaped.

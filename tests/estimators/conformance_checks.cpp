@@ -7,6 +7,8 @@
 #include <random>
 
 #include "core/errors.h"
+#include "fuzz/genome.h"
+#include "fuzz/properties.h"
 
 namespace lblcheck::conformance {
 namespace {
@@ -263,6 +265,111 @@ CheckResult check_unknown_option(Subject& s) {
   return fail("an unknown option was accepted");
 }
 
+// The battery and the fuzzer judge with the same properties: a hand-picked
+// case is a genome chosen rather than drawn, so what the battery passes the
+// fuzzer passes at that case, and a reproducer's genome could be a check.
+struct PickedCase {
+  fuzz::Property property;
+  const char* where;                          // for the detail
+  std::vector<std::pair<int, double>> genes;  // on top of the paper's geometry
+};
+
+CheckResult run_picked(Subject& s, const std::vector<PickedCase>& cases) {
+  std::string passed;
+  for (const PickedCase& c : cases) {
+    fuzz::Genome g = fuzz::nominal_genome();
+    for (const auto& [gene, value] : c.genes) g[static_cast<size_t>(gene)] = value;
+    const fuzz::PropertyResult r = fuzz::check_property(c.property, s.client(), g, {});
+    if (r.status == fuzz::CaseStatus::kFail)
+      return fail(std::string(c.where) + ": " + (r.finding.empty() ? "" : r.finding + ": ") +
+                  r.detail);
+    if (!passed.empty()) passed += "; ";
+    passed += std::string(c.where) +
+              (r.status == fuzz::CaseStatus::kDiscard ? " (not owed here)" : " holds");
+  }
+  return pass(passed);
+}
+
+// Vehicle placements of the genome (fuzz/genome.h): kind 4 the centre, 2 near
+// beacon 1 (0.5 + 2.5 u m away, at angle 2 pi v), 3 on the baseline 1-2.
+const std::vector<std::pair<int, double>> kAtCentre = {{fuzz::kVehicleKind, 4}};
+const std::vector<std::pair<int, double>> kNearBeacon1 = {
+    {fuzz::kVehicleKind, 2}, {fuzz::kVehicleU, 0.2}, {fuzz::kVehicleV, 0.125}};
+const std::vector<std::pair<int, double>> kOnBaseline12 = {{fuzz::kVehicleKind, 3},
+                                                           {fuzz::kVehicleU, 0.3}};
+const std::vector<std::pair<int, double>> kAt30_65 = {{fuzz::kVehicleU, 0.3},
+                                                      {fuzz::kVehicleV, 0.65}};
+
+std::vector<std::pair<int, double>> with(std::vector<std::pair<int, double>> base,
+                                         const std::vector<std::pair<int, double>>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+void add_whole_fix_checks(std::vector<Check>& checks) {
+  using fuzz::Property;
+  checks.push_back({"the whole fix: z is the depth reading, no false flag, used beacons replied",
+                    [](Subject& s) {
+                      return run_picked(s, {{Property::kExact, "centre", kAtCentre},
+                                            {Property::kExact, "near beacon 1", kNearBeacon1},
+                                            {Property::kExact, "on baseline 1-2", kOnBaseline12}});
+                    }});
+  checks.push_back({"one reply late by 10 ms: declined, flagged OUTLIER, robust, or least squares",
+                    [](Subject& s) {
+                      const auto late = [](double beacons, double late_beacon) {
+                        return with(kAt30_65, {{fuzz::kBeaconCount, beacons},
+                                               {fuzz::kOutlierBeacon, late_beacon},
+                                               {fuzz::kOutlierDelayS, 0.01}});
+                      };
+                      return run_picked(
+                          s, {{Property::kOutlier, "4 beacons, beacon 2 late", late(4, 1)},
+                              {Property::kOutlier, "5 beacons, beacon 3 late", late(5, 2)}});
+                    }});
+  checks.push_back(
+      {"no depth reading: a 3-D fix at the right root, or flagged AMBIGUOUS", [](Subject& s) {
+         return run_picked(
+             s, {{Property::kNoDepth, "above the beacons",
+                  with(kAt30_65, {{fuzz::kVehicleDepthM, 4}})},
+                 {Property::kNoDepth, "below the beacons",
+                  with(kAt30_65, {{fuzz::kVehicleDepthM, 17}})},
+                 {Property::kNoDepth, "beacons at several depths",
+                  with(kAt30_65, {{fuzz::kBeaconDepthSpreadM, 12}, {fuzz::kLayoutSeed, 3}})}});
+       }});
+  checks.push_back(
+      {"a prior (at the mirror root, far off, on a beacon) never spoils the fix", [](Subject& s) {
+         return run_picked(s, {{Property::kPrior, "prior at the mirror root",
+                                with(kAt30_65, {{fuzz::kPriorKind, 5}})},
+                               {Property::kPrior, "prior three layouts off",
+                                with(kAt30_65, {{fuzz::kPriorKind, 3}, {fuzz::kPriorU, 0.6}})},
+                               {Property::kPrior, "prior on beacon 3",
+                                with(kAt30_65, {{fuzz::kPriorKind, 4}, {fuzz::kPriorU, 0.6}})}});
+       }});
+  checks.push_back(
+      {"noisy replies: error and covariance consistent with the Cramer-Rao bound", [](Subject& s) {
+         return run_picked(
+             s, {{Property::kNoise, "centre, 10 us", with(kAtCentre, {{fuzz::kNoiseSeed, 3}})},
+                 {Property::kNoise, "(30, 65), 50 us",
+                  with(kAt30_65, {{fuzz::kNoiseSigmaS, 5e-5}, {fuzz::kNoiseSeed, 4}})}});
+       }});
+  checks.push_back(
+      {"the same track after three years of uptime gives the same fixes", [](Subject& s) {
+         return run_picked(s, {{Property::kTimeInvariance, "t0 = 1e8 s",
+                                with(kAt30_65, {{fuzz::kPingTimeLog10S, 8}})}});
+       }});
+  checks.push_back(
+      {"fixes return 3 pings after a dropout streak; reset() repeats the track", [](Subject& s) {
+         const auto streak = [](double kind, double length) {
+           return with(kAt30_65, {{fuzz::kStreakKind, kind},
+                                  {fuzz::kStreakStart, 5},
+                                  {fuzz::kStreakLength, length},
+                                  {fuzz::kHeadingRad, 0.5}});
+         };
+         return run_picked(s, {{Property::kSequence, "4 pings without replies", streak(0, 4)},
+                               {Property::kSequence, "3 pings with two replies", streak(1, 3)},
+                               {Property::kSequence, "3 pings with a late reply", streak(2, 3)}});
+       }});
+}
+
 }  // namespace
 
 std::vector<Check> make_conformance_checks() {
@@ -296,6 +403,7 @@ std::vector<Check> make_conformance_checks() {
   checks.push_back({"the configured sound speed is used", check_sound_speed});
   checks.push_back({"the turnaround delay is honoured", check_turnaround});
   checks.push_back({"unknown option rejected", check_unknown_option});
+  add_whole_fix_checks(checks);
   return checks;
 }
 
