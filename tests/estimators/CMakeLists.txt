@@ -13,3 +13,10 @@ lblcheck_add_test(NAME test_estimators
 lblcheck_add_test(NAME test_conformance
     SOURCES test_conformance_reference.cpp test_conformance_detects_defects.cpp
     LIBS lblcheck_conformance lblcheck_test_plugins)
+
+# careful_lm, the second control estimator: its own checks through its ABI
+# table, and the conformance battery through the isolated plugin host.
+lblcheck_add_test(NAME test_careful_lm
+    SOURCES test_careful_lm.cpp
+    LIBS lblcheck_conformance lblcheck_test_plugins ${CMAKE_DL_LIBS})
+add_dependencies(test_careful_lm lblcheck-plugin-host)

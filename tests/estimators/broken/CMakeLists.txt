@@ -7,15 +7,23 @@ set(LBLCHECK_DEFECT_PLUGINS
     crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
     chatty_naive_solver surface_depth placeholder_covariance deep_root_unflagged prior_picks_root
     float_time_gate sticky_gate short_ranges)
-# reference_plugin is the well-behaved control (builtin:reference as a plugin).
-set(LBLCHECK_CONTROL_PLUGINS reference_plugin)
+# reference_plugin is the well-behaved control (builtin:reference as a plugin);
+# careful_lm a second one, written independently of it (tests/estimators/careful/).
+set(LBLCHECK_CONTROL_PLUGINS reference_plugin careful_lm)
+# Plugins whose source is not <name>.cpp in this folder.
+set(LBLCHECK_PLUGIN_SOURCE_careful_lm ${CMAKE_CURRENT_SOURCE_DIR}/../careful/levenberg_marquardt.cpp)
 set(LBLCHECK_ABI_PLUGINS
     abi_version_2 abi_null_table abi_short_table abi_missing_function abi_no_entry)
 
 set(plugin_paths "")
 foreach(plugin IN LISTS LBLCHECK_DEFECT_PLUGINS LBLCHECK_CONTROL_PLUGINS LBLCHECK_ABI_PLUGINS)
   set(target lblcheck_test_plugin_${plugin})
-  add_library(${target} MODULE ${plugin}.cpp)
+  if(DEFINED LBLCHECK_PLUGIN_SOURCE_${plugin})
+    set(source ${LBLCHECK_PLUGIN_SOURCE_${plugin}})
+  else()
+    set(source ${plugin}.cpp)
+  endif()
+  add_library(${target} MODULE ${source})
   target_link_libraries(${target} PRIVATE lblcheck_estimators lblcheck_abi lblcheck_warnings)
   # Only the entry symbol is exported: the copy of lblcheck_estimators inside
   # stays private, whatever the loading process also contains.
