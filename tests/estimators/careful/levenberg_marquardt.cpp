@@ -174,8 +174,12 @@ Eigen::Matrix3d principal_axes(const Problem& problem) {
   return axes;
 }
 
-// Starts for LM (see the file comment).
-std::vector<Vec3> starts(const Problem& problem) {
+// Starts for LM (see the file comment). Without beacon_starts only the
+// closed-form ones and `extra_c_m`: for the leave-one-out subsets, seeded
+// with the full set's minima, so that 16 subsets of 16 beacons in 3-D stay
+// well inside a per-fix deadline.
+std::vector<Vec3> starts(const Problem& problem, bool beacon_starts,
+                         const std::vector<Vec3>& extra_c_m) {
   const int n = static_cast<int>(problem.replies.size());
   const int k = problem.dims();
   double mean_b2 = 0.0, mean_r2 = 0.0;
@@ -233,6 +237,8 @@ std::vector<Vec3> starts(const Problem& problem) {
     }
     out.push_back(mirrored);
   }
+  out.insert(out.end(), extra_c_m.begin(), extra_c_m.end());
+  if (!beacon_starts) return out;
   // Points on every beacon's range circle (sphere): the minima near a beacon.
   static const std::array<Vec3, 14> kDirections = [] {
     std::array<Vec3, 14> d{};
@@ -265,9 +271,10 @@ std::vector<Vec3> starts(const Problem& problem) {
 }
 
 // Every distinct local minimum found from the starts, best first.
-std::vector<Minimum> minima(const Problem& problem) {
+std::vector<Minimum> minima(const Problem& problem, bool beacon_starts,
+                            const std::vector<Vec3>& extra_c_m) {
   std::vector<Minimum> found;
-  for (const Vec3& start : starts(problem)) {
+  for (const Vec3& start : starts(problem, beacon_starts, extra_c_m)) {
     Minimum m;
     if (!local_minimum(problem, start, m)) continue;
     bool merged = false;
@@ -312,12 +319,17 @@ struct Solution {
   double cost_m2 = 0.0;
   uint32_t flags = 0;
   std::string reason;
+  std::vector<Vec3> minima_abs_m;  // every distinct minimum found, absolute
 };
 
 // The least-squares fix of one set of replies, ambiguity resolved.
-Solution solve(const Problem& problem) {
+Solution solve(const Problem& problem, bool beacon_starts = true,
+               const std::vector<Vec3>& extra_abs_m = {}) {
   Solution out;
-  const std::vector<Minimum> found = minima(problem);
+  std::vector<Vec3> extra_c_m;
+  for (const Vec3& p : extra_abs_m) extra_c_m.push_back(p - problem.centre_m);
+  const std::vector<Minimum> found = minima(problem, beacon_starts, extra_c_m);
+  for (const Minimum& m : found) out.minima_abs_m.push_back(m.pos_c_m + problem.centre_m);
   if (found.empty()) {
     out.reason = "Levenberg-Marquardt converged from no start";
     return out;
@@ -501,7 +513,7 @@ class CarefulLm {
         std::vector<int> subset = replied;
         subset.erase(subset.begin() + static_cast<std::ptrdiff_t>(k));
         Problem sub = make_problem(ping, subset, range_m);
-        Solution s = solve(sub);
+        Solution s = solve(sub, false, best.minima_abs_m);
         if (s.status != LBLCHECK_OK) continue;
         if (std::sqrt(s.cost_m2 / static_cast<double>(subset.size())) > limit_m) continue;
         ++consistent;
@@ -517,7 +529,12 @@ class CarefulLm {
         decline(out, LBLCHECK_NO_FIX, text);
         return;
       }
-      best = kept;
+      // The quick subset solves may miss a second root: solve the kept one thoroughly.
+      best = solve(kept_problem, true, kept.minima_abs_m);
+      if (best.status != LBLCHECK_OK) {
+        decline(out, best.status, best.reason);
+        return;
+      }
       best.flags |= LBLCHECK_FLAG_OUTLIER;
       chosen = std::move(kept_problem);
       used &= ~(1u << rejected);
