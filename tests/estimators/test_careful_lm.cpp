@@ -170,6 +170,10 @@ TEST(CarefulLm, CoplanarWithoutDepthTakesTheShallowerRootFlagged) {
   ASSERT_EQ(f.status, LBLCHECK_OK) << f.reason;
   EXPECT_TRUE(f.flags & LBLCHECK_FLAG_AMBIGUOUS);
   EXPECT_LT((position(f) - truth).norm(), 1e-3);
+  // Both roots fit exactly: the covariance owns the even chance of the other
+  // root 12 m deeper (variance at least 0.5 x 12^2 in z).
+  ASSERT_EQ(f.has_covariance, 1);
+  EXPECT_GE(f.covariance[8], 0.5 * 144.0 * 0.999);
 }
 
 TEST(CarefulLm, CoplanarWithoutDepthFollowsThePriorToTheDeeperRoot) {
@@ -295,6 +299,32 @@ TEST(CarefulLm, CovarianceIsSigmaSquaredTimesInverseNormalMatrix) {
         expected_covariance(beacons, position(f), sigma_m, known_depth);
     EXPECT_LT((cov - expected).norm(), 1e-9 * expected.norm()) << cov << "\n" << expected;
   }
+}
+
+// A thin layout (8 beacons within 1 m of a line), the vehicle on that line
+// and noisy replies (a ping lblcheck fuzz found): the noise pushed the fix
+// 0.8 m off the line, where J^T J looks 4 x stronger across it than at the
+// truth. The covariance must not claim more than the Cramer-Rao bound at the
+// truth allows (0.357 m^2 across the line) by over the fuzz's factor 4.
+TEST(CarefulLm, WeakGeometryCovarianceStaysNearTheBound) {
+  const std::vector<Vec> beacons = {Vec(0, 0.5754841204765269, 10),
+                                    Vec(14.285714285714286, -0.17796284807773688, 10),
+                                    Vec(28.571428571428573, -0.0121420954936109, 10),
+                                    Vec(42.857142857142854, 0.9636852735024308, 10),
+                                    Vec(57.142857142857146, 0.3716324776642643, 10),
+                                    Vec(71.42857142857143, -0.9187500088204115, 10),
+                                    Vec(85.71428571428571, -0.08968774007076297, 10),
+                                    Vec(100, 0.4171196323447315, 10)};
+  const Instance estimator(beacons, 5.462219972278625e-05);
+  lblcheck_ping ping = estimator.exact_ping(Vec(50, 0.02246763234100968, 10));
+  const double twtt_s[] = {0.06507810196752192, 0.04659212444695982,  0.027879275870733668,
+                           0.00960621950511064, 0.009435779954015101, 0.027872941423747917,
+                           0.04641808000315205, 0.06519731934101164};
+  for (int i = 0; i < 8; ++i) ping.twtt_s[i] = twtt_s[i];
+  const lblcheck_fix f = estimator.fix(ping);
+  ASSERT_EQ(f.status, LBLCHECK_OK) << f.reason;
+  ASSERT_EQ(f.has_covariance, 1);
+  EXPECT_GE(f.covariance[4], 0.357 / 4.0);
 }
 
 TEST(CarefulLm, SamePingSameFixWhateverCameBefore) {

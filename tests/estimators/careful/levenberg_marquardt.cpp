@@ -22,7 +22,10 @@
 //   - Outliers: an inconsistent fit with a reply to spare is retried without
 //     each reply; exactly one consistent subset is used (LBLCHECK_FLAG_OUTLIER),
 //     otherwise NO_FIX: never a silent large error.
-//   - Covariance sigma^2 (J^T J)^-1 at the fix on every OK fix.
+//   - Covariance sigma^2 (J^T J)^-1 at the fix on every OK fix; where that
+//     linearisation is untrustworthy (it changes by over 10 % within 2 sigma
+//     along its weakest direction) the largest of those along it, and an
+//     AMBIGUOUS fix adds the likelihood-weighted spread to the other root.
 //   - Deterministic and stateless: no randomness, no use of t_s, no memory.
 #include <unsupported/Eigen/LevenbergMarquardt>
 
@@ -320,6 +323,10 @@ struct Solution {
   uint32_t flags = 0;
   std::string reason;
   std::vector<Vec3> minima_abs_m;  // every distinct minimum found, absolute
+  // When AMBIGUOUS: the other root most likely given the replies (centred),
+  // and its weight in the two-root mixture, for an honest covariance.
+  Vec3 other_root_c_m = Vec3::Zero();
+  double other_weight = 0.0;
 };
 
 // The least-squares fix of one set of replies, ambiguity resolved.
@@ -386,7 +393,56 @@ Solution solve(const Problem& problem, bool beacon_starts = true,
   }
   out.pos_c_m = chosen->pos_c_m;
   out.cost_m2 = chosen->cost_m2;
+  const Minimum* other = nullptr;
+  for (const Minimum& m : roots)
+    if (&m != chosen && (other == nullptr || m.cost_m2 < other->cost_m2)) other = &m;
+  out.other_root_c_m = other->pos_c_m;
+  // Likelihood weight of the other root against the chosen one.
+  out.other_weight = 1.0 / (1.0 + std::exp(0.5 * (other->cost_m2 - chosen->cost_m2) / sigma2));
   return out;
+}
+
+// sigma^2 (J^T J)^-1 at p, or false where J^T J is singular.
+bool linear_covariance(const Problem& problem, const Vec3& p_c_m, Eigen::MatrixXd& cov_m2) {
+  const Eigen::MatrixXd j = problem.jacobian(p_c_m);
+  const Eigen::MatrixXd jtj = j.transpose() * j;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(jtj);
+  const double max_eig = eig.eigenvalues().maxCoeff();
+  if (!(eig.eigenvalues().minCoeff() > kSingularCondition * max_eig)) return false;
+  cov_m2 = problem.sigma_m * problem.sigma_m * jtj.inverse();
+  return true;
+}
+
+// The fix's covariance. Normally sigma^2 (J^T J)^-1 at the fix. Where the
+// geometry is so weak that this matrix changes by more than 10 % across the
+// 2-sigma interval along its weakest direction (thin layouts, the vehicle
+// near the beacons' line), the linearisation at a noisy fix cannot be
+// trusted (noise that pushes the fix off the line also makes J look
+// stronger): the largest of the three along that direction is given. An
+// ambiguous fix adds the spread to the other root, weighted by its likelihood.
+bool fix_covariance(const Problem& problem, const Solution& fix, Eigen::MatrixXd& cov_m2) {
+  if (!linear_covariance(problem, fix.pos_c_m, cov_m2)) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov_m2);
+  const Eigen::VectorXd weak = eig.eigenvectors().col(cov_m2.rows() - 1);
+  const double weak_var_m2 = eig.eigenvalues()(cov_m2.rows() - 1);
+  double largest_m2 = weak_var_m2;
+  Eigen::MatrixXd candidate;
+  for (const double side : {-2.0, 2.0}) {
+    Vec3 p = fix.pos_c_m;
+    for (int c = 0; c < problem.dims(); ++c) p(c) += side * std::sqrt(weak_var_m2) * weak(c);
+    if (!linear_covariance(problem, p, candidate)) continue;
+    const double along_m2 = weak.dot(candidate * weak);
+    if (along_m2 > 1.1 * weak_var_m2 && along_m2 > largest_m2) {
+      largest_m2 = along_m2;
+      cov_m2 = candidate;
+    }
+  }
+  if (fix.other_weight > 0.0) {
+    const Vec3 d = fix.other_root_c_m - fix.pos_c_m;
+    const Eigen::VectorXd dk = d.head(problem.dims());
+    cov_m2 += fix.other_weight * dk * dk.transpose();
+  }
+  return true;
 }
 
 class CarefulLm {
@@ -540,17 +596,13 @@ class CarefulLm {
       used &= ~(1u << rejected);
       best.reason = "beacon " + std::to_string(rejected + 1) + " rejected as an outlier";
     }
-    // Covariance sigma^2 (J^T J)^-1 at the fix; a singular J^T J means a
-    // direction the replies do not determine: no fix, never a made-up one.
-    const Eigen::MatrixXd j = chosen.jacobian(best.pos_c_m);
-    const Eigen::MatrixXd jtj = j.transpose() * j;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(jtj);
-    const double max_eig = eig.eigenvalues().maxCoeff();
-    if (!(eig.eigenvalues().minCoeff() > kSingularCondition * max_eig)) {
+    // A singular J^T J means a direction the replies do not determine: no
+    // fix, never a made-up one.
+    Eigen::MatrixXd cov;
+    if (!fix_covariance(chosen, best, cov)) {
       decline(out, LBLCHECK_NO_FIX, "singular geometry: the replies leave a direction free");
       return;
     }
-    const Eigen::MatrixXd cov = sigma_m_ * sigma_m_ * jtj.inverse();
     accept(out, Vec3(best.pos_c_m + chosen.centre_m), best.reason);
     out.has_covariance = 1;
     for (int r = 0; r < 3; ++r)
