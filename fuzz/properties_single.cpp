@@ -245,7 +245,7 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
   const OracleFix o = solve_fix(c.config, ping);
   if (!o.usable) return discard();
   const int replies = reply_count(ping);
-  const double ls_cost_m2 = least_squares_cost_m2(c.config, ping, o.pos_end_m);
+  const double ls_cost_m2 = o.cost_m2;  // the global least-squares minimum
   const double evidence_rms_m = std::sqrt(ls_cost_m2 / std::max(replies, 1));
   if (o.dof >= 1 && evidence_rms_m > tol.outlier_evidence_rms_m) {
     return fail(c.config, ping, c.truth_end_m, f, "SILENT_OUTLIER",

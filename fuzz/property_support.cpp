@@ -12,9 +12,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // AMBIGUOUS raised where the oracle finds one well-conditioned answer is a
-// false flag; in weak geometry (HDOP over this) an estimator may fairly see
+// false flag; in weak geometry (DOP over this) an estimator may fairly see
 // a second minimum the oracle's threshold does not.
-constexpr double kFalseAmbiguityMaxHdop = 3.0;
+constexpr double kFalseAmbiguityMaxDop = 3.0;
 
 bool declined(const FixOutcome& f) {
   return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;
@@ -207,11 +207,13 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
       return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
                   what + ": every reply is exact, yet the fix flags an outlier");
     }
+    // GDOP, not HDOP: without a depth reading a nearly coplanar layout has a
+    // vertical second minimum that HDOP cannot see.
     if ((f.flags & kFlagAmbiguous) != 0 && !mirror && oracle.usable &&
-        oracle.geometry == GeometryClass::kWellPosed && oracle.hdop <= kFalseAmbiguityMaxHdop) {
+        oracle.geometry == GeometryClass::kWellPosed && oracle.gdop <= kFalseAmbiguityMaxDop) {
       return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
-                  what + ": the fix is flagged AMBIGUOUS where only one position fits (HDOP " +
-                      std::to_string(oracle.hdop) + ")");
+                  what + ": the fix is flagged AMBIGUOUS where only one position fits (GDOP " +
+                      std::to_string(oracle.gdop) + ")");
     }
     return pass();
   }
@@ -234,20 +236,6 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
     r.shape = wrong_fix_shape(config, truth_end_m, f.pos_end_m, tol_m);
   }
   return r;
-}
-
-double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m) {
-  Vec3 p = pos_end_m;
-  if (ping.depth_m) p.z() = *ping.depth_m;
-  double cost = 0.0;
-  for (size_t b = 0; b < config.beacons.size() && b < ping.twtt_s.size(); ++b) {
-    if (!Ping::is_reply(ping.twtt_s[b])) continue;
-    const double range_m =
-        range_from_twtt_m(ping.twtt_s[b], config.sound_speed_mps, config.turnaround_s);
-    const double r = (p - config.beacons[b].pos_end_m).norm() - range_m;
-    cost += r * r;
-  }
-  return cost;
 }
 
 }  // namespace lblcheck::fuzz::detail

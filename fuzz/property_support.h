@@ -63,8 +63,4 @@ std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const 
                                                  const Ping& ping, const Vec3& truth_end_m,
                                                  const FixOutcome& f);
 
-// Sum of squared range residuals (m^2) of a position for a ping, the
-// oracle's cost: ranges from round-trip times, depth fixed when given.
-double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m);
-
 }  // namespace lblcheck::fuzz::detail

@@ -11,19 +11,12 @@ EstimatorOptions in_process() {
   return options;
 }
 
-EstimatorOptions stall_detector_off() {
-  EstimatorOptions options;
-  options.options = {{"stall_threshold_m", "0"}};
-  return options;
-}
-
 LBLCHECK_CONFORMANCE_SUITE(Reference, "builtin:reference");
 // The same estimator as a dlopen'ed plugin: the in-process transport adds nothing.
 LBLCHECK_CONFORMANCE_SUITE_WITH_OPTIONS(ReferencePluginInProcess, test_plugins::kReferencePlugin,
                                         in_process());
-// paper-like with its defect switched off passes everything.
-LBLCHECK_CONFORMANCE_SUITE_WITH_OPTIONS(PaperLikeWithoutStallDetector, "builtin:paper-like",
-                                        stall_detector_off());
+// The second careful least-squares estimator, written independently of it.
+LBLCHECK_CONFORMANCE_SUITE_WITH_OPTIONS(CarefulLmInProcess, test_plugins::kCarefulLm, in_process());
 
 }  // namespace
 }  // namespace lblcheck
