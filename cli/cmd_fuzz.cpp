@@ -118,7 +118,7 @@ void setup_fuzz(CLI::App& app) {
           std::to_string(fuzz::kPropertyCount) +
           " properties; each failure shrunk towards the paper's geometry, written as a "
           "replayable scenario file (DIR/reproducers/, and the corpus), deduplicated by "
-          "signature (property/finding[/shape][/flags]: what is wrong, not where). The "
+          "signature (property/finding[/shape]: what is wrong, not where). The "
           "estimator's flags (OUTLIER, AMBIGUOUS) and declared capabilities are judged, its "
           "reason text never. Latency and resident memory of every fix are measured: "
           "DEADLINE_MISS (--fix-deadline-ms) and LEAK fail the run too. Writes index.html, "

@@ -56,6 +56,12 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
 // mean of the squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about
 // the centroid), as the benchmark's multi-start does. Empty for other layouts.
 constexpr double kThinRatio = 0.2;
+// Two minima farther apart than this are two roots, not one smeared minimum.
+constexpr double kDistinctRootsM = 0.05;
+// A second root whose cost exceeds the best by at most this many range
+// variances fits "about as well" (3 sigma for one degree of freedom, as the
+// benchmark oracle's ambiguity test).
+constexpr double kAmbiguityChi2 = 9.0;
 std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_local_m) {
   if (!pos_local_m.allFinite()) {
     return {};
@@ -157,6 +163,35 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
       const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
       if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
         solved = other;
+      }
+    }
+  }
+  // On a thin layout the mirror minimum may fit the replies about as well as
+  // the best (within the noise): then the replies do not choose. With a prior
+  // the root nearer it is taken; either way the fix says AMBIGUOUS.
+  // (Exactly coplanar beacons without depth were settled by choose_root.)
+  if (solved.pos_local_m.allFinite() && start.kind != StartKind::kTwoRoots) {
+    const std::vector<Vec3> across = thin_layout_starts(problem, solved.pos_local_m);
+    if (!across.empty()) {
+      const GaussNewtonResult mirror = gauss_newton(problem, across.front(), gn);
+      const double n = static_cast<double>(ranges.count);
+      const double extra_cost_m2 = n * (mirror.rms_m * mirror.rms_m - solved.rms_m * solved.rms_m);
+      const double sigma2_m2 = settings.range_sigma_m * settings.range_sigma_m;
+      // A root above the sea surface is no root: physics has chosen.
+      const bool in_water = problem.to_end(mirror.pos_local_m).z() >= 0.0;
+      if (mirror.pos_local_m.allFinite() && in_water &&
+          (mirror.pos_local_m - solved.pos_local_m).norm() > kDistinctRootsM &&
+          extra_cost_m2 <= kAmbiguityChi2 * sigma2_m2) {
+        ambiguous = true;
+        note = "beacons nearly on a line: its mirror root fits about as well (give a prior)";
+        if (ranges.has_prior) {
+          const Vec3 prior_local_m = problem.to_local(ranges.prior_end_m);
+          if ((mirror.pos_local_m - prior_local_m).norm() <
+              (solved.pos_local_m - prior_local_m).norm()) {
+            solved = mirror;
+          }
+          note = "beacons nearly on a line: two roots fit; took the one nearer the prior";
+        }
       }
     }
   }

@@ -12,9 +12,9 @@ add_library(lblcheck_fuzz STATIC
     properties_sequence.cpp
     reproducer.cpp
     option_check.cpp
-    resource_report.cpp
     fuzz_runner.cpp
     fuzz_report.cpp)
 target_link_libraries(lblcheck_fuzz
     PUBLIC lblcheck_core lblcheck_transport lblcheck_oracle lblcheck_scenarios
-    PRIVATE lblcheck_reports nlohmann_json::nlohmann_json lblcheck_warnings)
+    PRIVATE lblcheck_reports lblcheck_resource_report nlohmann_json::nlohmann_json
+            lblcheck_warnings)

@@ -3,7 +3,7 @@
 // estimator cost (latency, resident memory) with the resource verdicts.
 #include <nlohmann/json.hpp>
 
-#include "fuzz/resource_report.h"
+#include "transport/resource_report.h"
 
 #include "core/atomic_file.h"
 #include "fuzz/fuzz_runner.h"
@@ -117,7 +117,8 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
     page.paragraph("No property failed.");
   else
     page.table({"status", "signature", "what", "reproducer", "reproduce with"}, fail_rows);
-  add_resources_section(page, report.resources, o.resources, report.resource_failures);
+  add_resources_section(page, report.resources, o.resources, report.resource_failures,
+                        "every fix of the run", "Failures of the run as a whole (no reproducer).");
   page.write(dir / "index.html");
 }
 

@@ -124,7 +124,6 @@ std::string failure_signature(Property p, const PropertyResult& r) {
   std::string out = std::string(to_string(p)) + "/" +
                     (r.finding.empty() ? std::string(to_string(r.outcome)) : r.finding);
   if (!r.shape.empty()) out += "/" + r.shape;
-  if (r.flags != 0) out += "/" + flags_to_string(r.flags);
   return out;
 }
 

@@ -84,10 +84,12 @@ struct FuzzReport {
 // Seed of case i of a run (so that case i is reproducible on its own).
 uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 
-// Signature: property/finding[/shape][/flags], e.g. "exact/NO_FIX",
-// "exact/WRONG_FIX/mirror", "outlier/COSTLIER_THAN_LS/OUTLIER". What the
-// failure is, never where: one defect gives one signature wherever it shows,
-// and shrinking keeps the signature it started from, so two defects do not fold.
+// Signature: property/finding[/shape], e.g. "exact/NO_FIX",
+// "exact/WRONG_FIX/mirror", "outlier/SILENT_OUTLIER". What the failure is,
+// never where, nor which flags came with it (they vary with the case, not
+// the defect): one defect gives one signature per property wherever it
+// shows, and shrinking keeps the signature it started from, so two defects
+// do not fold.
 std::string failure_signature(Property p, const PropertyResult& r);
 
 // A property check that records, instead of throwing, an estimator that

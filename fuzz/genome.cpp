@@ -41,7 +41,7 @@ constexpr GeneSpec kGenes[kGeneCount] = {
     {"ping_time_log10_s", 0, 9.5, 0, false, 0.5},
     {"heading_rad", -std::numbers::pi, std::numbers::pi, 0, false, 0.3},
     {"streak_kind", 0, 2, 0, true, 0.0},
-    {"streak_start", 3, 12, 5, true, 0.3},
+    {"streak_start", 5, 12, 5, true, 0.3},
     {"streak_length", 1, 10, 3, true, 0.3},
 };
 

@@ -47,7 +47,7 @@ enum Gene : int {
   kPingTimeLog10S,      // 0: pings at t = 0; else at t = 10^gene s (up to ~30 years of uptime)
   kHeadingRad,          // direction of travel of a ping sequence
   kStreakKind,          // 0 every reply lost, 1 two replies only, 2 one reply late
-  kStreakStart,         // first ping of the streak in a sequence
+  kStreakStart,         // first ping of the streak in a sequence (after some owed fixes)
   kStreakLength,        // pings in the streak
   kGeneCount
 };

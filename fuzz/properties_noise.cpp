@@ -109,7 +109,13 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   }
   // Mean NEES over the fixes with a covariance: its expectation is 2 (the
   // horizontal dimensions); far above, the covariance understates the error.
-  if (with_covariance >= tol.noise_pings / 2) {
+  // Judged only where the errors are in the linear regime the covariance
+  // describes (within the noise ratio of the CRB): where the range geometry
+  // is nonlinear at the noise scale, no Gaussian covariance fits them.
+  const double floor2 = tol.fix_floor_m * tol.fix_floor_m;
+  const double mse = sum_err2 / std::max(fixes, 1);
+  const bool linear_regime = mse / (crb2 + floor2) <= tol.noise_ratio_max;
+  if (linear_regime && with_covariance >= tol.noise_pings / 2) {
     const double mean_nees = sum_nees / with_covariance;
     if (mean_nees > tol.covariance_factor * 2.0) {
       return fail(config, worst_nees_ping, c.truth_end_m, worst_nees_fix, "OVERCONFIDENT",
@@ -118,9 +124,7 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
                       " fixes (2 expected): the covariance understates the error");
     }
   }
-  const double floor2 = tol.fix_floor_m * tol.fix_floor_m;
-  const double mse = sum_err2 / std::max(fixes, 1);
-  if (mse / (crb2 + floor2) <= tol.noise_ratio_max) return pass();
+  if (linear_regime) return pass();
   // Over the CRB, which is only the linearised limit: where the range
   // geometry is nonlinear at the noise scale (near-degenerate layouts), even
   // the least-squares optimum on the same noisy replies errs beyond it. The

@@ -130,15 +130,17 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
   // Fixes are owed from the recovery allowance on, before the streak and
   // again once it has been over for as long.
   const auto judged = [&](int k) { return (k >= recovery && k < start) || k >= end + recovery; };
+  bool fixed_before_streak = false;  // recovery means something only after a good start
   for (int k = 0; k < count; ++k) {
     if (!judged(k)) continue;
     const size_t i = static_cast<size_t>(k);
     const FixOutcome& f = first[i];
     if (usable_fix(f) && position_error_m(f, t.truths_end_m[i]) <= tol.sequence_tolerance_m) {
+      fixed_before_streak = fixed_before_streak || k < start;
       continue;
     }
     if (!owed_fix(c.config, t.pings[i])) continue;  // the track left good geometry
-    if (k < start) {
+    if (k < start || !fixed_before_streak) {
       return fail_at(c, t, i, f, usable_fix(f) ? "WRONG_FIX" : to_string(f.kind),
                      "ping " + std::to_string(k + 1) +
                          " of a track with exact replies: " + describe(f, t.truths_end_m[i]) +

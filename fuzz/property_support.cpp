@@ -231,7 +231,7 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
            what + ": expected a fix within " + std::to_string(tol_m) + " m, error " +
                std::to_string(err_m) + " m" +
                (horizontal_ok ? (depth_known ? " (z is not the depth reading)" : " (in z)") : ""));
-  if (!horizontal_ok || !depth_known) {
+  if (!horizontal_ok) {
     // A wrong root is exact to the solver's precision: the fix tolerance.
     r.shape = wrong_fix_shape(config, truth_end_m, f.pos_end_m, tol_m);
   }

@@ -21,6 +21,7 @@ add_library(lblcheck_sweep STATIC
     verdict.cpp)
 target_link_libraries(lblcheck_sweep
     PUBLIC lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_transport lblcheck_reports
+           lblcheck_resource_report
            nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE lblcheck_warnings)
 # The reply-time sources live in acoustics/ (reply_source.cpp is added to

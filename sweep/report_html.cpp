@@ -140,8 +140,9 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
   for (const CellResult& c : r.cells) failing += c.failing();
   reports::HtmlPage page("lblcheck sweep: " + in.estimator.spec + " on " + in.scenario.name);
   page.paragraph(
-      "Reply times: " + r.times_description + "; vehicle depth " + fmt(in.scenario.grid.depth_m) +
-      " m" + (in.options.give_depth ? " (given to the estimator)" : " (not given)") +
+      "Declared capabilities: " + r.capabilities + ". Reply times: " + r.times_description +
+      "; vehicle depth " + fmt(in.scenario.grid.depth_m) + " m" +
+      (in.options.give_depth ? " (given to the estimator)" : " (not given)") +
       "; timing noise sigma " + fmt(in.options.tolerance.noise_sigma_s) + " s (seed " +
       std::to_string(in.options.seed) + "); base cells " + std::to_string(r.grid.nx) + " x " +
       std::to_string(r.grid.ny) + " of " + fmt(r.grid.dx_m) + " x " + fmt(r.grid.dy_m) +

@@ -84,6 +84,7 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
       {"scenario", in.scenario.name},
       {"estimator", in.estimator.spec},
       {"times", r.times_description},
+      {"capabilities", r.capabilities},
       {"trigger_level", r.trigger_level},
       {"area_m", {g.x0_m, g.y0_m, g.x1_m, g.y1_m}},
       {"base_cells", {g.nx, g.ny}},

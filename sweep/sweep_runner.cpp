@@ -209,6 +209,7 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
   }
   result.create_failure = configure_workers(clients, ctx.config, control.open_without_options);
   if (result.create_failure) ctx.create_failure = &*result.create_failure;
+  result.capabilities = clients.front()->capabilities().describe();
 
   result.fingerprint = sweep_fingerprint(scenario, options, estimator_identity);
   std::optional<PartialLog> log;

@@ -50,6 +50,7 @@ struct SweepResult {
   int levels_run = 0;
   double trigger_level = 0.0;
   std::string times_description;
+  std::string capabilities;  // what the estimator declared (EstimatorCapabilities::describe)
   std::string fingerprint;
   double elapsed_s = 0.0;
   std::optional<CreateFailure> create_failure;

@@ -17,6 +17,13 @@ target_link_libraries(lblcheck_transport
     PUBLIC lblcheck_core lblcheck_abi
     PRIVATE lblcheck_estimators ${CMAKE_DL_LIBS} lblcheck_warnings)
 
+# The resources part of fuzz and sweep reports (JSON, HTML, JUnit), written
+# once for both; apart from lblcheck_transport, which knows no report format.
+add_library(lblcheck_resource_report STATIC resource_report.cpp)
+target_link_libraries(lblcheck_resource_report
+    PUBLIC lblcheck_transport lblcheck_reports nlohmann_json::nlohmann_json
+    PRIVATE lblcheck_warnings)
+
 # Out-of-process transports: the plugin host serves a .so or builtin:NAME over
 # the wire protocol (docs/protocol.md); the harness finds it beside its own
 # executable, via $LBLCHECK_PLUGIN_HOST, or at its place in this build tree.

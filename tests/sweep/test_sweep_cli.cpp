@@ -83,6 +83,9 @@ TEST(SweepCli, ReferenceSweepExitsZero) {
   const auto summary = lblcheck::reports::read_json(dir / "summary.json");
   EXPECT_EQ(summary["failing_cells"], 0);
   EXPECT_EQ(summary["cells"], 100);
+  // What the estimator declared is reported with its results.
+  EXPECT_EQ(summary["capabilities"],
+            "stateless, uses prior, covariance, solves without depth, flags, up to 16 beacons");
   fs::remove_all(dir);
 }
 

@@ -1,9 +1,9 @@
-#include "fuzz/resource_report.h"
+#include "transport/resource_report.h"
 
 #include <cmath>
 #include <cstdio>
 
-namespace lblcheck::fuzz {
+namespace lblcheck {
 namespace {
 
 std::string figure_text(const ResourceFigure& f) {
@@ -66,15 +66,17 @@ reports::JunitSuite resources_junit_suite(const ResourceSummary& summary,
 
 void add_resources_section(reports::HtmlPage& page, const ResourceSummary& summary,
                            const ResourceLimits& limits,
-                           const std::vector<ResourceFailure>& failures) {
+                           const std::vector<ResourceFailure>& failures, const std::string& scope,
+                           const std::string& failure_scope) {
   page.heading("Resources");
   std::vector<std::vector<std::string>> rows;
   for (const ResourceFigure& f : resource_figures(summary))
     rows.push_back({f.name, figure_text(f)});
   page.table({"figure", "value"}, rows,
-             "Measured over every fix of the run (timing: not reproducible, never compared). "
-             "Latency from the request to the answer, transport included; crashes and timeouts "
-             "are not timed. Resident memory of the estimator's process, sampled every " +
+             "Measured over " + scope +
+                 " (timing: not reproducible, never compared). "
+                 "Latency from the request to the answer, transport included; crashes and timeouts "
+                 "are not timed. Resident memory of the estimator's process, sampled every " +
                  std::to_string(ResourceMeter::kSampleEveryFixes) + " fixes after the first " +
                  std::to_string(ResourceMeter::kWarmupFixes) + ".");
   std::string leak = summary.leak_judged
@@ -90,7 +92,7 @@ void add_resources_section(reports::HtmlPage& page, const ResourceSummary& summa
   }
   std::vector<std::vector<std::string>> fail_rows;
   for (const ResourceFailure& f : failures) fail_rows.push_back({f.signature, f.detail});
-  page.table({"signature", "what"}, fail_rows, "Failures of the run as a whole (no reproducer).");
+  page.table({"signature", "what"}, fail_rows, failure_scope);
 }
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck
