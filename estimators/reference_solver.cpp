@@ -165,33 +165,55 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
         solved = other;
       }
     }
+    // Replies that do not fit exactly may hide one bad range whose pull
+    // leaves a local minimum beside the least-squares one (near a beacon
+    // with a late reply, found by the fuzzer against the global oracle):
+    // start again from the closed form of every subset without one reply.
+    const int needed = ranges.has_depth ? 3 : 4;
+    for (int k = 0; k < ranges.count && ranges.count - 1 >= needed; ++k) {
+      const CentredProblem subset = centre(without_reply(ranges, k));
+      const LinearStart sub_start =
+          ranges.has_depth ? linearised_start_2d(subset) : linearised_start_3d(subset);
+      if (sub_start.kind == StartKind::kCollinear || !sub_start.pos_local_m.allFinite()) {
+        continue;
+      }
+      const Vec3 start_local_m = problem.to_local(subset.to_end(sub_start.pos_local_m));
+      const GaussNewtonResult other = gauss_newton(problem, start_local_m, gn);
+      if (other.pos_local_m.allFinite() && other.rms_m < solved.rms_m * (1.0 - 1e-9) - 1e-12) {
+        solved = other;
+      }
+    }
   }
   // On a thin layout the mirror minimum may fit the replies about as well as
   // the best (within the noise): then the replies do not choose. With a prior
   // the root nearer it is taken; either way the fix says AMBIGUOUS.
   // (Exactly coplanar beacons without depth were settled by choose_root.)
+  // Every start of the thin-layout retries is tried: near a beacon the
+  // mirror root lies on that beacon's small range circle, which the plain
+  // reflection across the line can miss.
   if (solved.pos_local_m.allFinite() && start.kind != StartKind::kTwoRoots) {
-    const std::vector<Vec3> across = thin_layout_starts(problem, solved.pos_local_m);
-    if (!across.empty()) {
-      const GaussNewtonResult mirror = gauss_newton(problem, across.front(), gn);
-      const double n = static_cast<double>(ranges.count);
-      const double extra_cost_m2 = n * (mirror.rms_m * mirror.rms_m - solved.rms_m * solved.rms_m);
-      const double sigma2_m2 = settings.range_sigma_m * settings.range_sigma_m;
+    const double n = static_cast<double>(ranges.count);
+    const double sigma2_m2 = settings.range_sigma_m * settings.range_sigma_m;
+    const GaussNewtonResult best = solved;
+    for (const Vec3& start_local_m : thin_layout_starts(problem, best.pos_local_m)) {
+      const GaussNewtonResult mirror = gauss_newton(problem, start_local_m, gn);
+      const double extra_cost_m2 = n * (mirror.rms_m * mirror.rms_m - best.rms_m * best.rms_m);
       // A root above the sea surface is no root: physics has chosen.
       const bool in_water = problem.to_end(mirror.pos_local_m).z() >= 0.0;
-      if (mirror.pos_local_m.allFinite() && in_water &&
-          (mirror.pos_local_m - solved.pos_local_m).norm() > kDistinctRootsM &&
-          extra_cost_m2 <= kAmbiguityChi2 * sigma2_m2) {
-        ambiguous = true;
-        note = "beacons nearly on a line: its mirror root fits about as well (give a prior)";
-        if (ranges.has_prior) {
-          const Vec3 prior_local_m = problem.to_local(ranges.prior_end_m);
-          if ((mirror.pos_local_m - prior_local_m).norm() <
-              (solved.pos_local_m - prior_local_m).norm()) {
-            solved = mirror;
-          }
-          note = "beacons nearly on a line: two roots fit; took the one nearer the prior";
+      if (!mirror.pos_local_m.allFinite() || !in_water ||
+          (mirror.pos_local_m - best.pos_local_m).norm() <= kDistinctRootsM ||
+          extra_cost_m2 > kAmbiguityChi2 * sigma2_m2) {
+        continue;
+      }
+      ambiguous = true;
+      note = "beacons nearly on a line: a mirror root fits about as well (give a prior)";
+      if (ranges.has_prior) {
+        const Vec3 prior_local_m = problem.to_local(ranges.prior_end_m);
+        if ((mirror.pos_local_m - prior_local_m).norm() <
+            (solved.pos_local_m - prior_local_m).norm()) {
+          solved = mirror;
         }
+        note = "beacons nearly on a line: two roots fit; took the one nearer the prior";
       }
     }
   }

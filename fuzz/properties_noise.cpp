@@ -87,7 +87,17 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
     noisy.push_back(p);  // fixed: judged against the benchmark on the same replies
     if (!f.covariance_m2) continue;
     const Eigen::Matrix2d cov_m2 = f.covariance_m2->topLeftCorner<2, 2>();
-    const double ratio = covariance_to_bound_ratio(cov_m2, crb_m2);
+    double ratio = covariance_to_bound_ratio(cov_m2, crb_m2);
+    if (ratio < 1.0 / tol.covariance_factor) {
+      // The bound at the truth; an estimator knows only its fix, where weak
+      // geometry can give a tighter linearised covariance. Held then to the
+      // benchmark's own covariance on these very replies.
+      const OracleFix same = solve_fix(config, p, oo);
+      if (same.usable) {
+        ratio = std::max(
+            ratio, covariance_to_bound_ratio(cov_m2, same.covariance_m2.topLeftCorner<2, 2>()));
+      }
+    }
     if (ratio < 1.0 / tol.covariance_factor) {
       return fail(config, p, c.truth_end_m, f, "OVERCONFIDENT",
                   "noisy replies (one-way sigma " + std::to_string(oo.timing_sigma_s) +

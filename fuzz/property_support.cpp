@@ -6,15 +6,37 @@
 #include <cstring>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 namespace lblcheck::fuzz::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// AMBIGUOUS raised where the oracle finds one well-conditioned answer is a
-// false flag; in weak geometry (DOP over this) an estimator may fairly see
-// a second minimum the oracle's threshold does not.
+// AMBIGUOUS raised where the oracle finds one well-conditioned answer (DOP
+// at most this) on a layout that is nowhere near a line (known depth) or a
+// plane (no depth) is a false flag. On a thinner layout the mirror root is a
+// real second minimum whose fit an estimator judges with its own noise
+// level, which may fairly differ from the oracle's.
 constexpr double kFalseAmbiguityMaxDop = 3.0;
+constexpr double kClearlyNotThinRatio = 0.4;  // twice the thinness where mirrors appear
+
+// Smallest over largest spread of the beacons (horizontal at known depth).
+double layout_spread_ratio(const LblConfig& config, bool depth_known) {
+  const auto& b = config.beacons;
+  Vec3 mean = Vec3::Zero();
+  for (const Beacon& x : b) mean += x.pos_end_m / static_cast<double>(b.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Beacon& x : b) {
+    Vec3 d = x.pos_end_m - mean;
+    if (depth_known) d.z() = 0.0;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d l = eig.eigenvalues().cwiseMax(0.0);  // ascending
+  const double smallest = depth_known ? l(1) : l(0);
+  return l(2) > 0.0 ? std::sqrt(smallest / l(2)) : 0.0;
+}
 
 bool declined(const FixOutcome& f) {
   return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;
@@ -210,7 +232,8 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
     // GDOP, not HDOP: without a depth reading a nearly coplanar layout has a
     // vertical second minimum that HDOP cannot see.
     if ((f.flags & kFlagAmbiguous) != 0 && !mirror && oracle.usable &&
-        oracle.geometry == GeometryClass::kWellPosed && oracle.gdop <= kFalseAmbiguityMaxDop) {
+        oracle.geometry == GeometryClass::kWellPosed && oracle.gdop <= kFalseAmbiguityMaxDop &&
+        layout_spread_ratio(config, ping.depth_m.has_value()) >= kClearlyNotThinRatio) {
       return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
                   what + ": the fix is flagged AMBIGUOUS where only one position fits (GDOP " +
                       std::to_string(oracle.gdop) + ")");

@@ -74,7 +74,13 @@ RC_GTEST_PROP(FuzzReference, EveryPropertyHoldsOnRandomCases, (uint64_t seed)) {
 // - a vehicle 2 mm from a beacon: the noise made reply times negative (the
 //   property now discards cases whose replies are within 6 sigma of zero);
 // - near-beacon second minima on thin layouts (the reference and the
-//   benchmark now start from the reflections across each beacon's parallel).
+//   benchmark now start from the reflections across each beacon's parallel);
+// - a late reply 1.2 m from a beacon leaving a local minimum the reference
+//   stopped in, costlier than the global least-squares one (the reference now
+//   also starts from every leave-one-out closed form);
+// - a vehicle 5 cm from the middle beacon of three nearly on a line, where
+//   the mirror root lies on that beacon's tiny range circle: the reference
+//   now tries every thin-layout start before calling a fix unique.
 TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
   auto client = open_estimator("builtin:reference", {});
   struct Finding {
@@ -96,6 +102,13 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
       {Property::kOutlier,
        "2,8,100,10,0.15054126169606974,673143,2,0.5,0.3289870222469451,10,1535,0,0,0,0,1e-05,0,"
        "2,0.0024732600725806257,0,0,0,0",
+       CaseStatus::kPass},
+      {Property::kOutlier,
+       "1,4,100,10,0,799181,2,0.2731893279166385,0.015065016493260752,10,1535,0,0,0,0,1e-05,0,0,"
+       "0.005,0,0,0,0,0,0,0.5,0,0,0,5,3",
+       CaseStatus::kPass},
+      {Property::kPrior,
+       "2,3,100,10,0,0,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,5,0.5,0,0,0,5,3",
        CaseStatus::kPass},
   };
   for (const Finding& f : findings) {
