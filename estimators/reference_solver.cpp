@@ -56,8 +56,10 @@ Vec3 choose_root(const CentredProblem& p, const RangeSet& ranges, const Vec3& a_
 // mean of the squared-range equations (|q|^2 = mean r^2 - mean |b|^2 about
 // the centroid), as the benchmark's multi-start does. Empty for other layouts.
 constexpr double kThinRatio = 0.2;
-// Two minima farther apart than this are two roots, not one smeared minimum.
-constexpr double kDistinctRootsM = 0.05;
+// Two minima farther apart than this are two roots, not one minimum found
+// twice (Gauss-Newton lands on the same minimum to micrometres). Small: next
+// to a beacon the two roots lie on its range circle, centimetres apart.
+constexpr double kDistinctRootsM = 0.005;
 // A second root whose cost exceeds the best by at most this many range
 // variances fits "about as well" (3 sigma for one degree of freedom, as the
 // benchmark oracle's ambiguity test).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -21,14 +22,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kFalseAmbiguityMaxDop = 3.0;
 constexpr double kClearlyNotThinRatio = 0.4;  // twice the thinness where mirrors appear
 
-// Smallest over largest spread of the beacons (horizontal at known depth).
-double layout_spread_ratio(const LblConfig& config, bool depth_known) {
-  const auto& b = config.beacons;
+// Smallest over largest spread of the beacons that replied (horizontal at
+// known depth).
+double layout_spread_ratio(const LblConfig& config, const Ping& ping) {
+  const bool depth_known = ping.depth_m.has_value();
+  std::vector<Vec3> b;
+  for (size_t i = 0; i < config.beacons.size() && i < ping.twtt_s.size(); ++i)
+    if (Ping::is_reply(ping.twtt_s[i])) b.push_back(config.beacons[i].pos_end_m);
+  if (b.empty()) return 0.0;
   Vec3 mean = Vec3::Zero();
-  for (const Beacon& x : b) mean += x.pos_end_m / static_cast<double>(b.size());
+  for (const Vec3& x : b) mean += x / static_cast<double>(b.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Beacon& x : b) {
-    Vec3 d = x.pos_end_m - mean;
+  for (const Vec3& x : b) {
+    Vec3 d = x - mean;
     if (depth_known) d.z() = 0.0;
     scatter += d * d.transpose();
   }
@@ -233,7 +239,7 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
     // vertical second minimum that HDOP cannot see.
     if ((f.flags & kFlagAmbiguous) != 0 && !mirror && oracle.usable &&
         oracle.geometry == GeometryClass::kWellPosed && oracle.gdop <= kFalseAmbiguityMaxDop &&
-        layout_spread_ratio(config, ping.depth_m.has_value()) >= kClearlyNotThinRatio) {
+        layout_spread_ratio(config, ping) >= kClearlyNotThinRatio) {
       return fail(config, ping, truth_end_m, f, "FALSE_FLAG",
                   what + ": the fix is flagged AMBIGUOUS where only one position fits (GDOP " +
                       std::to_string(oracle.gdop) + ")");

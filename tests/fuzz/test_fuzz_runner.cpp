@@ -110,6 +110,17 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
       {Property::kPrior,
        "2,3,100,10,0,0,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,5,0.5,0,0,0,5,3",
        CaseStatus::kPass},
+      // Two of five beacons silent leave three nearly on a line: the reference's
+      // AMBIGUOUS flag is no false flag (judged on the beacons that replied).
+      {Property::kReplyCount,
+       "0,5,100,10,0.15015796961128758,210043,4,0.5,0.5,10,1468.1637102324062,0,0,0,0,1e-05,2,0,"
+       "0.005,0,2,0,0,0,0,0.5,0,0,0,5,3",
+       CaseStatus::kPass},
+      // The same 1.3 cm from the beacon: two roots 2.6 cm apart are two roots.
+      {Property::kPrior,
+       "2,3,100,10,0,355987,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,"
+       "0.5026430240948769,0,0,0,5,3",
+       CaseStatus::kPass},
   };
   for (const Finding& f : findings) {
     Genome g;
