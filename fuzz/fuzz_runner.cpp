@@ -58,6 +58,7 @@ PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& 
     r.status = CaseStatus::kFail;
     r.outcome = kind;
     r.finding = finding;
+    r.in_create = true;
     r.config = c.config;
     r.ping = exact_ping(c);
     r.truth_end_m = c.truth_end_m;
@@ -121,7 +122,8 @@ uint64_t case_seed(uint64_t run_seed, uint64_t case_index) {
 }
 
 std::string failure_signature(Property p, const PropertyResult& r) {
-  std::string out = std::string(to_string(p)) + "/" +
+  // A create() that fails fails every property alike: one signature.
+  std::string out = std::string(r.in_create ? "create" : to_string(p)) + "/" +
                     (r.finding.empty() ? std::string(to_string(r.outcome)) : r.finding);
   if (!r.shape.empty()) out += "/" + r.shape;
   return out;

@@ -89,7 +89,8 @@ uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 // never where, nor which flags came with it (they vary with the case, not
 // the defect): one defect gives one signature per property wherever it
 // shows, and shrinking keeps the signature it started from, so two defects
-// do not fold.
+// do not fold. A failure of create() itself is "create/CRASH" (TIMEOUT,
+// REFUSED_PAPER_LAYOUT) whatever property met it.
 std::string failure_signature(Property p, const PropertyResult& r);
 
 // A property check that records, instead of throwing, an estimator that

@@ -55,6 +55,9 @@ struct PropertyResult {
   uint32_t flags = 0;  // the estimator's flags on the failing fix
   std::string reason;  // the estimator's own reason text on it (shown, never judged)
   std::string detail;  // what was expected and what came back
+  // The estimator failed while being created for the case's layout, before
+  // the property sent anything: the failure is the layout's, not the property's.
+  bool in_create = false;
   // Set on a discard when create() refused a layout the harness holds valid:
   // a capability limit of the estimator, reported apart ("refuses layouts of 5 beacons").
   std::string capability_limit;

@@ -164,6 +164,9 @@ TEST(FuzzVerdicts, CrashInCreateIsADefectNotARefusal) {
   const PropertyResult r = guarded_check(Property::kBadInput, crashing, five_beacon_genome(), {});
   EXPECT_EQ(r.status, CaseStatus::kFail);
   EXPECT_EQ(r.finding, "CRASH");
+  // Whatever property met it: one signature for one defect.
+  EXPECT_EQ(failure_signature(Property::kBadInput, r), "create/CRASH");
+  EXPECT_EQ(failure_signature(Property::kSequence, r), "create/CRASH");
   FailingSetup hanging(EstimatorSetupFailure::Kind::kTimedOut);
   EXPECT_EQ(guarded_check(Property::kExact, hanging, five_beacon_genome(), {}).finding, "TIMEOUT");
 }
