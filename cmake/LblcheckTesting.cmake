@@ -18,6 +18,11 @@ function(lblcheck_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
       LBLCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       LBLCHECK_CLI="$<TARGET_FILE:lblcheck>")
+  # Under the sanitizers a few measurements mean something else (resident
+  # memory holds ASan's quarantine; a segfault is ASan's report and exit).
+  if(LBLCHECK_SANITIZE)
+    target_compile_definitions(${T_NAME} PRIVATE LBLCHECK_SANITIZED_BUILD)
+  endif()
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=seed=20261213")

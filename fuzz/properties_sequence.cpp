@@ -140,6 +140,9 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
       continue;
     }
     if (!owed_fix(c.config, t.pings[i])) continue;  // the track left good geometry
+    if (flagged_alternative_root(c.config, t.pings[i], t.truths_end_m[i], f)) {
+      continue;  // another root, and said so
+    }
     if (k < start || !fixed_before_streak) {
       return fail_at(c, t, i, f, usable_fix(f) ? "WRONG_FIX" : to_string(f.kind),
                      "ping " + std::to_string(k + 1) +

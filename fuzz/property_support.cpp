@@ -156,6 +156,19 @@ int reply_count(const Ping& ping) {
   return n;
 }
 
+bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,
+                              const FixOutcome& f) {
+  if (!usable_fix(f) || (f.flags & kFlagAmbiguous) == 0) return false;
+  // The oracle's default noise (1e-5 s one-way) when the case states none.
+  const double sigma_s = config.timing_sigma_s > 0.0 ? config.timing_sigma_s : 1e-5;
+  const double range_sigma_m = sigma_s * config.sound_speed_mps;
+  const double n = std::max(reply_count(ping), 1);
+  const double fix_cost_m2 = least_squares_cost_m2(config, ping, f.pos_end_m);
+  if (!(std::sqrt(fix_cost_m2 / n) <= 3.0 * range_sigma_m)) return false;
+  const Vec3 midway = 0.5 * (f.pos_end_m + truth_end_m);
+  return least_squares_cost_m2(config, ping, midway) > fix_cost_m2;
+}
+
 std::optional<Vec3> mirror_root(const OracleFix& oracle, const Vec3& truth_end_m, double tol_m) {
   if (!oracle.usable || oracle.geometry != GeometryClass::kAmbiguous || !oracle.mirror_pos_end_m)
     return std::nullopt;
@@ -248,6 +261,7 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
   }
   const bool owed = oracle.usable && oracle.geometry == GeometryClass::kWellPosed;
   if (!owed && !mirror) return discard();  // the geometry, not the estimator
+  if (flagged_alternative_root(config, ping, truth_end_m, f)) return pass();
   if (!usable_fix(f)) {
     if (mirror && declined(f)) return pass();  // declining an ambiguous fix is fair
     return fail(config, ping, truth_end_m, f, to_string(f.kind),

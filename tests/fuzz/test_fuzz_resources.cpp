@@ -60,6 +60,11 @@ TEST(FuzzResources, SlowFixMissesTheDeadlineAndTheReferenceDoesNot) {
 
 TEST(FuzzResources, LeakPerFixIsALeakAndTheReferenceIsNot) {
   for (const std::string spec : {test_plugins::kLeakPerFix, test_plugins::kReferencePlugin}) {
+#ifdef LBLCHECK_SANITIZED_BUILD
+    // AddressSanitizer keeps freed blocks in a quarantine that grows the
+    // resident memory of any process: no control is leak-free there.
+    if (spec == test_plugins::kReferencePlugin) continue;
+#endif
     FuzzOptions o = bounded(spec, "leak", 3000);
     o.properties = {Property::kExact, Property::kDeterminism};
     const FuzzReport r = run_fuzz(o, log_nothing);

@@ -116,6 +116,13 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
        "0,5,100,10,0.15015796961128758,210043,4,0.5,0.5,10,1468.1637102324062,0,0,0,0,1e-05,2,0,"
        "0.005,0,2,0,0,0,0,0.5,0,0,0,5,3",
        CaseStatus::kPass},
+      // A track past three beacons nearly on a line, its dead reckoning drifting:
+      // the reference takes the mirror root nearer the prior, flagged, where
+      // the oracle (at its own noise level) found one answer.
+      {Property::kSequence,
+       "2,4,100,10,0.07157621480376353,71384,2,0.11427946469372419,0.7208177454131665,10,"
+       "1435.5236641071197,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,1,0.5,0,0,0,5,3",
+       CaseStatus::kPass},
       // The same 1.3 cm from the beacon: two roots 2.6 cm apart are two roots.
       {Property::kPrior,
        "2,3,100,10,0,355987,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,"

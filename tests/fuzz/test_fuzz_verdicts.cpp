@@ -181,6 +181,43 @@ TEST(FuzzVerdicts, RefusedLayoutIsACapabilityLimitExceptThePapers) {
   EXPECT_EQ(paper.finding, "REFUSED_PAPER_LAYOUT");
 }
 
+namespace {
+
+// Always the same position, always flagged AMBIGUOUS: the flag must not buy
+// a sloppy fix a pass.
+class FlagsEverything : public EstimatorClient {
+ public:
+  explicit FlagsEverything(Vec3 at) : at_(std::move(at)) {}
+  void configure(const LblConfig&) override {}
+  void reset() override {}
+  FixOutcome fix(const Ping&) override {
+    FixOutcome f;
+    f.kind = FixKind::kOk;
+    f.valid = true;
+    f.pos_end_m = at_;
+    f.flags = kFlagAmbiguous;
+    return f;
+  }
+  std::string describe() const override { return "flags-everything"; }
+
+ private:
+  Vec3 at_;
+};
+
+}  // namespace
+
+TEST(FuzzVerdicts, AnAmbiguousFlagExcusesOnlyAnotherRoot) {
+  Genome centre = nominal_genome();
+  centre[kVehicleKind] = 4;  // (50, 50, 10) in the paper's square
+  FlagsEverything sloppy(Vec3(50.03, 50.0, 10.0));
+  const PropertyResult r = check_property(Property::kExact, sloppy, centre, {});
+  EXPECT_EQ(r.status, CaseStatus::kFail);
+  EXPECT_EQ(r.finding, "WRONG_FIX");
+  FlagsEverything exact(Vec3(50.0, 50.0, 10.0));
+  EXPECT_EQ(check_property(Property::kExact, exact, centre, {}).finding, "FALSE_FLAG")
+      << "a square is nowhere near a line: nothing is ambiguous there";
+}
+
 TEST(FuzzVerdicts, OldGenomesReadWithNominalAppendedGenes) {
   Genome g;
   ASSERT_TRUE(

@@ -23,6 +23,5 @@ lblcheck_add_test(NAME test_multilateration_global
     SOURCES test_multilateration_global.cpp test_multilateration_local_minimum.cpp
             dense_least_squares.cpp
     LIBS lblcheck_oracle)
-if(LBLCHECK_SANITIZE)
-  target_compile_definitions(test_multilateration_global PRIVATE LBLCHECK_SANITIZED_BUILD)
-endif()
+# (LBLCHECK_SANITIZED_BUILD, defined for every test under the sanitizers,
+# makes it run fewer cases there.)

@@ -54,9 +54,11 @@ TEST(SweepCreateFailure, CrashInCreateIsAWholeAreaCrashRegion) {
   EXPECT_NE(r.output.find("create() crashed"), std::string::npos) << r.output;
   const auto summary = lblcheck::reports::read_json(d / "summary.json");
   EXPECT_EQ(summary["estimator_create_failure"]["verdict"], "CRASH");
+#ifndef LBLCHECK_SANITIZED_BUILD  // there the segfault is AddressSanitizer's report and exit
   EXPECT_NE(summary["estimator_create_failure"]["reason"].get<std::string>().find("SIGSEGV"),
             std::string::npos)
       << summary.dump(2);
+#endif
   EXPECT_EQ(summary["verdicts"]["CRASH"], summary["cells"]);
   EXPECT_EQ(summary["regions"]["ESTIMATOR_DEFECT"], 1);
   EXPECT_TRUE(summary["estimator_defect_found"].get<bool>());
@@ -101,8 +103,8 @@ class RefusingEstimator final : public lblcheck::EstimatorClient {
  public:
   void configure(const lblcheck::LblConfig&) override {
     throw lblcheck::EstimatorSetupFailure(lblcheck::EstimatorSetupFailure::Kind::kRefused,
-                                "test:refusing: the estimator refused the configuration: "
-                                "only 3 beacons supported");
+                                          "test:refusing: the estimator refused the configuration: "
+                                          "only 3 beacons supported");
   }
   void reset() override {}
   lblcheck::FixOutcome fix(const lblcheck::Ping&) override { return {}; }
