@@ -202,7 +202,9 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
       const double extra_cost_m2 = n * (mirror.rms_m * mirror.rms_m - best.rms_m * best.rms_m);
       // A root above the sea surface is no root: physics has chosen.
       const bool in_water = problem.to_end(mirror.pos_local_m).z() >= 0.0;
-      if (!mirror.pos_local_m.allFinite() || !in_water ||
+      // Only a converged solve is a root: in a flat thin-layout valley an
+      // unconverged one stops on the slope, centimetres short of anything.
+      if (!mirror.converged || !mirror.pos_local_m.allFinite() || !in_water ||
           (mirror.pos_local_m - best.pos_local_m).norm() <= kDistinctRootsM ||
           extra_cost_m2 > kAmbiguityChi2 * sigma2_m2) {
         continue;

@@ -165,8 +165,12 @@ bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const V
   const double n = std::max(reply_count(ping), 1);
   const double fix_cost_m2 = least_squares_cost_m2(config, ping, f.pos_end_m);
   if (!(std::sqrt(fix_cost_m2 / n) <= 3.0 * range_sigma_m)) return false;
-  const Vec3 midway = 0.5 * (f.pos_end_m + truth_end_m);
-  return least_squares_cost_m2(config, ping, midway) > fix_cost_m2;
+  // A root is a minimum: a step of 1 mm towards the truth must not lower the
+  // cost (a sloppy fix beside the truth lies on the slope into its basin).
+  const Vec3 towards = truth_end_m - f.pos_end_m;
+  if (!(towards.norm() > 0.0)) return false;
+  const Vec3 probe = f.pos_end_m + 1e-3 * towards.normalized();
+  return least_squares_cost_m2(config, ping, probe) >= fix_cost_m2 * (1.0 - 1e-9) - 1e-12;
 }
 
 std::optional<Vec3> mirror_root(const OracleFix& oracle, const Vec3& truth_end_m, double tol_m) {

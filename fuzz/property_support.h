@@ -37,8 +37,8 @@ int reply_count(const Ping& ping);
 
 // A fix the estimator flagged AMBIGUOUS that is another root: it fits the
 // replies about as well as the truth (residual RMS within 3 range sigmas)
-// and lies in a basin of its own (the cost rises between it and the truth,
-// so a sloppy fix beside the truth is not one). Such a root counts even where
+// and is a minimum of its own (a step towards the truth does not lower the
+// cost, so a sloppy fix beside the truth is not one). Such a root counts even where
 // the oracle's own ambiguity threshold, at its noise level, did not call the
 // geometry AMBIGUOUS: estimators judge the fit with their own noise.
 bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,

@@ -123,6 +123,18 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
        "2,4,100,10,0.07157621480376353,71384,2,0.11427946469372419,0.7208177454131665,10,"
        "1435.5236641071197,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,1,0.5,0,0,0,5,3",
        CaseStatus::kPass},
+      // A flagged root 24 cm from the truth on a near beacon's range circle,
+      // nearer a prior 5 m off: another root, and said so.
+      {Property::kPrior,
+       "2,7,100,10,0,551193,2,0.2157848382821479,0.5255208266028664,10,1535,"
+       "0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,0.4982317759252113,0,0,0,5,3",
+       CaseStatus::kPass},
+      // An unconverged mirror solve is no root: the reference keeps the fix it
+      // converged to instead of one stopped 10 cm short on a flat valley.
+      {Property::kSequence,
+       "2,8,2004.8741642836374,10,0,571118,4,0.5,0.5,89.62210922407785,1535,0,"
+       "0,0,0,1e-05,0,0,0.005,0,0,0,0,0,1,0.5,0,-1.2168780438168554,0,10,3",
+       CaseStatus::kPass},
       // The same 1.3 cm from the beacon: two roots 2.6 cm apart are two roots.
       {Property::kPrior,
        "2,3,100,10,0,355987,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,"
