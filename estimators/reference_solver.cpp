@@ -64,6 +64,7 @@ constexpr double kDistinctRootsM = 0.005;
 // variances fits "about as well" (3 sigma for one degree of freedom, as the
 // benchmark oracle's ambiguity test).
 constexpr double kAmbiguityChi2 = 9.0;
+constexpr int kMirrorIterations = 300;
 std::vector<Vec3> thin_layout_starts(const CentredProblem& p, const Vec3& pos_local_m) {
   if (!pos_local_m.allFinite()) {
     return {};
@@ -197,8 +198,12 @@ ReferenceSolution solve_once(const RangeSet& ranges, const ReferenceSettings& se
     const double n = static_cast<double>(ranges.count);
     const double sigma2_m2 = settings.range_sigma_m * settings.range_sigma_m;
     const GaussNewtonResult best = solved;
+    // A thin layout's valley is flat along its line: give the mirror solves
+    // room to converge rather than stop on the slope.
+    GaussNewtonSettings mirror_gn = gn;
+    mirror_gn.max_iterations = std::max(gn.max_iterations, kMirrorIterations);
     for (const Vec3& start_local_m : thin_layout_starts(problem, best.pos_local_m)) {
-      const GaussNewtonResult mirror = gauss_newton(problem, start_local_m, gn);
+      const GaussNewtonResult mirror = gauss_newton(problem, start_local_m, mirror_gn);
       const double extra_cost_m2 = n * (mirror.rms_m * mirror.rms_m - best.rms_m * best.rms_m);
       // A root above the sea surface is no root: physics has chosen.
       const bool in_water = problem.to_end(mirror.pos_local_m).z() >= 0.0;

@@ -106,6 +106,10 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
                       " x the Cramer-Rao bound in its most confident direction; no unbiased "
                       "estimator can be below 1");
     }
+    // A fix flagged AMBIGUOUS says another root fits as well: its covariance
+    // describes the root it took, not the jump to the other, so it stays out
+    // of the NEES (the bound above still holds for it).
+    if ((f.flags & kFlagAmbiguous) != 0) continue;
     const double nees = e.dot(cov_m2.ldlt().solve(e));
     sum_nees += nees;
     ++with_covariance;

@@ -135,6 +135,12 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
        "2,8,2004.8741642836374,10,0,571118,4,0.5,0.5,89.62210922407785,1535,0,"
        "0,0,0,1e-05,0,0,0.005,0,0,0,0,0,1,0.5,0,-1.2168780438168554,0,10,3",
        CaseStatus::kPass},
+      // Noise on a near-line layout: fixes flagged AMBIGUOUS jump between the
+      // roots, which their covariance does not claim to cover (out of the NEES).
+      {Property::kNoise,
+       "2,4,100,10,0.16105567557693246,585094,0,0.23650617498830262,0.5,10,1548.9547682658642,0,"
+       "0,0,0,8.988702817259123e-05,0,0,0.005,0,0,0,768057,15.759784361546853,0,0.5,0,0,0,5,3",
+       CaseStatus::kPass},
       // The same 1.3 cm from the beacon: two roots 2.6 cm apart are two roots.
       {Property::kPrior,
        "2,3,100,10,0,355987,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,"
