@@ -257,9 +257,13 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
   }
   // Not detectable from the replies: the least-squares answer is the best
   // any solver can give, so a fix no costlier than the oracle's is fine.
+  // "No costlier" within a tenth of one range variance: along a flat valley
+  // a fix that far from the optimum in cost cannot be told from it by the
+  // replies, however far it is in metres.
   const double est_cost_m2 = least_squares_cost_m2(c.config, ping, f.pos_end_m);
-  if (est_cost_m2 <= ls_cost_m2 * (1.0 + 1e-6) + 1e-9 ||
-      (f.pos_end_m - o.pos_end_m).norm() <= tol_m) {
+  const double range_sigma_m = OracleOptions{}.timing_sigma_s * c.config.sound_speed_mps;
+  const double same_cost_m2 = std::max(1e-6 * ls_cost_m2, 0.1 * range_sigma_m * range_sigma_m);
+  if (est_cost_m2 <= ls_cost_m2 + same_cost_m2 || (f.pos_end_m - o.pos_end_m).norm() <= tol_m) {
     return pass();
   }
   return fail(c.config, ping, c.truth_end_m, f, "COSTLIER_THAN_LS",

@@ -141,6 +141,12 @@ TEST(FuzzReference, EarlierNightlyFindingsStayFixed) {
        "2,4,100,10,0.16105567557693246,585094,0,0.23650617498830262,0.5,10,1548.9547682658642,0,"
        "0,0,0,8.988702817259123e-05,0,0,0.005,0,0,0,768057,15.759784361546853,0,0.5,0,0,0,5,3",
        CaseStatus::kPass},
+      // A late reply on a flat valley: the reference's fix costs 5e-6 m^2 more
+      // than the optimum, far below one range variance: as good as least squares.
+      {Property::kOutlier,
+       "2,4,100,37.461728299079276,0.9323627953221862,474582,3,0.006686185228081509,0.5,10,"
+       "1487.902417602462,0,0,0,0,1e-05,0,3,0.002552231883095459,0,0,0,0,0,0,0.5,0,0,0,5,3",
+       CaseStatus::kPass},
       // The same 1.3 cm from the beacon: two roots 2.6 cm apart are two roots.
       {Property::kPrior,
        "2,3,100,10,0,355987,0,0.5,0.5,10,1535,0,0,0,0,1e-05,0,0,0.005,0,0,0,0,0,2,"
