@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/resource_options.h"
 #include "cli/sigint_flag.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -159,15 +160,7 @@ void setup_fuzz(CLI::App& app) {
   cmd->add_option("--fix-timeout-s", o->run.fix_timeout_s,
                   "per-fix deadline of out-of-process transports, seconds (a hang is TIMEOUT)")
       ->capture_default_str();
-  cmd->add_option("--fix-deadline-ms", o->run.resources.fix_deadline_ms,
-                  "real-time budget per fix, ms: any fix over it is a DEADLINE_MISS, a failure of "
-                  "the run (0 = no deadline; latency is always measured and reported)")
-      ->capture_default_str();
-  cmd->add_option("--leak-threshold-bytes-per-fix", o->run.resources.leak_threshold_bytes_per_fix,
-                  "LEAK when the estimator process's resident memory grows faster than this, "
-                  "judged over at least 2000 fixes and 4 MiB of growth (isolated plugins and "
-                  "exec: only)")
-      ->capture_default_str();
+  add_resource_options(*cmd, o->run.resources, "the run");
   cmd->add_flag("--stop-at-first", o->run.stop_at_first, "stop after the first failure signature");
   cmd->add_option("--replay", o->replay_file,
                   "re-check one reproducer file's property (exit 1 while it still fails)");

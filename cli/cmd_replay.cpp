@@ -95,10 +95,7 @@ void run(const ReplayCliOptions& o) {
   sweep::ReplayStimuli stimuli;
   stimuli.time_shift_s = o.time_shift_s;
   if (!o.prior_offset.empty()) {
-    const std::vector<double> d = parse_double_list(o.prior_offset, "--prior-offset-m", false);
-    if (d.size() != 2 && d.size() != 3)
-      throw InputError("--prior-offset-m", "expected DX,DY or DX,DY,DZ (metres from the truth)");
-    stimuli.prior_offset_m = Vec3(d[0], d[1], d.size() == 3 ? d[2] : 0.0);
+    stimuli.prior_offset_m = parse_offset_m(o.prior_offset, "--prior-offset-m");
   }
   if (!std::isfinite(o.time_shift_s) || o.time_shift_s < 0.0)
     throw InputError("--time-shift-s", "must be a finite time >= 0 s");

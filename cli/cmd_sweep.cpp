@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/resource_options.h"
 #include "cli/sigint_flag.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -71,10 +72,7 @@ void run(SweepCliOptions& o) {
   }
   o.sweep.give_depth = !o.no_depth;
   if (!o.prior_offset.empty()) {
-    const std::vector<double> d = parse_double_list(o.prior_offset, "--prior-offset-m", false);
-    if (d.size() != 2 && d.size() != 3)
-      throw InputError("--prior-offset-m", "expected DX,DY or DX,DY,DZ (metres from the truth)");
-    o.sweep.prior_offset_m = Vec3(d[0], d[1], d.size() == 3 ? d[2] : 0.0);
+    o.sweep.prior_offset_m = parse_offset_m(o.prior_offset, "--prior-offset-m");
   }
   if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
@@ -195,15 +193,7 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
                   "per-fix deadline for out-of-process estimators (s)")
       ->capture_default_str();
-  cmd->add_option("--fix-deadline-ms", o->sweep.resources.fix_deadline_ms,
-                  "real-time budget per fix, ms: any fix over it is a DEADLINE_MISS, a failure of "
-                  "the sweep (0 = no deadline; latency is always measured and reported)")
-      ->capture_default_str();
-  cmd->add_option("--leak-threshold-bytes-per-fix", o->sweep.resources.leak_threshold_bytes_per_fix,
-                  "LEAK when the estimator processes' resident memory grows faster than this, "
-                  "judged over at least 2000 fixes and 4 MiB of growth (isolated plugins and "
-                  "exec: only)")
-      ->capture_default_str();
+  add_resource_options(*cmd, o->sweep.resources, "the sweep");
   cmd->add_option("--stop-after-cells", o->stop_after_cells,
                   "testing: stop as if interrupted after computing N cells")
       ->group("");

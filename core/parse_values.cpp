@@ -59,6 +59,14 @@ Vec3 parse_vec3(std::string_view text, const std::string& option) {
   return {v[0], v[1], v[2]};
 }
 
+Vec3 parse_offset_m(std::string_view text, const std::string& option) {
+  const auto v = parse_double_list(text, option, false);
+  if (v.size() != 2 && v.size() != 3)
+    throw InputError(option,
+                     "expected DX,DY or DX,DY,DZ in metres, got '" + std::string(text) + "'");
+  return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+}
+
 double parse_finite_double(std::string_view text, const std::string& option) {
   return parse_one(text, option, false);
 }

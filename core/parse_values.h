@@ -12,6 +12,10 @@ namespace lblcheck {
 // "X,Y,Z" in metres; finite values only. Throws InputError(option, ...).
 Vec3 parse_vec3(std::string_view text, const std::string& option);
 
+// "DX,DY" or "DX,DY,DZ" in metres (DZ 0 when left out): an offset, finite
+// values only. Throws InputError(option, ...).
+Vec3 parse_offset_m(std::string_view text, const std::string& option);
+
 // Comma-separated doubles; `nan` (any case) is allowed when allow_nan is set
 // and means "no reply". Throws InputError(option, ...).
 std::vector<double> parse_double_list(std::string_view text, const std::string& option,

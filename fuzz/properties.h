@@ -97,8 +97,9 @@ struct PropertyTolerances {
 PropertyResult check_property(Property p, EstimatorClient& client, const Genome& g,
                               const PropertyTolerances& tol);
 
-// Coarse location of a case for failure signatures: the vehicle's cell in a
-// 4 x 4 division of the layout's bounding box ("c2_2" is the centre of a square).
+// Coarse location of a case, shown in reports (never in a signature): the
+// vehicle's cell in a 4 x 4 division of the layout's bounding box ("c2_2" is
+// the centre of a square).
 std::string coarse_location(const Genome& g);
 
 }  // namespace lblcheck::fuzz

@@ -309,20 +309,8 @@ PropertyResult check_prior(EstimatorClient& client, const Genome& g,
       // the first baseline (where a two-circle solver's wrong root lies).
       const OracleFix o = solve_fix(c.config, ping);
       const std::optional<Vec3> m = mirror_root(o, c.truth_end_m, fix_tolerance_m(c, tol));
-      Vec3 p = c.truth_end_m;
-      if (m) {
-        p = *m;
-      } else {
-        const Vec3 d = beacons[1].pos_end_m - beacons[0].pos_end_m;
-        const Vec3 rel = c.truth_end_m - beacons[0].pos_end_m;
-        const double len2 = d.head<2>().squaredNorm();
-        if (len2 > 0) {
-          const Eigen::Vector2d foot = beacons[0].pos_end_m.head<2>() +
-                                       d.head<2>() * (rel.head<2>().dot(d.head<2>()) / len2);
-          p.head<2>() = 2.0 * foot - c.truth_end_m.head<2>();
-        }
-      }
-      ping.prior_pos_end_m = p;
+      ping.prior_pos_end_m =
+          m ? *m : reflect_across(c.truth_end_m, beacons[0].pos_end_m, beacons[1].pos_end_m);
       what = "a prior at the mirror root";
     }
   }

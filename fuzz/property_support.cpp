@@ -48,18 +48,6 @@ bool declined(const FixOutcome& f) {
   return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;
 }
 
-// Reflection of p across the horizontal line through a and b.
-Vec3 reflect_across(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Eigen::Vector2d d = (b - a).head<2>();
-  const double len2 = d.squaredNorm();
-  if (len2 <= 0.0) return p;
-  const Eigen::Vector2d rel = (p - a).head<2>();
-  const Eigen::Vector2d foot = a.head<2>() + d * (rel.dot(d) / len2);
-  Vec3 out = p;
-  out.head<2>() = 2.0 * foot - p.head<2>();
-  return out;
-}
-
 // "mirror" when the fix is a reflection of the truth across a line through
 // two beacons (a wrong root of a range intersection) or across the beacons'
 // mean depth (the wrong root of a coplanar 3-D solve); "off" otherwise. With
@@ -86,6 +74,17 @@ std::string wrong_fix_shape(const LblConfig& config, const Vec3& truth, const Ve
 }
 
 }  // namespace
+
+Vec3 reflect_across(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Eigen::Vector2d d = (b - a).head<2>();
+  const double len2 = d.squaredNorm();
+  if (len2 <= 0.0) return p;
+  const Eigen::Vector2d rel = (p - a).head<2>();
+  const Eigen::Vector2d foot = a.head<2>() + d * (rel.dot(d) / len2);
+  Vec3 out = p;
+  out.head<2>() = 2.0 * foot - p.head<2>();
+  return out;
+}
 
 PropertyResult pass() {
   return {};

@@ -14,6 +14,10 @@
 
 namespace lblcheck::fuzz::detail {
 
+// Reflection of p across the horizontal line through a and b (z kept): the
+// other root of the range circles of a and b.
+Vec3 reflect_across(const Vec3& p, const Vec3& a, const Vec3& b);
+
 PropertyResult pass();
 PropertyResult discard();
 
