@@ -1,7 +1,15 @@
-# Acoustic models beyond the analytic oracle: the Gaussian ray tracer (ray_*
-# the tracer itself, grt_* the Gaussian-beam summation and its evaluation),
-# and the reply-time sources and tables built on the acoustic models.
+# The physics of the acoustic channel: image-method eigen-rays, the tone
+# burst and its synthesis over any list of arrivals, trigger detection, and
+# Gaussian ray tracing (ray_* the tracer, grt_* the Gaussian-beam summation).
+# Headers at the top of the folder are what other rooms may include;
+# internal/ is this library's own (and its tests' and benchmarks').
 add_library(lblcheck_acoustics STATIC
+    image_method.cpp
+    tone_burst.cpp
+    signal_synthesis.cpp
+    trigger_ramp.cpp
+    trigger_scan.cpp
+    trigger.cpp
     ray_profile.cpp
     ray_segment.cpp
     ray_trace.cpp
@@ -10,21 +18,6 @@ add_library(lblcheck_acoustics STATIC
     grt_geometry.cpp
     grt_model.cpp
     grt_coalesce.cpp
-    grt_general.cpp
-    grt_compare.cpp
-    grt_reply_source.cpp)
-target_link_libraries(lblcheck_acoustics PUBLIC lblcheck_oracle lblcheck_core Threads::Threads
+    grt_general.cpp)
+target_link_libraries(lblcheck_acoustics PUBLIC lblcheck_core Threads::Threads
                       PRIVATE lblcheck_warnings)
-# grt_options.cpp reads GrtParams from the scenario types.
-if(TARGET lblcheck_scenarios)
-  target_link_libraries(lblcheck_acoustics PUBLIC lblcheck_scenarios)
-endif()
-
-# reply-time tables:
-target_sources(lblcheck_acoustics PRIVATE reply_source.cpp)
-target_sources(lblcheck_acoustics PRIVATE reply_table.cpp reply_table_csv.cpp reply_table_parse.cpp
-               reply_table_source.cpp bilinear.cpp interp_error.cpp trigger_study.cpp)
-target_link_libraries(lblcheck_acoustics PUBLIC lblcheck_reports PRIVATE lblcheck_fccp)
-
-# Figure 6 as files (model_std.csv and its two figures), for compare-models and demo:
-target_sources(lblcheck_acoustics PRIVATE model_std_report.cpp)

@@ -1,4 +1,4 @@
-#include "acoustics/grt_coalesce.h"
+#include "acoustics/internal/grt_coalesce.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "acoustics/grt_general.h"
+#include "acoustics/internal/grt_general.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "acoustics/grt_geometry.h"
+#include "acoustics/internal/grt_geometry.h"
 #include "acoustics/grt_parallel.h"
 #include "acoustics/ray_fan.h"
 #include "acoustics/ray_trace.h"

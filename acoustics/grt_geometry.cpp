@@ -1,4 +1,4 @@
-#include "acoustics/grt_geometry.h"
+#include "acoustics/internal/grt_geometry.h"
 
 #include <cmath>
 #include <cstdio>

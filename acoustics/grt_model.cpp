@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "acoustics/grt_coalesce.h"
-#include "acoustics/grt_geometry.h"
+#include "acoustics/internal/grt_coalesce.h"
+#include "acoustics/internal/grt_geometry.h"
 #include "core/errors.h"
 
 namespace lblcheck {

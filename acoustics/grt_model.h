@@ -19,8 +19,8 @@
 #include "acoustics/ray_trace.h"
 #include "core/geometry.h"
 #include "core/waveguide.h"
-#include "oracle/arrival.h"
-#include "oracle/signal.h"
+#include "acoustics/arrival.h"
+#include "acoustics/signal.h"
 
 namespace lblcheck {
 

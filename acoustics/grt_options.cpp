@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "core/errors.h"
-#include "scenarios/scenario.h"
 
 namespace lblcheck {
 namespace {
@@ -73,19 +72,6 @@ void GrtOptions::require_valid(const std::string& where) const {
   if (p.empty()) return;
   const size_t colon = p.find(':');
   throw InputError(where, p.substr(0, colon), p.substr(colon + 2));
-}
-
-GrtOptions GrtOptions::from_params(const GrtParams& params, int max_bounces,
-                                   const std::string& where) {
-  GrtOptions o;
-  o.c_weight = params.c_weight;
-  o.a_per_rad2 = params.a_per_rad2;
-  o.ray_spacing_deg = params.ray_spacing_deg;
-  o.fan = parse_fan_kind(params.fan, where);
-  o.min_amplitude_fraction = params.min_amplitude_fraction;
-  o.max_bounces = max_bounces;
-  o.require_valid(where);
-  return o;
 }
 
 double GrtOptions::spacing_rad() const {

@@ -6,8 +6,6 @@
 
 namespace lblcheck {
 
-struct GrtParams;
-
 enum class FanKind {
   kUniform,          // a declination x azimuth grid, the same spacing in both
   kEqualSolidAngle,  // rings of equal declination step, azimuth count ~ cos(declination)
@@ -38,8 +36,6 @@ struct GrtOptions {
   std::string problem() const;
   // Throws InputError(where, field, ...) when problem() is not empty.
   void require_valid(const std::string& where) const;
-
-  static GrtOptions from_params(const GrtParams& params, int max_bounces, const std::string& where);
 
   // The ray spacing in radians (derived when ray_spacing_deg is 0).
   double spacing_rad() const;

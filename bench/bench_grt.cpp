@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "acoustics/grt_compare.h"
+#include "replies/model_comparison.h"
 #include "acoustics/grt_model.h"
 #include "acoustics/grt_parallel.h"
 #include "acoustics/ray_fan.h"

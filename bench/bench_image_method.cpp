@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "oracle/image_method.h"
-#include "oracle/signal.h"
+#include "acoustics/image_method.h"
+#include "acoustics/signal.h"
 
 namespace lblcheck {
 namespace {

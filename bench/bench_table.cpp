@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "acoustics/bilinear.h"
-#include "acoustics/reply_table.h"
+#include "replies/bilinear.h"
+#include "replies/reply_table.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "acoustics/model_std_report.h"
+#include "replies/model_std_report.h"
 #include "cli/command_registry.h"
 #include "core/exit_codes.h"
 #include "scenarios/scenario.h"

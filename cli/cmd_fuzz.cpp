@@ -14,6 +14,7 @@
 #include "cli/resource_options.h"
 #include "cli/sigint_flag.h"
 #include "core/errors.h"
+#include "core/option_problem.h"
 #include "core/exit_codes.h"
 #include "fuzz/fuzz_runner.h"
 
@@ -82,8 +83,7 @@ void run(FuzzCliOptions c) {
   if (c.nightly && c.corpus_dir.empty())
     throw InputError("--nightly", "needs --corpus DIR (the failures to replay and keep)");
   if (c.nightly) c.run.min_metered_fixes = kNightlyMeteredFixes;
-  if (const std::string bad = c.run.validate(); !bad.empty())
-    throw InputError("lblcheck fuzz", bad);
+  require_no_problem(c.run.validate());
   const SigintFlag interrupt;  // Ctrl-C ends the run early, with its report
   c.run.stop = interrupt.flag();
   const fuzz::FuzzReport report = fuzz::run_fuzz(c.run, [](const std::string& line) {

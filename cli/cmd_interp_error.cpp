@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "acoustics/interp_error.h"
-#include "acoustics/reply_table_csv.h"
+#include "replies/interp_error.h"
+#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "core/option_problem.h"
 #include "cli/resource_options.h"
 #include "cli/sigint_flag.h"
 #include "core/atomic_file.h"
@@ -76,7 +77,7 @@ void run(SweepCliOptions& o) {
   }
   if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
   if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
-  if (const std::string why = o.sweep.validate(); !why.empty()) throw InputError("sweep", why);
+  require_no_problem(o.sweep.validate());
 
   EstimatorOptions eo;
   eo.options = estimator.options;

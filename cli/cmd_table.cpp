@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "acoustics/reply_table.h"
-#include "acoustics/reply_table_csv.h"
+#include "replies/reply_table.h"
+#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "core/exit_codes.h"
 #include "reports/number_format.h"

@@ -11,7 +11,7 @@
 #include "cli/command_registry.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
-#include "oracle/signal.h"
+#include "acoustics/signal.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
 

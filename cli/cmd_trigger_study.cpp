@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "acoustics/trigger_study.h"
+#include "replies/trigger_study.h"
 #include "cli/command_registry.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
-#include "oracle/signal.h"
+#include "acoustics/signal.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"

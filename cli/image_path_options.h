@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/geometry.h"
-#include "oracle/image_method.h"
+#include "acoustics/image_method.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::cli {

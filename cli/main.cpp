@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cli/option_errors.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   } catch (const InputError& e) {
-    std::cerr << "lblcheck: error: " << e.what() << "\n";
+    std::cerr << "lblcheck: error: " << cli::describe_input_error(e, app) << "\n";
     return kExitBadInput;
   } catch (const SetupError& e) {
     std::cerr << "lblcheck: error: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/option_problem.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "fuzz/option_check.h"
@@ -101,16 +102,16 @@ PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& 
 }
 
 std::string FuzzOptions::validate() const {
-  if (estimator_spec.empty()) return "--estimator is required";
-  if (properties.empty()) return "--properties names no property";
-  if (!(time_budget_s >= 0) || !std::isfinite(time_budget_s)) return "--time-budget-s must be >= 0";
-  if (max_cases < 0) return "--max-cases must be >= 0";
+  if (estimator_spec.empty()) return "estimator_spec: is required";
+  if (properties.empty()) return "properties: names no property";
+  if (!(time_budget_s >= 0) || !std::isfinite(time_budget_s)) return "time_budget_s: must be >= 0";
+  if (max_cases < 0) return "max_cases: must be >= 0";
   if (!(shrink_budget_s >= 0) || !std::isfinite(shrink_budget_s))
-    return "shrink budget must be >= 0";
-  if (max_shrink_steps < 0) return "shrink steps must be >= 0";
-  if (!(fix_timeout_s > 0) || !std::isfinite(fix_timeout_s)) return "--fix-timeout-s must be > 0";
-  if (out_dir.empty()) return "-o DIR is required";
-  if (min_metered_fixes < 0) return "the metered-fix minimum must be >= 0";
+    return "shrink_budget_s: must be >= 0";
+  if (max_shrink_steps < 0) return "max_shrink_steps: must be >= 0";
+  if (!(fix_timeout_s > 0) || !std::isfinite(fix_timeout_s)) return "fix_timeout_s: must be > 0";
+  if (out_dir.empty()) return "out_dir: is required (-o DIR)";
+  if (min_metered_fixes < 0) return "min_metered_fixes: must be >= 0";
   if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerances.validate();
 }
@@ -141,7 +142,7 @@ ReplayOutcome replay_reproducer(const std::filesystem::path& file, EstimatorClie
 }
 
 FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::string&)>& log) {
-  if (const std::string bad = o.validate(); !bad.empty()) throw InputError("lblcheck fuzz", bad);
+  require_no_problem(o.validate());
   EstimatorOptions eo;
   eo.options = o.estimator_options;
   eo.seed = o.seed;

@@ -64,31 +64,31 @@ std::vector<Property> all_properties() {
 
 std::string PropertyTolerances::validate() const {
   if (!(fix_floor_m > 0) || !std::isfinite(fix_floor_m)) {
-    return "fix_floor_m must be > 0";
+    return "fix_floor_m: must be > 0";
   }
   if (!(fix_relative >= 0) || !std::isfinite(fix_relative)) {
-    return "fix_relative must be >= 0";
+    return "fix_relative: must be >= 0";
   }
   if (!(invariance_m > 0) || !std::isfinite(invariance_m)) {
-    return "invariance_m must be > 0";
+    return "invariance_m: must be > 0";
   }
   if (!(noise_ratio_max > 0) || !std::isfinite(noise_ratio_max)) {
-    return "noise_ratio_max must be > 0";
+    return "noise_ratio_max: must be > 0";
   }
   if (noise_pings < 2 || noise_pings > 10000) {
-    return "noise_pings must be in 2..10000";
+    return "noise_pings: must be in 2..10000";
   }
   if (!(covariance_factor >= 1) || !std::isfinite(covariance_factor)) {
-    return "covariance_factor must be >= 1";
+    return "covariance_factor: must be >= 1";
   }
   if (!(outlier_evidence_rms_m > 0) || !std::isfinite(outlier_evidence_rms_m)) {
-    return "outlier_evidence_rms_m must be > 0";
+    return "outlier_evidence_rms_m: must be > 0";
   }
   if (recovery_pings < 0 || recovery_pings > 100) {
-    return "recovery_pings must be in 0..100";
+    return "recovery_pings: must be in 0..100";
   }
   if (!(sequence_tolerance_m > 0) || !std::isfinite(sequence_tolerance_m)) {
-    return "sequence_tolerance_m must be > 0";
+    return "sequence_tolerance_m: must be > 0";
   }
   return "";
 }

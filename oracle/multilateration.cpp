@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck {
 namespace {

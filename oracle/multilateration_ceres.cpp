@@ -8,8 +8,8 @@
 #include <cmath>
 #include <memory>
 
-#include "oracle/multilateration_ceres.h"
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_ceres.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 namespace {

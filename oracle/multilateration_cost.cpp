@@ -3,7 +3,7 @@
 // reduction so that ranges, depth handling and centring are the same.
 #include <limits>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck {
 

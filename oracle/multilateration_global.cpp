@@ -29,7 +29,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 namespace {

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 namespace {

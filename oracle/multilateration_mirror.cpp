@@ -11,8 +11,8 @@
 // negative the spheres do not reach off the plane and u is re-solved held at 0.
 #include <cmath>
 
-#include "oracle/multilateration_ceres.h"
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_ceres.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 namespace {

@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "oracle/multilateration_detail.h"
+#include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
 

@@ -32,7 +32,7 @@ struct ReceiverGrid {
 struct GrtParams {
   double c_weight = 0.2841;
   double a_per_rad2 = 2930.0;
-  double ray_spacing_deg = 0.0;  // 0 = derived from C and a (see acoustics/)
+  double ray_spacing_deg = 0.0;  // 0 = derived from C and a (see acoustics/grt_options.h)
   std::string fan = "uniform";   // "uniform" (declination-azimuth grid) or "equal-solid-angle"
   double min_amplitude_fraction = 1e-6;
 };

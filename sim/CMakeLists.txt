@@ -10,9 +10,6 @@ add_library(lblcheck_sim STATIC
     vehicle_model.cpp
     wire_autopilot.cpp)
 target_link_libraries(lblcheck_sim
-    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_transport lblcheck_reports
+    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_replies lblcheck_transport lblcheck_reports
            nlohmann_json::nlohmann_json
     PRIVATE lblcheck_warnings)
-if(TARGET lblcheck_acoustics)
-  target_link_libraries(lblcheck_sim PUBLIC lblcheck_acoustics)
-endif()

@@ -46,7 +46,7 @@ Helm parse_helm(const std::string& text) {
   if (text == "vehicle") {
     return Helm::kVehicle;
   }
-  throw InputError("--helm", "expected simulator or vehicle, got '" + text + "'");
+  throw InputError::option("helm", "expected simulator or vehicle, got '" + text + "'");
 }
 
 }  // namespace lblcheck::sim

@@ -6,7 +6,7 @@
 #include <memory>
 #include <numbers>
 
-#include "acoustics/reply_source.h"
+#include "replies/reply_source_factory.h"
 #include "core/errors.h"
 #include "core/ping.h"
 #include "scenarios/lbl_config.h"
@@ -45,7 +45,7 @@ LoopMode parse_loop_mode(const std::string& text) {
   if (text == "closed") {
     return LoopMode::kClosed;
   }
-  throw InputError("--loop", "expected open or closed, got '" + text + "'");
+  throw InputError::option("loop", "expected open or closed, got '" + text + "'");
 }
 
 namespace {

@@ -20,14 +20,8 @@ add_library(lblcheck_sweep STATIC
     sweep_runner.cpp
     verdict.cpp)
 target_link_libraries(lblcheck_sweep
-    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_transport lblcheck_reports
+    PUBLIC lblcheck_core lblcheck_scenarios lblcheck_replies lblcheck_oracle lblcheck_transport
+           lblcheck_reports
            lblcheck_resource_report
            nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE lblcheck_warnings)
-# The reply-time sources live in acoustics/ (reply_source.cpp is added to
-# lblcheck_acoustics there); until that library exists, build it here.
-if(TARGET lblcheck_acoustics)
-  target_link_libraries(lblcheck_sweep PUBLIC lblcheck_acoustics)
-else()
-  target_sources(lblcheck_sweep PRIVATE ${PROJECT_SOURCE_DIR}/acoustics/reply_source.cpp)
-endif()

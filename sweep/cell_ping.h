@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "acoustics/reply_source.h"
+#include "replies/reply_source.h"
 #include "core/ping.h"
 #include "scenarios/scenario.h"
 

@@ -22,22 +22,22 @@ int64_t SweepGrid::split(int levels) {
 SweepGrid SweepGrid::make(double x0_m, double y0_m, double x1_m, double y1_m, double spacing_m,
                           int max_level) {
   for (double v : {x0_m, y0_m, x1_m, y1_m}) {
-    if (!std::isfinite(v)) throw InputError("--area", "area corners must be finite numbers");
+    if (!std::isfinite(v)) throw InputError::option("area", "area corners must be finite numbers");
   }
   if (!(x1_m > x0_m) || !(y1_m > y0_m)) {
-    throw InputError("--area", "area must be X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
+    throw InputError::option("area", "area must be X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
   }
   if (!std::isfinite(spacing_m) || spacing_m <= 0.0) {
-    throw InputError("--spacing-m", "spacing must be a finite number > 0 m");
+    throw InputError::option("spacing_m", "spacing must be a finite number > 0 m");
   }
   if (max_level < 0 || max_level > kMaxLevel) {
-    throw InputError("--refine-levels",
+    throw InputError::option("refine_levels",
                      "refinement levels must be 0.." + std::to_string(kMaxLevel));
   }
   const double nx_real = std::max(1.0, std::round((x1_m - x0_m) / spacing_m));
   const double ny_real = std::max(1.0, std::round((y1_m - y0_m) / spacing_m));
   if (nx_real * ny_real > kMaxBaseCells) {
-    throw InputError("--spacing-m", "spacing too fine for the area: " +
+    throw InputError::option("spacing_m", "spacing too fine for the area: " +
                                         std::to_string(nx_real * ny_real) + " cells (max 25e6)");
   }
   SweepGrid g;

@@ -1,5 +1,6 @@
 #include "sweep/replay.h"
 
+#include "core/option_problem.h"
 #include "core/errors.h"
 #include "oracle/multilateration.h"
 #include "scenarios/lbl_config.h"
@@ -15,7 +16,7 @@ int ReplayResult::failing() const {
 
 ReplayResult replay_pings(const Scenario& scenario, EstimatorClient& client,
                           const ToleranceOptions& tolerance, const ReplayStimuli& stimuli) {
-  if (const std::string why = tolerance.validate(); !why.empty()) throw InputError("replay", why);
+  require_no_problem(tolerance.validate());
   if (scenario.pings.empty()) {
     throw InputError(scenario.source, "pings", "no pings to replay (a reproducer holds `pings:`)");
   }

@@ -1,6 +1,6 @@
 #include "sweep/reproducer.h"
 
-#include "acoustics/reply_source.h"
+#include "replies/reply_source_factory.h"
 
 namespace lblcheck::sweep {
 

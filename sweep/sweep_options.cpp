@@ -9,16 +9,16 @@
 namespace lblcheck::sweep {
 
 std::string SweepOptions::validate() const {
-  if (times.empty()) return "--times must name a reply-time source";
+  if (times.empty()) return "times: must name a reply-time source";
   if (trigger_level && (!std::isfinite(*trigger_level) || *trigger_level <= 0.0)) {
-    return "--trigger must be a finite level > 0 (volts)";
+    return "trigger_level: must be a finite level > 0 (volts)";
   }
-  if (!std::isfinite(spacing_m) || spacing_m <= 0.0) return "--spacing-m must be > 0";
-  if (threads < 0 || threads > 256) return "--threads must be 0 (one per core) .. 256";
-  if (refine_levels < 0 || refine_levels > 6) return "--refine-levels must be 0..6";
-  if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
-  if (prior_offset_m && !prior_offset_m->allFinite()) return "--prior-offset-m must be finite";
-  if (!std::isfinite(ping_time_s) || ping_time_s < 0.0) return "--ping-time-s must be >= 0";
+  if (!std::isfinite(spacing_m) || spacing_m <= 0.0) return "spacing_m: must be > 0";
+  if (threads < 0 || threads > 256) return "threads: must be 0 (one per core) .. 256";
+  if (refine_levels < 0 || refine_levels > 6) return "refine_levels: must be 0..6";
+  if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells: must be > 0";
+  if (prior_offset_m && !prior_offset_m->allFinite()) return "prior_offset_m: must be finite";
+  if (!std::isfinite(ping_time_s) || ping_time_s < 0.0) return "ping_time_s: must be >= 0";
   if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerance.validate();
 }

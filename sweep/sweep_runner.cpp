@@ -7,7 +7,8 @@
 #include <optional>
 #include <thread>
 
-#include "acoustics/reply_source.h"
+#include "core/option_problem.h"
+#include "replies/reply_source_factory.h"
 #include "core/errors.h"
 #include "oracle/multilateration.h"
 #include "scenarios/lbl_config.h"
@@ -176,7 +177,7 @@ std::vector<CellTask> base_tasks(const SweepGrid& grid) {
 SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
                       const ClientFactory& make_client, const std::string& estimator_identity,
                       const std::filesystem::path& partial_path, const SweepControl& control) {
-  if (const std::string why = options.validate(); !why.empty()) throw InputError("sweep", why);
+  require_no_problem(options.validate());
   if (scenario.beacons.empty()) throw InputError(scenario.source, "beacons", "no beacons to sweep");
   const Clock::time_point start = Clock::now();
   const auto area = sweep_area(scenario, options);

@@ -62,9 +62,9 @@ std::optional<Attribution> parse_attribution(const std::string& text) {
 }
 
 std::string ToleranceOptions::validate() const {
-  if (!std::isfinite(floor_m) || floor_m <= 0.0) return "tolerance floor must be > 0 m";
-  if (!std::isfinite(k_sigma) || k_sigma < 0.0) return "tolerance k must be >= 0";
-  if (!std::isfinite(noise_sigma_s) || noise_sigma_s < 0.0) return "noise sigma must be >= 0 s";
+  if (!std::isfinite(floor_m) || floor_m <= 0.0) return "floor_m: the tolerance floor must be > 0 m";
+  if (!std::isfinite(k_sigma) || k_sigma < 0.0) return "k_sigma: the tolerance k must be >= 0";
+  if (!std::isfinite(noise_sigma_s) || noise_sigma_s < 0.0) return "noise_sigma_s: must be >= 0 s";
   return {};
 }
 

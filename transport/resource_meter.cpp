@@ -102,11 +102,11 @@ std::string ms_text(double ms) {
 
 std::string ResourceLimits::validate() const {
   if (!std::isfinite(fix_deadline_ms) || fix_deadline_ms < 0.0)
-    return "--fix-deadline-ms must be >= 0 (0 = no deadline)";
+    return "fix_deadline_ms: must be >= 0 (0 = no deadline)";
   if (!std::isfinite(leak_threshold_bytes_per_fix) || leak_threshold_bytes_per_fix <= 0.0)
-    return "--leak-threshold-bytes-per-fix must be > 0";
-  if (leak_min_fixes < 1) return "the leak check needs at least 1 fix";
-  if (leak_min_growth_bytes < 0) return "the leak check's minimum growth must be >= 0";
+    return "leak_threshold_bytes_per_fix: must be > 0";
+  if (leak_min_fixes < 1) return "leak_min_fixes: the leak check needs at least 1 fix";
+  if (leak_min_growth_bytes < 0) return "leak_min_growth_bytes: must be >= 0";
   return {};
 }
 

@@ -16,6 +16,6 @@ function(lblcheck_add_fuzzer name)
 endfunction()
 
 lblcheck_add_fuzzer(scenario_yaml lblcheck_scenarios)
-lblcheck_add_fuzzer(reply_table_csv lblcheck_acoustics)
+lblcheck_add_fuzzer(reply_table_csv lblcheck_replies)
 lblcheck_add_fuzzer(wire_decode lblcheck_transport)
 add_custom_target(lblcheck_fuzzers DEPENDS ${LBLCHECK_FUZZ_TARGETS})

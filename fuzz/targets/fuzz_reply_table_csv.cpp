@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "acoustics/reply_table_csv.h"
+#include "replies/reply_table_csv.h"
 #include "core/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

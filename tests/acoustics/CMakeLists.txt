@@ -1,16 +1,16 @@
+# Image method, signal synthesis and trigger detection.
+lblcheck_add_test(NAME test_image_signal
+    SOURCES image_test_util.cpp
+            test_image_method_paper.cpp test_image_method_input.cpp
+            test_image_method_properties.cpp
+            test_signal.cpp test_trigger.cpp test_trigger_properties.cpp
+    LIBS lblcheck_acoustics)
+# End-to-end: `lblcheck arrivals | signal | trigger-bound` through the binary.
+lblcheck_add_test(NAME test_acoustics_cli SOURCES test_acoustics_cli.cpp LIBS lblcheck_core)
+add_dependencies(test_acoustics_cli lblcheck)
 # Gaussian ray tracing: the tracer against closed forms, the fan's weights,
-# GRT against the image method, the general 3-D path, compare-models.
+# GRT against the image method (through the model comparison of replies/),
+# the general 3-D path.
 lblcheck_add_test(NAME test_grt
     SOURCES test_ray_trace.cpp test_ray_fan.cpp test_grt_model.cpp test_grt_input.cpp
-            test_compare_models_cli.cpp
-    LIBS lblcheck_acoustics)
-add_dependencies(test_grt lblcheck)  # test_compare_models_cli.cpp runs the binary
-# Reply-time tables: building, files, bilinear interpolation, interpolation
-# error, the trigger study, and the table / interp-error / trigger-study CLIs.
-lblcheck_add_test(NAME test_table
-    SOURCES test_table_paper.cpp test_table_csv.cpp test_table_interp.cpp test_table_cli.cpp
-    LIBS lblcheck_acoustics)
-add_dependencies(test_table lblcheck)  # test_table_cli.cpp runs the binary
-lblcheck_add_test(NAME test_trigger_study
-    SOURCES test_trigger_study.cpp
-    LIBS lblcheck_acoustics)
+    LIBS lblcheck_acoustics lblcheck_replies)

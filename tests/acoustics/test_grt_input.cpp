@@ -7,13 +7,14 @@
 #include <limits>
 #include <string>
 
-#include "acoustics/grt_compare.h"
-#include "acoustics/grt_general.h"
+#include "replies/model_comparison.h"
+#include "acoustics/internal/grt_general.h"
 #include "acoustics/grt_model.h"
 #include "acoustics/ray_fan.h"
-#include "acoustics/ray_profile.h"
+#include "acoustics/internal/ray_profile.h"
 #include "core/errors.h"
 #include "grt_test_util.h"
+#include "replies/grt_scenario_options.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck {
@@ -69,11 +70,11 @@ TEST(GrtInput, FanSpacingMustBePositive) {
 TEST(GrtInput, ScenarioParamsAreChecked) {
   GrtParams p;
   p.fan = "hexagonal";
-  expect_input_error([&] { GrtOptions::from_params(p, 10, "scenario.yaml"); }, "fan");
+  expect_input_error([&] { grt_options_from(p, 10, "scenario.yaml"); }, "fan");
   p.fan = "equal-solid-angle";
-  EXPECT_EQ(GrtOptions::from_params(p, 10, "x").fan, FanKind::kEqualSolidAngle);
+  EXPECT_EQ(grt_options_from(p, 10, "x").fan, FanKind::kEqualSolidAngle);
   p.ray_spacing_deg = -0.5;
-  expect_input_error([&] { GrtOptions::from_params(p, 10, "x"); }, "ray_spacing_deg");
+  expect_input_error([&] { grt_options_from(p, 10, "x"); }, "ray_spacing_deg");
 }
 
 TEST(GrtInput, ProfilesMustBeOrderedAndCoverTheColumn) {

@@ -6,13 +6,13 @@
 
 #include <cmath>
 
-#include "acoustics/grt_coalesce.h"
-#include "acoustics/grt_compare.h"
-#include "acoustics/grt_general.h"
+#include "acoustics/internal/grt_coalesce.h"
+#include "replies/model_comparison.h"
+#include "acoustics/internal/grt_general.h"
 #include "acoustics/grt_model.h"
 #include "grt_test_util.h"
-#include "oracle/image_method.h"
-#include "oracle/signal.h"
+#include "acoustics/image_method.h"
+#include "acoustics/signal.h"
 
 namespace lblcheck {
 namespace {

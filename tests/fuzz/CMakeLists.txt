@@ -1,6 +1,6 @@
 # Corpus replay: each libFuzzer entry point of fuzz/targets/ compiled with the
 # normal compiler and a main that runs every file of fuzz/corpus/<target>/.
-foreach(pair IN ITEMS "scenario_yaml;lblcheck_scenarios" "reply_table_csv;lblcheck_acoustics"
+foreach(pair IN ITEMS "scenario_yaml;lblcheck_scenarios" "reply_table_csv;lblcheck_replies"
                       "wire_decode;lblcheck_transport")
   list(GET pair 0 name)
   list(GET pair 1 lib)

@@ -3,8 +3,6 @@ lblcheck_add_test(NAME test_sim
     LIBS lblcheck_sim lblcheck_estimators)
 lblcheck_add_test(NAME test_mission_cli SOURCES test_mission_cli.cpp LIBS lblcheck_reports)
 add_dependencies(test_mission_cli lblcheck)
-lblcheck_add_test(NAME test_demo_cli SOURCES test_demo_cli.cpp LIBS lblcheck_reports)
-add_dependencies(test_demo_cli lblcheck)
 # The plain-C vehicle client and example plugin come from estimators/CMakeLists.txt.
 lblcheck_add_test(NAME test_hil_cli SOURCES test_hil_cli.cpp LIBS lblcheck_reports lblcheck_transport)
 add_dependencies(test_hil_cli lblcheck lblcheck_example_vehicle_client lblcheck-plugin-host

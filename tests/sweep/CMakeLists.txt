@@ -3,28 +3,19 @@ lblcheck_add_test(NAME test_sweep
     LIBS lblcheck_sweep)
 target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 
-if(TARGET lblcheck_test_plugins)
-  lblcheck_add_test(NAME test_sweep_estimators
-      SOURCES test_sweep_estimators.cpp
-      LIBS lblcheck_sweep lblcheck_test_plugins)
-  # Shared-library estimators run out of process, in the plugin host.
-  if(TARGET lblcheck-plugin-host)
-    add_dependencies(test_sweep_estimators lblcheck-plugin-host)
-  endif()
-endif()
+# Shared-library estimators run out of process, in the plugin host.
+lblcheck_add_test(NAME test_sweep_estimators
+    SOURCES test_sweep_estimators.cpp
+    LIBS lblcheck_sweep lblcheck_test_plugins)
+add_dependencies(test_sweep_estimators lblcheck-plugin-host)
 
 lblcheck_add_test(NAME test_sweep_cli SOURCES test_sweep_cli.cpp
                   LIBS lblcheck_sweep lblcheck_test_plugins)
-add_dependencies(test_sweep_cli lblcheck)
-if(TARGET lblcheck-plugin-host)
-  add_dependencies(test_sweep_cli lblcheck-plugin-host)
-endif()
+add_dependencies(test_sweep_cli lblcheck lblcheck-plugin-host)
 
 # A create() that crashes for a valid layout, a refused option, and the
 # resource verdicts of a sweep (planted crash_in_create_5plus and slow_fix).
-if(TARGET lblcheck_test_plugins)
-  lblcheck_add_test(NAME test_sweep_resources SOURCES test_sweep_resources.cpp
-                    LIBS lblcheck_sweep lblcheck_test_plugins)
-  target_include_directories(test_sweep_resources PRIVATE ${PROJECT_SOURCE_DIR})
-  add_dependencies(test_sweep_resources lblcheck lblcheck-plugin-host)
-endif()
+lblcheck_add_test(NAME test_sweep_resources SOURCES test_sweep_resources.cpp
+                  LIBS lblcheck_sweep lblcheck_test_plugins)
+target_include_directories(test_sweep_resources PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_sweep_resources lblcheck lblcheck-plugin-host)

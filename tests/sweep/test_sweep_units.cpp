@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "acoustics/reply_source.h"
+#include "replies/reply_source_factory.h"
 #include "core/errors.h"
 #include "scenarios/scenario.h"
 #include "sweep/cell_ping.h"

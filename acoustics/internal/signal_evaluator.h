@@ -1,0 +1,76 @@
+// Arrivals prepared for many evaluations of V(t): sorted by time once, each
+// turned into a phasor p_i = Q R a_i exp(-i w t_i), so that
+//   V(t) = Im(exp(i w t) Z(t)),  Z(t) = sum_i p_i env(t - t_i).
+// Per arrival an evaluation costs one envelope (a cosine only on a ramp)
+// instead of a sine and a cosine, and |Z(t)| is the signal's envelope, which
+// the trigger scan uses to bound V between samples. All bursts have the same
+// duration, so the arrivals sounding at any instant are a contiguous range.
+// Arrivals with exactly equal times are merged into one entry.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "acoustics/arrival.h"
+#include "acoustics/internal/tone_shape.h"
+
+namespace lblcheck::detail {
+
+class SignalEvaluator {
+ public:
+  // Arrivals must be finite (checked by the callers in signal.h).
+  SignalEvaluator(const Arrivals& arrivals, const ToneShape& shape);
+
+  struct Range {
+    size_t first = 0, last = 0;  // [first, last) in time order
+    bool empty() const { return first >= last; }
+  };
+  struct Value {
+    double voltage = 0.0;   // V(t)
+    double envelope = 0.0;  // |Z(t)| >= |V(t)|
+  };
+
+  size_t size() const { return time_s_.size(); }  // entries after merging ties
+  double time_s(size_t sorted_i) const { return time_s_[sorted_i]; }
+  // Index in the input of the entry's arrival (of the last of a merged tie).
+  int original_index(size_t sorted_i) const { return order_[sorted_i]; }
+  const ToneShape& shape() const { return shape_; }
+
+  // Moves `range` forward to the arrivals sounding at some instant of
+  // [t_a_s, t_b_s]; calls must come with non-decreasing times.
+  void advance(Range& range, double t_a_s, double t_b_s) const {
+    while (range.first < size() && time_s_[range.first] + shape_.duration_s <= t_a_s) {
+      ++range.first;
+    }
+    if (range.last < range.first) {
+      range.last = range.first;
+    }
+    while (range.last < size() && time_s_[range.last] <= t_b_s) {
+      ++range.last;
+    }
+  }
+  // Sum of Q R |a_i| over the range: a bound on |Z| and its derivatives' scale.
+  double abs_sum(const Range& range) const {
+    return range.empty() ? 0.0 : abs_prefix_[range.last] - abs_prefix_[range.first];
+  }
+  double total_abs_sum() const { return abs_prefix_.back(); }
+
+  // V and |Z| at t, summing `range` (which must contain every arrival sounding at t).
+  Value at(double t_s, const Range& range) const;
+  // First entry (time order) still sounding at t (its burst ends after t).
+  size_t first_sounding_at(double t_s) const;
+  // Index (time order) of the latest arrival that has begun by t, or -1.
+  long latest_begun(double t_s) const;
+
+ private:
+  // Above this many arrivals in range, plateau arrivals are summed by prefix sums.
+  static constexpr size_t kSplitAbove = 24;
+
+  ToneShape shape_;
+  std::vector<double> time_s_, re_, im_;
+  std::vector<double> re_prefix_, im_prefix_;  // prefix sums of the phasors
+  std::vector<double> abs_prefix_;             // abs_prefix_[k] = sum of Q R |a| over the first k
+  std::vector<int> order_;                     // original index of each sorted arrival
+};
+
+}  // namespace lblcheck::detail

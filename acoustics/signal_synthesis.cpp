@@ -1,0 +1,153 @@
+// Received-signal synthesis: the direct reference sum, the prepared evaluator
+// shared with trigger detection, and sampling.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "core/errors.h"
+#include "acoustics/signal.h"
+#include "acoustics/internal/signal_evaluator.h"
+#include "acoustics/internal/trigger_internal.h"
+
+namespace lblcheck {
+namespace detail {
+
+void require_finite_arrivals(const Arrivals& arrivals, const std::string& where) {
+  for (size_t i = 0; i < arrivals.size(); ++i) {
+    if (!std::isfinite(arrivals[i].time_s) || !std::isfinite(arrivals[i].amplitude)) {
+      throw InputError(where, "arrivals[" + std::to_string(i) + "]",
+                       "arrival time and amplitude must be finite");
+    }
+  }
+}
+
+SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shape) : shape_(shape) {
+  const size_t n = arrivals.size();
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  // Stable: equal times keep their input order, so the result is deterministic.
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](int a, int b) { return arrivals[a].time_s < arrivals[b].time_s; });
+  // Arrivals at exactly the same time (the pairs at mid-water) are merged:
+  // their phasors add, so a cancelling pair weighs nothing in the bounds.
+  time_s_.reserve(n);
+  re_.reserve(n);
+  im_.reserve(n);
+  std::vector<double> amp_sum;
+  amp_sum.reserve(n);
+  std::vector<int> merged_order;
+  merged_order.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Arrival& a = arrivals[order_[k]];
+    if (time_s_.empty() || a.time_s != time_s_.back()) {
+      time_s_.push_back(a.time_s);
+      amp_sum.push_back(0.0);
+      merged_order.push_back(order_[k]);
+    }
+    amp_sum.back() += shape.qr * a.amplitude;
+    merged_order.back() = order_[k];  // the last of a tie is the latest begun
+  }
+  order_ = std::move(merged_order);
+  const size_t m = time_s_.size();
+  re_.resize(m);
+  im_.resize(m);
+  abs_prefix_.assign(m + 1, 0.0);
+  re_prefix_.assign(m + 1, 0.0);
+  im_prefix_.assign(m + 1, 0.0);
+  for (size_t k = 0; k < m; ++k) {
+    re_[k] = amp_sum[k] * std::cos(shape.omega_rad_s * time_s_[k]);
+    im_[k] = -amp_sum[k] * std::sin(shape.omega_rad_s * time_s_[k]);
+    abs_prefix_[k + 1] = abs_prefix_[k] + std::abs(amp_sum[k]);
+    re_prefix_[k + 1] = re_prefix_[k] + re_[k];
+    im_prefix_[k + 1] = im_prefix_[k] + im_[k];
+  }
+}
+
+SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const {
+  double zr = 0.0, zi = 0.0;
+  const auto add_enveloped = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to; ++k) {
+      const double w = shape_.envelope(t_s - time_s_[k]);
+      zr += re_[k] * w;
+      zi += im_[k] * w;
+    }
+  };
+  if (range.last - range.first <= kSplitAbove) {
+    add_enveloped(range.first, range.last);
+  } else {
+    // Arrivals on their plateau (envelope 1) are a contiguous run in time
+    // order: their phasors come from prefix sums, only those on a ramp are
+    // summed one by one. This is what keeps GRT-sized lists affordable.
+    const double* times = time_s_.data();
+    const size_t plateau_first =
+        static_cast<size_t>(std::lower_bound(times + range.first, times + range.last,
+                                             t_s - shape_.duration_s + shape_.ramp_s) -
+                            times);
+    const size_t plateau_last = static_cast<size_t>(
+        std::upper_bound(times + plateau_first, times + range.last, t_s - shape_.ramp_s) - times);
+    add_enveloped(range.first, plateau_first);
+    zr += re_prefix_[plateau_last] - re_prefix_[plateau_first];
+    zi += im_prefix_[plateau_last] - im_prefix_[plateau_first];
+    add_enveloped(plateau_last, range.last);
+  }
+  const double phase = shape_.omega_rad_s * t_s;
+  return {std::sin(phase) * zr + std::cos(phase) * zi, std::hypot(zr, zi)};
+}
+
+size_t SignalEvaluator::first_sounding_at(double t_s) const {
+  const auto it = std::upper_bound(time_s_.begin(), time_s_.end(), t_s - shape_.duration_s);
+  return static_cast<size_t>(it - time_s_.begin());
+}
+
+long SignalEvaluator::latest_begun(double t_s) const {
+  const auto it = std::upper_bound(time_s_.begin(), time_s_.end(), t_s);
+  return static_cast<long>(it - time_s_.begin()) - 1;
+}
+
+}  // namespace detail
+
+double received_voltage(const Arrivals& arrivals, const ToneBurst& tone, double t_s) {
+  require_usable_tone(tone, "received_voltage");
+  detail::require_finite_arrivals(arrivals, "received_voltage");
+  if (!std::isfinite(t_s)) {
+    throw InputError("received_voltage", "t_s", "time must be finite");
+  }
+  const detail::ToneShape shape(tone);
+  double v = 0.0;
+  for (const Arrival& a : arrivals) {
+    const double tau_s = t_s - a.time_s;
+    v += a.amplitude * shape.envelope(tau_s) * std::sin(shape.omega_rad_s * tau_s);
+  }
+  return shape.qr * v;
+}
+
+SampledSignal sample_signal(const Arrivals& arrivals, const ToneBurst& tone, double t0_s,
+                            double t1_s) {
+  constexpr double kMaxSamples = 5e7;
+  require_usable_tone(tone, "sample_signal");
+  detail::require_finite_arrivals(arrivals, "sample_signal");
+  if (!std::isfinite(t0_s) || !std::isfinite(t1_s) || t1_s < t0_s) {
+    throw InputError("sample_signal", "t0_s/t1_s", "need finite times with t0 <= t1");
+  }
+  SampledSignal out;
+  out.t0_s = t0_s;
+  out.dt_s = 1.0 / tone.sample_rate_hz;
+  const double count = std::floor((t1_s - t0_s) * tone.sample_rate_hz * (1.0 + 1e-14)) + 1.0;
+  if (count > kMaxSamples) {
+    throw InputError("sample_signal", "t0_s/t1_s",
+                     "more than 50 million samples requested: shorten the window");
+  }
+  const size_t n = static_cast<size_t>(count);
+  out.voltage.resize(n);
+  const detail::SignalEvaluator evaluator(arrivals, detail::ToneShape(tone));
+  detail::SignalEvaluator::Range range;
+  for (size_t k = 0; k < n; ++k) {
+    const double t_s = t0_s + static_cast<double>(k) * out.dt_s;
+    evaluator.advance(range, t_s, t_s);
+    out.voltage[k] = evaluator.at(t_s, range).voltage;
+  }
+  return out;
+}
+
+}  // namespace lblcheck

@@ -1,0 +1,202 @@
+// General path of trigger detection: scan V(t) sample by sample, and in any
+// interval where |V| could reach the level (an endpoint above it, or a bound
+// on the peak between the endpoints above it) find and refine the crossing.
+// Steps of at most 1/8 carrier cycle keep |V| monotone, single-peaked or
+// single-dipped within one interval, so the first crossing found there is the
+// first crossing of the interval.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "acoustics/internal/trigger_internal.h"
+
+namespace lblcheck::detail {
+namespace {
+
+constexpr double kTimeTolerance_s = 2e-13;
+
+using Range = SignalEvaluator::Range;
+
+// Illinois (modified regula falsi) on g = |V| - level with g(a) < 0 <= g(b):
+// superlinear, and never leaves the bracket. Returns a time with g >= 0.
+double refine_crossing(const SignalEvaluator& ev, const Range& range, double level, double a,
+                       double ga, double b, double gb) {
+  int kept = 0;  // +1: b was kept last time, -1: a was
+  for (int it = 0; it < 200 && b - a > kTimeTolerance_s; ++it) {
+    double t = b - gb * (b - a) / (gb - ga);
+    if (!(t > a && t < b)) {
+      t = 0.5 * (a + b);
+    }
+    const double g = std::abs(ev.at(t, range).voltage) - level;
+    if (g >= 0.0) {
+      b = t;
+      gb = g;
+      if (kept == -1) {
+        ga *= 0.5;
+      }
+      kept = -1;
+      if (g == 0.0) {
+        break;
+      }
+    } else {
+      a = t;
+      ga = g;
+      if (kept == 1) {
+        gb *= 0.5;
+      }
+      kept = 1;
+    }
+  }
+  return b;
+}
+
+struct Probe {
+  double t_s, abs_v;
+};
+
+// Golden-section search for the peak of |V| on [a, b], stopping at the first
+// probe that reaches the level. nullopt when the peak stays below it.
+std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, double level,
+                                 double a, double b) {
+  constexpr double kGolden = 0.6180339887498949;
+  double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+  double f1 = std::abs(ev.at(x1, range).voltage), f2 = std::abs(ev.at(x2, range).voltage);
+  for (int it = 0; it < 80; ++it) {
+    if (f1 >= level) {
+      return Probe{x1, f1};
+    }
+    if (f2 >= level) {
+      return Probe{x2, f2};
+    }
+    if (b - a <= kTimeTolerance_s) {
+      break;
+    }
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + kGolden * (b - a);
+      f2 = std::abs(ev.at(x2, range).voltage);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - kGolden * (b - a);
+      f1 = std::abs(ev.at(x1, range).voltage);
+    }
+  }
+  return std::nullopt;
+}
+
+// Entry j, when it starts alone (whatever still sounds has zero amplitude,
+// as a cancelled pair) and crosses the level before the next entry starts:
+// its crossing, solved like the first arrival's in detect_trigger. The caller
+// knows nothing crossed before t_j.
+std::optional<double> lone_entry_crossing(const SignalEvaluator& ev, size_t j, double level) {
+  const double t_j = ev.time_s(j);
+  if (ev.abs_sum(Range{ev.first_sounding_at(t_j), j}) != 0.0) {
+    return std::nullopt;
+  }
+  const double peak = ev.abs_sum(Range{j, j + 1});
+  if (peak < level) {
+    return std::nullopt;
+  }
+  const auto tau_s = lone_burst_crossing_s(ev.shape(), level / peak);
+  const double next_s =
+      j + 1 < ev.size() ? ev.time_s(j + 1) : std::numeric_limits<double>::infinity();
+  if (tau_s && t_j + *tau_s < next_s) {
+    return t_j + *tau_s;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, double t_start_s,
+                                       double step_s, bool lone_shortcut) {
+  if (ev.size() == 0 || ev.total_abs_sum() < level) {
+    return std::nullopt;  // |V| <= sum |a|
+  }
+  const ToneShape& shape = ev.shape();
+  const double t_begin = std::max(t_start_s, ev.time_s(0));
+  const double t_stop = ev.time_s(ev.size() - 1) + shape.duration_s;
+  if (!(t_begin < t_stop)) {
+    return std::nullopt;
+  }
+
+  // Between samples |V| exceeds the larger endpoint by at most h^2/8 max|V''|,
+  // with V'' = Im(e^{iwt} (-w^2 Z + 2 i w Z' + Z'')) and |Z'|, |Z''| bounded by
+  // sum|a| times the envelope's slope and curvature bounds.
+  const double h2_8 = step_s * step_s / 8.0;
+  const double omega = shape.omega_rad_s;
+  const double w1 = shape.max_envelope_slope(), w2 = shape.max_envelope_curvature();
+
+  Range range;
+  ev.advance(range, t_begin, t_begin);
+  SignalEvaluator::Value prev = ev.at(t_begin, range);
+  if (std::abs(prev.voltage) >= level) {
+    return t_begin;
+  }
+  bool have_prev = true;
+  double t_prev = t_begin;
+  for (long k = 1; t_prev < t_stop; ++k) {
+    const double t = t_begin + static_cast<double>(k) * step_s;
+    ev.advance(range, t_prev, t);
+    // Silence, or too few arrivals sounding to reach the level (|V| <= sum|a|):
+    // nothing changes that before the next arrival starts, so jump to the
+    // sample just before it.
+    const double abs_sum = ev.abs_sum(range);
+    if (range.empty() || abs_sum < level) {
+      if (range.last >= ev.size()) {
+        break;
+      }
+      if (lone_shortcut) {
+        if (const auto t_lone = lone_entry_crossing(ev, range.last, level)) {
+          return t_lone;
+        }
+      }
+      const long k_next = static_cast<long>(std::floor((ev.time_s(range.last) - t_begin) / step_s));
+      if (k_next > k) {
+        k = k_next;
+      }
+      t_prev = t_begin + static_cast<double>(k) * step_s;
+      have_prev = false;
+      continue;
+    }
+    if (!have_prev) {
+      prev = ev.at(t_prev, range);
+    }
+    const SignalEvaluator::Value cur = ev.at(t, range);
+    if (std::abs(cur.voltage) >= level) {
+      return refine_crossing(ev, range, level, t_prev, std::abs(prev.voltage) - level, t,
+                             std::abs(cur.voltage) - level);
+    }
+    const double env_max = std::max(prev.envelope, cur.envelope) + h2_8 * w2 * abs_sum;
+    const double curvature = omega * omega * env_max + (2.0 * omega * w1 + w2) * abs_sum;
+    if (std::max(std::abs(prev.voltage), std::abs(cur.voltage)) + h2_8 * curvature >= level) {
+      if (const auto probe = probe_above(ev, range, level, t_prev, t)) {
+        return refine_crossing(ev, range, level, t_prev, std::abs(prev.voltage) - level, probe->t_s,
+                               probe->abs_v - level);
+      }
+    }
+    prev = cur;
+    have_prev = true;
+    t_prev = t;
+    // Quiet stretch: |V| <= |Z| and |Z'| <= sum|a| max|w'|, so |V| stays below
+    // the level for (level - |Z|) / (sum|a| max|w'|), until a new arrival starts.
+    if (cur.envelope < level) {
+      const double next_start_s =
+          range.last < ev.size() ? ev.time_s(range.last) : std::numeric_limits<double>::infinity();
+      const double safe_s = std::min((level - cur.envelope) / (w1 * abs_sum), next_start_s - t);
+      const double skip = std::floor(safe_s / step_s);
+      if (skip >= 2.0) {
+        k += static_cast<long>(std::min(skip, 1e12));
+        t_prev = t_begin + static_cast<double>(k) * step_s;
+        have_prev = false;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace lblcheck::detail

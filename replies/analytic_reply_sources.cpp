@@ -1,0 +1,84 @@
+#include "replies/internal/analytic_reply_sources.h"
+
+#include "acoustics/image_method.h"
+#include "acoustics/signal.h"
+#include "scenarios/lbl_config.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck {
+namespace {
+
+// Straight-line distance over the nominal sound speed: what a perfect
+// transponder in isovelocity water would time.
+class ExactReplySource final : public ReplySource {
+ public:
+  explicit ExactReplySource(const Scenario& scenario)
+      : beacons_(scenario.beacons), speed_mps_(nominal_sound_speed_mps(scenario.water)) {}
+
+  std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const override {
+    std::vector<BeaconReply> out(beacons_.size());
+    for (size_t b = 0; b < beacons_.size(); ++b) {
+      out[b].replied = true;
+      out[b].one_way_s = (vehicle_end_m - beacons_[b].pos_end_m).norm() / speed_mps_;
+    }
+    return out;
+  }
+  std::string describe() const override { return "exact"; }
+
+ private:
+  std::vector<Beacon> beacons_;
+  double speed_mps_;
+};
+
+// The paper's physics: the beacon's tone burst over every eigen-ray, timed
+// where |V| first reaches the trigger level (which may be a later arrival,
+// or never).
+class ImageReplySource final : public ReplySource {
+ public:
+  ImageReplySource(const Scenario& scenario, double trigger_level)
+      : beacons_(scenario.beacons),
+        water_(scenario.water),
+        tone_(scenario.signal),
+        max_bounces_(scenario.max_bounces),
+        level_(trigger_level) {}
+
+  std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const override {
+    std::vector<BeaconReply> out(beacons_.size());
+    Arrivals arrivals;
+    for (size_t b = 0; b < beacons_.size(); ++b) {
+      if ((vehicle_end_m - beacons_[b].pos_end_m).norm() < 1e-9) {
+        // At the beacon itself the 1/S amplitude is unbounded: the reply is
+        // immediate, as a transponder touching the beacon would hear it.
+        out[b].replied = true;
+        continue;
+      }
+      image_arrivals_into(water_, beacons_[b].pos_end_m, vehicle_end_m, max_bounces_, arrivals);
+      const TriggerResult trigger = detect_trigger(arrivals, tone_, level_);
+      out[b].replied = trigger.replied;
+      out[b].one_way_s = trigger.replied ? trigger.time_s : 0.0;
+      out[b].bounces = trigger.replied ? trigger.bounces : 0;
+    }
+    return out;
+  }
+  std::string describe() const override { return "image (trigger " + std::to_string(level_) + ")"; }
+
+ private:
+  std::vector<Beacon> beacons_;
+  Waveguide water_;
+  ToneBurst tone_;
+  int max_bounces_;
+  double level_;
+};
+
+}  // namespace
+
+std::unique_ptr<ReplySource> make_exact_reply_source(const Scenario& scenario) {
+  return std::make_unique<ExactReplySource>(scenario);
+}
+
+std::unique_ptr<ReplySource> make_image_reply_source(const Scenario& scenario,
+                                                     double trigger_level) {
+  return std::make_unique<ImageReplySource>(scenario, trigger_level);
+}
+
+}  // namespace lblcheck

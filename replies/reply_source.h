@@ -1,0 +1,39 @@
+// Where a sweep, a mission or a table gets its reply times from: for a
+// vehicle position, the one-way reply time of every beacon and which arrival
+// produced it. One interface, several physics: `exact` (distance / c),
+// `image` (image-method eigen-rays + trigger detection), `grt` (Gaussian ray
+// tracing) and `table:FILE` (a pre-computed reply-time table with the paper's
+// bilinear interpolation); replies/reply_source_factory.h chooses one by name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace lblcheck {
+
+struct Scenario;
+
+// One beacon's reply as the vehicle's transponder would time it.
+struct BeaconReply {
+  bool replied = false;  // false: nothing reached the trigger level ("none")
+  double one_way_s = 0.0;
+  int bounces = 0;  // 0 = the direct path triggered; K = an arrival with K reflections did
+  // "direct", "bounce:K" or "none" (the table format's vocabulary).
+  std::string label() const;
+  bool is_direct() const { return replied && bounces == 0; }
+};
+
+class ReplySource {
+ public:
+  virtual ~ReplySource() = default;
+  // Replies of every beacon (scenario order) for a vehicle at `vehicle_end_m`.
+  // Must be safe to call from several threads at once (sweeps share one source).
+  // Throws InputError for a position the source cannot model (outside the water).
+  virtual std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const = 0;
+  // e.g. "exact", "image (trigger 0.005)", for reports.
+  virtual std::string describe() const = 0;
+};
+
+}  // namespace lblcheck

@@ -1,0 +1,13 @@
+# Reply-time tables: building, files, bilinear interpolation, interpolation
+# error, and the table / interp-error / trigger-study CLIs.
+lblcheck_add_test(NAME test_table
+    SOURCES test_table_paper.cpp test_table_csv.cpp test_table_interp.cpp test_table_cli.cpp
+    LIBS lblcheck_replies)
+add_dependencies(test_table lblcheck)  # test_table_cli.cpp runs the binary
+lblcheck_add_test(NAME test_trigger_study
+    SOURCES test_trigger_study.cpp
+    LIBS lblcheck_replies)
+# compare-models (Figure 6) through the binary.
+lblcheck_add_test(NAME test_compare_models_cli SOURCES test_compare_models_cli.cpp
+                  LIBS lblcheck_core)
+add_dependencies(test_compare_models_cli lblcheck)
