@@ -5,6 +5,7 @@
 
 #include "acoustics/grt_parallel.h"
 #include "core/errors.h"
+#include "core/run_control.h"
 #include "reports/number_format.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
@@ -63,8 +64,9 @@ void TableBuildOptions::validate() const {
                      "model " + model + " needs a trigger level, a finite number of volts > 0");
   if (!std::isfinite(spacing_m) || spacing_m <= 0.0)
     throw InputError("--spacing-m", "spacing must be a finite number of metres > 0");
-  if (threads < 0 || threads > 1024)
-    throw InputError("--threads", "threads must be 0 (all cores) .. 1024");
+  if (threads < 0 || threads > kMaxThreads)
+    throw InputError("--threads",
+                     "threads must be 0 (all cores) .. " + std::to_string(kMaxThreads));
 }
 
 ReplyTable build_reply_table(const Scenario& scenario, const TableBuildOptions& options) {

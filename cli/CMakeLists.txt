@@ -1,8 +1,15 @@
 # The lblcheck executable. Each subcommand is a cli/cmd_*.cpp that enrols
 # itself; adding one needs no edit here.
 file(GLOB LBLCHECK_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(lblcheck main.cpp sigint_flag.cpp image_path_options.cpp resource_options.cpp
-    ${LBLCHECK_COMMAND_SOURCES})
+# The options several subcommands share, each registered by one function:
+# a library of its own, so that tests/cli checks their parsing and help.
+add_library(lblcheck_cli_options STATIC
+    estimator_options.cpp image_path_options.cpp resource_options.cpp run_control_options.cpp
+    scenario_option.cpp sigint_flag.cpp)
+target_link_libraries(lblcheck_cli_options
+    PUBLIC CLI11::CLI11 lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_transport
+    PRIVATE lblcheck_warnings)
+add_executable(lblcheck main.cpp ${LBLCHECK_COMMAND_SOURCES})
 target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
 # Every library that exists joins the link; commands use what they need.
 foreach(lib IN ITEMS lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_acoustics
@@ -12,5 +19,6 @@ foreach(lib IN ITEMS lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_a
     target_link_libraries(lblcheck PRIVATE ${lib})
   endif()
 endforeach()
-target_link_libraries(lblcheck PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json lblcheck_warnings)
+target_link_libraries(lblcheck PRIVATE lblcheck_cli_options CLI11::CLI11 nlohmann_json::nlohmann_json
+                                       lblcheck_warnings)
 install(TARGETS lblcheck RUNTIME DESTINATION bin)

@@ -11,6 +11,8 @@
 
 #include "acoustics/model_std_report.h"
 #include "cli/command_registry.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/exit_codes.h"
 #include "scenarios/scenario.h"
 
@@ -49,10 +51,7 @@ void setup_compare_models_command(CLI::App& app) {
       "relative to the RMS of the image-method signal. Writes DIR/model_std.csv "
       "(receiver,beacon,x_m,y_m,range_m,std,std_rel; receivers and beacons numbered from 1), "
       "DIR/model_std.png and DIR/model_std_map.png. Needs isovelocity water (the image method).");
-  command
-      ->add_option("--scenario", options->scenario,
-                   "Scenario: 'paper' (built-in) or a YAML file path")
-      ->capture_default_str();
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
       ->required();
   command->add_option("--fan", options->report.fan,
@@ -64,11 +63,7 @@ void setup_compare_models_command(CLI::App& app) {
                    "the raw fan sum W(q) dOmega / (pi C / a), whose error near the vertical "
                    "shows close to a beacon")
       ->capture_default_str();
-  command
-      ->add_option("--threads", options->report.threads,
-                   "Worker threads (count, >= 1); default: every hardware thread. Results do "
-                   "not depend on it")
-      ->check(CLI::Range(1, 1024));
+  add_threads_option(*command, options->report.threads, ZeroThreads::kRefused);
   command->callback([options] { run_compare(*options); });
 }
 

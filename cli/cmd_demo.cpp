@@ -20,6 +20,9 @@
 #include "acoustics/reply_table_csv.h"
 #include "acoustics/trigger_study.h"
 #include "cli/command_registry.h"
+#include "cli/estimator_options.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -39,12 +42,13 @@ namespace {
 namespace fs = std::filesystem;
 
 struct DemoOptions {
-  std::string scenario = "paper";
-  std::string estimator = "builtin:paper-like";
+  std::string scenario;
+  EstimatorFlags estimator;
+  RunControl run;  // threads, and the progress lines ("demo: ...")
   double sweep_spacing_m = 2.0;
   double table_spacing_m = 5.0;
-  int threads = 0;
   std::string output_dir;
+  EstimatorUnderTest resolved;  // from `estimator`, once the command runs
 };
 
 std::string fmt(double v, int precision = 3) {
@@ -53,30 +57,25 @@ std::string fmt(double v, int precision = 3) {
   return s.str();
 }
 
-void progress(const std::string& line) {
-  std::cout << "demo: " << line << std::endl;
-}
-
 // The sweep section; returns whether an ESTIMATOR_DEFECT region was found.
 bool demo_sweep(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
                 reports::HtmlPage& page) {
-  progress("sweep at " + fmt(o.sweep_spacing_m) + " m spacing (exact times)...");
+  o.run.progress("sweep at " + fmt(o.sweep_spacing_m) + " m spacing (exact times)...");
   sweep::SweepOptions so;
   so.spacing_m = o.sweep_spacing_m;
-  so.threads = o.threads;
+  so.threads = o.run.threads;
   if (const std::string why = so.validate(); !why.empty())
     throw InputError("--sweep-spacing-m", why);
-  EstimatorSpec est{o.estimator, {}};
-  EstimatorOptions eo;
-  const sweep::ClientFactory factory = [&] { return open_estimator(o.estimator, eo); };
+  const EstimatorSpec est{o.resolved.spec, o.resolved.options.options};
+  const sweep::ClientFactory factory = [&] { return o.resolved.open(); };
   const fs::path sdir = dir / "sweep";
   ensure_directory(sdir);
   fs::remove(sdir / "cells.partial");
-  const sweep::SweepResult result = sweep::run_sweep(scenario, so, factory, o.estimator, {});
+  const sweep::SweepResult result = sweep::run_sweep(scenario, so, factory, o.resolved.spec, {});
   const std::vector<sweep::Region> regions = sweep::find_regions(result.grid, result.cells);
   sweep::write_sweep_report(sdir, sweep::SweepReportInputs{scenario, so, est, result, regions});
-  progress("sweep: " + std::to_string(result.cells.size()) + " cells, " +
-           std::to_string(regions.size()) + " regions, " + fmt(result.elapsed_s) + " s");
+  o.run.progress("sweep: " + std::to_string(result.cells.size()) + " cells, " +
+                 std::to_string(regions.size()) + " regions, " + fmt(result.elapsed_s) + " s");
 
   page.heading("Sweep: where the estimator fails");
   page.paragraph(
@@ -103,7 +102,7 @@ bool demo_sweep(const Scenario& scenario, const DemoOptions& o, const fs::path& 
                      (has_centre ? " containing the centre (50, 50)" : "") +
                      ": the oracle fixes there and the estimator does not, so the fault is the "
                      "estimator's. Reproduce it with: lblcheck replay sweep/reproducers/" +
-                     r.name() + ".yaml --estimator " + o.estimator);
+                     r.name() + ".yaml --estimator " + o.resolved.spec);
       defect = true;
     }
   }
@@ -121,14 +120,15 @@ bool demo_sweep(const Scenario& scenario, const DemoOptions& o, const fs::path& 
 void mission_section(const Scenario& scenario, const DemoOptions& o, const std::string& times,
                      const fs::path& dir, const std::string& name, const std::string& what,
                      reports::HtmlPage& page, sim::LoopMode loop = sim::LoopMode::kOpen) {
-  progress("mission " + name + " (" + times + " times)...");
+  o.run.progress("mission " + name + " (" + times + " times)...");
   sim::MissionOptions mo;
   mo.times = times;
   mo.loop = loop;
-  const sim::MissionResult r = sim::fly_mission_to_dir(scenario, mo, o.estimator, {}, dir / name);
+  const sim::MissionResult r =
+      sim::fly_mission_to_dir(scenario, mo, o.resolved.spec, o.resolved.options, dir / name);
   const sim::MissionStats s = sim::mission_stats(r.pings);
-  progress("mission " + name + ": " + std::to_string(s.fixes) + "/" + std::to_string(s.pings) +
-           " fixes, RMS error " + fmt(s.error_rms_m) + " m");
+  o.run.progress("mission " + name + ": " + std::to_string(s.fixes) + "/" +
+                 std::to_string(s.pings) + " fixes, RMS error " + fmt(s.error_rms_m) + " m");
   page.heading("Mission: " + name, 3);
   const size_t gaps = sim::missing_intervals(r.pings).size();
   page.paragraph(what + " Fix rate " + fmt(s.fix_rate) + " (" + std::to_string(s.fixes) + " of " +
@@ -147,17 +147,17 @@ void mission_section(const Scenario& scenario, const DemoOptions& o, const std::
 // The model comparison (the paper's Figure 6) into DIR/models/.
 void demo_models(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
                  reports::HtmlPage& page) {
-  progress("model comparison (GRT vs image method)...");
+  o.run.progress("model comparison (GRT vs image method)...");
   const auto t0 = std::chrono::steady_clock::now();
   ModelStdReportOptions mo;
-  mo.threads = o.threads;
+  mo.threads = o.run.threads;
   const ModelStdReport report = write_model_std_report(scenario, mo, dir / "models");
   const ModelStdRow& w = report.worst_row();
   const std::string& beacon_id = scenario.beacons[static_cast<size_t>(w.beacon - 1)].id;
-  progress("model comparison: " + std::to_string(report.rows.size()) +
-           " receiver-beacon pairs, max std_rel " + fmt(w.std_rel) + ", " +
-           fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
-           " s");
+  o.run.progress("model comparison: " + std::to_string(report.rows.size()) +
+                 " receiver-beacon pairs, max std_rel " + fmt(w.std_rel) + ", " +
+                 fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+                 " s");
   page.heading("Model comparison: Gaussian ray tracing vs the image method (Figure 6)");
   page.paragraph(
       "The paper checked its Gaussian ray tracer (GRT), which also works where the sound speed "
@@ -184,11 +184,11 @@ void demo_models(const Scenario& scenario, const DemoOptions& o, const fs::path&
 
 void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path& dir,
                  reports::HtmlPage& page) {
-  progress("trigger study (image model, " + fmt(o.table_spacing_m) + " m)...");
+  o.run.progress("trigger study (image model, " + fmt(o.table_spacing_m) + " m)...");
   TriggerStudyOptions to;
   to.model = "image";
   to.spacing_m = o.table_spacing_m;
-  to.threads = o.threads;
+  to.threads = o.run.threads;
   const TriggerStudyResult study = run_trigger_study(scenario, to);
   page.heading("Trigger study");
   page.paragraph("The paper bounds the trigger level by R Q / r_max = " + fmt(study.level_bound) +
@@ -206,12 +206,12 @@ void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path&
   page.heading("Missions with reply-time tables (Figures 8 to 10)");
   ensure_directory(dir / "tables");
   for (const double level : scenario.trigger_levels) {
-    progress("table at trigger " + fmt(level) + " V...");
+    o.run.progress("table at trigger " + fmt(level) + " V...");
     TableBuildOptions tb;
     tb.model = "image";
     tb.trigger_level = level;
     tb.spacing_m = o.table_spacing_m;
-    tb.threads = o.threads;
+    tb.threads = o.run.threads;
     const fs::path csv = dir / "tables" / ("table_" + fmt(level) + ".csv");
     write_reply_table(build_reply_table(scenario, tb), csv);
     page.link("tables/" + csv.filename().string(), "Reply-time table at " + fmt(level) + " V");
@@ -237,18 +237,21 @@ void demo_tables(const Scenario& scenario, const DemoOptions& o, const fs::path&
   }
 }
 
-void run(const DemoOptions& o) {
+void run(DemoOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  o.run.on_progress = [](const std::string& line) { std::cout << "demo: " << line << std::endl; };
+  // The seed every estimator gets by default: the demo has no --seed.
+  o.resolved = resolve_estimator(o.estimator, {}, EstimatorOptions{}.seed);
   const Scenario scenario = load_scenario(o.scenario);
   if (!scenario.mission)
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   const fs::path dir = o.output_dir;
   ensure_directory(dir);
-  reports::HtmlPage page("lblcheck demo: " + scenario.name + " with " + o.estimator);
+  reports::HtmlPage page("lblcheck demo: " + scenario.name + " with " + o.resolved.spec);
   page.paragraph(
       "This page reproduces the paper (An assessment of AUV navigation performance using long "
       "baseline acoustic modeling and simulation) with the estimator under test " +
-      o.estimator + ". Each section says what the paper found and what lblcheck found.");
+      o.resolved.spec + ". Each section says what the paper found and what lblcheck found.");
   const bool defect = demo_sweep(scenario, o, dir, page);
 
   page.heading("HIL missions");
@@ -263,13 +266,13 @@ void run(const DemoOptions& o) {
   } catch (const InputError& e) {
     left_out.push_back(std::string("model comparison (GRT vs image method, Figure 6): ") +
                        e.what());
-    progress(std::string("model comparison left out: ") + e.what());
+    o.run.progress(std::string("model comparison left out: ") + e.what());
   }
   try {
     demo_tables(scenario, o, dir, page);
   } catch (const InputError& e) {
     left_out.push_back(std::string("trigger study / tables: ") + e.what());
-    progress(std::string("tables left out: ") + e.what());
+    o.run.progress(std::string("tables left out: ") + e.what());
   }
   if (!left_out.empty()) {
     page.heading("Not in this demo");
@@ -278,8 +281,8 @@ void run(const DemoOptions& o) {
   page.write(dir / "index.html");
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  progress("done in " + fmt(elapsed_s) + " s: " + (dir / "index.html").string());
-  if (defect) progress("ESTIMATOR_DEFECT region found (exit 1)");
+  o.run.progress("done in " + fmt(elapsed_s) + " s: " + (dir / "index.html").string());
+  if (defect) o.run.progress("ESTIMATOR_DEFECT region found (exit 1)");
   set_exit_code(defect ? kExitFailures : kExitOk);
 }
 
@@ -293,18 +296,14 @@ void setup_demo(CLI::App& app) {
       "the worst table again in closed loop; DIR/index.html links them all. Exit 1 when an "
       "ESTIMATOR_DEFECT region "
       "is found.");
-  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
-      ->capture_default_str();
-  cmd->add_option("--estimator", o->estimator,
-                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
-      ->capture_default_str();
+  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
+  add_estimator_options(*cmd, o->estimator, EstimatorDefault::kPaperLike);
   cmd->add_option("--sweep-spacing-m", o->sweep_spacing_m, "sweep base grid spacing (m)")
       ->capture_default_str();
   cmd->add_option("--table-spacing-m", o->table_spacing_m,
                   "reply-time table spacing (m); must divide the receiver area")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "worker threads (0 = one per core)")
-      ->capture_default_str();
+  add_run_control_options(*cmd, o->run);
   cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
   cmd->callback([o] { run(*o); });
 }

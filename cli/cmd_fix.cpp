@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/command_registry.h"
+#include "cli/scenario_option.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "core/parse_values.h"
@@ -146,8 +147,7 @@ void setup_fix_command(CLI::App& app) {
       "Solve one ping with the multilateration oracle and print the fix and geometry diagnostics "
       "as JSON (x_m, y_m, z_m, class, hdop, gdop, crb, covariance, residuals, mirror). Class "
       "AMBIGUOUS reports both mirror solutions; a failed fix is still printed (exit 0)");
-  command->add_option("--scenario", args->scenario, "Scenario: a YAML file, or 'paper'")
-      ->required();
+  add_scenario_option(*command, args->scenario, ScenarioDefault::kRequired);
   command
       ->add_option("--twtt", args->twtt,
                    "Round-trip reply times in seconds, one per beacon in scenario order, "

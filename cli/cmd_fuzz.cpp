@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/estimator_options.h"
 #include "cli/resource_options.h"
-#include "cli/sigint_flag.h"
+#include "cli/run_control_options.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "fuzz/fuzz_runner.h"
@@ -27,7 +28,8 @@ constexpr int64_t kNightlyMeteredFixes = 100000;
 struct FuzzCliOptions {
   fuzz::FuzzOptions run;
   std::string properties = "all";
-  std::vector<std::string> estimator_opts;
+  EstimatorFlags estimator;
+  RunControl control;
   std::string out_dir, corpus_dir, replay_file;
   bool nightly = false;
 };
@@ -46,13 +48,8 @@ std::vector<fuzz::Property> parse_properties(const std::string& list) {
   return out;
 }
 
-int replay_one(const FuzzCliOptions& c) {
-  EstimatorOptions eo;
-  eo.options = c.run.estimator_options;
-  eo.seed = c.run.seed;
-  eo.fix_timeout_s = c.run.fix_timeout_s;
-  eo.in_process = c.run.in_process;
-  auto client = open_estimator(c.run.estimator_spec, eo);
+int replay_one(const FuzzCliOptions& c, const EstimatorUnderTest& estimator) {
+  auto client = estimator.open();
   const fuzz::ReplayOutcome r = fuzz::replay_reproducer(c.replay_file, *client, c.run.tolerances);
   if (r.result.status == fuzz::CaseStatus::kFail) {
     std::cout << "replay: property " << fuzz::to_string(r.property) << " still FAILS ("
@@ -64,15 +61,14 @@ int replay_one(const FuzzCliOptions& c) {
 }
 
 void run(FuzzCliOptions c) {
-  for (const std::string& kv : c.estimator_opts) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
-    c.run.estimator_options[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
-  if (c.run.estimator_spec.empty()) throw InputError("--estimator", "required");
+  // The run seed is also the estimator's create() seed.
+  const EstimatorUnderTest estimator = resolve_estimator(c.estimator, {}, c.run.seed);
+  c.run.estimator_spec = estimator.spec;
+  c.run.estimator_options = estimator.options.options;
+  c.run.fix_timeout_s = estimator.options.fix_timeout_s;
+  c.run.in_process = estimator.options.in_process;
   if (!c.replay_file.empty()) {
-    set_exit_code(replay_one(c));
+    set_exit_code(replay_one(c, estimator));
     return;
   }
   c.run.properties = parse_properties(c.properties);
@@ -84,11 +80,11 @@ void run(FuzzCliOptions c) {
   if (c.nightly) c.run.min_metered_fixes = kNightlyMeteredFixes;
   if (const std::string bad = c.run.validate(); !bad.empty())
     throw InputError("lblcheck fuzz", bad);
-  const SigintFlag interrupt;  // Ctrl-C ends the run early, with its report
-  c.run.stop = interrupt.flag();
-  const fuzz::FuzzReport report = fuzz::run_fuzz(c.run, [](const std::string& line) {
-    std::cout << line << "\n" << std::flush;
-  });
+  const InterruptibleRun interruptible(c.control);  // Ctrl-C ends the run early, with its report
+  c.run.stop = c.control.stop;
+  c.control.on_progress = [](const std::string& line) { std::cout << line << "\n" << std::flush; };
+  const fuzz::FuzzReport report =
+      fuzz::run_fuzz(c.run, [&](const std::string& line) { c.control.progress(line); });
   if (report.interrupted) {
     std::cerr << "lblcheck fuzz: interrupted after " << report.cases
               << " cases; the report below covers them, and every reproducer found is written\n";
@@ -131,10 +127,7 @@ void setup_fuzz(CLI::App& app) {
                        ": " + fuzz::describe(p) + "\n";
   }
   cmd->footer(properties_help);
-  cmd->add_option("--estimator", o->run.estimator_spec,
-                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
-      ->required();
-  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  add_estimator_options(*cmd, o->estimator, EstimatorDefault::kRequired);
   cmd->add_option("--properties", o->properties,
                   "comma-separated names or numbers (1.." + std::to_string(fuzz::kPropertyCount) +
                       "), or 'all'")
@@ -155,11 +148,6 @@ void setup_fuzz(CLI::App& app) {
                 "replay the corpus (failures marked new or known in the report), run every "
                 "property, and go on past the time budget until 100000 fixes were metered (the "
                 "leak check's long run); needs --corpus");
-  cmd->add_flag("--in-process", o->run.in_process,
-                "load a shared-library estimator into this process (fast; a crash kills lblcheck)");
-  cmd->add_option("--fix-timeout-s", o->run.fix_timeout_s,
-                  "per-fix deadline of out-of-process transports, seconds (a hang is TIMEOUT)")
-      ->capture_default_str();
   add_resource_options(*cmd, o->run.resources, "the run");
   cmd->add_flag("--stop-at-first", o->run.stop_at_first, "stop after the first failure signature");
   cmd->add_option("--replay", o->replay_file,

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "cli/command_registry.h"
-#include "cli/sigint_flag.h"
+#include "cli/estimator_options.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "scenarios/lbl_config.h"
@@ -23,7 +25,8 @@ namespace lblcheck::cli {
 namespace {
 
 struct HilCliOptions {
-  std::string scenario = "paper";
+  std::string scenario;
+  RunControl run;
   std::string listen = "127.0.0.1:0";
   std::string loop = "open";
   std::string helm = "vehicle";
@@ -66,9 +69,7 @@ void run(HilCliOptions& o) {
   if (!(o.accept_timeout_s > 0.0)) {
     throw InputError("--accept-timeout-s", "must be > 0 s");
   }
-  if (!(o.fix_timeout_s > 0.0)) {
-    throw InputError("--fix-timeout-s", "must be > 0 s");
-  }
+  const EstimatorOptions eo = resolve_link_options(o.fix_timeout_s, o.mission.seed);
   if (!(o.reconnect_timeout_s >= 0.0)) {
     throw InputError("--reconnect-timeout-s", "must be >= 0 s");
   }
@@ -79,9 +80,6 @@ void run(HilCliOptions& o) {
   auto acceptor = std::make_shared<wire::TcpAcceptor>(host, port);
   std::cout << "hil-serve: listening on " << acceptor->host() << ":" << acceptor->port()
             << std::endl;
-  EstimatorOptions eo;
-  eo.seed = o.mission.seed;
-  eo.fix_timeout_s = o.fix_timeout_s;
   std::unique_ptr<wire::WireClient> vehicle =
       wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s, o.reconnect_timeout_s);
   vehicle->configure(make_lbl_config(scenario));
@@ -92,8 +90,8 @@ void run(HilCliOptions& o) {
     std::cout << "hil-serve: closed loop, the vehicle software steers" << std::endl;
   }
   sim::MissionControl control;
-  const SigintFlag interrupt;
-  control.stop = interrupt.flag();
+  const InterruptibleRun interruptible(o.run);
+  control.stop = o.run.stop;
   const sim::MissionResult result =
       sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
   vehicle.reset();  // says BYE to a vehicle still connected
@@ -117,8 +115,7 @@ void setup_hil_serve(CLI::App& app) {
       "then fly the scenario's mission with it as the estimator. Writes DIR/pings.csv "
       "(streamed), DIR/summary.json and DIR/trajectory.png. Exit 1 when pings went without a "
       "fix or the vehicle disconnected or stopped answering (results so far are kept).");
-  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
-      ->capture_default_str();
+  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
   cmd->add_option("--listen", o->listen, "HOST:PORT to listen on (port 0: any free port, printed)")
       ->capture_default_str();
   cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
@@ -144,10 +141,9 @@ void setup_hil_serve(CLI::App& app) {
   cmd->add_option("--accept-timeout-s", o->accept_timeout_s,
                   "how long to wait for the vehicle to connect (s)")
       ->capture_default_str();
-  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
-                  "per-fix (and per-set-point) deadline (s); 3 failed pings in a row (late, "
-                  "malformed, or the vehicle gone) end the mission, results so far kept")
-      ->capture_default_str();
+  add_fix_timeout_option(*cmd, o->fix_timeout_s,
+                         "; the same for each set-point (HELM); 3 failed pings in a row (late, "
+                         "malformed, or the vehicle gone) end the mission, results so far kept");
   cmd->add_option("--reconnect-timeout-s", o->reconnect_timeout_s,
                   "after the link drops, how long each ping waits for the vehicle to reconnect (s)")
       ->capture_default_str();

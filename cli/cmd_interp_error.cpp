@@ -11,6 +11,8 @@
 #include "acoustics/interp_error.h"
 #include "acoustics/reply_table_csv.h"
 #include "cli/command_registry.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -51,8 +53,6 @@ reports::Series beacon_marks(const std::vector<Beacon>& beacons) {
 }
 
 void run_interp_error(const InterpErrorOptions& options) {
-  if (options.threads < 0 || options.threads > 1024)
-    throw InputError("--threads", "threads must be 0 (all cores) .. 1024");
   const Scenario scenario = load_scenario(options.scenario);
   const ReplyTable table = load_reply_table(options.table);
   require_table_matches(table, scenario, options.table);
@@ -125,8 +125,8 @@ void setup_interp_error_command(CLI::App& app) {
       "Bilinear interpolation error of a reply-time table against the exact time (distance / "
       "sound speed) on a finer grid, per beacon (the paper's Figure 11): DIR/interp_error.csv "
       "(x_m,y_m,beacon,error_s,error_m) and DIR/interp_error_BEACON.png.");
-  command->add_option("--scenario", options->scenario, "Scenario the table was built for")
-      ->required();
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired,
+                      "the one the table was built for");
   command->add_option("--table", options->table, "Table CSV written by 'lblcheck table'")
       ->required();
   command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
@@ -135,8 +135,7 @@ void setup_interp_error_command(CLI::App& app) {
       ->add_option("--refine", options->refine,
                    "How many times finer than the table the error grid is (1 .. 1000)")
       ->default_val(10);
-  command->add_option("--threads", options->threads, "Worker threads (0 = one per core)")
-      ->default_val(0);
+  add_threads_option(*command, options->threads);
   command->callback([options] { run_interp_error(*options); });
 }
 

@@ -7,7 +7,9 @@
 #include <string>
 
 #include "cli/command_registry.h"
-#include "cli/sigint_flag.h"
+#include "cli/estimator_options.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -23,27 +25,23 @@ namespace lblcheck::cli {
 namespace {
 
 struct MissionCliOptions {
-  std::string scenario = "paper";
-  std::string estimator;  // empty: the scenario's, else builtin:paper-like
+  std::string scenario;
+  EstimatorFlags estimator;
+  RunControl run;
   std::string loop = "open";
   std::string helm = "simulator";
   bool no_depth = false;
-  double fix_timeout_s = 1.0;
   std::string output_dir;
   sim::MissionOptions mission;
 };
 
 void run(MissionCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  const std::string spec = !o.estimator.empty()               ? o.estimator
-                           : !scenario.estimator.spec.empty() ? scenario.estimator.spec
-                                                              : "builtin:paper-like";
   o.mission.loop = sim::parse_loop_mode(o.loop);
   o.mission.helm = sim::parse_helm(o.helm);
   o.mission.give_depth = !o.no_depth;
-  if (!(o.fix_timeout_s > 0.0)) {
-    throw InputError("--fix-timeout-s", "must be > 0 s");
-  }
+  const EstimatorUnderTest estimator =
+      resolve_estimator(o.estimator, scenario.estimator, o.mission.seed);
   if (const std::string why = o.mission.validate(); !why.empty()) {
     throw InputError("mission", why);
   }
@@ -51,17 +49,12 @@ void run(MissionCliOptions& o) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   }
 
-  EstimatorOptions eo;
-  eo.options =
-      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{};
-  eo.seed = o.mission.seed;
-  eo.fix_timeout_s = o.fix_timeout_s;
   const std::filesystem::path dir = o.output_dir;
   sim::MissionControl control;
-  const SigintFlag interrupt;
-  control.stop = interrupt.flag();
+  const InterruptibleRun interruptible(o.run);
+  control.stop = o.run.stop;
   const sim::MissionResult result =
-      sim::fly_mission_to_dir(scenario, o.mission, spec, eo, dir, control);
+      sim::fly_mission_to_dir(scenario, o.mission, estimator.spec, estimator.options, dir, control);
   const sim::MissionStats s = sim::mission_stats(result.pings);
   std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
             << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "
@@ -89,11 +82,8 @@ void setup_mission(CLI::App& app) {
       "DIR/pings.csv (streamed), DIR/summary.json (fix rate, error statistics, where fixes were "
       "missing) and DIR/trajectory.png. Exit 1 when pings went without a fix or the mission "
       "stopped early.");
-  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
-      ->capture_default_str();
-  cmd->add_option("--estimator", o->estimator,
-                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT "
-                  "(default: the scenario's, else builtin:paper-like)");
+  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
+  add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
   cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
       ->capture_default_str();
   cmd->add_option("--trigger", o->mission.trigger_level,
@@ -116,9 +106,6 @@ void setup_mission(CLI::App& app) {
                   "stop after this much simulated time (s); 0 = fly the whole plan")
       ->capture_default_str();
   cmd->add_option("--step-s", o->mission.step_s, "vehicle model integration step (s)")
-      ->capture_default_str();
-  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
-                  "per-fix deadline for out-of-process estimators (s)")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
   cmd->callback([o] { run(*o); });

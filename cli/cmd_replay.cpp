@@ -4,11 +4,11 @@
 // the estimator is fixed.
 #include <cmath>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/estimator_options.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "core/parse_values.h"
@@ -25,10 +25,7 @@ namespace {
 
 struct ReplayCliOptions {
   std::string file;
-  std::string estimator;
-  std::vector<std::string> estimator_opts;
-  double fix_timeout_s = 1.0;
-  bool in_process = false;
+  EstimatorFlags estimator;
   uint64_t seed = 1;
   sweep::ToleranceOptions tolerance;
   std::string prior_offset;  // DX,DY[,DZ] (m)
@@ -44,26 +41,10 @@ std::string number(double v) {
 
 void run(const ReplayCliOptions& o) {
   const Scenario scenario = load_scenario(o.file);
-  const std::string spec = !o.estimator.empty() ? o.estimator : scenario.estimator.spec;
-  if (spec.empty()) {
-    throw InputError("--estimator", "the file names no estimator: give --estimator SPEC");
-  }
-  EstimatorOptions eo;
-  eo.options =
-      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{};
-  for (const std::string& kv : o.estimator_opts) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
-    }
-    eo.options[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
-  eo.seed = o.seed;
-  eo.fix_timeout_s = o.fix_timeout_s;
-  eo.in_process = o.in_process;
-  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  const EstimatorUnderTest estimator = resolve_estimator(o.estimator, scenario.estimator, o.seed);
+  const std::string& spec = estimator.spec;
   std::vector<std::unique_ptr<EstimatorClient>> clients;
-  clients.push_back(open_estimator(spec, eo));
+  clients.push_back(estimator.open());
   EstimatorClient* client = clients.front().get();
   // A fuzz reproducer is re-checked by its property, as `fuzz --replay`
   // does, so that the two commands it suggests always agree (a sequence or a
@@ -80,11 +61,10 @@ void run(const ReplayCliOptions& o) {
   }
   // As in the sweep: a create() that crashes, hangs or refuses the layout
   // fails every ping (exit 1); only a refused option is bad input.
-  EstimatorOptions without_options = eo;
-  without_options.options.clear();
+  const EstimatorUnderTest without_options = estimator.without_options();
   sweep::ClientFactory open_without_options;
-  if (!eo.options.empty())
-    open_without_options = [&] { return open_estimator(spec, without_options); };
+  if (!estimator.options.options.empty())
+    open_without_options = [&] { return without_options.open(); };
   if (const auto failure =
           sweep::configure_workers(clients, make_lbl_config(scenario), open_without_options)) {
     std::cout << "replay: every ping fails: " << to_string(failure->verdict)
@@ -129,9 +109,7 @@ void setup_replay(CLI::App& app) {
       "`fuzz --replay` does). Exit 1 while a ping still fails, 0 once fixed.");
   cmd->add_option("file", o->file, "scenario file with `pings:` (e.g. DIR/reproducers/R1.yaml)")
       ->required();
-  cmd->add_option("--estimator", o->estimator,
-                  "builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT (default: the file's)");
-  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  add_estimator_options(*cmd, o->estimator, EstimatorDefault::kFile);
   cmd->add_option("--noise-sigma-s", o->tolerance.noise_sigma_s,
                   "timing noise the pings were recorded with (s, 1 sigma); widens the tolerance")
       ->capture_default_str();
@@ -145,9 +123,6 @@ void setup_replay(CLI::App& app) {
       "give every ping a dead-reckoning prior at its recorded truth plus DX,DY[,DZ] (m)");
   cmd->add_option("--time-shift-s", o->time_shift_s,
                   "add this time to every ping (s; e.g. 1e8: the same pings after three years)")
-      ->capture_default_str();
-  cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
-  cmd->add_option("--fix-timeout-s", o->fix_timeout_s, "per-fix deadline (s)")
       ->capture_default_str();
   cmd->callback([o] { run(*o); });
 }

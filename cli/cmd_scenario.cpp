@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
 #include "scenarios/scenario.h"
@@ -36,10 +37,7 @@ void setup_scenario_command(CLI::App& app) {
   auto show_options = std::make_shared<ScenarioOptions>();
   auto* show = command->add_subcommand(
       "show", "Print a scenario as YAML, validated, with every default filled in");
-  show->add_option("--scenario", show_options->scenario,
-                   "Scenario: a YAML file path, or 'paper' (also 'builtin:paper') for the "
-                   "built-in paper scenario")
-      ->capture_default_str();
+  add_scenario_option(*show, show_options->scenario, ScenarioDefault::kPaper);
   show->add_option("-o,--output", show_options->output_path,
                    "Write the YAML to this file (atomically) instead of stdout");
   show->callback([show_options] { print_scenario(*show_options); });

@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/estimator_options.h"
 #include "cli/resource_options.h"
-#include "cli/sigint_flag.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -25,46 +27,26 @@ namespace lblcheck::cli {
 namespace {
 
 struct SweepCliOptions {
-  std::string scenario = "paper";
-  std::string estimator;  // empty: the scenario's, else builtin:paper-like
-  std::vector<std::string> estimator_opts;
+  std::string scenario;
+  EstimatorFlags estimator;
+  RunControl run;
   std::string area;
   std::string prior_offset;  // DX,DY[,DZ] (m)
-  double fix_timeout_s = 1.0;
-  bool in_process = false;
   bool no_depth = false;
   uint64_t stop_after_cells = 0;  // test hook, 0 = off
   std::string output_dir;
   sweep::SweepOptions sweep;
 };
 
-std::map<std::string, std::string> parse_estimator_opts(const std::vector<std::string>& opts,
-                                                        std::map<std::string, std::string> base) {
-  for (const std::string& kv : opts) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("--estimator-opt", "expected KEY=VALUE, got '" + kv + "'");
-    }
-    base[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
-  return base;
-}
-
-std::string identity(const EstimatorSpec& spec, double fix_timeout_s) {
-  std::string id = spec.spec;
-  for (const auto& [k, v] : spec.options) id += " " + k + "=" + v;
-  return id + " timeout=" + std::to_string(fix_timeout_s);
+// What a resumed sweep must have been run with (cells.partial's identity).
+std::string identity(const EstimatorUnderTest& estimator) {
+  std::string id = estimator.spec;
+  for (const auto& [k, v] : estimator.options.options) id += " " + k + "=" + v;
+  return id + " timeout=" + std::to_string(estimator.options.fix_timeout_s);
 }
 
 void run(SweepCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  EstimatorSpec estimator;
-  estimator.spec = !o.estimator.empty()               ? o.estimator
-                   : !scenario.estimator.spec.empty() ? scenario.estimator.spec
-                                                      : "builtin:paper-like";
-  estimator.options = parse_estimator_opts(
-      o.estimator_opts,
-      o.estimator.empty() ? scenario.estimator.options : std::map<std::string, std::string>{});
   if (!o.area.empty()) {
     const std::vector<double> a = parse_double_list(o.area, "--area", false);
     if (a.size() != 4) throw InputError("--area", "expected X0,Y0,X1,Y1 (metres)");
@@ -75,30 +57,27 @@ void run(SweepCliOptions& o) {
     o.sweep.prior_offset_m = parse_offset_m(o.prior_offset, "--prior-offset-m");
   }
   if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
-  if (!(o.fix_timeout_s > 0.0)) throw InputError("--fix-timeout-s", "must be > 0 s");
+  o.sweep.threads = o.run.threads;
+  // The seed of the noise is also the estimator's create() seed.
+  const EstimatorUnderTest estimator =
+      resolve_estimator(o.estimator, scenario.estimator, o.sweep.seed);
   if (const std::string why = o.sweep.validate(); !why.empty()) throw InputError("sweep", why);
 
-  EstimatorOptions eo;
-  eo.options = estimator.options;
-  eo.seed = o.sweep.seed;
-  eo.fix_timeout_s = o.fix_timeout_s;
-  eo.in_process = o.in_process;
-  const sweep::ClientFactory factory = [&] { return open_estimator(estimator.spec, eo); };
-  EstimatorOptions without_options = eo;
-  without_options.options.clear();
+  const sweep::ClientFactory factory = [&] { return estimator.open(); };
+  const EstimatorUnderTest without_options = estimator.without_options();
 
   const std::filesystem::path dir = o.output_dir;
   ensure_directory(dir);
   sweep::ProgressBar bar(stderr);
   sweep::SweepControl control;
-  const SigintFlag interrupt;
-  control.stop = interrupt.flag();
+  const InterruptibleRun interruptible(o.run);
+  control.stop = o.run.stop;
   control.on_progress = [&](const sweep::SweepProgress& p) { bar.update(p); };
-  if (!eo.options.empty())
-    control.open_without_options = [&] { return open_estimator(estimator.spec, without_options); };
+  if (!estimator.options.options.empty())
+    control.open_without_options = [&] { return without_options.open(); };
   sweep::SweepResult result;
   try {
-    result = sweep::run_sweep(scenario, o.sweep, factory, identity(estimator, o.fix_timeout_s),
+    result = sweep::run_sweep(scenario, o.sweep, factory, identity(estimator),
                               dir / "cells.partial", control);
   } catch (...) {
     bar.finish();
@@ -113,7 +92,8 @@ void run(SweepCliOptions& o) {
     return;
   }
   const std::vector<sweep::Region> regions = sweep::find_regions(result.grid, result.cells);
-  const sweep::SweepReportInputs inputs{scenario, o.sweep, estimator, result, regions};
+  const EstimatorSpec named{estimator.spec, estimator.options.options};
+  const sweep::SweepReportInputs inputs{scenario, o.sweep, named, result, regions};
   sweep::write_sweep_report(dir, inputs);
 
   size_t failing = 0;
@@ -149,12 +129,8 @@ void setup_sweep(CLI::App& app) {
       "memory of every fix are measured (summary.json `resources`). Exit 1 when an "
       "ESTIMATOR_DEFECT region is found (a create() that crashes, hangs or refuses the layout "
       "is one, over the whole area) or a resource check fails (DEADLINE_MISS, LEAK).");
-  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
-      ->capture_default_str();
-  cmd->add_option("--estimator", o->estimator,
-                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT "
-                  "(default: the scenario's, else builtin:paper-like)");
-  cmd->add_option("--estimator-opt", o->estimator_opts, "estimator option KEY=VALUE (repeatable)");
+  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
+  add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
   cmd->add_option("--times", o->sweep.times, "reply times: exact | image | grt | table:FILE")
       ->capture_default_str();
   cmd->add_option("--trigger", o->sweep.trigger_level,
@@ -185,14 +161,9 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--ping-time-s", o->sweep.ping_time_s,
                   "time of every ping (s; e.g. 1e8 for three years of uptime)")
       ->capture_default_str();
-  cmd->add_option("--threads", o->sweep.threads, "worker threads (0 = one per core)")
-      ->capture_default_str();
+  add_run_control_options(*cmd, o->run);
   cmd->add_flag("--resume", o->sweep.resume,
                 "continue an interrupted sweep from DIR/cells.partial without recomputing cells");
-  cmd->add_flag("--in-process", o->in_process, "load a shared-library estimator into this process");
-  cmd->add_option("--fix-timeout-s", o->fix_timeout_s,
-                  "per-fix deadline for out-of-process estimators (s)")
-      ->capture_default_str();
   add_resource_options(*cmd, o->sweep.resources, "the sweep");
   cmd->add_option("--stop-after-cells", o->stop_after_cells,
                   "testing: stop as if interrupted after computing N cells")

@@ -10,6 +10,8 @@
 #include "acoustics/reply_table.h"
 #include "acoustics/reply_table_csv.h"
 #include "cli/command_registry.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/exit_codes.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
@@ -50,8 +52,7 @@ void setup_table_command(CLI::App& app) {
       "every node of a grid over the scenario's receiver area (x0..x1, y0..y1 at its depth, "
       "nodes on both edges), with the arrival that triggered it (direct, bounce:K, none). "
       "CSV: a '# key: value' comment block, then x_m,y_m,beacon,time_s,arrival.");
-  command->add_option("--scenario", options->scenario, "Scenario: 'paper' or a YAML file")
-      ->required();
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
   command
       ->add_option("--model", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
@@ -63,10 +64,7 @@ void setup_table_command(CLI::App& app) {
       ->add_option("--spacing-m", options->build.spacing_m,
                    "Distance between grid nodes, metres (must divide the area's extents)")
       ->default_val(1.0);
-  command
-      ->add_option("--threads", options->build.threads,
-                   "Worker threads (0 = one per core); the table is identical for any count")
-      ->default_val(0);
+  add_threads_option(*command, options->build.threads);
   command->add_option("-o,--output", options->output, "Table CSV to write (atomically)")
       ->required();
   command->callback([options] { run_table(*options); });

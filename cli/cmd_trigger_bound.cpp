@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/scenario_option.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "oracle/signal.h"
@@ -90,9 +91,9 @@ void setup_trigger_bound_command(CLI::App& app) {
       "r_max = 150 m). With --scenario, also the bound for that scenario's largest "
       "beacon-to-grid-point range, and how its trigger levels compare.");
   command->add_option("--r-max", options->r_max_m, "Largest beacon-receiver range, metres (> 0)");
-  command->add_option("--scenario", options->scenario,
-                      "Scenario: 'paper' (built-in) or a YAML file path; its Q R is used and "
-                      "its largest beacon-to-grid-point range (metres) is reported");
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kOptional,
+                      "its Q R is used and its largest beacon-to-grid-point range (metres) is "
+                      "reported");
   command->callback([options] { print_bounds(*options); });
 }
 

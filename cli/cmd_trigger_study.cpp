@@ -11,6 +11,8 @@
 
 #include "acoustics/trigger_study.h"
 #include "cli/command_registry.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
 #include "oracle/signal.h"
@@ -113,8 +115,7 @@ void setup_trigger_study_command(CLI::App& app) {
       "direct path triggers, where a later arrival does (with the range error it causes) and "
       "where nothing does, per beacon, beside the bound R Q / r_max. Writes "
       "DIR/trigger_study.csv and a range-error map per level and beacon.");
-  command->add_option("--scenario", options->scenario, "Scenario: 'paper' or a YAML file")
-      ->required();
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
   command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
       ->required();
   command
@@ -125,10 +126,7 @@ void setup_trigger_study_command(CLI::App& app) {
       ->add_option("--spacing-m", options->study.spacing_m,
                    "Distance between grid nodes, metres (must divide the area's extents)")
       ->default_val(1.0);
-  command
-      ->add_option("--threads", options->study.threads,
-                   "Worker threads (0 = one per core); results identical for any count")
-      ->default_val(0);
+  add_threads_option(*command, options->study.threads);
   command->callback([options] { run_trigger_study_command(*options); });
 }
 

@@ -1,15 +1,14 @@
 #include "cli/image_path_options.h"
 
+#include "cli/scenario_option.h"
 #include "core/parse_values.h"
 
 namespace lblcheck::cli {
 
 void add_image_path_options(CLI::App& command, ImagePathOptions& options,
                             const std::string& scenario_gives) {
-  command
-      .add_option("--scenario", options.scenario,
-                  "Scenario: 'paper' (built-in) or a YAML file path; gives " + scenario_gives)
-      ->capture_default_str();
+  add_scenario_option(command, options.scenario, ScenarioDefault::kPaper,
+                      "gives " + scenario_gives);
   command
       .add_option("--source", options.source,
                   "Source position X,Y,Z in metres (x east, y north, z depth down)")

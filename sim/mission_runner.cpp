@@ -172,12 +172,7 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
       }
       // An estimator that stops answering, answers garbage or drops the link
       // for good ends the mission: going on would only repeat the failure.
-      const bool link_failed =
-          row.fix.kind == FixKind::kTimeout ||
-          (row.fix.kind == FixKind::kError && (row.fix.reason.starts_with("protocol error") ||
-                                               row.fix.reason.starts_with("reconnect failed") ||
-                                               row.fix.reason.starts_with("restart failed")));
-      if (!link_failed) {
+      if (!link_failed(row.fix)) {
         consecutive_failures = 0;
       } else if (++consecutive_failures == 1) {
         first_failure = "at t = " + time_text(t_s) + " s: " + row.fix.reason;

@@ -8,9 +8,10 @@ namespace {
 
 class WireAutopilot final : public Autopilot {
  public:
-  explicit WireAutopilot(wire::WireClient& vehicle) : vehicle_(vehicle) {}
+  WireAutopilot(wire::VehicleHelm& vehicle, const EstimatorClient& client)
+      : vehicle_(vehicle), client_(client) {}
 
-  std::string describe() const override { return "vehicle software (" + vehicle_.describe() + ")"; }
+  std::string describe() const override { return "vehicle software (" + client_.describe() + ")"; }
 
   SteerOutcome steer(const SteerInputs& inputs) override {
     wire::NavRequest nav;
@@ -29,25 +30,27 @@ class WireAutopilot final : public Autopilot {
   }
 
  private:
-  wire::WireClient& vehicle_;
+  wire::VehicleHelm& vehicle_;
+  const EstimatorClient& client_;
 };
 
 }  // namespace
 
-std::unique_ptr<Autopilot> make_wire_autopilot(wire::WireClient& vehicle,
+std::unique_ptr<Autopilot> make_wire_autopilot(wire::VehicleHelm& vehicle,
+                                               const EstimatorClient& client,
                                                const std::vector<Vec3>& waypoints_end_m,
                                                double speed_mps) {
   wire::PlanHeader header;
   header.speed_mps = speed_mps;
   vehicle.send_plan(header, waypoints_end_m);
-  return std::make_unique<WireAutopilot>(vehicle);
+  return std::make_unique<WireAutopilot>(vehicle, client);
 }
 
 std::unique_ptr<Autopilot> make_vehicle_autopilot(EstimatorClient& client,
                                                   const MissionSpec& spec) {
   const char* instead =
       "; or use --helm simulator to have the simulator steer from the estimator's fixes";
-  auto* vehicle = dynamic_cast<wire::WireClient*>(&client);
+  wire::VehicleHelm* vehicle = client.steering();
   if (vehicle == nullptr) {
     throw SetupError(client.describe() +
                      " cannot steer: only vehicle software speaking the wire protocol "
@@ -56,7 +59,7 @@ std::unique_ptr<Autopilot> make_vehicle_autopilot(EstimatorClient& client,
                      instead);
   }
   try {
-    return make_wire_autopilot(*vehicle, lawnmower_waypoints(spec), spec.speed_mps);
+    return make_wire_autopilot(*vehicle, client, lawnmower_waypoints(spec), spec.speed_mps);
   } catch (const SetupError& e) {
     throw SetupError(std::string(e.what()) + instead);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/run_control.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::sweep {
@@ -14,7 +15,8 @@ std::string SweepOptions::validate() const {
     return "--trigger must be a finite level > 0 (volts)";
   }
   if (!std::isfinite(spacing_m) || spacing_m <= 0.0) return "--spacing-m must be > 0";
-  if (threads < 0 || threads > 256) return "--threads must be 0 (one per core) .. 256";
+  if (threads < 0 || threads > kMaxThreads)
+    return "--threads must be 0 (one per core) .. " + std::to_string(kMaxThreads);
   if (refine_levels < 0 || refine_levels > 6) return "--refine-levels must be 0..6";
   if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells must be > 0";
   if (prior_offset_m && !prior_offset_m->allFinite()) return "--prior-offset-m must be finite";

@@ -4,6 +4,7 @@
 add_library(lblcheck_transport STATIC
     abi_convert.cpp
     estimator_client.cpp
+    estimator_under_test.cpp  # the estimator under test as one value (spec, options, deadline)
     inprocess_client.cpp
     open_estimator.cpp
     # what a fix costs: latency and resident memory (fuzz and sweep meter with them)

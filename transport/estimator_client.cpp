@@ -24,6 +24,10 @@ const char* to_string(FixKind kind) {
 
 namespace lblcheck {
 
+bool link_failed(const FixOutcome& outcome) {
+  return outcome.kind == FixKind::kTimeout || outcome.link != LinkStatus::kUp;
+}
+
 std::string flags_to_string(uint32_t flags) {
   std::string out;
   const auto add = [&](uint32_t bit, const char* name) {

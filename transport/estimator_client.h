@@ -19,6 +19,10 @@
 
 namespace lblcheck {
 
+namespace wire {
+class VehicleHelm;
+}
+
 enum class FixKind {
   kOk,            // valid fix
   kNoFix,         // estimator declined (LBLCHECK_NO_FIX)
@@ -39,6 +43,16 @@ enum FixFlag : uint32_t {
 // "OUTLIER|AMBIGUOUS", "" for none.
 std::string flags_to_string(uint32_t flags);
 
+// What the transport saw of the link on one request, beyond FixKind's CRASH
+// (the peer died or left) and TIMEOUT (no answer in time): typed, so that no
+// caller has to read the reason text to tell a broken link from an answer.
+enum class LinkStatus : uint8_t {
+  kUp,           // the request crossed the link, or there is none (in-process)
+  kGarbled,      // the answer broke the protocol: checksum, format, ids out of step,
+                 // truncated or overlong; the estimator's own ERROR is not this
+  kUnreachable,  // the link was down and could not be restarted or reconnected
+};
+
 struct FixOutcome {
   FixKind kind = FixKind::kError;
   bool valid = false;  // position holds a fix
@@ -50,7 +64,13 @@ struct FixOutcome {
   // Wall time of this fix as the harness measured it (request to answer,
   // transport included); NaN when not measured.
   double latency_s = std::numeric_limits<double>::quiet_NaN();
+  LinkStatus link = LinkStatus::kUp;
 };
+
+// The outcome is the link's failure, not an answer: no answer in time, an
+// answer that broke the protocol, or no link to send on. A CRASH is not
+// counted here: the peer is gone, which callers treat as the end at once.
+bool link_failed(const FixOutcome& outcome);
 
 // What the estimator promises (the ABI's LBLCHECK_CAP_* bits, the wire's
 // READY capabilities). Nothing declared: judged by the defaults, which
@@ -99,6 +119,12 @@ class EstimatorClient {
   // Resident memory of the process running the estimator, in bytes, where it
   // is a process of its own (isolated host, exec:); nullopt otherwise.
   virtual std::optional<int64_t> resident_bytes() const { return std::nullopt; }
+  // Whether the estimator can steer: the vehicle software's helm
+  // (transport/vehicle_helm.h) where it speaks the wire protocol, which can
+  // carry a mission plan and set-points; nullptr for an estimator that can
+  // only make fixes (builtin:NAME, an in-process plugin). A peer behind the
+  // helm may still refuse the plan (VehicleHelm::send_plan).
+  virtual wire::VehicleHelm* steering() { return nullptr; }
 };
 
 // Opens an estimator by spec: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT.

@@ -23,6 +23,8 @@ class MeteredClient final : public EstimatorClient {
   std::string describe() const override { return inner_->describe(); }
   EstimatorCapabilities capabilities() const override { return inner_->capabilities(); }
   std::optional<int64_t> resident_bytes() const override { return inner_->resident_bytes(); }
+  // Set-points are not fixes: the helm is the inner client's, unmetered.
+  wire::VehicleHelm* steering() override { return inner_->steering(); }
 
   // A last resident-memory sample, so the run's end is measured too (and a
   // run shorter than the warm-up has its resident size).

@@ -29,6 +29,13 @@ FixOutcome failure(FixKind kind, std::string reason) {
   return out;
 }
 
+// An ERROR that is the link's, not the estimator's answer.
+FixOutcome link_failure(LinkStatus link, std::string reason) {
+  FixOutcome out = failure(FixKind::kError, std::move(reason));
+  out.link = link;
+  return out;
+}
+
 std::string seconds_text(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%g s", seconds);
@@ -297,7 +304,8 @@ ReadyReply WireClient::await_ready(const char* request,
     // step and the peer alive, so the session is kept for the next request
     // (restarting a plugin host for every refused layout would make an
     // estimator that refuses many of them hundreds of times slower).
-    if (creating) throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
+    if (creating)
+      throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
     throw SetupError(settings_.spec + ": " + refused(error));
   }
   ReadyReply ready;
@@ -371,27 +379,27 @@ FixOutcome WireClient::interpret_fix(std::string_view payload, uint64_t expected
     case MessageType::kFix: {
       FixReply reply;
       if (!decode_fix(payload, &reply, &reason)) {
-        return failure(FixKind::kError, "protocol error: " + reason);
+        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
       }
       if (reply.id != expected_id) {
         *lost_sync = true;
-        return failure(FixKind::kError, "protocol error: FIX for ping id " +
-                                            std::to_string(reply.id) + " where id " +
-                                            std::to_string(expected_id) + " was expected");
+        return link_failure(LinkStatus::kGarbled,
+                            "protocol error: FIX for ping id " + std::to_string(reply.id) +
+                                " where id " + std::to_string(expected_id) + " was expected");
       }
       return judge_by_contract(reply.outcome);
     }
     case MessageType::kError: {
       ErrorReply error;
       if (!decode_error(payload, &error, &reason)) {
-        return failure(FixKind::kError, "protocol error: " + reason);
+        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
       }
       const FixKind kind = error.code == "input" ? FixKind::kInvalidInput : FixKind::kError;
       return failure(kind, "estimator sent ERROR " + error.code + ": " + error.text);
     }
     default:
-      return failure(FixKind::kError,
-                     "protocol error: expected FIX, got " + quote_for_reason(payload));
+      return link_failure(LinkStatus::kGarbled,
+                          "protocol error: expected FIX, got " + quote_for_reason(payload));
   }
 }
 
@@ -437,7 +445,7 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     if (!channel_) {
       std::string why;
       if (!restart(&why)) {
-        result = failure(FixKind::kError, settings_.restart_verb + " failed: " + why);
+        result = link_failure(LinkStatus::kUnreachable, settings_.restart_verb + " failed: " + why);
         sent = ++answered;
         continue;
       }
@@ -464,7 +472,7 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
         result = interpret_fix(reply.payload, ids.front(), &lost_sync);
         break;
       case Reply::Status::kCorrupt:
-        result = failure(FixKind::kError, reply.reason);
+        result = link_failure(LinkStatus::kGarbled, reply.reason);
         break;
       case Reply::Status::kTimeout:
         result = failure(FixKind::kTimeout,
@@ -473,7 +481,9 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
         lost_sync = true;
         break;
       case Reply::Status::kBroken:
-        result = failure(reply.kind, reply.reason);
+        // Closed: the peer is gone (CRASH); truncated or overlong: garbled.
+        result = reply.kind == FixKind::kCrash ? failure(reply.kind, reply.reason)
+                                               : link_failure(LinkStatus::kGarbled, reply.reason);
         lost_sync = true;
         break;
     }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "transport/estimator_client.h"
+#include "transport/vehicle_helm.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_messages.h"
 
@@ -56,14 +57,7 @@ struct WireClientSettings {
   uint32_t offered_protocol_version = kProtocolVersion;
 };
 
-// The vehicle software's answer to NAV in closed-loop HIL.
-struct HelmAnswer {
-  FixKind kind = FixKind::kError;  // kOk with a set-point; else kError, kTimeout or kCrash
-  HelmReply setpoint;
-  std::string reason;  // why there is no set-point
-};
-
-class WireClient final : public EstimatorClient {
+class WireClient final : public EstimatorClient, public VehicleHelm {
  public:
   // Opens the link and shakes hands now, so a missing command, a refused
   // connection or a version mismatch is a SetupError at open time.
@@ -91,15 +85,11 @@ class WireClient final : public EstimatorClient {
   // The peer's process id when it is a child process, else -1.
   pid_t peer_process_id() const { return link_ ? link_->process_id() : -1; }
 
-  // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): the peer is vehicle
-  // software that steers. send_plan() gives it the mission plan (PLAN and its
-  // WAYPOINTs) and waits for READY; the plan is sent again after a reconnect.
-  // Throws SetupError naming the peer when it refuses, e.g. a plain estimator
-  // answering "ERROR unsupported".
-  void send_plan(const PlanHeader& header, const std::vector<Vec3>& waypoints_end_m);
-  // Sends the vehicle's sensor readings (NAV; the id is assigned here) and
-  // waits one fix deadline for its set-points (HELM). Failures are statuses.
-  HelmAnswer helm(const NavRequest& sensors);
+  // Closed-loop HIL (docs/protocol.md, "Closed-loop HIL"): every wire peer
+  // is offered the helm; one that only makes fixes refuses the plan.
+  VehicleHelm* steering() override { return this; }
+  void send_plan(const PlanHeader& header, const std::vector<Vec3>& waypoints_end_m) override;
+  HelmAnswer helm(const NavRequest& sensors) override;
 
   // The peer's HELLO: software and version (for reports).
   const std::string& peer_software() const { return peer_software_; }

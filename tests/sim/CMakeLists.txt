@@ -1,8 +1,11 @@
 lblcheck_add_test(NAME test_sim
-    SOURCES test_vehicle_model.cpp test_mission_runner.cpp test_autopilot.cpp
+    SOURCES test_vehicle_model.cpp test_mission_runner.cpp test_autopilot.cpp test_link_status.cpp
     LIBS lblcheck_sim lblcheck_estimators)
 lblcheck_add_test(NAME test_mission_cli SOURCES test_mission_cli.cpp LIBS lblcheck_reports)
 add_dependencies(test_mission_cli lblcheck)
+lblcheck_add_test(NAME test_mission_estimator_cli SOURCES test_mission_estimator_cli.cpp
+    LIBS lblcheck_reports lblcheck_test_plugins)
+add_dependencies(test_mission_estimator_cli lblcheck lblcheck-plugin-host)
 lblcheck_add_test(NAME test_demo_cli SOURCES test_demo_cli.cpp LIBS lblcheck_reports)
 add_dependencies(test_demo_cli lblcheck)
 # The plain-C vehicle client and example plugin come from estimators/CMakeLists.txt.

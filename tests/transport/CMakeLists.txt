@@ -25,7 +25,7 @@ add_dependencies(lblcheck_transport_test_support lblcheck-plugin-host
     lblcheck_test_misbehaving_plugin lblcheck_example_plugin lblcheck_example_vehicle_client)
 
 lblcheck_add_test(NAME test_wire
-    SOURCES test_wire_format.cpp test_wire_server.cpp
+    SOURCES test_wire_format.cpp test_wire_server.cpp test_estimator_under_test.cpp
     LIBS lblcheck_transport lblcheck_estimators)
 
 lblcheck_add_test(NAME test_out_of_process

@@ -262,5 +262,55 @@ TEST(TcpFaults, HangingPeerIsATimeoutThenReconnects) {
   EXPECT_EQ(peer.connections(), 2);
 }
 
+// Which failures are the link's is typed (FixOutcome::link), not read from
+// the reason text: a garbled answer and an unreachable peer are; an
+// estimator's own ERROR, a crash and a timeout are not link statuses.
+TEST(TcpFaults, TheLinkStatusSaysWhichFailuresAreTheLinks) {
+  {
+    FakePeer peer({2, [](int fd, uint64_t) { send_raw(fd, "\x01\x02garbage\xff\n"); }});
+    const std::vector<FixOutcome> out = connect(peer)->fix_batch(six_pings());
+    EXPECT_EQ(out[2].link, LinkStatus::kGarbled) << out[2].reason;
+    EXPECT_TRUE(link_failed(out[2]));
+    EXPECT_EQ(out[3].link, LinkStatus::kUp);
+    EXPECT_FALSE(link_failed(out[3]));
+  }
+  {
+    Script script{
+        2, [](int fd, uint64_t id) { send_raw(fd, "FIX " + std::to_string(id) + " OK 1 1.5"); }};
+    script.close_after_misbehaving = true;
+    FakePeer peer(script);
+    const std::vector<FixOutcome> out = connect(peer)->fix_batch(six_pings());
+    EXPECT_EQ(out[2].link, LinkStatus::kGarbled) << out[2].reason;  // truncated
+  }
+  {
+    FakePeer peer({2, [](int fd, uint64_t) {
+                     std::string out;
+                     wire::encode_error({"internal", "protocol error: my own words"}, &out);
+                     send_raw(fd, wire::seal_line(out));
+                   }});
+    const std::vector<FixOutcome> out = connect(peer)->fix_batch(six_pings());
+    EXPECT_EQ(out[2].kind, FixKind::kError) << out[2].reason;
+    EXPECT_EQ(out[2].link, LinkStatus::kUp) << "the estimator answered: " << out[2].reason;
+    EXPECT_FALSE(link_failed(out[2]));
+  }
+  {
+    Script script{2, [](int, uint64_t) {}};
+    script.close_after_misbehaving = true;
+    script.refuse_reconnection = true;
+    FakePeer peer(script);
+    const std::vector<FixOutcome> out = connect(peer)->fix_batch(six_pings());
+    EXPECT_EQ(out[2].kind, FixKind::kCrash);
+    EXPECT_EQ(out[2].link, LinkStatus::kUp);
+    EXPECT_FALSE(link_failed(out[2]));
+    EXPECT_EQ(out[3].link, LinkStatus::kUnreachable) << out[3].reason;
+    EXPECT_TRUE(link_failed(out[3]));
+  }
+}
+
+TEST(TcpFaults, ATcpPeerIsOfferedTheHelm) {
+  FakePeer peer({-1, [](int, uint64_t) {}});
+  EXPECT_NE(connect(peer)->steering(), nullptr);
+}
+
 }  // namespace
 }  // namespace lblcheck::transport_test
