@@ -7,20 +7,34 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/estimator_options.h"
+#include "cli/run_control_options.h"
+#include "cli/scenario_option.h"
 #include "core/exit_codes.h"
+#include "core/run_control.h"
 #include "demo/demo_options.h"
 
 namespace lblcheck::cli {
 namespace {
 
-void run(const demo::DemoOptions& o) {
-  const demo::DemoResult result = demo::run_demo(
-      o, [](const std::string& line) { std::cout << "demo: " << line << std::endl; });
+struct DemoFlags {
+  demo::DemoOptions demo;
+  EstimatorFlags estimator;
+  RunControl run;
+};
+
+void run(DemoFlags& f) {
+  f.run.on_progress = [](const std::string& line) { std::cout << "demo: " << line << std::endl; };
+  // The seed every estimator gets by default: the demo has no --seed.
+  f.demo.estimator = resolve_estimator(f.estimator, {}, EstimatorOptions{}.seed);
+  f.demo.threads = f.run.threads;
+  const demo::DemoResult result =
+      demo::run_demo(f.demo, [&](const std::string& line) { f.run.progress(line); });
   set_exit_code(result.estimator_defect ? kExitFailures : kExitOk);
 }
 
 void setup_demo(CLI::App& app) {
-  auto o = std::make_shared<demo::DemoOptions>();
+  auto f = std::make_shared<DemoFlags>();
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "Reproduce the paper end to end: the sweep that shows the central hole, a mission with "
@@ -29,20 +43,16 @@ void setup_demo(CLI::App& app) {
       "the worst table again in closed loop; DIR/index.html links them all. Exit 1 when an "
       "ESTIMATOR_DEFECT region "
       "is found.");
-  cmd->add_option("--scenario", o->scenario, "scenario file, or `paper` (built in)")
+  add_scenario_option(*cmd, f->demo.scenario, ScenarioDefault::kPaper);
+  add_estimator_options(*cmd, f->estimator, EstimatorDefault::kPaperLike);
+  cmd->add_option("--sweep-spacing-m", f->demo.sweep_spacing_m, "sweep base grid spacing (m)")
       ->capture_default_str();
-  cmd->add_option("--estimator", o->estimator,
-                  "estimator under test: builtin:NAME | PATH.so | exec:COMMAND | tcp://HOST:PORT")
-      ->capture_default_str();
-  cmd->add_option("--sweep-spacing-m", o->sweep_spacing_m, "sweep base grid spacing (m)")
-      ->capture_default_str();
-  cmd->add_option("--table-spacing-m", o->table_spacing_m,
+  cmd->add_option("--table-spacing-m", f->demo.table_spacing_m,
                   "reply-time table spacing (m); must divide the receiver area")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "worker threads (0 = one per core)")
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
-  cmd->callback([o] { run(*o); });
+  add_run_control_options(*cmd, f->run);
+  cmd->add_option("-o,--output", f->demo.output_dir, "output folder")->required();
+  cmd->callback([f] { run(*f); });
 }
 
 }  // namespace

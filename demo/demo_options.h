@@ -7,11 +7,13 @@
 #include <functional>
 #include <string>
 
+#include "transport/estimator_under_test.h"
+
 namespace lblcheck::demo {
 
 struct DemoOptions {
   std::string scenario = "paper";
-  std::string estimator = "builtin:paper-like";
+  EstimatorUnderTest estimator{"builtin:paper-like", {}};
   double sweep_spacing_m = 2.0;
   double table_spacing_m = 5.0;  // must divide the receiver area
   int threads = 0;               // 0: one per core

@@ -21,11 +21,11 @@ DemoResult run_demo(const DemoOptions& o, const DemoProgress& progress) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   const fs::path dir = o.output_dir;
   ensure_directory(dir);
-  reports::HtmlPage page("lblcheck demo: " + scenario.name + " with " + o.estimator);
+  reports::HtmlPage page("lblcheck demo: " + scenario.name + " with " + o.estimator.spec);
   page.paragraph(
       "This page reproduces the paper (An assessment of AUV navigation performance using long "
       "baseline acoustic modeling and simulation) with the estimator under test " +
-      o.estimator + ". Each section says what the paper found and what lblcheck found.");
+      o.estimator.spec + ". Each section says what the paper found and what lblcheck found.");
   const SectionContext c{scenario, o, dir, progress, page};
   const bool defect = sweep_section(c);
 

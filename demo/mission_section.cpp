@@ -26,8 +26,8 @@ void mission_section(const SectionContext& c, const std::string& times, const st
   sim::MissionOptions mo;
   mo.times = times;
   mo.loop = loop;
-  const sim::MissionResult r =
-      sim::fly_mission_to_dir(scenario, mo, c.options.estimator, {}, dir / name);
+  const sim::MissionResult r = sim::fly_mission_to_dir(scenario, mo, c.options.estimator.spec,
+                                                       c.options.estimator.options, dir / name);
   const sim::MissionStats s = sim::mission_stats(r.pings);
   c.progress("mission " + name + ": " + std::to_string(s.fixes) + "/" + std::to_string(s.pings) +
              " fixes, RMS error " + fmt(s.error_rms_m) + " m");

@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/option_problem.h"
 #include "demo/demo_sections.h"
 #include "sweep/regions.h"
 #include "sweep/report.h"
@@ -32,15 +33,17 @@ bool sweep_section(const SectionContext& c) {
   sweep::SweepOptions so;
   so.spacing_m = o.sweep_spacing_m;
   so.threads = o.threads;
-  if (const std::string why = so.validate(); !why.empty())
-    throw InputError::option("sweep_spacing_m", why);
-  EstimatorSpec est{o.estimator, {}};
-  EstimatorOptions eo;
-  const sweep::ClientFactory factory = [&] { return open_estimator(o.estimator, eo); };
+  if (const std::string why = so.validate(); !why.empty()) {
+    // The sweep's fields are the demo's: its spacing is sweep_spacing_m.
+    const InputError e = option_problem_error(why);
+    throw InputError::option(e.field() == "spacing_m" ? "sweep_spacing_m" : e.field(), e.message());
+  }
+  const EstimatorSpec est{o.estimator.spec, o.estimator.options.options};
+  const sweep::ClientFactory factory = [&] { return o.estimator.open(); };
   const fs::path sdir = c.dir / "sweep";
   ensure_directory(sdir);
   fs::remove(sdir / "cells.partial");
-  const sweep::SweepResult result = sweep::run_sweep(scenario, so, factory, o.estimator, {});
+  const sweep::SweepResult result = sweep::run_sweep(scenario, so, factory, o.estimator.spec, {});
   const std::vector<sweep::Region> regions = sweep::find_regions(result.grid, result.cells);
   sweep::write_sweep_report(sdir, sweep::SweepReportInputs{scenario, so, est, result, regions});
   c.progress("sweep: " + std::to_string(result.cells.size()) + " cells, " +
@@ -74,7 +77,7 @@ bool sweep_section(const SectionContext& c) {
                                  : "") +
                      ": the oracle fixes there and the estimator does not, so the fault is the "
                      "estimator's. Reproduce it with: lblcheck replay sweep/reproducers/" +
-                     r.name() + ".yaml --estimator " + o.estimator);
+                     r.name() + ".yaml --estimator " + o.estimator.spec);
       defect = true;
     }
   }
