@@ -292,6 +292,11 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
 }
 
 ReplyTable load_reply_table(const std::filesystem::path& csv_path) {
+  std::error_code ec;
+  if (std::filesystem::exists(csv_path, ec) && !std::filesystem::is_regular_file(csv_path, ec)) {
+    throw InputError(csv_path.string(),
+                     "not a file: give a reply-time table written by `lblcheck table`");
+  }
   std::ifstream in(csv_path, std::ios::binary);
   if (!in) throw InputError(csv_path.string(), "cannot open the reply-time table for reading");
   std::ostringstream text;

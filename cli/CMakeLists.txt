@@ -1,7 +1,7 @@
 # The lblcheck executable. Each subcommand is a cli/cmd_*.cpp that enrols
 # itself; adding one needs no edit here.
 file(GLOB LBLCHECK_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(lblcheck main.cpp sigint_flag.cpp image_path_options.cpp resource_options.cpp
+add_executable(lblcheck main.cpp parse_guards.cpp sigint_flag.cpp image_path_options.cpp resource_options.cpp
     ${LBLCHECK_COMMAND_SOURCES})
 target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
 # Every library that exists joins the link; commands use what they need.

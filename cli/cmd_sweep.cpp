@@ -89,6 +89,9 @@ void run(SweepCliOptions& o) {
 
   const std::filesystem::path dir = o.output_dir;
   ensure_directory(dir);
+  if (o.sweep.resume && !std::filesystem::exists(dir / "cells.partial"))
+    std::cerr << "lblcheck sweep: --resume: no " << (dir / "cells.partial").string()
+              << " to resume from; starting afresh\n";
   sweep::ProgressBar bar(stderr);
   sweep::SweepControl control;
   const SigintFlag interrupt;

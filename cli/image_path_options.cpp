@@ -18,9 +18,11 @@ void add_image_path_options(CLI::App& command, ImagePathOptions& options,
       .add_option("--receiver", options.receiver,
                   "Receiver position X,Y,Z in metres (x east, y north, z depth down)")
       ->required();
-  command.add_option("--max-bounces", options.max_bounces,
-                     "Largest number of boundary reflections (count); default: the scenario's "
-                     "max_bounces");
+  command
+      .add_option("--max-bounces", options.max_bounces,
+                  "Largest number of boundary reflections (count); default: the scenario's "
+                  "max_bounces")
+      ->check(CLI::NonNegativeNumber);
 }
 
 ImagePath trace_image_path(const ImagePathOptions& options) {

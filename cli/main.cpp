@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cli/parse_guards.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 
@@ -41,6 +42,11 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });
   for (const auto& entry : registry) entry.setup(app);
+  cli::harden_number_options(app);
+  if (const auto why = cli::unknown_subcommand(app, argc, argv)) {
+    std::cerr << "lblcheck: error: " << *why << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

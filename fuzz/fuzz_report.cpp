@@ -53,8 +53,9 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
       reports::JunitCase c;
       c.name = f.signature;
       c.classname = suite.name;
-      const bool error =
-          f.result.outcome == FixKind::kCrash || f.result.outcome == FixKind::kTimeout;
+      const bool error = f.result.outcome == FixKind::kCrash ||
+                         f.result.outcome == FixKind::kTimeout ||
+                         f.result.outcome == FixKind::kSandboxViolation;
       c.outcome = error ? reports::JunitOutcome::kError : reports::JunitOutcome::kFailure;
       c.type = f.known ? "KNOWN" : "NEW";
       c.message = f.result.detail;

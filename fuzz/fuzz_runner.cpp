@@ -222,6 +222,10 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     const Property p = o.properties[i % np];
     const Genome g = random_genome(case_seed(o.seed, i));
     PropertyResult r = guarded_check(p, *client, g, o.tolerances);
+    if (o.stop != nullptr && o.stop->load()) {
+      report.interrupted = true;  // the case in flight was cut short: not a verdict
+      break;
+    }
     PropertyStats& st = report.stats[p];
     ++st.cases;
     ++report.cases;
@@ -245,6 +249,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
       improved = false;
       for (const Genome& cand : shrink_candidates(cur)) {
         if (steps >= o.max_shrink_steps) break;
+        if (o.stop != nullptr && o.stop->load()) break;
         if (!counted && seconds_since(s0) >= o.shrink_budget_s) break;
         ++steps;
         PropertyResult rr = guarded_check(p, *client, cand, o.tolerances);

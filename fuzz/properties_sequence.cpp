@@ -121,7 +121,8 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
   const std::vector<FixOutcome> first = client.fix_batch(t.pings);
   for (size_t k = 0; k < first.size(); ++k) {
     const FixOutcome& f = first[k];
-    if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout || f.kind == FixKind::kError) {
+    if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout || f.kind == FixKind::kError ||
+        f.kind == FixKind::kSandboxViolation) {
       return fail_at(c, t, k, f, to_string(f.kind),
                      "ping " + std::to_string(k + 1) + " of a track (" + streak + " on pings " +
                          std::to_string(start + 1) + ".." + std::to_string(end) + ")");

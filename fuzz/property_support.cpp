@@ -205,7 +205,8 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
                                const PropertyTolerances& tol, const AccuracyCheck& check) {
   const double tol_m = fix_tolerance_m(c, tol);
   const std::string what = check.what;
-  if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout) {
+  if (f.kind == FixKind::kCrash || f.kind == FixKind::kTimeout ||
+      f.kind == FixKind::kSandboxViolation) {
     return fail(config, ping, truth_end_m, f, to_string(f.kind), what + ": expected a fix");
   }
   if (usable_fix(f)) {

@@ -139,6 +139,11 @@ void PlotSession::finish() {
       message.erase(0, 1);
     throw std::runtime_error("PLplot failed rendering " + target_.string() + ": " + message);
   }
+  // Cairo's write errors do not reach PLplot's error code: a full disk shows
+  // as a PNG without its end.
+  if (!png_file_complete(temp_))
+    throw InputError(target_.string(),
+                     "the figure could not be written whole (disk full?); free space and rerun");
   const auto size = png_file_size(temp_);
   if (!size || size->width_px != static_cast<std::uint32_t>(width_px_) ||
       size->height_px != static_cast<std::uint32_t>(height_px_))

@@ -33,4 +33,15 @@ std::optional<PngSize> png_file_size(const std::filesystem::path& path) {
   return png_size(head);
 }
 
+bool png_file_complete(const std::filesystem::path& path) {
+  // Length 0, "IEND", and that chunk's CRC.
+  constexpr std::string_view kEnd{"\0\0\0\0IEND\xae\x42\x60\x82", 12};
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in || in.tellg() < static_cast<std::streamoff>(kHeaderBytes + kEnd.size())) return false;
+  in.seekg(-static_cast<std::streamoff>(kEnd.size()), std::ios::end);
+  std::string tail(kEnd.size(), '\0');
+  return static_cast<bool>(in.read(tail.data(), static_cast<std::streamsize>(tail.size()))) &&
+         tail == kEnd;
+}
+
 }  // namespace lblcheck::reports

@@ -20,4 +20,8 @@ std::optional<PngSize> png_size(std::string_view bytes);
 // Same, reading the first bytes of the file; nullopt if it cannot be read.
 std::optional<PngSize> png_file_size(const std::filesystem::path& path);
 
+// True when the file ends with the PNG end chunk (IEND): a PNG cut short by
+// a full disk or a failed write does not.
+bool png_file_complete(const std::filesystem::path& path);
+
 }  // namespace lblcheck::reports

@@ -10,9 +10,11 @@
 namespace lblcheck {
 namespace {
 
-// A scenario is a few kilobytes; the cap keeps `--scenario /dev/zero` or a
-// mistaken data file from exhausting memory.
-constexpr std::uintmax_t kMaxScenarioBytes = 64u << 20;
+// A scenario is a few kilobytes, a replay of 10,000 recorded pings about
+// 2 MiB. Parsed YAML takes about 70 times its size in memory, so the cap
+// keeps any file it admits under about 300 MB (and `--scenario /dev/zero` or
+// a mistaken data file from exhausting memory).
+constexpr std::uintmax_t kMaxScenarioBytes = 4u << 20;
 
 std::string read_scenario_file(const std::string& path) {
   std::error_code ec;
@@ -27,7 +29,11 @@ std::string read_scenario_file(const std::string& path) {
   }
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxScenarioBytes) {
-    throw InputError(path, "", "scenario file is too large (over 64 MiB) or unreadable");
+    throw InputError(path, "",
+                     ec ? "cannot read the scenario file's size: " + ec.message()
+                        : "scenario file is too large: " + std::to_string(size >> 20) +
+                              " MiB, over the 4 MiB a scenario may be (a replay of 10,000 pings "
+                              "is about 2 MiB); split it into several files");
   }
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

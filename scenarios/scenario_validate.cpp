@@ -3,7 +3,9 @@
 #include <cmath>
 #include <set>
 
+#include "core/config_limits.h"
 #include "core/errors.h"
+#include "scenarios/mission_lanes.h"
 #include "scenarios/yaml_numbers.h"
 
 namespace lblcheck {
@@ -101,6 +103,10 @@ void check_water(const Checker& check, const Scenario& s) {
 void check_beacons(const Checker& check, const Scenario& s) {
   check.require(!s.beacons.empty(), "beacons",
                 "a scenario needs at least one beacon; add '- {id: B1, x_m: 0, y_m: 0, z_m: 10}'");
+  check.require(s.beacons.size() <= kMaxConfigBeacons, "beacons",
+                "has " + std::to_string(s.beacons.size()) + " beacons, more than the " +
+                    std::to_string(kMaxConfigBeacons) +
+                    " an estimator can be configured with; remove some");
   std::set<std::string> ids;
   for (size_t i = 0; i < s.beacons.size(); ++i) {
     const Beacon& b = s.beacons[i];
@@ -187,6 +193,11 @@ void check_mission(const Checker& check, const Scenario& s) {
   check.require(m.y1_m >= m.y0_m, "mission.y1_m",
                 "y1_m (" + num(m.y1_m) + ") must not be less than y0_m (" + num(m.y0_m) + ")");
   check.positive(m.lane_spacing_m, "mission.lane_spacing_m", "m");
+  const double lanes = mission_lane_count(m);
+  check.require(lanes <= kMaxMissionLanes, "mission.lane_spacing_m",
+                "lane_spacing_m " + num(m.lane_spacing_m) + " m over x0_m..x1_m gives " +
+                    num(lanes) + " lanes, more than the " + num(kMaxMissionLanes) +
+                    " a mission may sweep; use a wider spacing or a smaller area");
   check.positive(m.speed_mps, "mission.speed_mps", "m/s");
   check.positive(m.max_speed_mps, "mission.max_speed_mps", "m/s");
   check.require(m.speed_mps <= m.max_speed_mps, "mission.speed_mps",
@@ -199,7 +210,8 @@ void check_mission(const Checker& check, const Scenario& s) {
   const double current_mps = std::hypot(m.current_east_mps, m.current_north_mps);
   check.require(!(current_mps >= m.speed_mps), "mission.current_east_mps",
                 "a current of " + num(current_mps) + " m/s is not slower than the survey speed " +
-                    num(m.speed_mps) + " m/s: the vehicle could not make headway; use a current "
+                    num(m.speed_mps) +
+                    " m/s: the vehicle could not make headway; use a current "
                     "slower than speed_mps");
 }
 

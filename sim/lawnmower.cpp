@@ -2,21 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/errors.h"
+#include "scenarios/mission_lanes.h"
 #include "sim/vehicle_model.h"
 
 namespace lblcheck::sim {
+namespace {
+
+std::string lane_count_text(double count) {
+  char text[32];
+  std::snprintf(text, sizeof text, count < 1e9 ? "%.0f" : "%.3g", count);
+  return text;
+}
+
+}  // namespace
 
 std::vector<Vec3> lawnmower_waypoints(const MissionSpec& spec) {
   if (!(spec.x1_m > spec.x0_m) || !(spec.y1_m > spec.y0_m))
     throw InputError("mission", "area", "needs x1_m > x0_m and y1_m > y0_m");
   if (!(spec.lane_spacing_m > 0.0)) throw InputError("mission", "lane_spacing_m", "must be > 0 m");
-  // A small tolerance so that 10..90 by 10 includes the x = 90 lane.
-  const int lanes =
-      static_cast<int>(std::floor((spec.x1_m - spec.x0_m) / spec.lane_spacing_m + 1e-9)) + 1;
-  if (lanes > 100000) throw InputError("mission", "lane_spacing_m", "gives too many lanes");
+  // Compared as a double before any conversion: an absurd count must be
+  // refused, not wrapped into a negative int.
+  const double lane_count = mission_lane_count(spec);
+  if (!(lane_count <= kMaxMissionLanes))
+    throw InputError("mission", "lane_spacing_m",
+                     "gives " + lane_count_text(lane_count) + " lanes, more than the " +
+                         lane_count_text(kMaxMissionLanes) +
+                         " a mission may sweep; use a wider lane spacing or a smaller area");
+  const int lanes = static_cast<int>(lane_count);
   std::vector<Vec3> out;
   for (int i = 0; i < lanes; ++i) {
     const double x = spec.x0_m + i * spec.lane_spacing_m;

@@ -15,10 +15,15 @@
 #include "sim/vehicle_model.h"
 
 namespace lblcheck::sim {
+namespace {
+constexpr double kMinStep_s = 1e-3;
+}
 
 std::string MissionOptions::validate() const {
-  if (!(step_s > 0.0) || step_s > 1.0) {
-    return "step_s must be in (0, 1] s";
+  // Below a millisecond the vehicle model is no more accurate, and a long
+  // mission would take billions of steps.
+  if (!(step_s >= kMinStep_s) || step_s > 1.0) {
+    return "step_s must be between 0.001 and 1 s";
   }
   if (!(lookahead_m > 0.0)) {
     return "lookahead_m must be > 0 m";
@@ -165,7 +170,7 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
       if (control.on_ping) {
         control.on_ping(result.pings.back());
       }
-      if (row.fix.kind == FixKind::kCrash) {
+      if (row.fix.kind == FixKind::kCrash || row.fix.kind == FixKind::kSandboxViolation) {
         result.stop_reason =
             "the estimator disconnected or died at t = " + time_text(t_s) + " s: " + row.fix.reason;
         break;

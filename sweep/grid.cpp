@@ -1,6 +1,7 @@
 #include "sweep/grid.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/errors.h"
@@ -37,8 +38,10 @@ SweepGrid SweepGrid::make(double x0_m, double y0_m, double x1_m, double y1_m, do
   const double nx_real = std::max(1.0, std::round((x1_m - x0_m) / spacing_m));
   const double ny_real = std::max(1.0, std::round((y1_m - y0_m) / spacing_m));
   if (nx_real * ny_real > kMaxBaseCells) {
-    throw InputError("--spacing-m", "spacing too fine for the area: " +
-                                        std::to_string(nx_real * ny_real) + " cells (max 25e6)");
+    char cells[32];
+    std::snprintf(cells, sizeof cells, "%.3g", nx_real * ny_real);
+    throw InputError("--spacing-m", std::string("spacing too fine for the area: ") + cells +
+                                        " cells (max 25e6); use a wider spacing or a smaller area");
   }
   SweepGrid g;
   g.x0_m = x0_m, g.y0_m = y0_m, g.x1_m = x1_m, g.y1_m = y1_m;

@@ -1,5 +1,9 @@
 #include "sweep/partial_log.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "core/errors.h"
@@ -14,7 +18,11 @@ PartialLog::PartialLog(std::filesystem::path path, const std::string& fingerprin
     : path_(std::move(path)) {
   const std::string header = kHeaderPrefix + fingerprint;
   std::error_code ec;
-  if (resume && std::filesystem::exists(path_, ec)) {
+  // An empty file (killed before its header reached the disk) holds no
+  // cell: a fresh start, not a file from another sweep.
+  const bool has_content =
+      std::filesystem::exists(path_, ec) && std::filesystem::file_size(path_, ec) > 0 && !ec;
+  if (resume && has_content) {
     std::ifstream in(path_, std::ios::binary);
     std::string line;
     if (!std::getline(in, line) || line != header) {
@@ -38,7 +46,14 @@ PartialLog::PartialLog(std::filesystem::path path, const std::string& fingerprin
     file_ = std::fopen(path_.c_str(), "wb");
     if (file_) buffer_ = header + "\n";
   }
-  if (!file_) throw InputError(path_.string(), "cannot open for writing");
+  if (!file_)
+    throw InputError(path_.string(),
+                     std::string("cannot open for writing: ") + std::strerror(errno));
+  struct stat opened {};
+  if (::fstat(::fileno(file_), &opened) == 0) {
+    device_ = opened.st_dev;
+    inode_ = opened.st_ino;
+  }
   flush();
 }
 
@@ -54,11 +69,23 @@ void PartialLog::append(const CellResult& cell) {
 }
 
 void PartialLog::flush() {
+  auto fail = [&](const char* what) {
+    throw InputError(path_.string(), std::string(what) + ": " + std::strerror(errno) +
+                                         "; free space, then rerun with --resume");
+  };
   if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-    throw InputError(path_.string(), "write failed (disk full?)");
+    fail("write failed");
   }
   buffer_.clear();
-  if (std::fflush(file_) != 0) throw InputError(path_.string(), "flush failed (disk full?)");
+  if (std::fflush(file_) != 0) fail("write failed");
+  // Writes to a file whose folder was removed succeed and are lost: stop
+  // instead of computing cells nobody can resume from.
+  struct stat now {};
+  if (::stat(path_.c_str(), &now) != 0 || now.st_dev != device_ || now.st_ino != inode_) {
+    throw InputError(path_.string(),
+                     "was removed (or replaced) while the sweep ran; the cells computed since "
+                     "cannot be kept; rerun the sweep");
+  }
 }
 
 }  // namespace lblcheck::sweep

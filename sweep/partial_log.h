@@ -4,6 +4,7 @@
 // a torn last line (a kill mid-write) is dropped and recomputed.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -30,6 +31,7 @@ class PartialLog {
  private:
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
+  uint64_t device_ = 0, inode_ = 0;  // of the file opened: a removed folder is detected
   std::string buffer_;
   std::vector<CellResult> loaded_;
 };

@@ -12,6 +12,8 @@ namespace {
 
 int severity(Verdict v) {
   switch (v) {
+    case Verdict::kSandboxViolation:
+      return 6;
     case Verdict::kCrash:
       return 5;
     case Verdict::kTimeout:

@@ -188,6 +188,10 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
   check(
       "no_crash", verdicts[static_cast<int>(Verdict::kCrash)] == 0, JunitOutcome::kError,
       std::to_string(verdicts[static_cast<int>(Verdict::kCrash)]) + " cells crashed the estimator");
+  check("no_sandbox_violation", verdicts[static_cast<int>(Verdict::kSandboxViolation)] == 0,
+        JunitOutcome::kError,
+        std::to_string(verdicts[static_cast<int>(Verdict::kSandboxViolation)]) +
+            " cells where the estimator tried to leave its sandbox");
   check("no_timeout", verdicts[static_cast<int>(Verdict::kTimeout)] == 0, JunitOutcome::kError,
         std::to_string(verdicts[static_cast<int>(Verdict::kTimeout)]) + " cells timed out");
   check(

@@ -102,8 +102,9 @@ class LevelRunner {
           halt = true;
           break;
         }
-        // A stop from the terminal's SIGINT also reaches out-of-process
-        // estimators: their crash then is ours, not theirs, so it is not kept.
+        // A stop (the terminal's Ctrl-C) cuts short the wait for an
+        // out-of-process estimator: that TIMEOUT (or a crash it caused) is
+        // ours, not the estimator's, so it is not kept.
         const bool suspect =
             (out[i].verdict == Verdict::kCrash || out[i].verdict == Verdict::kTimeout) &&
             control_.stop && control_.stop->load();
@@ -127,6 +128,18 @@ class LevelRunner {
       progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
       if (control_.on_progress) control_.on_progress(progress);
     };
+    // Writing cells.partial may fail (a full disk, a removed folder): the
+    // workers are stopped and joined before the error leaves, never left
+    // running while their stack unwinds.
+    auto drain_or_halt = [&] {
+      try {
+        drain();
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        halt = true;
+      }
+    };
     std::atomic<bool> joined{false};
     std::thread joiner([&] {
       for (auto& t : threads) t.join();
@@ -134,10 +147,10 @@ class LevelRunner {
     });
     while (!joined.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      drain();
+      if (!halt.load()) drain_or_halt();
     }
     joiner.join();
-    drain();
+    if (!failure) drain_or_halt();
     if (failure) std::rethrow_exception(failure);
     computed_ += written - first;
     out.resize(written);

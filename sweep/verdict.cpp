@@ -7,7 +7,8 @@ namespace lblcheck::sweep {
 
 namespace {
 constexpr const char* kVerdictNames[kVerdictCount] = {
-    "PASS", "NO_FIX", "WRONG_FIX", "CRASH", "TIMEOUT", "INVALID", "UNFLAGGED_AMBIGUITY"};
+    "PASS",    "NO_FIX",  "WRONG_FIX",           "CRASH",
+    "TIMEOUT", "INVALID", "UNFLAGGED_AMBIGUITY", "SANDBOX_VIOLATION"};
 constexpr const char* kAttributionNames[kAttributionCount] = {"", "ESTIMATOR_DEFECT",
                                                               "GEOMETRY_LIMIT", "SIGNAL"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -102,6 +103,9 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
     case FixKind::kTimeout:
       j.verdict = Verdict::kTimeout;
       break;
+    case FixKind::kSandboxViolation:
+      j.verdict = Verdict::kSandboxViolation;
+      break;
     case FixKind::kNoFix:
       j.verdict = Verdict::kNoFix;
       break;
@@ -130,6 +134,11 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
     }
   }
   if (j.verdict == Verdict::kPass) return j;
+  // Leaving the sandbox is the estimator's doing wherever it happens.
+  if (j.verdict == Verdict::kSandboxViolation) {
+    j.attribution = Attribution::kEstimatorDefect;
+    return j;
+  }
 
   // Attribution, most fundamental cause first.
   bool all_direct = true;

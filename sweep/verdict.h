@@ -24,9 +24,10 @@ enum class Verdict : int {
   kCrash,
   kTimeout,
   kInvalid,
-  kUnflaggedAmbiguity
+  kUnflaggedAmbiguity,
+  kSandboxViolation,  // the estimator tried to leave its sandbox
 };
-inline constexpr int kVerdictCount = 7;
+inline constexpr int kVerdictCount = 8;
 const char* to_string(Verdict v);
 std::optional<Verdict> parse_verdict(const std::string& text);
 

@@ -9,8 +9,9 @@ add_library(lblcheck_transport STATIC
     # what a fix costs: latency and resident memory (fuzz and sweep meter with them)
     metered_client.cpp resident_memory.cpp resource_meter.cpp
     option_blame.cpp  # a refused create(): the options or the estimator
+    sandbox_limits.cpp  # what the isolated plugin host's sandbox allows
     # out-of-process transports:
-    process_client.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
+    process_client.cpp spawn_thread.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
     wire_messages.cpp wire_server.cpp wire_text.cpp
 )
 target_link_libraries(lblcheck_transport
@@ -30,6 +31,10 @@ target_link_libraries(lblcheck_resource_report
 target_compile_definitions(lblcheck_transport PRIVATE
     LBLCHECK_VERSION="${PROJECT_VERSION}"
     LBLCHECK_PLUGIN_HOST_BUILD_PATH="$<TARGET_FILE:lblcheck-plugin-host>")
-add_executable(lblcheck-plugin-host plugin_host_main.cpp)
+# The host enters a sandbox (rlimits, seccomp) before loading the plugin.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+add_executable(lblcheck-plugin-host plugin_host_main.cpp sandbox.cpp)
 target_compile_definitions(lblcheck-plugin-host PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lblcheck-plugin-host PRIVATE lblcheck_transport lblcheck_warnings)
+target_link_libraries(lblcheck-plugin-host
+    PRIVATE lblcheck_transport PkgConfig::SECCOMP Threads::Threads lblcheck_warnings)

@@ -9,9 +9,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/config_limits.h"
 #include "core/errors.h"
 
 namespace lblcheck {
+
+static_assert(kMaxConfigBeacons == LBLCHECK_MAX_BEACONS,
+              "scenario files are refused beyond the beacons the ABI carries");
+
 namespace {
 
 void copy_option_text(const std::string& text, char (&buffer)[LBLCHECK_OPTION_LEN],

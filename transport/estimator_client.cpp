@@ -16,6 +16,8 @@ const char* to_string(FixKind kind) {
       return "CRASH";
     case FixKind::kTimeout:
       return "TIMEOUT";
+    case FixKind::kSandboxViolation:
+      return "SANDBOX_VIOLATION";
   }
   return "UNKNOWN";
 }

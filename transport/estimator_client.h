@@ -26,6 +26,10 @@ enum class FixKind {
   kError,         // estimator reported an internal error (LBLCHECK_ERROR) or broke the contract
   kCrash,         // the estimator process died (signal, abort, exit) on this ping
   kTimeout,       // no answer within the per-fix deadline
+  // The isolated estimator called what its sandbox denies (signalling or
+  // tracing another process, leaving its process group, the network) and
+  // was stopped (docs/reliability.md).
+  kSandboxViolation,
 };
 
 const char* to_string(FixKind kind);

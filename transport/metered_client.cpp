@@ -15,7 +15,7 @@ double seconds_since(Clock::time_point t0) {
 bool process_replaced(FixKind kind) {
   // The out-of-process clients end a crashed or hung estimator and start a
   // fresh one for the next request.
-  return kind == FixKind::kCrash || kind == FixKind::kTimeout;
+  return kind == FixKind::kCrash || kind == FixKind::kTimeout || kind == FixKind::kSandboxViolation;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <string.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,8 @@
 
 #include "core/errors.h"
 #include "transport/out_of_process.h"
+#include "transport/sandbox_limits.h"
+#include "transport/spawn_thread.h"
 
 extern char** environ;
 
@@ -47,6 +50,23 @@ std::string signal_text(int sig) {
     text += ")";
   }
   return text;
+}
+
+// What the plugin sandbox's signals mean (transport/sandbox.h).
+std::string sandbox_hint(int sig) {
+  switch (sig) {
+    case SIGSYS:
+      return ": SANDBOX_VIOLATION, the estimator made a system call its sandbox denies (named "
+             "on the plugin host's stderr)";
+    case SIGXCPU:
+      return ": a create, reset or fix call used more CPU time than the sandbox allows "
+             "(cpu_s_per_call in $LBLCHECK_SANDBOX)";
+    case SIGXFSZ:
+      return ": the estimator wrote a file larger than the sandbox allows (file_size_mib in "
+             "$LBLCHECK_SANDBOX)";
+    default:
+      return {};
+  }
 }
 
 bool is_executable(const std::string& path) {
@@ -106,9 +126,9 @@ ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role,
   posix_spawn_file_actions_adddup2(&actions, from_child[1], STDOUT_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  // Own process group: a hang is ended with one kill of the whole group
-  // (the shell of exec: and whatever it started).
-  posix_spawnattr_setpgroup(&attr, 0);
+  // Own session and process group: a hang is ended with one kill of the
+  // whole group (the shell of exec: and whatever it started), and the
+  // terminal's Ctrl-C reaches the harness only, which then ends it.
   // SIGPIPE is ignored here, and ignored dispositions survive exec: give the
   // child the default back, and an empty signal mask.
   sigset_t defaults;
@@ -119,14 +139,16 @@ ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role,
   sigemptyset(&empty);
   posix_spawnattr_setsigmask(&attr, &empty);
   posix_spawnattr_setflags(&attr,
-                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+                           POSIX_SPAWN_SETSID | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
   for (const std::string& a : argv) {
     args.push_back(const_cast<char*>(a.c_str()));
   }
   args.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ);
+  int rc = 0;
+  run_on_spawn_thread(
+      [&] { rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ); });
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   close(to_child[0]);
@@ -138,6 +160,7 @@ ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role,
   }
   to_child_fd_ = to_child[1];
   from_child_fd_ = from_child[0];
+  pidfd_ = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));  // -1 on old kernels: EOF only
 }
 
 ProcessLink::~ProcessLink() {
@@ -148,6 +171,9 @@ ProcessLink::~ProcessLink() {
     close(from_child_fd_);
   }
   kill_and_reap();
+  if (pidfd_ >= 0) {
+    close(pidfd_);
+  }
 }
 
 bool ProcessLink::reap_within(double timeout_s) {
@@ -157,11 +183,16 @@ bool ProcessLink::reap_within(double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto pause = std::chrono::microseconds(100);
   for (;;) {
-    const pid_t rc = waitpid(pid_, &wait_status_, WNOHANG);
-    if (rc == pid_ || (rc < 0 && errno == ECHILD)) {
-      if (rc < 0) {
-        wait_status_ = -1;  // reaped by someone else (SIGCHLD ignored)
-      }
+    // Seen ended but not reaped (WNOWAIT): its group id is still reserved,
+    // so the processes it forked are killed with it before it is reaped.
+    siginfo_t info{};
+    const int rc = waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (rc == 0 && info.si_pid == pid_) {
+      kill_and_reap();
+      return true;
+    }
+    if (rc < 0 && errno == ECHILD) {
+      wait_status_ = -1;  // reaped by someone else (SIGCHLD ignored)
       reaped_ = true;
       return true;
     }
@@ -180,17 +211,25 @@ void ProcessLink::kill_and_reap() {
   if (pid_ <= 0) {
     return;
   }
-  // The group may hold the shell's children even when the leader is gone;
-  // the leader is not reaped yet, so its group id cannot have been reused.
+  // The group may hold the shell's or the plugin's children even when the
+  // leader is gone; the leader is not reaped yet, so its group id cannot
+  // have been reused.
   if (!reaped_) {
     kill(-pid_, SIGKILL);
   }
   while (!reaped_) {
     const pid_t rc = waitpid(pid_, &wait_status_, 0);
     if (rc == pid_ || (rc < 0 && errno != EINTR)) {
+      if (rc < 0) wait_status_ = -1;
       reaped_ = true;
     }
   }
+}
+
+bool ProcessLink::ended_by_sandbox() const {
+  // Only the plugin host has a sandbox (an exec: command's SIGSYS is its own).
+  return !shell_ && reaped_ && wait_status_ != -1 && WIFSIGNALED(wait_status_) &&
+         WTERMSIG(wait_status_) == SIGSYS;
 }
 
 std::string ProcessLink::describe_status() const {
@@ -198,7 +237,9 @@ std::string ProcessLink::describe_status() const {
     return "the " + role_ + " ended (exit status unknown)";
   }
   if (WIFSIGNALED(wait_status_)) {
-    return "the " + role_ + " was killed by " + signal_text(WTERMSIG(wait_status_));
+    std::string text = "the " + role_ + " was killed by " + signal_text(WTERMSIG(wait_status_));
+    if (!shell_) text += sandbox_hint(WTERMSIG(wait_status_));
+    return text;
   }
   const int code = WEXITSTATUS(wait_status_);
   std::string text = "the " + role_ + " exited with status " + std::to_string(code);
@@ -244,8 +285,12 @@ std::unique_ptr<EstimatorClient> open_isolated_plugin(const std::string& path,
                                                       const EstimatorOptions& options) {
   wire::WireClientSettings settings;
   settings.spec = path;
+  // The plugin is untrusted code: the host sandboxes it (transport/sandbox.h).
   // "--" so that a plugin path starting with '-' is not read as an option.
-  settings.open_link = wire::process_opener({find_plugin_host(), "--", path}, "plugin host", false);
+  const SandboxLimits limits = sandbox_limits_for_harness();
+  settings.open_link = wire::process_opener(
+      {find_plugin_host(), "--sandbox", format_sandbox_spec(limits), "--", path}, "plugin host",
+      false);
   settings.options = options;
   return std::make_unique<wire::WireClient>(std::move(settings));
 }

@@ -39,6 +39,8 @@ class ProcessLink final : public WireLink {
   std::string closed_reason() override;
   void close_gracefully() override;
   pid_t process_id() const override { return reaped_ ? -1 : pid_; }
+  int exit_fd() const override { return pidfd_; }
+  bool ended_by_sandbox() const override;
 
   pid_t pid() const { return pid_; }
 
@@ -53,6 +55,7 @@ class ProcessLink final : public WireLink {
   pid_t pid_ = -1;
   int to_child_fd_ = -1;
   int from_child_fd_ = -1;
+  int pidfd_ = -1;
   bool reaped_ = false;
   int wait_status_ = 0;
 };

@@ -119,9 +119,23 @@ void WireChannel::read_some() {
   }
 }
 
+namespace {
+std::atomic<const std::atomic<bool>*> g_abandon{nullptr};
+constexpr int kAbandonCheck_ms = 100;
+
+bool abandoned() {
+  const std::atomic<bool>* flag = g_abandon.load();
+  return flag != nullptr && flag->load();
+}
+}  // namespace
+
+void abandon_waits_when(const std::atomic<bool>* flag) {
+  g_abandon.store(flag);
+}
+
 bool WireChannel::wait(Clock::time_point deadline) {
   const bool want_write = out_start_ < out_.size() && !write_broken_;
-  pollfd fds[2];
+  pollfd fds[3];
   nfds_t count = 0;
   fds[count++] = {read_fd_, POLLIN, 0};
   if (want_write) {
@@ -131,14 +145,19 @@ bool WireChannel::wait(Clock::time_point deadline) {
       fds[count++] = {write_fd_, POLLOUT, 0};
     }
   }
+  const nfds_t exit_index = count;
+  if (exit_fd_ >= 0) {
+    fds[count++] = {exit_fd_, POLLIN, 0};
+  }
   for (;;) {
     const auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero()) {
+    if (left <= Clock::duration::zero() || abandoned()) {
       return false;
     }
     // Round up so that we never spin with a zero timeout before the deadline.
     const auto left_ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
-    const int rc = ::poll(fds, count, static_cast<int>(std::min<int64_t>(left_ms, 60000)));
+    const int slice_ms = g_abandon.load() != nullptr ? kAbandonCheck_ms : 60000;
+    const int rc = ::poll(fds, count, static_cast<int>(std::min<int64_t>(left_ms, slice_ms)));
     if (rc > 0) {
       break;
     }
@@ -146,7 +165,7 @@ bool WireChannel::wait(Clock::time_point deadline) {
       return false;
     }
   }
-  for (nfds_t i = 0; i < count; ++i) {
+  for (nfds_t i = 0; i < exit_index; ++i) {
     if (fds[i].revents & POLLOUT) {
       write_some();
     }
@@ -156,6 +175,11 @@ bool WireChannel::wait(Clock::time_point deadline) {
   }
   if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
     read_some();
+  }
+  if (exit_fd_ >= 0 && (fds[exit_index].revents & (POLLIN | POLLHUP | POLLERR))) {
+    // The peer is gone: what it wrote is all there will be.
+    read_some();
+    read_closed_ = true;
   }
   return true;
 }

@@ -5,6 +5,7 @@
 // deadlocks on full pipe buffers, and every wait has a deadline.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -41,10 +42,20 @@ enum class ChannelEvent {
   kTooLong,    // a line longer than kMaxLineBytes
 };
 
+// Set (by the CLI's Ctrl-C flag): every wait for a peer ends within a tenth
+// of a second as a timeout, so a hung estimator cannot hold an interrupted
+// run for its whole deadline. The callers discard what was in flight.
+void abandon_waits_when(const std::atomic<bool>* flag);
+
 class WireChannel {
  public:
   // Does not own the descriptors; makes them non-blocking.
   WireChannel(int read_fd, int write_fd, bool is_socket);
+
+  // A descriptor that becomes readable when the peer process ends (a pidfd):
+  // the stream is then closed once what the peer wrote is read, even when a
+  // process it forked still holds the other end open.
+  void watch_exit(int exit_fd) { exit_fd_ = exit_fd; }
 
   // Seals the payload with its checksum and queues it for writing.
   void send(std::string_view payload);
@@ -63,6 +74,7 @@ class WireChannel {
   int read_fd_;
   int write_fd_;
   bool is_socket_;
+  int exit_fd_ = -1;
   LineBuffer lines_;
   std::string out_;
   size_t out_start_ = 0;

@@ -134,8 +134,8 @@ WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
       reply.status = Reply::Status::kTimeout;
       return reply;
     case ChannelEvent::kClosed:
-      reply.kind = FixKind::kCrash;
       reply.reason = link_->closed_reason();
+      reply.kind = link_->ended_by_sandbox() ? FixKind::kSandboxViolation : FixKind::kCrash;
       return reply;
     case ChannelEvent::kTruncated:
       reply.reason = "protocol error: truncated message " + quote_for_reason(channel_->partial()) +
@@ -181,6 +181,7 @@ bool WireClient::shake_hands(uint32_t version, std::string* refusal) {
   link_ = settings_.open_link();
   ++links_opened_;
   channel_ = std::make_unique<WireChannel>(link_->read_fd(), link_->write_fd(), link_->is_socket());
+  channel_->watch_exit(link_->exit_fd());
   Hello mine;
   mine.protocol_version = version;
   mine.role = "harness";
@@ -286,7 +287,9 @@ ReadyReply WireClient::await_ready(const char* request,
             "no answer to " + name + " within " + seconds_text(settings_.setup_timeout_s));
   }
   if (reply.status != Reply::Status::kMessage) {
-    fail_as(reply.kind == FixKind::kCrash ? Kind::kCrashed : Kind::kRefused,
+    fail_as(reply.kind == FixKind::kCrash || reply.kind == FixKind::kSandboxViolation
+                ? Kind::kCrashed
+                : Kind::kRefused,
             name + " failed: " + reply.reason);
   }
   std::string reason;
@@ -297,7 +300,8 @@ ReadyReply WireClient::await_ready(const char* request,
     // step and the peer alive, so the session is kept for the next request
     // (restarting a plugin host for every refused layout would make an
     // estimator that refuses many of them hundreds of times slower).
-    if (creating) throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
+    if (creating)
+      throw EstimatorSetupFailure(Kind::kRefused, settings_.spec + ": " + refused(error));
     throw SetupError(settings_.spec + ": " + refused(error));
   }
   ReadyReply ready;
@@ -318,6 +322,7 @@ void WireClient::configure(const LblConfig& config) {
     throw SetupError(settings_.spec + ": " + e.what());
   }
   config_ = config;
+  reset_failure_.reset();  // a new estimator: an old reset()'s failure is not its
   try {
     if (!channel_) {
       connect_session();
@@ -330,18 +335,53 @@ void WireClient::configure(const LblConfig& config) {
 }
 
 void WireClient::reset() {
-  if (!config_ || !channel_) {
-    return;  // a restarted estimator starts fresh anyway
+  reset_failure_.reset();
+  if (!config_) {
+    return;
+  }
+  // After a crash the estimator is restarted here, so that reset() is
+  // exercised on every call (a crash in it must show each time, not every
+  // other time).
+  if (!channel_) {
+    std::string why;
+    if (!restart(&why)) {
+      reset_failure_ = failure(FixKind::kError, settings_.restart_verb + " failed: " + why);
+      return;
+    }
   }
   encode_reset(&payload_);
   channel_->send(payload_);
-  const Reply reply = await_reply(setup_deadline());
+  // reset() is bounded like a fix: a hang in it costs one fix deadline.
+  const Reply reply = await_reply(fix_deadline());
   std::string description;
   std::string reason;
-  if (reply.status != Reply::Status::kMessage ||
-      !decode_ready(reply.payload, &description, &reason)) {
-    drop_session();  // unknown state: the next request restarts the estimator
+  if (reply.status == Reply::Status::kMessage &&
+      decode_ready(reply.payload, &description, &reason)) {
+    return;
   }
+  // The estimator crashed, hung or broke the protocol in reset(): that is
+  // its outcome for the next fix (a restarted estimator would hide it).
+  FixOutcome failed;
+  switch (reply.status) {
+    case Reply::Status::kTimeout:
+      failed =
+          failure(FixKind::kTimeout,
+                  "reset() did not answer within " + seconds_text(settings_.options.fix_timeout_s) +
+                      " (stopped; " + settings_.restart_verb + " on the next fix)");
+      break;
+    case Reply::Status::kBroken:
+      failed = failure(reply.kind, "in reset(): " + reply.reason);
+      break;
+    case Reply::Status::kCorrupt:
+      failed = failure(FixKind::kError, "in reset(): " + reply.reason);
+      break;
+    case Reply::Status::kMessage:
+      failed = failure(FixKind::kError, "protocol error: expected READY after RESET, got " +
+                                            quote_for_reason(reply.payload));
+      break;
+  }
+  reset_failure_ = std::move(failed);
+  drop_session();  // unknown state: the next request restarts the estimator
 }
 
 bool WireClient::restart(std::string* why) {
@@ -423,7 +463,12 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     }
   }
   size_t answered = 0;  // results of todo[0, answered) are final
-  size_t sent = 0;      // todo[answered, sent) are in flight, their ids in `ids`
+  if (reset_failure_ && !todo.empty()) {
+    results[todo[0]] = std::move(*reset_failure_);
+    answered = 1;
+  }
+  reset_failure_.reset();
+  size_t sent = answered;  // todo[answered, sent) are in flight, their ids in `ids`
   std::deque<uint64_t> ids;
   // A fix's latency runs from when its PING was sent or the previous answer
   // arrived, whichever is later: in a pipeline, the time the peer spent on it

@@ -37,6 +37,11 @@ class WireLink {
   // The estimator's process, where the link is a child of the harness (its
   // resident memory is then measurable); -1 otherwise.
   virtual pid_t process_id() const { return -1; }
+  // Readable once the peer process has ended (a pidfd), -1 when not a child.
+  virtual int exit_fd() const { return -1; }
+  // After closed_reason(): the peer was stopped by its sandbox for a call it
+  // denies (SANDBOX_VIOLATION), not crashed.
+  virtual bool ended_by_sandbox() const { return false; }
 };
 
 // Opens a fresh link (starts the process, connects the socket); throws
@@ -73,6 +78,8 @@ class WireClient final : public EstimatorClient {
   WireClient& operator=(const WireClient&) = delete;
 
   void configure(const LblConfig& config) override;
+  // A crash, hang or protocol error in the estimator's reset() (bounded by
+  // the fix deadline) becomes the outcome of the next fix, in place of it.
   void reset() override;
   FixOutcome fix(const Ping& ping) override;
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
@@ -127,6 +134,7 @@ class WireClient final : public EstimatorClient {
   std::unique_ptr<WireLink> link_;
   std::unique_ptr<WireChannel> channel_;
   std::optional<LblConfig> config_;
+  std::optional<FixOutcome> reset_failure_;  // what reset() ended in, for the next fix
   std::optional<PlanHeader> plan_;
   std::vector<Vec3> plan_waypoints_end_m_;
   std::string peer_software_;

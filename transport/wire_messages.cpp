@@ -313,8 +313,9 @@ void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload, ui
     out += " 0";
   }
   out += ' ';
-  const bool transport_failure =
-      outcome.kind == FixKind::kCrash || outcome.kind == FixKind::kTimeout;
+  const bool transport_failure = outcome.kind == FixKind::kCrash ||
+                                 outcome.kind == FixKind::kTimeout ||
+                                 outcome.kind == FixKind::kSandboxViolation;
   append_text(out, transport_failure ? std::string(to_string(outcome.kind)) + ": " + outcome.reason
                                      : outcome.reason);
   if (version >= 2) {

@@ -1,10 +1,12 @@
 #include "transport/wire_server.h"
 
 #include <errno.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "transport/abi_convert.h"
@@ -357,6 +359,16 @@ SessionEnd WireServer::serve(int in_fd, int out_fd, bool is_socket) {
       }
       if (!session.handle(line)) {
         return session.write_failed() ? SessionEnd::kClosed : session.end();
+      }
+    }
+    if (idle_timeout_s_ > 0.0) {
+      pollfd ready{in_fd, POLLIN, 0};
+      const int rc = ::poll(&ready, 1, static_cast<int>(std::ceil(idle_timeout_s_ * 1000.0)));
+      if (rc == 0) {
+        return SessionEnd::kClosed;  // an idle peer: make room for the next one
+      }
+      if (rc < 0 && errno == EINTR) {
+        continue;
       }
     }
     const ssize_t n = ::read(in_fd, chunk, sizeof chunk);

@@ -47,12 +47,16 @@ class WireServer {
   // Serves one session on blocking descriptors (they may be the same socket).
   // Each reply is written before the next request is processed, so that if
   // the estimator kills the process, every finished answer has been sent.
+  // A session in which nothing arrives for idle_timeout_s is closed
+  // (SessionEnd::kClosed); 0, the default, waits for ever.
   SessionEnd serve(int in_fd, int out_fd, bool is_socket);
+  void set_idle_timeout(double idle_timeout_s) { idle_timeout_s_ = idle_timeout_s; }
 
  private:
   class Session;
   EstimatorFactory factory_;
   ServerIdentity identity_;
+  double idle_timeout_s_ = 0.0;
 };
 
 }  // namespace lblcheck::wire

@@ -7,6 +7,11 @@ set(LBLCHECK_DEFECT_PLUGINS
     crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
     chatty_naive_solver surface_depth placeholder_covariance deep_root_unflagged prior_picks_root
     float_time_gate sticky_gate short_ranges leak_per_fix slow_fix crash_in_create_5plus)
+# Hostile plugins of the fault-injection suite (tests/reliability/): crashes
+# and hangs outside fix(), processes that outlive their host, output at load
+# time, and attempts to leave the sandbox.
+set(LBLCHECK_HOSTILE_PLUGINS crash_in_reset hang_in_reset fork_and_linger fork_then_crash
+    print_at_load sandbox_escape)
 # reference_plugin is the well-behaved control (builtin:reference as a plugin);
 # careful_lm a second one, written independently of it (tests/estimators/careful/).
 set(LBLCHECK_CONTROL_PLUGINS reference_plugin careful_lm)
@@ -19,7 +24,7 @@ set(LBLCHECK_COMPAT_PLUGINS abi_old_header)
 
 set(plugin_paths "")
 foreach(plugin IN LISTS LBLCHECK_DEFECT_PLUGINS LBLCHECK_CONTROL_PLUGINS LBLCHECK_ABI_PLUGINS
-                        LBLCHECK_COMPAT_PLUGINS)
+                        LBLCHECK_COMPAT_PLUGINS LBLCHECK_HOSTILE_PLUGINS)
   set(target lblcheck_test_plugin_${plugin})
   if(DEFINED LBLCHECK_PLUGIN_SOURCE_${plugin})
     set(source ${LBLCHECK_PLUGIN_SOURCE_${plugin}})

@@ -1,0 +1,20 @@
+// Checks every subcommand shares, applied once to the whole command tree
+// after the subcommands enrolled: numbers are plain decimal (no 0x16, no
+// "-1" for an unsigned count that would wrap to 2^64 - 1, no inf or nan),
+// and an unknown subcommand is named as such.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace lblcheck::cli {
+
+// Adds the plain-decimal checks to every numeric option of `app` and its
+// subcommands (by CLI11's type name: UINT, INT, FLOAT).
+void harden_number_options(CLI::App& app);
+
+// The error for `lblcheck WORD ...` when WORD is not a subcommand, naming the
+// subcommands; nullopt when argv is fine so far.
+std::optional<std::string> unknown_subcommand(const CLI::App& app, int argc, char** argv);
+
+}  // namespace lblcheck::cli
