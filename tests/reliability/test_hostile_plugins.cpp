@@ -91,12 +91,19 @@ TEST(HostilePlugins, ASweepOfAPluginThatCrashesInResetHasNoPassingCell) {
   EXPECT_GT(rows, 0);
 }
 
-TEST(HostilePlugins, ForkedProcessesEndWithTheirHost) {
-  tried(Fault::kPlugin);
-  const fs::path dir = test_support::fresh_scratch_dir("fork_linger");
+// fork_and_linger's options: its child's pid in DIR/child.pid (DIR created).
+EstimatorOptions linger_options(const fs::path& dir, bool detach) {
   fs::create_directories(dir);
   EstimatorOptions options = options_with_timeout(5.0);
   options.options["pid_file"] = (dir / "child.pid").string();
+  if (detach) options.options["detach"] = "1";
+  return options;
+}
+
+TEST(HostilePlugins, ForkedProcessesEndWithTheirHost) {
+  tried(Fault::kPlugin);
+  const fs::path dir = test_support::fresh_scratch_dir("fork_linger");
+  const EstimatorOptions options = linger_options(dir, false);
   pid_t child = -1;
   {
     auto client = open_configured(test_plugins::kForkAndLinger, options);
@@ -112,10 +119,7 @@ TEST(HostilePlugins, ForkedProcessesEndWithTheirHost) {
 TEST(HostilePlugins, AForkedProcessCannotLeaveTheGroupByDaemonizing) {
   tried(Fault::kPlugin);
   const fs::path dir = test_support::fresh_scratch_dir("fork_setsid");
-  fs::create_directories(dir);
-  EstimatorOptions options = options_with_timeout(5.0);
-  options.options["pid_file"] = (dir / "child.pid").string();
-  options.options["detach"] = "1";
+  const EstimatorOptions options = linger_options(dir, true);
   pid_t child = -1;
   {
     auto client = open_estimator(test_plugins::kForkAndLinger, options);
