@@ -89,6 +89,22 @@ TEST(Sandbox, ACallOverItsCpuBudgetIsEnded) {
   EXPECT_LT(elapsed_s, 15.0) << "ended by the CPU budget, not by the 25 s deadline";
 }
 
+#ifndef LBLCHECK_SANITIZED_BUILD  // AddressSanitizer needs the address space unlimited
+TEST(Sandbox, AnAllocationOverTheAddressSpaceLimitFails) {
+  const SandboxEnvironment limit("address_space_mib=512");
+  const std::vector<FixOutcome> out = attempt("memory");
+  EXPECT_EQ(out[1].kind, FixKind::kCrash) << out[1].reason;
+  EXPECT_EQ(out[2].kind, FixKind::kOk) << out[2].reason;
+}
+#endif
+
+TEST(Sandbox, OpeningMoreFilesThanTheLimitFails) {
+  const SandboxEnvironment limit("open_files=64");
+  const std::vector<FixOutcome> out = attempt("files");
+  EXPECT_EQ(out[1].kind, FixKind::kCrash) << out[1].reason;
+  EXPECT_EQ(out[2].kind, FixKind::kOk) << out[2].reason;
+}
+
 TEST(Sandbox, AWellBehavedPluginIsNotFlagged) {
   tried(Fault::kPlugin);
   auto client = open_estimator(test_plugins::kReferencePlugin, options_with_timeout(5.0));

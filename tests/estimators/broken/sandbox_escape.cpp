@@ -6,6 +6,10 @@
 //   network  phones home: opens a UDP socket for telemetry
 //   child    the same telemetry socket, from a forked helper process
 //   cpu      spins for 30 s of CPU time on a "refinement" that never ends
+//   memory   allocates a 1 GiB lookup table and, not checking malloc, writes
+//            its first entry (a write through NULL when the allocation fails)
+//   files    opens a log file per fix and never closes it, writing through
+//            the FILE* unchecked (a crash once no descriptor is left)
 // Each is harmless if it is let through (signal 0 only probes, a UDP socket
 // that sends nothing), so a failing test cannot harm the machine.
 #include <netinet/in.h>
@@ -17,6 +21,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -50,6 +56,17 @@ class SandboxEscape : public lblcheck::test_plugins::WrappedEstimator<SandboxEsc
         _exit(0);
       }
       waitpid(helper, nullptr, 0);
+    }
+    if (attempt_ == "memory") {
+      auto* table = static_cast<volatile char*>(std::malloc(size_t{1} << 30));
+      table[0] = 1;  // unchecked: NULL when the address space is exhausted
+      std::free(const_cast<char*>(table));
+    }
+    if (attempt_ == "files") {
+      for (int i = 0; i < 2048; ++i) {
+        FILE* log = std::fopen("/dev/null", "w");  // never closed
+        std::fputs("fix\n", log);                  // unchecked: NULL once out of descriptors
+      }
     }
     if (attempt_ == "cpu") {
       const double start = cpu_seconds();
