@@ -4,8 +4,8 @@ file(GLOB LBLCHECK_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 # The options several subcommands share, each registered by one function:
 # a library of its own, so that tests/cli checks their parsing and help.
 add_library(lblcheck_cli_options STATIC
-    estimator_options.cpp image_path_options.cpp option_errors.cpp resource_options.cpp
-    run_control_options.cpp scenario_option.cpp sigint_flag.cpp)
+    estimator_options.cpp image_path_options.cpp option_errors.cpp parse_guards.cpp
+    resource_options.cpp run_control_options.cpp scenario_option.cpp sigint_flag.cpp)
 target_link_libraries(lblcheck_cli_options
     PUBLIC CLI11::CLI11 lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_transport
     PRIVATE lblcheck_warnings)

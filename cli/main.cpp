@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/option_errors.h"
+#include "cli/parse_guards.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 
@@ -42,6 +43,11 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });
   for (const auto& entry : registry) entry.setup(app);
+  cli::harden_number_options(app);
+  if (const auto why = cli::unknown_subcommand(app, argc, argv)) {
+    std::cerr << "lblcheck: error: " << *why << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,10 +17,10 @@ void check_estimator_options(const std::string& spec, const EstimatorOptions& op
     EstimatorOptions plain = options;
     plain.options.clear();
     if (!options_were_refused([&] { return open_estimator(spec, plain); }, nominal)) return;
-    throw InputError("--estimator-opt",
-                     std::string(e.what()) +
-                         " (the estimator accepts the nominal layout without the "
-                         "--estimator-opt options: check their names and values)");
+    throw InputError::option("estimator_options",
+                             std::string(e.what()) +
+                                 " (the estimator accepts the nominal layout without its "
+                                 "create() options: check their names and values)");
   }
 }
 

@@ -40,7 +40,7 @@ inline constexpr std::size_t kMaxTableEntries = 50'000'000;
 
 // The grid over `area` (its x/y extent, at its depth) with `spacing_m`
 // between nodes. The spacing must divide both extents (to 1e-6 of a cell);
-// throws InputError("--spacing-m", ...) otherwise or for a non-positive,
+// throws InputError::option("spacing_m", ...) otherwise or for a non-positive,
 // non-finite spacing or a grid beyond kMaxTableEntries / 4 nodes.
 TableGrid table_grid_over(const ReceiverGrid& area, double spacing_m);
 

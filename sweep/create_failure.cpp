@@ -19,10 +19,10 @@ CreateFailure blame(const EstimatorSetupFailure& e, const LblConfig& config,
       break;
   }
   if (open_without_options && options_were_refused(open_without_options, config)) {
-    throw InputError("--estimator-opt",
-                     std::string(e.what()) +
-                         " (the estimator accepts the scenario's layout without the "
-                         "--estimator-opt options: check their names and values)");
+    throw InputError::option("estimator_options",
+                             std::string(e.what()) +
+                                 " (the estimator accepts the scenario's layout without its "
+                                 "create() options: check their names and values)");
   }
   return {Verdict::kInvalid,
           "refused the configuration (the scenario's " + layout + "): " + e.what()};
