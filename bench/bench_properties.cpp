@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "fuzz/fuzz_runner.h"
-#include "fuzz/properties.h"
+#include "lblcheck/conformance/properties.h"
 
 namespace {
 

@@ -6,7 +6,7 @@ add_executable(lblcheck main.cpp sigint_flag.cpp image_path_options.cpp resource
 target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
 # Every library that exists joins the link; commands use what they need.
 foreach(lib IN ITEMS lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_acoustics
-                     lblcheck_reports lblcheck_estimators lblcheck_transport lblcheck_sweep
+                     lblcheck_reports lblcheck_estimators lblcheck_transport lblcheck_conformance lblcheck_sweep
                      lblcheck_fuzz lblcheck_sim)
   if(TARGET ${lib})
     target_link_libraries(lblcheck PRIVATE ${lib})

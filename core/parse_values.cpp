@@ -71,4 +71,12 @@ double parse_finite_double(std::string_view text, const std::string& option) {
   return parse_one(text, option, false);
 }
 
+std::pair<std::string, std::string> parse_key_value(std::string_view text,
+                                                    const std::string& option) {
+  const size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError(option, "expected KEY=VALUE, got '" + std::string(text) + "'");
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+}
+
 }  // namespace lblcheck

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.h"
@@ -23,5 +24,10 @@ std::vector<double> parse_double_list(std::string_view text, const std::string& 
 
 // One finite double. Throws InputError(option, ...).
 double parse_finite_double(std::string_view text, const std::string& option);
+
+// "KEY=VALUE" (a non-empty key; the value may be empty or hold '='). Throws
+// InputError(option, ...).
+std::pair<std::string, std::string> parse_key_value(std::string_view text,
+                                                    const std::string& option);
 
 }  // namespace lblcheck

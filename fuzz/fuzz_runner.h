@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzz/genome.h"
-#include "fuzz/properties.h"
+#include "fuzz/checks.h"
 #include "transport/estimator_client.h"
 #include "transport/resource_meter.h"
 
@@ -81,8 +80,6 @@ struct FuzzReport {
   bool failed() const { return !failures.empty() || !resource_failures.empty(); }
 };
 
-// Seed of case i of a run (so that case i is reproducible on its own).
-uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 
 // Signature: property/finding[/shape], e.g. "exact/NO_FIX",
 // "exact/WRONG_FIX/mirror", "outlier/SILENT_OUTLIER". What the failure is,
@@ -92,11 +89,6 @@ uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 // do not fold. A failure of create() itself is "create/CRASH" (TIMEOUT,
 // REFUSED_PAPER_LAYOUT) whatever property met it.
 std::string failure_signature(Property p, const PropertyResult& r);
-
-// A property check that records, instead of throwing, an estimator that
-// crashed, hung or refused while being configured for a valid layout.
-PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
-                             const PropertyTolerances& tol);
 
 // Runs the fuzzer. `log` receives one line per failure and progress notes.
 // Throws SetupError when the estimator cannot be opened, InputError for bad options.

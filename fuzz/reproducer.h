@@ -9,8 +9,7 @@
 #include <map>
 #include <string>
 
-#include "fuzz/genome.h"
-#include "fuzz/properties.h"
+#include "fuzz/checks.h"
 
 namespace lblcheck::fuzz {
 

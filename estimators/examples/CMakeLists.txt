@@ -8,6 +8,9 @@
 #                 ./build-examples/libexample_plugin.so).
 # vehicle_tcp_client: a vehicle-side estimator in plain C (POSIX sockets) that
 #                 connects to the simulator and speaks docs/protocol.md.
+#
+# `ctest --test-dir build-examples` runs lblcheck's conformance battery on
+# the plugin (lblcheck_add_conformance_test; docs/conformance.md).
 cmake_minimum_required(VERSION 3.16)
 project(lblcheck_examples VERSION 1.0 LANGUAGES C)
 
@@ -22,6 +25,10 @@ find_library(MATH_LIBRARY m)
 add_library(example_plugin MODULE example_plugin.c simple_lbl_solver.c)
 target_link_libraries(example_plugin PRIVATE lblcheck::abi ${MATH_LIBRARY})
 set_target_properties(example_plugin PROPERTIES C_VISIBILITY_PRESET hidden)
+
+# The whole conformance battery on the plugin, as one ctest test.
+enable_testing()
+lblcheck_add_conformance_test(TARGET example_plugin)
 
 # Needs no lblcheck at all: it could be built for the vehicle computer alone.
 add_executable(vehicle_tcp_client vehicle_tcp_client.c simple_lbl_solver.c)

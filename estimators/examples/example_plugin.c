@@ -73,6 +73,15 @@ static int32_t example_fix(lblcheck_estimator* self, const lblcheck_ping* ping, 
   int i;
   out->valid = 0;
   out->has_covariance = 0;
+  if (!ping->has_depth) {
+    /* Without a depth reading a layout of beacons at one depth has a mirror
+     * root above and below it, and Gauss-Newton finds either: decline. */
+    snprintf(out->reason, LBLCHECK_REASON_LEN,
+             "no depth reading: this example solves at a known "
+             "depth only");
+    out->status = LBLCHECK_NO_FIX;
+    return out->status;
+  }
   if (ping->has_prior) {
     start.x_m = ping->prior_x_m;
     start.y_m = ping->prior_y_m;
@@ -114,10 +123,9 @@ static void example_destroy(lblcheck_estimator* self) {
 
 /* What it promises (docs/estimators.md, "Flags and capabilities"): no state
  * between pings; it starts from the prior, so of two mirror roots it lands on
- * the one nearer the prior; it solves in 3-D without a depth. It gives no
- * covariance and raises no flags, so it declares neither. */
-#define EXAMPLE_CAPABILITIES \
-  (LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_USES_PRIOR | LBLCHECK_CAP_NO_DEPTH)
+ * the one nearer the prior. It declines pings without a depth, gives no
+ * covariance and raises no flags, so it declares none of those. */
+#define EXAMPLE_CAPABILITIES (LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_USES_PRIOR)
 
 /* clang-format off */
 static const lblcheck_estimator_api kExampleApi = {

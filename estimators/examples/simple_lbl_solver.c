@@ -5,6 +5,9 @@
 
 #define MAX_ITERATIONS 50
 #define STEP_TOLERANCE_M 1e-10
+/* Residual RMS above which the replies fit no position: far above timing
+ * noise (10 us is 1.5 cm of range), far below a late reply's metres. */
+#define MAX_RESIDUAL_RMS_M 0.5
 
 /* Solves the n x n system a x = b (n <= 3) by Gaussian elimination with
  * partial pivoting; returns 0 when singular. */
@@ -41,6 +44,24 @@ static int solve_small(int n, double a[3][3], double b[3], double x[3]) {
   return 1;
 }
 
+/* RMS of range minus distance over the replies used, at p (centred frame). */
+static double residual_rms_m(const simple_lbl_problem* problem, const int* used,
+                             const double* range_m, const double centre[2], const double p[3]) {
+  double sum_m2 = 0.0;
+  int i, n = 0;
+  for (i = 0; i < problem->num_beacons; ++i) {
+    double dx, dy, dz, e;
+    if (!used[i]) continue;
+    dx = p[0] - (problem->beacons[i].x_m - centre[0]);
+    dy = p[1] - (problem->beacons[i].y_m - centre[1]);
+    dz = p[2] - problem->beacons[i].z_m;
+    e = range_m[i] - sqrt(dx * dx + dy * dy + dz * dz);
+    sum_m2 += e * e;
+    ++n;
+  }
+  return n > 0 ? sqrt(sum_m2 / n) : 0.0;
+}
+
 simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const double* twtt_s,
                                    const double* depth_m, const simple_lbl_point* start,
                                    simple_lbl_point* out, char* reason, size_t reason_len) {
@@ -48,23 +69,26 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   int used[SIMPLE_LBL_MAX_BEACONS];
   int i, iteration, replies = 0;
   const int unknowns = depth_m != NULL ? 2 : 3;
-  double p[3];
+  double p[3], centre[2];
 
   if (!(problem->sound_speed_mps > 0.0) || (depth_m != NULL && !isfinite(*depth_m))) {
     snprintf(reason, reason_len, "non-finite depth or non-positive sound speed");
     return SIMPLE_LBL_BAD_INPUT;
   }
   for (i = 0; i < problem->num_beacons; ++i) {
-    used[i] = isfinite(twtt_s[i]) && twtt_s[i] >= problem->turnaround_s;
-    if (isfinite(twtt_s[i]) && twtt_s[i] < 0.0) {
-      snprintf(reason, reason_len, "negative round-trip time for beacon %d", i + 1);
+    used[i] = !isnan(twtt_s[i]);
+    if (used[i] && !(isfinite(twtt_s[i]) && twtt_s[i] > problem->turnaround_s)) {
+      snprintf(reason, reason_len, "round-trip time %g s for beacon %d: not a reply", twtt_s[i],
+               i + 1);
       return SIMPLE_LBL_BAD_INPUT;
     }
     range_m[i] = 0.5 * (twtt_s[i] - problem->turnaround_s) * problem->sound_speed_mps;
     replies += used[i];
   }
-  if (replies < unknowns) {
-    snprintf(reason, reason_len, "%d replies, %d needed", replies, unknowns);
+  /* One reply more than the unknowns: with only as many, two circles (or
+   * spheres) cross at two places and nothing tells which is the vehicle. */
+  if (replies < unknowns + 1) {
+    snprintf(reason, reason_len, "%d replies, %d needed", replies, unknowns + 1);
     return SIMPLE_LBL_TOO_FEW;
   }
 
@@ -83,6 +107,15 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
     p[2] += 10.0;
   }
   if (depth_m != NULL) p[2] = *depth_m;
+  /* Iterate about the beacons' centroid: at UTM-size coordinates (millions
+   * of metres) the squares of absolute positions lose the centimetres. */
+  centre[0] = centre[1] = 0.0;
+  for (i = 0; i < problem->num_beacons; ++i) {
+    centre[0] += problem->beacons[i].x_m / problem->num_beacons;
+    centre[1] += problem->beacons[i].y_m / problem->num_beacons;
+  }
+  p[0] -= centre[0];
+  p[1] -= centre[1];
 
   for (iteration = 0; iteration < MAX_ITERATIONS; ++iteration) {
     double jtj[3][3] = {{0}}, jtr[3] = {0}, step[3] = {0};
@@ -91,8 +124,8 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
     for (i = 0; i < problem->num_beacons; ++i) {
       double d[3], dist, residual;
       if (!used[i]) continue;
-      d[0] = p[0] - problem->beacons[i].x_m;
-      d[1] = p[1] - problem->beacons[i].y_m;
+      d[0] = p[0] - (problem->beacons[i].x_m - centre[0]);
+      d[1] = p[1] - (problem->beacons[i].y_m - centre[1]);
       d[2] = p[2] - problem->beacons[i].z_m;
       dist = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (dist < 1e-9) continue;
@@ -111,8 +144,14 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
       step_norm += step[r] * step[r];
     }
     if (sqrt(step_norm) < STEP_TOLERANCE_M) {
-      out->x_m = p[0];
-      out->y_m = p[1];
+      const double rms_m = residual_rms_m(problem, used, range_m, centre, p);
+      if (!(rms_m <= MAX_RESIDUAL_RMS_M)) {
+        snprintf(reason, reason_len, "replies inconsistent: residual RMS %.3g m at the best fit",
+                 rms_m);
+        return SIMPLE_LBL_INCONSISTENT;
+      }
+      out->x_m = p[0] + centre[0];
+      out->y_m = p[1] + centre[1];
       out->z_m = p[2];
       snprintf(reason, reason_len, "converged in %d iterations, %d replies", iteration + 1,
                replies);

@@ -2,7 +2,9 @@
  * A small LBL position solver in plain C99, shared by the two examples
  * (example_plugin.c and vehicle_tcp_client.c). Gauss-Newton on the ranges,
  * 2-D at a known depth or 3-D without one. Deliberately simple: it is an
- * example of the interfaces, not a reference estimator.
+ * example of the interfaces, not a reference estimator; but it keeps the
+ * rules lblcheck's conformance battery checks: one reply more than the
+ * unknowns, bad reply times refused, replies that do not fit declined.
  *
  * Frame: x east, y north, z depth (positive down), metres.
  */
@@ -21,7 +23,8 @@ typedef enum simple_lbl_result {
   SIMPLE_LBL_OK = 0,
   SIMPLE_LBL_TOO_FEW = 1,     /* not enough replies for the unknowns */
   SIMPLE_LBL_NO_CONVERGE = 2, /* singular geometry or no convergence */
-  SIMPLE_LBL_BAD_INPUT = 3    /* non-finite or negative inputs */
+  SIMPLE_LBL_BAD_INPUT = 3,   /* non-finite, negative or zero inputs */
+  SIMPLE_LBL_INCONSISTENT = 4 /* the replies fit no position (an outlier) */
 } simple_lbl_result;
 
 typedef struct simple_lbl_problem {
@@ -32,7 +35,8 @@ typedef struct simple_lbl_problem {
 } simple_lbl_problem;
 
 /*
- * twtt_s[i] is the round-trip time to beacon i, NaN for no reply. depth_m
+ * twtt_s[i] is the round-trip time to beacon i, NaN for no reply; an
+ * infinite time, or one not beyond the turnaround, is bad input. depth_m
  * (may be NULL) fixes z. start (may be NULL) is where the iteration begins;
  * otherwise below the beacons' centroid. Writes a short reason either way.
  */

@@ -1,9 +1,5 @@
 add_subdirectory(broken)
 
-# The conformance battery, linked by the tests of every transport.
-add_library(lblcheck_conformance STATIC conformance_battery.cpp conformance_checks.cpp)
-target_link_libraries(lblcheck_conformance PUBLIC lblcheck_transport lblcheck_core GTest::gtest
-                                           PRIVATE lblcheck_fuzz lblcheck_warnings)
 
 lblcheck_add_test(NAME test_estimators
     SOURCES test_builtin_registry.cpp test_numeric_options.cpp test_reference_estimator.cpp

@@ -15,7 +15,7 @@
 
 #include "lblcheck/estimator_abi.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance.h"
+#include "lblcheck/conformance/gtest.h"
 
 namespace lblcheck {
 namespace {

@@ -6,8 +6,8 @@
 #include <csignal>
 #include <cstdlib>
 
+#include "lblcheck/conformance/gtest.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance.h"
 
 namespace lblcheck {
 namespace {
@@ -92,14 +92,14 @@ TEST(ConformanceDetectsDefects, HardcodedSoundSpeedPassesTheCentreAndFailsElsewh
 }
 
 TEST(ConformanceDetectsDefects, CrashNearBeaconDiesNearBeacon1Only) {
-  EXPECT_TRUE(
-      run_check("exact fix near beacon 3", test_plugins::kCrashNearBeacon, in_process()).passed);
+  LBLCHECK_EXPECT_CHECK_PASSES("exact fix near beacon 3", test_plugins::kCrashNearBeacon,
+                               in_process());
   EXPECT_DEATH(run_check("exact fix near beacon 1", test_plugins::kCrashNearBeacon, in_process()),
                "");
 }
 
 TEST(ConformanceDetectsDefects, HangInBoxHangsOnTheGridThatCrossesItsBox) {
-  EXPECT_TRUE(run_check("exact fix at the centre", test_plugins::kHangInBox, in_process()).passed);
+  LBLCHECK_EXPECT_CHECK_PASSES("exact fix at the centre", test_plugins::kHangInBox, in_process());
   // In-process a hang is forever: an alarm ends the child. (The isolated
   // transport turns the same hang into a TIMEOUT outcome.)
   EXPECT_EXIT(

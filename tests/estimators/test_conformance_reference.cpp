@@ -1,6 +1,6 @@
 // The estimators that must pass the whole battery, one line each.
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance.h"
+#include "lblcheck/conformance/gtest.h"
 
 namespace lblcheck {
 namespace {

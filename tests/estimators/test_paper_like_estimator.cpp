@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck {

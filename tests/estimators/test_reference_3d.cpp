@@ -2,7 +2,7 @@
 // the two mirror roots of coplanar beacons (documented in reference_solver.h).
 #include <gtest/gtest.h>
 
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "oracle/multilateration.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck {

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "fuzz/fuzz_case.h"
-#include "fuzz/genome.h"
+#include "lblcheck/conformance/cases.h"
+#include "lblcheck/conformance/genome.h"
 
-using namespace lblcheck::fuzz;
+using namespace lblcheck::conformance;
 
 TEST(FuzzGenome, SameSeedSameGenomeDifferentSeedDifferent) {
   EXPECT_EQ(random_genome(42), random_genome(42));
@@ -45,7 +45,7 @@ RC_GTEST_PROP(FuzzGenome, ShrinkCandidatesMoveOneGeneTowardsNominal, (uint64_t s
 
 TEST(FuzzGenome, NominalGenomeIsThePaperSquare) {
   EXPECT_TRUE(shrink_candidates(nominal_genome()).empty());
-  const FuzzCase c = build_case(nominal_genome());
+  const Case c = build_case(nominal_genome());
   ASSERT_EQ(c.config.beacons.size(), 4u);
   EXPECT_DOUBLE_EQ(c.config.beacons[2].pos_end_m.x(), 100.0);
   EXPECT_DOUBLE_EQ(c.config.beacons[2].pos_end_m.z(), 10.0);

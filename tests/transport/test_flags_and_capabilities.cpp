@@ -12,7 +12,7 @@
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 #include "transport/wire_client.h"

@@ -6,7 +6,7 @@
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/inprocess_client.h"
 
 namespace lblcheck {

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/abi_convert.h"
 #include "transport/inprocess_client.h"
 

@@ -9,7 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
+#include "tests/support/temp_prefix.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/tcp_client.h"
 
@@ -25,22 +26,11 @@ int run(const std::string& command) {
   return std::system((command + " >&2").c_str());
 }
 
-std::string quoted(const fs::path& p) {
-  std::string out = "'";  // (+= rather than "'" + ...: dodges a GCC 12 -Wrestrict false alarm)
-  out += p.string();
-  out += "'";
-  return out;
-}
+using test_support::quoted;
 
-class Packaging : public ::testing::Test {
+class Packaging : public test_support::TempRootTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "lblcheck-packaging-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
+  Packaging() : TempRootTest("lblcheck-packaging") {}
 };
 
 void expect_exact_fixes(EstimatorClient& client) {

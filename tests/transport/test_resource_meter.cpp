@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/metered_client.h"
 #include "transport/resident_memory.h"

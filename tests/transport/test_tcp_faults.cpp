@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "core/errors.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/tcp_client.h"
 #include "transport/wire_channel.h"

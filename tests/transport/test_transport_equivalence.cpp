@@ -6,8 +6,8 @@
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/gtest.h"
+#include "lblcheck/conformance/battery.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 

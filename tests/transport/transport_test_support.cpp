@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 #include "transport/wire_channel.h"
 
 namespace lblcheck::transport_test {

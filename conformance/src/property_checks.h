@@ -3,11 +3,11 @@
 // and returns the first failing ping, a pass, or a discard.
 #pragma once
 
-#include "fuzz/genome.h"
-#include "fuzz/properties.h"
+#include "lblcheck/conformance/genome.h"
+#include "lblcheck/conformance/properties.h"
 #include "transport/estimator_client.h"
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 
 PropertyResult check_exact(EstimatorClient& client, const Genome& g, const PropertyTolerances& tol);
 PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
@@ -31,4 +31,4 @@ PropertyResult check_time_invariance(EstimatorClient& client, const Genome& g,
 PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
                               const PropertyTolerances& tol);
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

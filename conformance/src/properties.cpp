@@ -1,13 +1,13 @@
 // Property names, descriptions and dispatch; the properties themselves are
 // in properties_single.cpp, properties_noise.cpp and properties_sequence.cpp.
-#include "fuzz/properties.h"
+#include "lblcheck/conformance/properties.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "fuzz/property_checks.h"
+#include "conformance/src/property_checks.h"
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 namespace {
 
 constexpr const char* kNames[kPropertyCount] = {
@@ -132,7 +132,7 @@ PropertyResult check_property(Property p, EstimatorClient& client, const Genome&
 }
 
 std::string coarse_location(const Genome& g) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Vec3 span = (c.box_hi_m - c.box_lo_m).cwiseMax(Vec3::Constant(1e-9));
   const auto cell = [](double rel) {
     return std::clamp(static_cast<int>(std::floor(rel * 4.0)), -1, 4);
@@ -143,4 +143,4 @@ std::string coarse_location(const Genome& g) {
   return "c" + std::to_string(cx) + "_" + std::to_string(cy);
 }
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck::conformance

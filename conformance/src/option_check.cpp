@@ -1,10 +1,10 @@
-#include "fuzz/option_check.h"
+#include "lblcheck/conformance/option_check.h"
 
-#include "fuzz/fuzz_case.h"
-#include "fuzz/genome.h"
+#include "lblcheck/conformance/cases.h"
+#include "lblcheck/conformance/genome.h"
 #include "transport/option_blame.h"
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 
 void check_estimator_options(const std::string& spec, const EstimatorOptions& options,
                              EstimatorClient& client) {
@@ -24,4 +24,4 @@ void check_estimator_options(const std::string& spec, const EstimatorOptions& op
   }
 }
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck::conformance

@@ -1,12 +1,12 @@
 // Gene table, seeded generation and nominal-directed shrinking.
-#include "fuzz/genome.h"
+#include "lblcheck/conformance/genome.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 namespace {
 
 // name, lo, hi, nominal, integer, p_nominal. Structural genes keep the paper's
@@ -140,4 +140,10 @@ bool genome_from_text(const std::string& text, Genome* out) {
   return true;
 }
 
-}  // namespace lblcheck::fuzz
+uint64_t case_seed(uint64_t run_seed, uint64_t case_index) {
+  uint64_t z = run_seed * 0x9e3779b97f4a7c15ull + case_index * 0xd1b54a32d192ed03ull + 1;
+  z = (z ^ (z >> 31)) * 0xbf58476d1ce4e5b9ull;
+  return z ^ (z >> 29);
+}
+
+}  // namespace lblcheck::conformance

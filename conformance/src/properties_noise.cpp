@@ -7,10 +7,10 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "fuzz/property_checks.h"
-#include "fuzz/property_support.h"
+#include "conformance/src/property_checks.h"
+#include "conformance/src/property_support.h"
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 namespace {
 
 // How many one-way sigmas of travel time every reply must be clear of its
@@ -34,7 +34,7 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   // beacon or on a baseline where the range geometry is strongly nonlinear.
   const int where = static_cast<int>(g[kVehicleKind]);
   if (where != 0 && where != 4) return discard();
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Ping exact = exact_ping(c);
   OracleOptions oo;
   oo.timing_sigma_s = g[kNoiseSigmaS];
@@ -158,4 +158,4 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
                   " m, least-squares RMS " + std::to_string(std::sqrt(oracle_mse)) + " m)");
 }
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

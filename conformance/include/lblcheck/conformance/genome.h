@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 
 enum Gene : int {
   kLayoutKind,    // 0 square, 1 random, 2 near-collinear, 3 large-baseline square
@@ -68,6 +68,8 @@ using Genome = std::vector<double>;  // kGeneCount values
 Genome nominal_genome();
 // A genome drawn from a 64-bit seed (splitmix64): same seed, same genome.
 Genome random_genome(uint64_t seed);
+// Seed of case i of a run (so that case i is reproducible on its own).
+uint64_t case_seed(uint64_t run_seed, uint64_t case_index);
 // Shrink candidates of `g`, most aggressive first: each gene set to its
 // nominal value, then moved halfway towards it. A greedy shrinker takes the
 // first candidate that still fails and starts again.
@@ -78,4 +80,4 @@ std::vector<Genome> shrink_candidates(const Genome& g);
 std::string genome_to_text(const Genome& g);
 bool genome_from_text(const std::string& text, Genome* out);
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck::conformance

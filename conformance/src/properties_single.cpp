@@ -8,11 +8,11 @@
 
 #include <Eigen/SVD>
 
+#include "conformance/src/property_checks.h"
+#include "conformance/src/property_support.h"
 #include "core/errors.h"
-#include "fuzz/property_checks.h"
-#include "fuzz/property_support.h"
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -29,7 +29,7 @@ bool oracle_well_posed(const LblConfig& config, const Ping& ping) {
   return o.usable && o.geometry == GeometryClass::kWellPosed;
 }
 
-PropertyResult expect_exact(EstimatorClient& client, const FuzzCase& c, const LblConfig& config,
+PropertyResult expect_exact(EstimatorClient& client, const Case& c, const LblConfig& config,
                             const Ping& ping, const Vec3& truth, const PropertyTolerances& tol,
                             const char* what) {
   const FixOutcome f = fix_fresh(client, config, ping);
@@ -40,13 +40,13 @@ PropertyResult expect_exact(EstimatorClient& client, const FuzzCase& c, const Lb
 
 PropertyResult check_exact(EstimatorClient& client, const Genome& g,
                            const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   return expect_exact(client, c, c.config, exact_ping(c), c.truth_end_m, tol, "exact replies");
 }
 
 PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
                                   const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Ping ping = exact_ping(c);
   const FixOutcome base = fix_fresh(client, c.config, ping);
   const size_t n = c.config.beacons.size();
@@ -77,7 +77,7 @@ PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_translation(EstimatorClient& client, const Genome& g,
                                  const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Ping ping = exact_ping(c);
   const FixOutcome base = fix_fresh(client, c.config, ping);
   const double th = g[kRotationRad];
@@ -100,7 +100,7 @@ PropertyResult check_translation(EstimatorClient& client, const Genome& g,
 // At known depth: >= 3 replies fix (WELL_POSED), fewer must not produce a position.
 PropertyResult check_reply_count(EstimatorClient& client, const Genome& g,
                                  const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   Ping ping = exact_ping(c);
   const int n = static_cast<int>(ping.twtt_s.size());
   const int drop = std::min(static_cast<int>(g[kDropouts]), n);
@@ -120,7 +120,7 @@ PropertyResult check_reply_count(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_bad_input(EstimatorClient& client, const Genome& g,
                                const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   LblConfig config = c.config;
   Ping ping = exact_ping(c);
   const int n = static_cast<int>(ping.twtt_s.size());
@@ -191,7 +191,7 @@ PropertyResult check_bad_input(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_determinism(EstimatorClient& client, const Genome& g,
                                  const PropertyTolerances&) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Ping a = exact_ping(c);
   Ping other = a;  // another position in the same layout: state to forget
   Genome g2 = g;
@@ -222,7 +222,7 @@ PropertyResult check_determinism(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
                              const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const Ping exact = exact_ping(c);
   Ping ping = exact;
   const int n = static_cast<int>(ping.twtt_s.size());
@@ -275,7 +275,7 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_prior(EstimatorClient& client, const Genome& g,
                            const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   Ping ping = exact_ping(c);
   const double a = 2.0 * std::numbers::pi * g[kPriorU];
   const Vec3 dir(std::cos(a), std::sin(a), 0.0);
@@ -319,7 +319,7 @@ PropertyResult check_prior(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_no_depth(EstimatorClient& client, const Genome& g,
                               const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   Vec3 truth = c.truth_end_m;
   // Off the beacons' plane (a vehicle in it has one double root in 3-D):
   // moved 5 m along the plane's normal when closer than 2 m.
@@ -344,4 +344,4 @@ PropertyResult check_no_depth(EstimatorClient& client, const Genome& g,
                          {"no depth reading", !client.capabilities().no_depth});
 }
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

@@ -1,5 +1,5 @@
-// The checks of the battery (conformance_battery.h lists what they share).
-#include "tests/estimators/conformance_checks.h"
+// The checks of the battery (battery.h lists what they share).
+#include "conformance/src/battery_checks.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,8 +7,9 @@
 #include <random>
 
 #include "core/errors.h"
-#include "fuzz/genome.h"
-#include "fuzz/properties.h"
+#include "lblcheck/conformance/fix_measures.h"
+#include "lblcheck/conformance/genome.h"
+#include "lblcheck/conformance/properties.h"
 
 namespace lblcheck::conformance {
 namespace {
@@ -28,11 +29,6 @@ std::string describe(const FixOutcome& fix) {
   if (fix.valid) out += " at " + where(fix.pos_end_m);
   if (!fix.reason.empty()) out += ": " + fix.reason;
   return out;
-}
-
-// prefix + n, appended (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
-std::string numbered(std::string prefix, int n) {
-  return prefix.append(std::to_string(n));
 }
 
 CheckResult pass(std::string detail) {
@@ -58,9 +54,9 @@ CheckResult expect_exact_fixes(EstimatorClient& client, const LblConfig& config,
   for (const Vec3& truth : points) {
     client.reset();
     const FixOutcome fix = client.fix(exact_ping(config, truth));
-    const double error_m = fix.valid ? (fix.pos_end_m - truth).norm() : kInf;
+    const double error_m = position_error_m(fix, truth);  // NaN without a position
     const bool ok = fix.kind == FixKind::kOk && fix.valid && error_m <= tolerance_m;
-    if (fix.valid && std::isfinite(error_m)) worst_m = std::max(worst_m, error_m);
+    if (std::isfinite(error_m)) worst_m = std::max(worst_m, error_m);
     if (ok) continue;
     if (failures++ == 0) first = "truth " + where(truth) + " -> " + describe(fix);
   }
@@ -79,9 +75,7 @@ CheckResult expect_declined(EstimatorClient& client, const LblConfig& config,
   for (const auto& [label, ping] : pings) {
     client.reset();
     const FixOutcome fix = client.fix(ping);
-    const bool declined =
-        !fix.valid && (fix.kind == FixKind::kNoFix || fix.kind == FixKind::kInvalidInput);
-    if (!declined) return fail(label + " -> " + describe(fix));
+    if (fix.valid || !declined(fix)) return fail(label + " -> " + describe(fix));
   }
   return pass(std::to_string(pings.size()) + " pings declined");
 }
@@ -94,22 +88,6 @@ LblConfig translated(const LblConfig& config, const Vec3& offset_m) {
 
 CheckResult exact_at(Subject& s, std::vector<Vec3> points) {
   return expect_exact_fixes(s.client(), standard_config(), points, kExactToleranceM);
-}
-
-Vec3 near_beacon(int index) {
-  // 0.5 m towards the centre in x and y (0.71 m horizontally), at the
-  // beacons' depth and 5 m below them.
-  const Vec3 b = standard_config().beacons[index].pos_end_m;
-  const Vec3 inward((b.x() < 50 ? 0.5 : -0.5), (b.y() < 50 ? 0.5 : -0.5), 0.0);
-  return b + inward;
-}
-
-std::vector<Vec3> on_baseline(int a, int b) {
-  const LblConfig config = standard_config();
-  std::vector<Vec3> points;
-  for (double t : {0.25, 0.5, 0.75})
-    points.push_back((1 - t) * config.beacons[a].pos_end_m + t * config.beacons[b].pos_end_m);
-  return points;
 }
 
 CheckResult check_random_points(Subject& s) {
@@ -269,7 +247,7 @@ CheckResult check_unknown_option(Subject& s) {
 // case is a genome chosen rather than drawn, so what the battery passes the
 // fuzzer passes at that case, and a reproducer's genome could be a check.
 struct PickedCase {
-  fuzz::Property property;
+  Property property;
   const char* where;                          // for the detail
   std::vector<std::pair<int, double>> genes;  // on top of the paper's geometry
 };
@@ -277,28 +255,26 @@ struct PickedCase {
 CheckResult run_picked(Subject& s, const std::vector<PickedCase>& cases) {
   std::string passed;
   for (const PickedCase& c : cases) {
-    fuzz::Genome g = fuzz::nominal_genome();
+    Genome g = nominal_genome();
     for (const auto& [gene, value] : c.genes) g[static_cast<size_t>(gene)] = value;
-    const fuzz::PropertyResult r = fuzz::check_property(c.property, s.client(), g, {});
-    if (r.status == fuzz::CaseStatus::kFail)
+    const PropertyResult r = check_property(c.property, s.client(), g, {});
+    if (r.status == CaseStatus::kFail)
       return fail(std::string(c.where) + ": " + (r.finding.empty() ? "" : r.finding + ": ") +
                   r.detail);
     if (!passed.empty()) passed += "; ";
-    passed += std::string(c.where) +
-              (r.status == fuzz::CaseStatus::kDiscard ? " (not owed here)" : " holds");
+    passed +=
+        std::string(c.where) + (r.status == CaseStatus::kDiscard ? " (not owed here)" : " holds");
   }
   return pass(passed);
 }
 
-// Vehicle placements of the genome (fuzz/genome.h): kind 4 the centre, 2 near
+// Vehicle placements of the genome (genome.h): kind 4 the centre, 2 near
 // beacon 1 (0.5 + 2.5 u m away, at angle 2 pi v), 3 on the baseline 1-2.
-const std::vector<std::pair<int, double>> kAtCentre = {{fuzz::kVehicleKind, 4}};
+const std::vector<std::pair<int, double>> kAtCentre = {{kVehicleKind, 4}};
 const std::vector<std::pair<int, double>> kNearBeacon1 = {
-    {fuzz::kVehicleKind, 2}, {fuzz::kVehicleU, 0.2}, {fuzz::kVehicleV, 0.125}};
-const std::vector<std::pair<int, double>> kOnBaseline12 = {{fuzz::kVehicleKind, 3},
-                                                           {fuzz::kVehicleU, 0.3}};
-const std::vector<std::pair<int, double>> kAt30_65 = {{fuzz::kVehicleU, 0.3},
-                                                      {fuzz::kVehicleV, 0.65}};
+    {kVehicleKind, 2}, {kVehicleU, 0.2}, {kVehicleV, 0.125}};
+const std::vector<std::pair<int, double>> kOnBaseline12 = {{kVehicleKind, 3}, {kVehicleU, 0.3}};
+const std::vector<std::pair<int, double>> kAt30_65 = {{kVehicleU, 0.3}, {kVehicleV, 0.65}};
 
 std::vector<std::pair<int, double>> with(std::vector<std::pair<int, double>> base,
                                          const std::vector<std::pair<int, double>>& more) {
@@ -307,62 +283,59 @@ std::vector<std::pair<int, double>> with(std::vector<std::pair<int, double>> bas
 }
 
 void add_whole_fix_checks(std::vector<Check>& checks) {
-  using fuzz::Property;
   checks.push_back({"the whole fix: z is the depth reading, no false flag, used beacons replied",
                     [](Subject& s) {
                       return run_picked(s, {{Property::kExact, "centre", kAtCentre},
                                             {Property::kExact, "near beacon 1", kNearBeacon1},
                                             {Property::kExact, "on baseline 1-2", kOnBaseline12}});
                     }});
-  checks.push_back({"one reply late by 10 ms: declined, flagged OUTLIER, robust, or least squares",
-                    [](Subject& s) {
-                      const auto late = [](double beacons, double late_beacon) {
-                        return with(kAt30_65, {{fuzz::kBeaconCount, beacons},
-                                               {fuzz::kOutlierBeacon, late_beacon},
-                                               {fuzz::kOutlierDelayS, 0.01}});
-                      };
-                      return run_picked(
-                          s, {{Property::kOutlier, "4 beacons, beacon 2 late", late(4, 1)},
-                              {Property::kOutlier, "5 beacons, beacon 3 late", late(5, 2)}});
-                    }});
+  checks.push_back(
+      {"one reply late by 10 ms: declined, flagged OUTLIER, robust, or least squares",
+       [](Subject& s) {
+         const auto late = [](double beacons, double late_beacon) {
+           return with(
+               kAt30_65,
+               {{kBeaconCount, beacons}, {kOutlierBeacon, late_beacon}, {kOutlierDelayS, 0.01}});
+         };
+         return run_picked(s, {{Property::kOutlier, "4 beacons, beacon 2 late", late(4, 1)},
+                               {Property::kOutlier, "5 beacons, beacon 3 late", late(5, 2)}});
+       }});
   checks.push_back(
       {"no depth reading: a 3-D fix at the right root, or flagged AMBIGUOUS", [](Subject& s) {
          return run_picked(
-             s, {{Property::kNoDepth, "above the beacons",
-                  with(kAt30_65, {{fuzz::kVehicleDepthM, 4}})},
-                 {Property::kNoDepth, "below the beacons",
-                  with(kAt30_65, {{fuzz::kVehicleDepthM, 17}})},
+             s, {{Property::kNoDepth, "above the beacons", with(kAt30_65, {{kVehicleDepthM, 4}})},
+                 {Property::kNoDepth, "below the beacons", with(kAt30_65, {{kVehicleDepthM, 17}})},
                  {Property::kNoDepth, "beacons at several depths",
-                  with(kAt30_65, {{fuzz::kBeaconDepthSpreadM, 12}, {fuzz::kLayoutSeed, 3}})}});
+                  with(kAt30_65, {{kBeaconDepthSpreadM, 12}, {kLayoutSeed, 3}})}});
        }});
   checks.push_back(
       {"a prior (at the mirror root, far off, on a beacon) never spoils the fix", [](Subject& s) {
-         return run_picked(s, {{Property::kPrior, "prior at the mirror root",
-                                with(kAt30_65, {{fuzz::kPriorKind, 5}})},
-                               {Property::kPrior, "prior three layouts off",
-                                with(kAt30_65, {{fuzz::kPriorKind, 3}, {fuzz::kPriorU, 0.6}})},
-                               {Property::kPrior, "prior on beacon 3",
-                                with(kAt30_65, {{fuzz::kPriorKind, 4}, {fuzz::kPriorU, 0.6}})}});
+         return run_picked(
+             s, {{Property::kPrior, "prior at the mirror root", with(kAt30_65, {{kPriorKind, 5}})},
+                 {Property::kPrior, "prior three layouts off",
+                  with(kAt30_65, {{kPriorKind, 3}, {kPriorU, 0.6}})},
+                 {Property::kPrior, "prior on beacon 3",
+                  with(kAt30_65, {{kPriorKind, 4}, {kPriorU, 0.6}})}});
        }});
   checks.push_back(
       {"noisy replies: error and covariance consistent with the Cramer-Rao bound", [](Subject& s) {
-         return run_picked(
-             s, {{Property::kNoise, "centre, 10 us", with(kAtCentre, {{fuzz::kNoiseSeed, 3}})},
-                 {Property::kNoise, "(30, 65), 50 us",
-                  with(kAt30_65, {{fuzz::kNoiseSigmaS, 5e-5}, {fuzz::kNoiseSeed, 4}})}});
+         return run_picked(s,
+                           {{Property::kNoise, "centre, 10 us", with(kAtCentre, {{kNoiseSeed, 3}})},
+                            {Property::kNoise, "(30, 65), 50 us",
+                             with(kAt30_65, {{kNoiseSigmaS, 5e-5}, {kNoiseSeed, 4}})}});
        }});
   checks.push_back(
       {"the same track after three years of uptime gives the same fixes", [](Subject& s) {
          return run_picked(s, {{Property::kTimeInvariance, "t0 = 1e8 s",
-                                with(kAt30_65, {{fuzz::kPingTimeLog10S, 8}})}});
+                                with(kAt30_65, {{kPingTimeLog10S, 8}})}});
        }});
   checks.push_back(
       {"fixes return 3 pings after a dropout streak; reset() repeats the track", [](Subject& s) {
          const auto streak = [](double kind, double length) {
-           return with(kAt30_65, {{fuzz::kStreakKind, kind},
-                                  {fuzz::kStreakStart, 5},
-                                  {fuzz::kStreakLength, length},
-                                  {fuzz::kHeadingRad, 0.5}});
+           return with(kAt30_65, {{kStreakKind, kind},
+                                  {kStreakStart, 5},
+                                  {kStreakLength, length},
+                                  {kHeadingRad, 0.5}});
          };
          return run_picked(s, {{Property::kSequence, "4 pings without replies", streak(0, 4)},
                                {Property::kSequence, "3 pings with two replies", streak(1, 3)},
@@ -379,13 +352,14 @@ std::vector<Check> make_conformance_checks() {
                     }});
   for (int b = 0; b < 4; ++b)
     checks.push_back({numbered("exact fix near beacon ", b + 1), [b](Subject& s) {
-                        const Vec3 p = near_beacon(b);
+                        const Vec3 p = near_standard_beacon(b);
                         return exact_at(s, {p, p + Vec3(0, 0, 5)});
                       }});
   for (int b = 0; b < 4; ++b) {
     const int next = (b + 1) % 4;
-    checks.push_back({numbered("exact fix on baseline ", b + 1) + numbered("-", next + 1),
-                      [b, next](Subject& s) { return exact_at(s, on_baseline(b, next)); }});
+    checks.push_back(
+        {numbered("exact fix on baseline ", b + 1) + numbered("-", next + 1),
+         [b, next](Subject& s) { return exact_at(s, on_standard_baseline(b, next)); }});
   }
   checks.push_back({"exact fix outside the square", [](Subject& s) {
                       return exact_at(s, {Vec3(150, 50, 10), Vec3(-60, -40, 10), Vec3(50, 250, 10),

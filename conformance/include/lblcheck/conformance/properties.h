@@ -1,20 +1,21 @@
-// The conformance properties of `lblcheck fuzz`. Each property is
-// checked on one genome against a configured-per-case estimator; failures
-// are data (a PropertyResult), never exceptions. Where a property depends on
-// the geometry (a fix is owed only where the oracle says WELL_POSED), the
-// Ceres oracle is consulted only when the estimator fails, to confirm the
-// failure is the estimator's and not the geometry's: passes stay cheap.
+// The conformance properties: what the fuzzer checks on generated genomes
+// and the battery on hand-picked ones. Each property is checked on one genome against a
+// configured-per-case estimator; failures are data (a PropertyResult), never exceptions. Where a
+// property depends on the geometry (a fix is owed only where the oracle says WELL_POSED), the Ceres
+// oracle is consulted only when the estimator fails, to confirm the failure is the estimator's and
+// not the geometry's: passes stay cheap.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "fuzz/fuzz_case.h"
-#include "fuzz/genome.h"
+#include "lblcheck/conformance/cases.h"
+#include "lblcheck/conformance/genome.h"
+#include "lblcheck/conformance/verdict.h"
 #include "transport/estimator_client.h"
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 
 enum class Property : int {
   kExact = 1,       // 1 exact replies, WELL_POSED: a fix within tolerance (z too), no false flag
@@ -37,39 +38,6 @@ std::optional<Property> parse_property(const std::string& name);  // name or num
 std::vector<Property> all_properties();
 // One line: what the property sends and what it judges (for --help and reports).
 const char* describe(Property p);
-
-enum class CaseStatus { kPass, kFail, kDiscard };  // discard: precondition not met
-
-struct PropertyResult {
-  CaseStatus status = CaseStatus::kPass;
-  FixKind outcome = FixKind::kOk;  // the estimator's outcome on the failing ping
-  // What is wrong, one word (docs/fuzz.md): WRONG_FIX, WRONG_DEPTH, NO_FIX,
-  // UNFLAGGED_AMBIGUITY, FALSE_FLAG, SILENT_OUTLIER, COSTLIER_THAN_LS,
-  // OVERCONFIDENT, NO_COVARIANCE, BAD_USED_BEACONS, MADE_UP_FIX,
-  // NOT_INVARIANT, NOT_RECOVERED, RESET_CHANGED, STATE_DEPENDENT, or the
-  // outcome itself (CRASH, TIMEOUT, ERROR, ...).
-  std::string finding;
-  // For wrong positions: "mirror" (the fix is a reflection of the truth
-  // across a beacon line or plane) or "off"; empty otherwise.
-  std::string shape;
-  uint32_t flags = 0;  // the estimator's flags on the failing fix
-  std::string reason;  // the estimator's own reason text on it (shown, never judged)
-  std::string detail;  // what was expected and what came back
-  // The estimator failed while being created for the case's layout, before
-  // the property sent anything: the failure is the layout's, not the property's.
-  bool in_create = false;
-  // Set on a discard when create() refused a layout the harness holds valid:
-  // a capability limit of the estimator, reported apart ("refuses layouts of 5 beacons").
-  std::string capability_limit;
-  // The failing ping and the configuration it was sent with (the reproducer);
-  // for sequences, the pings sent before it, with their true positions.
-  LblConfig config;
-  Ping ping;
-  Vec3 truth_end_m = Vec3::Zero();
-  Vec3 fix_end_m = Vec3::Zero();
-  std::vector<Ping> earlier_pings;
-  std::vector<Vec3> earlier_truths_end_m;
-};
 
 // Tolerances shared by the properties. Options struct: validate() first; its
 // messages name the field.
@@ -97,9 +65,14 @@ struct PropertyTolerances {
 PropertyResult check_property(Property p, EstimatorClient& client, const Genome& g,
                               const PropertyTolerances& tol);
 
+// A property check that records, instead of throwing, an estimator that
+// crashed, hung or refused while being configured for a valid layout.
+PropertyResult guarded_check(Property p, EstimatorClient& client, const Genome& g,
+                             const PropertyTolerances& tol);
+
 // Coarse location of a case, shown in reports (never in a signature): the
 // vehicle's cell in a 4 x 4 division of the layout's bounding box ("c2_2" is
 // the centre of a square).
 std::string coarse_location(const Genome& g);
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck::conformance

@@ -1,11 +1,11 @@
 // Layouts and vehicle positions of the generators (see genome.h for the genes).
-#include "fuzz/fuzz_case.h"
+#include "lblcheck/conformance/cases.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 namespace {
 
 uint64_t mix(uint64_t& s) {
@@ -34,8 +34,8 @@ double NormalStream::next() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-FuzzCase build_case(const Genome& g) {
-  FuzzCase c;
+Case build_case(const Genome& g) {
+  Case c;
   const int kind = static_cast<int>(g[kLayoutKind]);
   const int n = std::clamp(static_cast<int>(g[kBeaconCount]), 3, 8);
   double side = g[kBaselineM];
@@ -120,7 +120,7 @@ std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_
   return out;
 }
 
-Ping exact_ping(const FuzzCase& c) {
+Ping exact_ping(const Case& c) {
   Ping p;
   p.t_s = c.t0_s;
   p.twtt_s = exact_twtt_s(c.config, c.truth_end_m);
@@ -128,4 +128,41 @@ Ping exact_ping(const FuzzCase& c) {
   return p;
 }
 
-}  // namespace lblcheck::fuzz
+Ping exact_ping(const LblConfig& config, const Vec3& pos_end_m, bool with_depth) {
+  Ping ping;
+  ping.twtt_s = exact_twtt_s(config, pos_end_m);
+  if (with_depth) ping.depth_m = pos_end_m.z();
+  return ping;
+}
+
+std::string numbered(std::string prefix, int n) {
+  return prefix.append(std::to_string(n));
+}
+
+LblConfig standard_config() {
+  LblConfig config;
+  const double corners[4][2] = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  for (int i = 0; i < 4; ++i)
+    config.beacons.push_back(
+        Beacon{numbered("B", i + 1), Vec3(corners[i][0], corners[i][1], kStandardBeaconDepthM)});
+  config.sound_speed_mps = 1535.0;
+  config.turnaround_s = 0.0;
+  return config;
+}
+
+Vec3 near_standard_beacon(int index) {
+  const Vec3 b = standard_config().beacons.at(static_cast<size_t>(index)).pos_end_m;
+  const Vec3 inward((b.x() < 50 ? 0.5 : -0.5), (b.y() < 50 ? 0.5 : -0.5), 0.0);
+  return b + inward;
+}
+
+std::vector<Vec3> on_standard_baseline(int a, int b) {
+  const LblConfig config = standard_config();
+  std::vector<Vec3> points;
+  for (double t : {0.25, 0.5, 0.75})
+    points.push_back((1 - t) * config.beacons.at(static_cast<size_t>(a)).pos_end_m +
+                     t * config.beacons.at(static_cast<size_t>(b)).pos_end_m);
+  return points;
+}
+
+}  // namespace lblcheck::conformance

@@ -1,12 +1,12 @@
-// Before a fuzz run: an --estimator-opt the estimator refuses is bad input
-// (exit 2), as in a sweep, not a failure of every case.
+// Before a fuzz or conformance run: an estimator option the estimator
+// refuses is bad input (exit 2), as in a sweep, not a failure of every case.
 #pragma once
 
 #include <string>
 
 #include "transport/estimator_client.h"
 
-namespace lblcheck::fuzz {
+namespace lblcheck::conformance {
 
 // Configures `client` once with the nominal case's layout (the paper's
 // square). Throws InputError when create() refuses it with the user's
@@ -16,4 +16,4 @@ namespace lblcheck::fuzz {
 void check_estimator_options(const std::string& spec, const EstimatorOptions& options,
                              EstimatorClient& client);
 
-}  // namespace lblcheck::fuzz
+}  // namespace lblcheck::conformance

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fuzz/property_checks.h"
-#include "fuzz/property_support.h"
+#include "conformance/src/property_checks.h"
+#include "conformance/src/property_support.h"
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -25,7 +25,7 @@ struct Track {
   std::vector<Vec3> truths_end_m;
 };
 
-Track make_track(const FuzzCase& c, const Genome& g, int count, double t0_s) {
+Track make_track(const Case& c, const Genome& g, int count, double t0_s) {
   Track t;
   const double h = g[kHeadingRad];
   const Vec3 v(kSpeedMps * std::cos(h), kSpeedMps * std::sin(h), 0.0);
@@ -44,7 +44,7 @@ Track make_track(const FuzzCase& c, const Genome& g, int count, double t0_s) {
   return t;
 }
 
-PropertyResult fail_at(const FuzzCase& c, const Track& t, size_t k, const FixOutcome& f,
+PropertyResult fail_at(const Case& c, const Track& t, size_t k, const FixOutcome& f,
                        std::string finding, std::string detail) {
   PropertyResult r =
       fail(c.config, t.pings[k], t.truths_end_m[k], f, std::move(finding), std::move(detail));
@@ -69,7 +69,7 @@ std::string describe(const FixOutcome& f, const Vec3& truth) {
 
 PropertyResult check_time_invariance(EstimatorClient& client, const Genome& g,
                                      const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const double late_t0_s = c.t0_s > 0.0 ? c.t0_s : kLongUptimeS;
   constexpr int kPings = 6;
   const Track early = make_track(c, g, kPings, 0.0);
@@ -94,7 +94,7 @@ PropertyResult check_time_invariance(EstimatorClient& client, const Genome& g,
 
 PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
                               const PropertyTolerances& tol) {
-  const FuzzCase c = build_case(g);
+  const Case c = build_case(g);
   const int start = static_cast<int>(g[kStreakStart]);
   const int length = static_cast<int>(g[kStreakLength]);
   const int end = start + length;
@@ -170,4 +170,4 @@ PropertyResult check_sequence(EstimatorClient& client, const Genome& g,
   return pass();
 }
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

@@ -1,5 +1,5 @@
 // The shared judgement of one fix (see property_support.h).
-#include "fuzz/property_support.h"
+#include "conformance/src/property_support.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -42,10 +42,6 @@ double layout_spread_ratio(const LblConfig& config, const Ping& ping) {
   const Eigen::Vector3d l = eig.eigenvalues().cwiseMax(0.0);  // ascending
   const double smallest = depth_known ? l(1) : l(0);
   return l(2) > 0.0 ? std::sqrt(smallest / l(2)) : 0.0;
-}
-
-bool declined(const FixOutcome& f) {
-  return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;
 }
 
 // "mirror" when the fix is a reflection of the truth across a line through
@@ -120,39 +116,8 @@ FixOutcome fix_fresh(EstimatorClient& client, const LblConfig& config, const Pin
   return client.fix(ping);
 }
 
-bool usable_fix(const FixOutcome& f) {
-  return f.kind == FixKind::kOk && f.valid && f.pos_end_m.allFinite();
-}
-
-bool identical(const FixOutcome& a, const FixOutcome& b) {
-  if (a.kind != b.kind || a.valid != b.valid || a.flags != b.flags) return false;
-  for (int i = 0; i < 3; ++i) {
-    const double x = a.pos_end_m[i], y = b.pos_end_m[i];
-    // Bit for bit, not by value.
-    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) return false;
-  }
-  return true;
-}
-
-double fix_tolerance_m(const FuzzCase& c, const PropertyTolerances& tol) {
+double fix_tolerance_m(const Case& c, const PropertyTolerances& tol) {
   return tol.fix_floor_m + tol.fix_relative * c.scale_m;
-}
-
-double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) return kNaN;
-  return (f.pos_end_m - truth_end_m).head<2>().norm();
-}
-
-double position_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) return kNaN;
-  return (f.pos_end_m - truth_end_m).norm();
-}
-
-int reply_count(const Ping& ping) {
-  int n = 0;
-  for (const double t : ping.twtt_s) n += Ping::is_reply(t) ? 1 : 0;
-  return n;
 }
 
 bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,
@@ -200,7 +165,7 @@ std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const 
   return std::nullopt;
 }
 
-PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const LblConfig& config,
+PropertyResult judge_exact_fix(EstimatorClient& client, const Case& c, const LblConfig& config,
                                const Ping& ping, const Vec3& truth_end_m, const FixOutcome& f,
                                const PropertyTolerances& tol, const AccuracyCheck& check) {
   const double tol_m = fix_tolerance_m(c, tol);
@@ -284,4 +249,4 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const
   return r;
 }
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

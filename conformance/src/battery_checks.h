@@ -1,9 +1,9 @@
-// Internal to the battery: builds its list of checks (conformance_checks.cpp).
+// Internal to the battery: builds its list of checks (battery_checks.cpp).
 #pragma once
 
 #include <vector>
 
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/battery.h"
 
 namespace lblcheck::conformance {
 

@@ -1,4 +1,4 @@
-// What the properties share (internal to fuzz/): results, fresh fixes, and
+// What the properties share (internal to conformance/): results, fresh fixes, and
 // the judgement of one fix against the truth that every property uses, so
 // that z, flags, used beacons and ambiguity are judged the same way
 // everywhere.
@@ -7,12 +7,13 @@
 #include <optional>
 #include <string>
 
-#include "fuzz/fuzz_case.h"
-#include "fuzz/properties.h"
+#include "lblcheck/conformance/cases.h"
+#include "lblcheck/conformance/fix_measures.h"
+#include "lblcheck/conformance/properties.h"
 #include "oracle/multilateration.h"
 #include "transport/estimator_client.h"
 
-namespace lblcheck::fuzz::detail {
+namespace lblcheck::conformance::detail {
 
 // Reflection of p across the horizontal line through a and b (z kept): the
 // other root of the range circles of a and b.
@@ -28,16 +29,7 @@ PropertyResult fail(const LblConfig& config, const Ping& ping, const Vec3& truth
 // configure() then fix(): a fresh estimator for this ping.
 FixOutcome fix_fresh(EstimatorClient& client, const LblConfig& config, const Ping& ping);
 
-bool usable_fix(const FixOutcome& f);  // OK, valid, finite
-// Same kind, validity and flags, and the bit-identical position: the same
-// inputs must give the identical doubles.
-bool identical(const FixOutcome& a, const FixOutcome& b);
-double fix_tolerance_m(const FuzzCase& c, const PropertyTolerances& tol);
-double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m);
-// 3-D error: with a depth reading the truth's z is that depth, and a fix
-// that puts the vehicle elsewhere in z is wrong however good x and y are.
-double position_error_m(const FixOutcome& f, const Vec3& truth_end_m);
-int reply_count(const Ping& ping);
+double fix_tolerance_m(const Case& c, const PropertyTolerances& tol);
 
 // A fix the estimator flagged AMBIGUOUS that is another root: it fits the
 // replies about as well as the truth (residual RMS within 3 range sigmas)
@@ -66,7 +58,7 @@ struct AccuracyCheck {
   const char* what = "exact replies";
   bool decline_ok = false;
 };
-PropertyResult judge_exact_fix(EstimatorClient& client, const FuzzCase& c, const LblConfig& config,
+PropertyResult judge_exact_fix(EstimatorClient& client, const Case& c, const LblConfig& config,
                                const Ping& ping, const Vec3& truth_end_m, const FixOutcome& f,
                                const PropertyTolerances& tol, const AccuracyCheck& check);
 
@@ -76,4 +68,4 @@ std::optional<PropertyResult> check_fix_contract(EstimatorClient& client, const 
                                                  const Ping& ping, const Vec3& truth_end_m,
                                                  const FixOutcome& f);
 
-}  // namespace lblcheck::fuzz::detail
+}  // namespace lblcheck::conformance::detail

@@ -1,0 +1,64 @@
+// The case builders: a concrete case built from a genome (the beacon layout
+// and vehicle in the local frame, and the exact, noise-free reply times; a
+// pure function of the genome, so a corpus entry's genome rebuilds the
+// identical case), exact pings at any position, and the paper's square with
+// its hand-picked hard places (near a beacon, on a baseline).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/ping.h"
+#include "lblcheck/conformance/genome.h"
+
+namespace lblcheck::conformance {
+
+struct Case {
+  LblConfig config;           // beacons, sound speed, turnaround
+  Vec3 truth_end_m;           // where the vehicle is
+  double scale_m = 100;       // size of the layout (tolerances scale with it)
+  double water_depth_m = 20;  // deep enough for every beacon and the vehicle
+  Vec3 box_lo_m = Vec3::Zero(), box_hi_m = Vec3::Zero();  // the beacons' bounding box
+  double t0_s = 0.0;  // time of the case's ping (the first of a sequence)
+};
+
+// Ping time of a case: 0, or 10^gene s (long uptimes, where time counters wrap).
+double ping_time_s(const Genome& g);
+
+Case build_case(const Genome& g);
+
+// Exact round-trip times from `truth` to every beacon of `config`.
+std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_m);
+
+// A ping at known depth with the exact replies, at the case's time.
+Ping exact_ping(const Case& c);
+// Exact reply times for a vehicle at pos_end_m; the depth is included when asked.
+Ping exact_ping(const LblConfig& config, const Vec3& pos_end_m, bool with_depth = true);
+
+// Depth of the standard beacons (the paper's mid-water column).
+inline constexpr double kStandardBeaconDepthM = 10.0;
+// The paper's square: a 100 m square, a beacon at each corner at 10 m depth
+// (B1 at the origin, counter-clockwise), 1535 m/s, no turnaround.
+LblConfig standard_config();
+// 0.5 m from beacon `index` (0-based) of standard_config() towards the centre
+// in x and y (0.71 m horizontally), at the beacons' depth.
+Vec3 near_standard_beacon(int index);
+// Three points on the baseline between beacons a and b of standard_config(),
+// at a quarter, half and three quarters of the way.
+std::vector<Vec3> on_standard_baseline(int a, int b);
+
+// prefix + n, appended (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
+std::string numbered(std::string prefix, int n);
+
+// Deterministic standard normal stream (splitmix64 + Box-Muller).
+class NormalStream {
+ public:
+  explicit NormalStream(uint64_t seed) : state_(seed) {}
+  double next();
+
+ private:
+  uint64_t state_;
+};
+
+}  // namespace lblcheck::conformance
