@@ -27,8 +27,12 @@ void run(ConformCliOptions c) {
     auto [key, value] = parse_key_value(kv, "--estimator-opt");
     c.estimator.options.insert_or_assign(std::move(key), std::move(value));
   }
-  if (!(c.estimator.fix_timeout_s > 0)) throw InputError("--fix-timeout-s", "must be > 0");
-  if (c.conform.property_cases < 0) throw InputError("--property-cases", "must be >= 0");
+  if (!(c.estimator.fix_timeout_s > 0)) {
+    throw InputError("--fix-timeout-s", "must be > 0");
+  }
+  if (c.conform.property_cases < 0) {
+    throw InputError("--property-cases", "must be >= 0");
+  }
   c.estimator.seed = c.conform.seed;
   const conformance::ConformReport report = conformance::run_conformance(
       c.spec, c.estimator, c.conform, [](const std::string& line) { std::cout << line << "\n"; });

@@ -18,7 +18,9 @@ reports::JunitSuite suite_of(const ConformReport& report, CheckFamily family) {
                       {"seed", std::to_string(report.seed)},
                       {"property_cases", std::to_string(report.property_cases)}};
   for (const CheckVerdict& v : report.checks) {
-    if (v.family != family) continue;
+    if (v.family != family) {
+      continue;
+    }
     reports::JunitCase c;
     c.name = v.name;
     c.classname = suite.name;
@@ -29,7 +31,9 @@ reports::JunitSuite suite_of(const ConformReport& report, CheckFamily family) {
       c.outcome = reports::JunitOutcome::kFailure;
       c.type = "CONFORMANCE";
       c.message = v.detail;
-      if (!v.genome.empty()) c.details = "genome " + v.genome;
+      if (!v.genome.empty()) {
+        c.details = "genome " + v.genome;
+      }
     }
     suite.cases.push_back(std::move(c));
   }
@@ -39,7 +43,9 @@ reports::JunitSuite suite_of(const ConformReport& report, CheckFamily family) {
 std::vector<std::vector<std::string>> rows_of(const ConformReport& report, CheckFamily family) {
   std::vector<std::vector<std::string>> rows;
   for (const CheckVerdict& v : report.checks) {
-    if (v.family != family) continue;
+    if (v.family != family) {
+      continue;
+    }
     rows.push_back({v.passed ? "PASS" : "FAIL", v.name, v.detail});
   }
   return rows;

@@ -63,7 +63,9 @@ CheckVerdict run_property(Property p, const std::string& spec, const EstimatorOp
   v.detail = std::to_string(v.cases) + " cases: " + std::to_string(v.case_passes) + " held, " +
              std::to_string(v.discards) + " not owed (precondition), " +
              std::to_string(v.failures) + " failed";
-  if (!v.passed) v.detail += "; first: " + first_failure;
+  if (!v.passed) {
+    v.detail += "; first: " + first_failure;
+  }
   v.time_s = seconds_since(t0);
   return v;
 }
@@ -71,7 +73,9 @@ CheckVerdict run_property(Property p, const std::string& spec, const EstimatorOp
 }  // namespace
 
 std::string ConformOptions::validate() const {
-  if (property_cases < 0) return "property_cases must be >= 0";
+  if (property_cases < 0) {
+    return "property_cases must be >= 0";
+  }
   return tolerances.validate();
 }
 
@@ -85,14 +89,18 @@ bool ConformReport::passed() const {
 
 int ConformReport::failed_count() const {
   int n = 0;
-  for (const CheckVerdict& c : checks) n += c.passed ? 0 : 1;
+  for (const CheckVerdict& c : checks) {
+    n += c.passed ? 0 : 1;
+  }
   return n;
 }
 
 ConformReport run_conformance(const std::string& spec, const EstimatorOptions& options,
                               const ConformOptions& conform,
                               const std::function<void(const std::string&)>& progress) {
-  if (const std::string bad = conform.validate(); !bad.empty()) throw InputError("conform", bad);
+  if (const std::string bad = conform.validate(); !bad.empty()) {
+    throw InputError("conform", bad);
+  }
   ConformReport report;
   report.lblcheck_version = lblcheck_version();
   report.estimator = check_opens(spec, options);
@@ -100,9 +108,10 @@ ConformReport run_conformance(const std::string& spec, const EstimatorOptions& o
   report.seed = conform.seed;
   report.property_cases = conform.property_cases;
   const auto note = [&](const CheckVerdict& v) {
-    if (progress)
+    if (progress) {
       progress(std::string(v.passed ? "PASS " : "FAIL ") + to_string(v.family) + ": " + v.name +
                (v.passed ? "" : " -- " + v.detail));
+    }
   };
   for (const std::string& name : conformance_check_names()) {
     CheckVerdict v;

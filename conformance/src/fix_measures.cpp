@@ -21,29 +21,39 @@ bool usable_fix(const FixOutcome& f) {
 }
 
 bool identical(const FixOutcome& a, const FixOutcome& b) {
-  if (a.kind != b.kind || a.valid != b.valid || a.flags != b.flags) return false;
+  if (a.kind != b.kind || a.valid != b.valid || a.flags != b.flags) {
+    return false;
+  }
   for (int i = 0; i < 3; ++i) {
     const double x = a.pos_end_m[i], y = b.pos_end_m[i];
     // Bit for bit, not by value.
     // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) return false;
+    if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) {
+      return false;
+    }
   }
   return true;
 }
 
 double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) return kNaN;
+  if (!f.valid) {
+    return kNaN;
+  }
   return (f.pos_end_m - truth_end_m).head<2>().norm();
 }
 
 double position_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) return kNaN;
+  if (!f.valid) {
+    return kNaN;
+  }
   return (f.pos_end_m - truth_end_m).norm();
 }
 
 int reply_count(const Ping& ping) {
   int n = 0;
-  for (const double t : ping.twtt_s) n += Ping::is_reply(t) ? 1 : 0;
+  for (const double t : ping.twtt_s) {
+    n += Ping::is_reply(t) ? 1 : 0;
+  }
   return n;
 }
 

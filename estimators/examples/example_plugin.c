@@ -5,8 +5,8 @@
  *
  *     lblcheck ... --estimator ./libexample_plugin.so
  *
- * Options: start_below_m=VALUE (how far below the beacons the iteration
- * starts when there is no prior; default 10).
+ * Options: max_residual_rms_m=VALUE (replies whose best fit leaves a larger
+ * residual RMS, in metres, are declined as inconsistent; default 0.5).
  */
 #include <lblcheck/estimator_abi.h>
 #include <math.h>
@@ -18,7 +18,6 @@
 
 struct lblcheck_estimator {
   simple_lbl_problem problem;
-  double start_below_m;
 };
 
 static lblcheck_estimator* example_create(const lblcheck_config* config, char* error,
@@ -43,13 +42,14 @@ static lblcheck_estimator* example_create(const lblcheck_config* config, char* e
   }
   self->problem.sound_speed_mps = config->sound_speed_mps;
   self->problem.turnaround_s = config->turnaround_s;
-  self->start_below_m = 10.0;
   for (i = 0; i < config->num_options; ++i) {
-    if (strcmp(config->options[i].key, "start_below_m") == 0) {
+    if (strcmp(config->options[i].key, "max_residual_rms_m") == 0) {
       char* end = NULL;
-      self->start_below_m = strtod(config->options[i].value, &end);
-      if (end == config->options[i].value || *end != '\0' || !isfinite(self->start_below_m)) {
-        snprintf(error, error_len, "start_below_m: not a number: '%s'", config->options[i].value);
+      const double value = strtod(config->options[i].value, &end);
+      self->problem.max_residual_rms_m = value;
+      if (end == config->options[i].value || *end != '\0' || !(value > 0.0) || !isfinite(value)) {
+        snprintf(error, error_len, "max_residual_rms_m: not a positive number: '%s'",
+                 config->options[i].value);
         free(self);
         return NULL;
       }
@@ -70,31 +70,12 @@ static int32_t example_fix(lblcheck_estimator* self, const lblcheck_ping* ping, 
   simple_lbl_point start, position;
   const simple_lbl_point* start_ptr = NULL;
   simple_lbl_result result;
-  int i;
   out->valid = 0;
   out->has_covariance = 0;
-  if (!ping->has_depth) {
-    /* Without a depth reading a layout of beacons at one depth has a mirror
-     * root above and below it, and Gauss-Newton finds either: decline. */
-    snprintf(out->reason, LBLCHECK_REASON_LEN,
-             "no depth reading: this example solves at a known "
-             "depth only");
-    out->status = LBLCHECK_NO_FIX;
-    return out->status;
-  }
   if (ping->has_prior) {
     start.x_m = ping->prior_x_m;
     start.y_m = ping->prior_y_m;
     start.z_m = ping->prior_z_m;
-    start_ptr = &start;
-  } else {
-    start.x_m = start.y_m = start.z_m = 0.0;
-    for (i = 0; i < self->problem.num_beacons; ++i) {
-      start.x_m += self->problem.beacons[i].x_m / self->problem.num_beacons;
-      start.y_m += self->problem.beacons[i].y_m / self->problem.num_beacons;
-      start.z_m += self->problem.beacons[i].z_m / self->problem.num_beacons;
-    }
-    start.z_m += self->start_below_m;
     start_ptr = &start;
   }
   result = simple_lbl_solve(&self->problem, ping->twtt_s, ping->has_depth ? &ping->depth_m : NULL,

@@ -5,9 +5,9 @@
 
 #define MAX_ITERATIONS 50
 #define STEP_TOLERANCE_M 1e-10
-/* Residual RMS above which the replies fit no position: far above timing
- * noise (10 us is 1.5 cm of range), far below a late reply's metres. */
-#define MAX_RESIDUAL_RMS_M 0.5
+/* Default residual RMS above which the replies fit no position: far above
+ * timing noise (10 us is 1.5 cm of range), far below a late reply's metres. */
+#define DEFAULT_MAX_RESIDUAL_RMS_M 0.5
 
 /* Solves the n x n system a x = b (n <= 3) by Gaussian elimination with
  * partial pivoting; returns 0 when singular. */
@@ -68,10 +68,16 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   double range_m[SIMPLE_LBL_MAX_BEACONS];
   int used[SIMPLE_LBL_MAX_BEACONS];
   int i, iteration, replies = 0;
-  const int unknowns = depth_m != NULL ? 2 : 3;
+  const int unknowns = 2; /* x and y: z is the depth reading */
   double p[3], centre[2];
 
-  if (!(problem->sound_speed_mps > 0.0) || (depth_m != NULL && !isfinite(*depth_m))) {
+  if (depth_m == NULL) {
+    /* Without a depth reading a layout of beacons at one depth has a mirror
+     * root above and below it, and Gauss-Newton finds either: decline. */
+    snprintf(reason, reason_len, "no depth reading: this solver works at a known depth only");
+    return SIMPLE_LBL_TOO_FEW;
+  }
+  if (!(problem->sound_speed_mps > 0.0) || !isfinite(*depth_m)) {
     snprintf(reason, reason_len, "non-finite depth or non-positive sound speed");
     return SIMPLE_LBL_BAD_INPUT;
   }
@@ -85,8 +91,8 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
     range_m[i] = 0.5 * (twtt_s[i] - problem->turnaround_s) * problem->sound_speed_mps;
     replies += used[i];
   }
-  /* One reply more than the unknowns: with only as many, two circles (or
-   * spheres) cross at two places and nothing tells which is the vehicle. */
+  /* One reply more than the unknowns: with only as many, two circles
+   * cross at two places and nothing tells which is the vehicle. */
   if (replies < unknowns + 1) {
     snprintf(reason, reason_len, "%d replies, %d needed", replies, unknowns + 1);
     return SIMPLE_LBL_TOO_FEW;
@@ -95,18 +101,15 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   if (start != NULL) {
     p[0] = start->x_m;
     p[1] = start->y_m;
-    p[2] = start->z_m;
   } else {
-    /* Below the beacons' centroid: picks the solution under a flat array. */
-    p[0] = p[1] = p[2] = 0.0;
+    /* The beacons' centroid. */
+    p[0] = p[1] = 0.0;
     for (i = 0; i < problem->num_beacons; ++i) {
       p[0] += problem->beacons[i].x_m / problem->num_beacons;
       p[1] += problem->beacons[i].y_m / problem->num_beacons;
-      p[2] += problem->beacons[i].z_m / problem->num_beacons;
     }
-    p[2] += 10.0;
   }
-  if (depth_m != NULL) p[2] = *depth_m;
+  p[2] = *depth_m;
   /* Iterate about the beacons' centroid: at UTM-size coordinates (millions
    * of metres) the squares of absolute positions lose the centimetres. */
   centre[0] = centre[1] = 0.0;
@@ -145,7 +148,9 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
     }
     if (sqrt(step_norm) < STEP_TOLERANCE_M) {
       const double rms_m = residual_rms_m(problem, used, range_m, centre, p);
-      if (!(rms_m <= MAX_RESIDUAL_RMS_M)) {
+      const double max_rms_m = problem->max_residual_rms_m > 0.0 ? problem->max_residual_rms_m
+                                                                 : DEFAULT_MAX_RESIDUAL_RMS_M;
+      if (!(rms_m <= max_rms_m)) {
         snprintf(reason, reason_len, "replies inconsistent: residual RMS %.3g m at the best fit",
                  rms_m);
         return SIMPLE_LBL_INCONSISTENT;

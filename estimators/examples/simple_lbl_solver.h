@@ -1,7 +1,7 @@
 /*
  * A small LBL position solver in plain C99, shared by the two examples
- * (example_plugin.c and vehicle_tcp_client.c). Gauss-Newton on the ranges,
- * 2-D at a known depth or 3-D without one. Deliberately simple: it is an
+ * (example_plugin.c and vehicle_tcp_client.c). Gauss-Newton on the ranges
+ * at a known depth (a ping without one is declined). Deliberately simple: it is an
  * example of the interfaces, not a reference estimator; but it keeps the
  * rules lblcheck's conformance battery checks: one reply more than the
  * unknowns, bad reply times refused, replies that do not fit declined.
@@ -32,12 +32,13 @@ typedef struct simple_lbl_problem {
   simple_lbl_point beacons[SIMPLE_LBL_MAX_BEACONS];
   double sound_speed_mps;
   double turnaround_s;
+  double max_residual_rms_m; /* replies fitting worse are declined; 0: 0.5 m */
 } simple_lbl_problem;
 
 /*
  * twtt_s[i] is the round-trip time to beacon i, NaN for no reply; an
  * infinite time, or one not beyond the turnaround, is bad input. depth_m
- * (may be NULL) fixes z. start (may be NULL) is where the iteration begins;
+ * fixes z (NULL: declined, SIMPLE_LBL_TOO_FEW). start (may be NULL) is where the iteration begins;
  * otherwise below the beacons' centroid. Writes a short reason either way.
  */
 simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const double* twtt_s,

@@ -45,7 +45,9 @@ TEST(VehicleClient, AnswersPingsOverTcpLikeTheCPlugin) {
     EXPECT_TRUE(same_outcome(plugin->fix(pings[i]), over_tcp[i])) << "ping " << i;
     ok += over_tcp[i].kind == FixKind::kOk;
   }
-  EXPECT_GE(ok, 8);
+  // The five exact pings with a depth reading and the one with a dropout; the
+  // example declines pings without a depth and bad reply times.
+  EXPECT_EQ(ok, 6);
 
   client = nullptr;  // BYE: the vehicle client ends on its own
   EXPECT_NE(vehicle->closed_reason().find("exited with status 0"), std::string::npos);
