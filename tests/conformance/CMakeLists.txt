@@ -16,6 +16,13 @@ target_compile_definitions(test_conformance_kit PRIVATE
     LBLCHECK_TEST_CMAKE="${CMAKE_COMMAND}"
     LBLCHECK_TEST_CTEST="${CMAKE_CTEST_COMMAND}"
     LBLCHECK_CLI="$<TARGET_FILE:lblcheck>")
+# The installed library is instrumented in a sanitizer build: so must be the
+# C++ test that links it.
+if(LBLCHECK_SANITIZE)
+  set(kit_cxx_flags "-fsanitize=address,undefined")
+endif()
+target_compile_definitions(test_conformance_kit PRIVATE
+    LBLCHECK_TEST_KIT_CXX_FLAGS="${kit_cxx_flags}")
 add_dependencies(test_conformance_kit lblcheck lblcheck-plugin-host lblcheck_conformance_shared)
 add_test(NAME conformance.kit COMMAND test_conformance_kit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(conformance.kit PROPERTIES LABELS packaging TIMEOUT 600)

@@ -72,10 +72,12 @@ TEST_F(ConformanceKit, InstalledKitPassesTheExampleAndNamesTheCheckABrokenVarian
   // The broken variant fails the battery, naming the check; the C++ suite
   // built on lblcheck::conformance passes every check for the reference.
   const fs::path kit = root_ / "build-kit";
-  build_project(
-      fs::path(LBLCHECK_SOURCE_DIR) / "tests/conformance/kit_project", kit,
+  std::string kit_args =
       "-DBROKEN_SOURCE=" + quoted(fs::path(LBLCHECK_SOURCE_DIR) /
-                                  "tests/estimators/broken/example_ignores_turnaround.c"));
+                                  "tests/estimators/broken/example_ignores_turnaround.c");
+  if (const std::string flags = LBLCHECK_TEST_KIT_CXX_FLAGS; !flags.empty())
+    kit_args += " '-DCMAKE_CXX_FLAGS=" + flags + "' '-DCMAKE_EXE_LINKER_FLAGS=" + flags + "'";
+  build_project(fs::path(LBLCHECK_SOURCE_DIR) / "tests/conformance/kit_project", kit, kit_args);
   const auto broken = run_command(quoted(LBLCHECK_TEST_CTEST) + " --test-dir " + quoted(kit) +
                                       " -R broken_example.conformance --output-on-failure",
                                   true);
