@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/cases.h"
 #include "tests/reliability/fault_log.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/process_client.h"

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/cases.h"
 #include "tests/reliability/fault_log.h"
 #include "tests/reliability/process_probe.h"
 #include "tests/support/cli_runner.h"

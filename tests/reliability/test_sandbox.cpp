@@ -11,7 +11,7 @@
 
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
-#include "tests/estimators/conformance_battery.h"
+#include "lblcheck/conformance/cases.h"
 #include "tests/reliability/fault_log.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/sandbox_limits.h"
