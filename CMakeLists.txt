@@ -61,7 +61,8 @@ include(cmake/LblcheckTesting.cmake)
 # Libraries, lowest layer first; the dependency direction is documented in
 # docs/ARCHITECTURE.md. A folder joins the build once it has a CMakeLists.txt.
 set(LBLCHECK_LIBRARY_DIRS
-    include/lblcheck core scenarios oracle acoustics reports estimators transport sweep fuzz sim)
+    include/lblcheck core scenarios oracle acoustics reports estimators transport sweep fuzz sim
+    scale)
 foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -7,7 +7,7 @@ target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}
 # Every library that exists joins the link; commands use what they need.
 foreach(lib IN ITEMS lblcheck_core lblcheck_scenarios lblcheck_oracle lblcheck_acoustics
                      lblcheck_reports lblcheck_estimators lblcheck_transport lblcheck_sweep
-                     lblcheck_fuzz lblcheck_sim)
+                     lblcheck_fuzz lblcheck_sim lblcheck_scale)
   if(TARGET ${lib})
     target_link_libraries(lblcheck PRIVATE ${lib})
   endif()

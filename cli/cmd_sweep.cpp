@@ -4,6 +4,7 @@
 // Exit 1 when an ESTIMATOR_DEFECT region is found or a resource check fails.
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,9 @@
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "core/parse_values.h"
+#include "scale/shard_sweep.h"
 #include "scenarios/scenario.h"
+#include "sweep/fingerprint.h"
 #include "sweep/progress_bar.h"
 #include "sweep/regions.h"
 #include "sweep/report.h"
@@ -35,6 +38,8 @@ struct SweepCliOptions {
   bool no_depth = false;
   uint64_t stop_after_cells = 0;  // test hook, 0 = off
   std::string output_dir;
+  std::string shard;  // K/N: one shard of a sharded sweep
+  std::optional<int> phase;
   sweep::SweepOptions sweep;
 };
 
@@ -54,6 +59,45 @@ std::string identity(const EstimatorSpec& spec, double fix_timeout_s) {
   std::string id = spec.spec;
   for (const auto& [k, v] : spec.options) id += " " + k + "=" + v;
   return id + " timeout=" + std::to_string(fix_timeout_s);
+}
+
+void run_shard(const SweepCliOptions& o, const Scenario& scenario, const EstimatorSpec& estimator,
+               const sweep::ClientFactory& factory, const EstimatorOptions& without_options,
+               const EstimatorOptions& eo) {
+  const scale::ShardId shard = scale::parse_shard(o.shard, "--shard");
+  scale::SweepManifest m{scenario, o.sweep,    estimator, identity(estimator, o.fix_timeout_s),
+                         "",       shard.count};
+  m.fingerprint = sweep::sweep_fingerprint(scenario, o.sweep, m.estimator_identity);
+  sweep::SweepControl control;
+  const SigintFlag interrupt;
+  control.stop = interrupt.flag();
+  if (!eo.options.empty())
+    control.open_without_options = [&] { return open_estimator(estimator.spec, without_options); };
+  const scale::ShardSweepResult r =
+      scale::run_sweep_shard(m, factory, shard, o.phase, o.output_dir, control);
+  if (!r.complete) {
+    std::cerr << "lblcheck sweep: shard " << shard.name() << " of phase " << r.phase
+              << " stopped after " << r.cells << " cells; nothing committed: run it again\n";
+    set_exit_code(kExitFailures);
+    return;
+  }
+  std::cout << "sweep shard " << shard.name() << ", phase " << r.phase << ": " << r.cells
+            << " cells in " << r.elapsed_s << " s; ";
+  switch (r.commit.outcome) {
+    case scale::CommitOutcome::kCommitted:
+      std::cout << "committed " << r.commit.path.string();
+      break;
+    case scale::CommitOutcome::kIdentical:
+      std::cout << "already committed with the same bytes: accepted once ("
+                << r.commit.path.string() << ")";
+      break;
+    case scale::CommitOutcome::kDiffers:
+      std::cout << "NONDETERMINISM: a committed copy holds other results; this one kept as "
+                << r.commit.path.string();
+      break;
+  }
+  std::cout << "\n  then: lblcheck merge -o OUT " << o.output_dir << "\n";
+  set_exit_code(r.commit.outcome == scale::CommitOutcome::kDiffers ? kExitFailures : kExitOk);
 }
 
 void run(SweepCliOptions& o) {
@@ -89,6 +133,10 @@ void run(SweepCliOptions& o) {
 
   const std::filesystem::path dir = o.output_dir;
   ensure_directory(dir);
+  if (!o.shard.empty()) {
+    run_shard(o, scenario, estimator, factory, without_options, eo);
+    return;
+  }
   sweep::ProgressBar bar(stderr);
   sweep::SweepControl control;
   const SigintFlag interrupt;
@@ -197,7 +245,15 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--stop-after-cells", o->stop_after_cells,
                   "testing: stop as if interrupted after computing N cells")
       ->group("");
-  cmd->add_option("-o,--output", o->output_dir, "report folder")->required();
+  cmd->add_option("--shard", o->shard,
+                  "K/N: compute shard K (0..N-1) of a sweep split N ways into -o DIR (a folder all "
+                  "shards share); `lblcheck merge` then writes the report (docs/scale.md)");
+  cmd->add_option("--phase", o->phase,
+                  "with --shard: the phase to compute (0 the base grid, P the refinement of "
+                  "level P-1; default the latest one merge planned)");
+  cmd->add_option("-o,--output", o->output_dir,
+                  "report folder (with --shard: the sharded run's folder)")
+      ->required();
   cmd->callback([o] { run(*o); });
 }
 

@@ -1,6 +1,7 @@
 # Grid sweeps: verdicts and attribution, adaptive refinement, failure regions
 # with reproducers, replay, and the report folder.
 add_library(lblcheck_sweep STATIC
+    cell_engine.cpp
     cell_ping.cpp
     cell_record.cpp
     create_failure.cpp

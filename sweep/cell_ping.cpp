@@ -7,13 +7,14 @@
 
 namespace lblcheck::sweep {
 
-namespace {
 uint64_t splitmix64(uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
 }
+
+namespace {
 double unit_open(uint64_t bits) {  // (0, 1), never 0 so log() is finite
   return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
 }

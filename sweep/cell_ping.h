@@ -35,6 +35,9 @@ struct CellPing {
 CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
                         const Vec3& vehicle_end_m);
 
+// A 64-bit mixing function (splitmix64's finaliser): portable hashing of cells.
+uint64_t splitmix64(uint64_t x);
+
 // Deterministic standard normal from a seed and a stream index (splitmix64 +
 // Box-Muller): portable, unlike std::normal_distribution.
 double seeded_normal(uint64_t seed, uint64_t stream);

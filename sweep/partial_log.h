@@ -10,22 +10,23 @@
 #include <vector>
 
 #include "sweep/cell_result.h"
+#include "sweep/cell_sink.h"
 
 namespace lblcheck::sweep {
 
-class PartialLog {
+class PartialLog : public CellSink {
  public:
   // resume = false: starts a new log (truncating any old one). resume = true:
   // loads the records of an existing log written for the same fingerprint
   // (InputError when it was written for another sweep) and appends after them.
   PartialLog(std::filesystem::path path, const std::string& fingerprint, bool resume);
-  ~PartialLog();
+  ~PartialLog() override;
   PartialLog(const PartialLog&) = delete;
   PartialLog& operator=(const PartialLog&) = delete;
 
   const std::vector<CellResult>& loaded() const { return loaded_; }
-  void append(const CellResult& cell);  // buffered
-  void flush();                         // to the OS; throws InputError on a write error
+  void append(const CellResult& cell) override;  // buffered
+  void flush() override;                         // to the OS; throws InputError on a write error
 
  private:
   std::filesystem::path path_;

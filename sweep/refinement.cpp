@@ -8,6 +8,19 @@ bool same_class(const CellResult& a, const CellResult& b) {
 }
 }  // namespace
 
+CellTask base_task(const SweepGrid& grid, int64_t index) {
+  const CellKey k{0, index / grid.ny, index % grid.ny};
+  return {k, grid.x_centre(k), grid.y_centre(k)};
+}
+
+std::vector<CellTask> base_tasks(const SweepGrid& grid) {
+  const int64_t n = static_cast<int64_t>(grid.nx) * grid.ny;
+  std::vector<CellTask> tasks;
+  tasks.reserve(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) tasks.push_back(base_task(grid, i));
+  return tasks;
+}
+
 std::vector<CellTask> refine_tasks(const SweepGrid& grid, int level, std::vector<CellResult>& cells,
                                    LeafIndex& leaves) {
   // At this point no leaf is finer than `level`, so each side of a leaf of

@@ -18,6 +18,11 @@ struct CellTask {
   double x_m = 0, y_m = 0;
 };
 
+// The base level's tasks, column-wise from the lower-left (as the paper
+// numbers its receivers): task i is column i / ny, row i % ny.
+CellTask base_task(const SweepGrid& grid, int64_t index);
+std::vector<CellTask> base_tasks(const SweepGrid& grid);
+
 // Marks the leaves of `level` to split, re-keys their samples to their middle
 // child (in `cells` and `leaves`) and returns the new tasks of level + 1, in
 // a deterministic order (sample order, then child column-wise).

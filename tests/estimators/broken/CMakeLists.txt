@@ -6,7 +6,8 @@
 set(LBLCHECK_DEFECT_PLUGINS
     crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
     chatty_naive_solver surface_depth placeholder_covariance deep_root_unflagged prior_picks_root
-    float_time_gate sticky_gate short_ranges leak_per_fix slow_fix crash_in_create_5plus)
+    float_time_gate sticky_gate short_ranges leak_per_fix slow_fix crash_in_create_5plus
+    clock_seeded_restart)
 # reference_plugin is the well-behaved control (builtin:reference as a plugin);
 # careful_lm a second one, written independently of it (tests/estimators/careful/).
 set(LBLCHECK_CONTROL_PLUGINS reference_plugin careful_lm)

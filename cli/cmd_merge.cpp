@@ -1,0 +1,108 @@
+// `lblcheck merge -o OUT DIR...`: the shards of a sharded sweep or fuzz
+// campaign into the report a single run writes (scale/sweep_merge.h,
+// scale/fuzz_merge.h). Refuses an incomplete set (exit 2, the missing shards
+// as an sbatch --array list) unless --partial.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "core/exit_codes.h"
+#include "scale/shard_spec.h"
+#include "scale/sweep_merge.h"
+#include "sweep/report.h"
+
+namespace lblcheck::cli {
+namespace {
+
+struct MergeCliOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool partial = false;
+};
+
+void print_issues(const std::vector<scale::ShardIssue>& issues, const char* what) {
+  for (const scale::ShardIssue& i : issues) {
+    std::cerr << "  " << what << ": phase " << i.phase << " shard " << i.shard << ": " << i.what;
+    for (const auto& f : i.files) std::cerr << "\n    " << f.string();
+    std::cerr << "\n";
+  }
+}
+
+void run_sweep_merge(const MergeCliOptions& o, const std::vector<std::filesystem::path>& inputs) {
+  const scale::SweepMerge m = scale::merge_sweep(inputs, o.partial);
+  scale::write_merge_outputs(o.out, m);
+  print_issues(m.damaged, "not a committed shard (ignored)");
+  print_issues(m.nondeterministic, "NONDETERMINISM");
+  if (m.identical_copies > 0)
+    std::cout << "merge: " << m.identical_copies
+              << " shard(s) computed more than once with the same bytes: each accepted once\n";
+  const std::string dir = m.run_dirs.front().string();
+  switch (m.state) {
+    case scale::SweepMerge::State::kIncomplete:
+      std::cerr << "lblcheck merge: phase " << m.phase << " is incomplete: " << m.missing.size()
+                << " of " << m.manifest.shards
+                << " shards have no committed file (--array=" << scale::array_list(m.missing)
+                << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
+                << " SCRIPT, or lblcheck sweep ... --shard K/" << m.manifest.shards << " --phase "
+                << m.phase << " -o " << dir
+                << "), then merge again; or merge what is there with --partial\n";
+      set_exit_code(kExitBadInput);
+      return;
+    case scale::SweepMerge::State::kNextPhase:
+      std::cout << "merge: phase " << m.phase << " merged; phase " << m.phase + 1 << " planned ("
+                << m.next_tasks << " cells to refine): run the " << m.manifest.shards
+                << " shards again (the same commands compute the latest planned phase), then "
+                   "merge again\n";
+      set_exit_code(m.nondeterministic.empty() ? kExitOk : kExitFailures);
+      return;
+    case scale::SweepMerge::State::kPartial:
+    case scale::SweepMerge::State::kComplete:
+      break;
+  }
+  const sweep::SweepReportInputs in{m.manifest.scenario, m.manifest.options, m.manifest.estimator,
+                                    m.result, m.regions};
+  std::cout << "merge: " << m.result.cells.size() << " cells from " << m.manifest.shards
+            << " shards, " << m.result.levels_run << " phases, " << m.regions.size() << " regions, "
+            << m.result.elapsed_s << " s\n";
+  if (m.state == scale::SweepMerge::State::kPartial)
+    std::cout << "  PARTIAL: phase " << m.phase
+              << " lacks shards --array=" << scale::array_list(m.missing)
+              << " (summary.json `partial`)\n";
+  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+  const bool failed = sweep::sweep_failed(in) || !m.nondeterministic.empty() ||
+                      m.state == scale::SweepMerge::State::kPartial;
+  set_exit_code(failed ? kExitFailures : kExitOk);
+}
+
+void run(const MergeCliOptions& o) {
+  std::vector<std::filesystem::path> inputs(o.inputs.begin(), o.inputs.end());
+  run_sweep_merge(o, inputs);
+}
+
+void setup_merge(CLI::App& app) {
+  auto o = std::make_shared<MergeCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "merge",
+      "Merge the shards of a sharded sweep (lblcheck sweep --shard K/N -o DIR) into the report "
+      "folder the unsharded sweep writes (cells.csv, regions.json, summary.json identical), or "
+      "plan its next refinement phase. Every shard file is checked (checksum); a shard "
+      "computed twice is accepted once when the bytes agree and reported as NONDETERMINISM "
+      "(exit 1) when not. An incomplete set is refused (exit 2) with the missing shards as an "
+      "sbatch --array list. OUT/merge.json says what was merged. docs/scale.md.");
+  cmd->add_option("dirs", o->inputs,
+                  "run folders (the shards' -o DIR), or folders whose subfolders are run folders")
+      ->required();
+  cmd->add_option("-o,--output", o->out, "report folder")->required();
+  cmd->add_flag("--partial", o->partial,
+                "merge the shards there are when some are missing (the report is marked partial "
+                "and exits 1)");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+
+LBLCHECK_REGISTER_COMMAND("merge", setup_merge);
+
+}  // namespace lblcheck::cli

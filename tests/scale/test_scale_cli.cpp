@@ -1,0 +1,205 @@
+// End-to-end: a sweep split into N shards, run phase by phase and merged,
+// writes the very report of the unsharded sweep (N = 1, 3, 7); merge refuses
+// an incomplete set and names the missing shards as an sbatch --array list;
+// --partial marks its report; a shard computed twice is accepted once when
+// its bytes agree and is NONDETERMINISM when they do not (a planted
+// estimator seeded by the clock).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lblcheck_test_plugins.h"
+#include "reports/json_io.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/scratch_dir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using lblcheck::test_support::run_cli;
+using lblcheck::test_support::RunResult;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = lblcheck::test_support::fresh_scratch_dir("scale_cli_" + name);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// summary.json without its timing (the resources measured, and their verdict).
+nlohmann::json untimed_summary(const fs::path& dir) {
+  nlohmann::json s = lblcheck::reports::read_json(dir / "summary.json");
+  s.erase("resources");
+  s.erase("resource_failure_found");
+  return s;
+}
+
+std::string merge_state(const fs::path& out) {
+  return lblcheck::reports::read_json(out / "merge.json")["state"].get<std::string>();
+}
+
+// Runs every shard of every phase, merging after each, as a job array
+// followed by its merge job would. Returns the last merge's exit code.
+int run_sharded(const std::string& args, int n, const fs::path& run, const fs::path& out) {
+  for (int phase = 0; phase < 8; ++phase) {
+    for (int k = 0; k < n; ++k) {
+      const RunResult s = run_cli("sweep " + args + " --shard " + std::to_string(k) + "/" +
+                                      std::to_string(n) + " -o " + run.string(),
+                                  true);
+      EXPECT_EQ(s.exit_code, 0) << s.output;
+    }
+    const RunResult m = run_cli("merge -o " + out.string() + " " + run.string(), true);
+    if (merge_state(out) != "next-phase") return m.exit_code;
+    EXPECT_EQ(m.exit_code, 0) << m.output;
+  }
+  ADD_FAILURE() << "more phases than refinement levels";
+  return -1;
+}
+
+void expect_same_report(const fs::path& single, const fs::path& merged) {
+  for (const char* f : {"cells.csv", "regions.json"})
+    EXPECT_TRUE(slurp(single / f) == slurp(merged / f)) << f << " differs";
+  EXPECT_EQ(untimed_summary(single).dump(1), untimed_summary(merged).dump(1));
+  EXPECT_TRUE(fs::exists(merged / "index.html"));
+  EXPECT_TRUE(fs::exists(merged / "junit.xml"));
+  EXPECT_TRUE(slurp(single / "reproducers/R1.yaml") == slurp(merged / "reproducers/R1.yaml"));
+}
+
+// The paper's hole in the paper-like estimator: an ESTIMATOR_DEFECT region
+// that refinement outlines over two levels, with timing noise.
+const std::string kSweep = "--spacing-m 5 --refine-levels 2 --noise-sigma-s 2e-6 --threads 2";
+
+TEST(ShardedSweep, MergedReportIsTheUnshardedOneForOneThreeAndSevenShards) {
+  const fs::path dir = scratch("identical");
+  const RunResult single = run_cli("sweep " + kSweep + " -o " + (dir / "single").string(), true);
+  ASSERT_EQ(single.exit_code, 1) << single.output;  // the hole: ESTIMATOR_DEFECT
+  const auto summary = lblcheck::reports::read_json(dir / "single/summary.json");
+  ASSERT_EQ(summary["levels_run"], 3) << "the test needs refinement across shards";
+  for (int n : {1, 3, 7}) {
+    SCOPED_TRACE("N = " + std::to_string(n));
+    const fs::path run = dir / ("run" + std::to_string(n));
+    const fs::path out = dir / ("out" + std::to_string(n));
+    EXPECT_EQ(run_sharded(kSweep, n, run, out), 1);  // the same exit as the sweep
+    EXPECT_EQ(merge_state(out), "complete");
+    expect_same_report(dir / "single", out);
+  }
+}
+
+TEST(ShardedSweep, MergeRefusesAnIncompleteSetAndNamesTheMissingShards) {
+  const fs::path dir = scratch("missing");
+  const fs::path run = dir / "run", out = dir / "out";
+  const std::string args = "--spacing-m 10 --refine-levels 1";
+  for (int k : {0, 1, 3, 4})
+    ASSERT_EQ(run_cli("sweep " + args + " --shard " + std::to_string(k) + "/7 -o " + run.string())
+                  .exit_code,
+              0);
+  const RunResult m = run_cli("merge -o " + out.string() + " " + run.string(), true);
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("--array=2,5-6"), std::string::npos) << m.output;
+  EXPECT_EQ(merge_state(out), "incomplete");
+  EXPECT_FALSE(fs::exists(out / "cells.csv"));
+
+  // --partial: the shards there are, marked so.
+  const RunResult p = run_cli("merge --partial -o " + out.string() + " " + run.string(), true);
+  EXPECT_EQ(p.exit_code, 1) << p.output;
+  const auto s = lblcheck::reports::read_json(out / "summary.json");
+  EXPECT_EQ(s["complete"], false);
+  EXPECT_EQ(s["partial"]["missing_array"], "2,5-6");
+  const std::string cells = slurp(out / "cells.csv");
+  const auto lines = std::count(cells.begin(), cells.end(), '\n');
+  EXPECT_GT(lines, 1);
+  EXPECT_LT(lines - 1, 100);  // 10 x 10 base cells, three shards' worth missing
+
+  // The missing shards, run as merge asks, complete the set: the whole sweep.
+  for (int k : {2, 5, 6})
+    ASSERT_EQ(run_cli("sweep " + args + " --shard " + std::to_string(k) + "/7 -o " + run.string())
+                  .exit_code,
+              0);
+  const int single = run_cli("sweep " + args + " -o " + (dir / "single").string()).exit_code;
+  EXPECT_EQ(run_sharded(args, 7, run, out), single);
+  expect_same_report(dir / "single", out);
+}
+
+TEST(ShardedSweep, AShardComputedTwiceIsAcceptedOnceWhenItsBytesAgree) {
+  const fs::path dir = scratch("twice");
+  const fs::path run = dir / "run", out = dir / "out";
+  const std::string args = "--spacing-m 10 --refine-levels 0 --estimator builtin:reference";
+  std::vector<std::string> outputs;
+  for (int k : {0, 1, 1, 2}) {
+    const RunResult r =
+        run_cli("sweep " + args + " --shard " + std::to_string(k) + "/3 -o " + run.string(), true);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    outputs.push_back(r.output);
+  }
+  EXPECT_NE(outputs[1].find("committed"), std::string::npos) << outputs[1];
+  EXPECT_NE(outputs[2].find("the same bytes: accepted once"), std::string::npos) << outputs[2];
+  // A copy in a second run folder (a task rerun elsewhere) is compared at the merge.
+  const fs::path again = dir / "again";
+  ASSERT_EQ(run_cli("sweep " + args + " --shard 2/3 -o " + again.string()).exit_code, 0);
+  const RunResult m =
+      run_cli("merge -o " + out.string() + " " + run.string() + " " + again.string(), true);
+  EXPECT_EQ(m.exit_code, 0) << m.output;
+  const auto status = lblcheck::reports::read_json(out / "merge.json");
+  EXPECT_EQ(status["identical_copies"], 1);
+  EXPECT_TRUE(status["nondeterministic"].empty());
+  ASSERT_EQ(run_cli("sweep " + args + " -o " + (dir / "single").string()).exit_code, 0);
+  EXPECT_TRUE(slurp(dir / "single/cells.csv") == slurp(out / "cells.csv"));
+}
+
+TEST(ShardedSweep, AShardWhoseCopiesDisagreeIsNondeterminism) {
+  const fs::path dir = scratch("nondeterministic");
+  const std::string args = "--spacing-m 10 --refine-levels 0 --estimator " +
+                           std::string(lblcheck::test_plugins::kClockSeededRestart);
+  // One sweep alone finds nothing: every fix is within a micrometre.
+  ASSERT_EQ(run_cli("sweep " + args + " -o " + (dir / "single").string()).exit_code, 0);
+  const fs::path run = dir / "run", out = dir / "out";
+  for (int k : {0, 1}) {
+    const RunResult r =
+        run_cli("sweep " + args + " --shard " + std::to_string(k) + "/2 -o " + run.string(), true);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
+  // Shard 1 again (a task requeued after its node failed): other bytes.
+  const RunResult again = run_cli("sweep " + args + " --shard 1/2 -o " + run.string(), true);
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_NE(again.output.find("NONDETERMINISM"), std::string::npos) << again.output;
+  const RunResult m = run_cli("merge -o " + out.string() + " " + run.string(), true);
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  EXPECT_NE(m.output.find("NONDETERMINISM: phase 0 shard 1"), std::string::npos) << m.output;
+  const auto status = lblcheck::reports::read_json(out / "merge.json");
+  ASSERT_EQ(status["nondeterministic"].size(), 1u);
+  EXPECT_EQ(status["nondeterministic"][0]["files"].size(), 2u);
+
+  // The well-behaved reference, the same way: nothing to report.
+  const std::string ref = "--spacing-m 10 --refine-levels 0 --estimator " +
+                          std::string(lblcheck::test_plugins::kReferencePlugin);
+  for (int k : {0, 1, 1})
+    run_cli("sweep " + ref + " --shard " + std::to_string(k) + "/2 -o " + (dir / "ref").string());
+  const RunResult mr =
+      run_cli("merge -o " + (dir / "refout").string() + " " + (dir / "ref").string(), true);
+  EXPECT_EQ(mr.exit_code, 0) << mr.output;
+}
+
+TEST(ShardedSweep, ShardsOfAnotherSweepOrShardCountAreRefused) {
+  const fs::path dir = scratch("refused");
+  const fs::path run = dir / "run";
+  ASSERT_EQ(run_cli("sweep --spacing-m 10 --shard 0/2 -o " + run.string()).exit_code, 0);
+  const RunResult other = run_cli("sweep --spacing-m 20 --shard 1/2 -o " + run.string(), true);
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("other options"), std::string::npos) << other.output;
+  const RunResult count = run_cli("sweep --spacing-m 10 --shard 1/3 -o " + run.string(), true);
+  EXPECT_EQ(count.exit_code, 2) << count.output;
+  const RunResult bad = run_cli("sweep --spacing-m 10 --shard 2/2 -o " + run.string(), true);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("K must be 0..1"), std::string::npos) << bad.output;
+}
+
+}  // namespace
