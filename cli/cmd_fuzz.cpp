@@ -4,8 +4,10 @@
 // and kept in a corpus replayed first next time. Every run writes its report
 // (index.html, summary.json, junit.xml) into -o DIR; --nightly replays and
 // keeps a corpus and meters at least kNightlyMeteredFixes fixes.
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,9 +15,11 @@
 #include "cli/command_registry.h"
 #include "cli/resource_options.h"
 #include "cli/sigint_flag.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "fuzz/fuzz_runner.h"
+#include "scale/fuzz_shard.h"
 
 namespace lblcheck::cli {
 namespace {
@@ -29,6 +33,7 @@ struct FuzzCliOptions {
   std::string properties = "all";
   std::vector<std::string> estimator_opts;
   std::string out_dir, corpus_dir, replay_file;
+  std::string shard;  // K/N: one shard of a campaign
   bool nightly = false;
 };
 
@@ -78,6 +83,15 @@ void run(FuzzCliOptions c) {
   c.run.properties = parse_properties(c.properties);
   if (c.out_dir.empty()) throw InputError("-o", "an output folder is required");
   c.run.out_dir = c.out_dir;
+  std::optional<scale::ShardId> shard;
+  if (!c.shard.empty()) {
+    shard = scale::parse_shard(c.shard, "--shard");
+    c.run.shard_index = shard->index;
+    c.run.shard_count = shard->count;
+    c.run.write_corpus = false;  // the merge adds the campaign's new failures once
+    ensure_directory(c.out_dir);
+    c.run.out_dir = scale::fuzz_shard_staging(c.out_dir, *shard);
+  }
   c.run.corpus_dir = c.corpus_dir;
   if (c.nightly && c.corpus_dir.empty())
     throw InputError("--nightly", "needs --corpus DIR (the failures to replay and keep)");
@@ -94,6 +108,29 @@ void run(FuzzCliOptions c) {
               << " cases; the report below covers them, and every reproducer found is written\n";
   }
   fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
+  if (shard) {
+    if (report.interrupted) {
+      std::filesystem::remove_all(c.run.out_dir);
+      std::cerr << "lblcheck fuzz: shard " << shard->name() << " not committed: run it again\n";
+      set_exit_code(kExitFailures);
+      return;
+    }
+    const scale::CommitResult commit =
+        scale::commit_fuzz_shard(c.run, report, *shard, c.run.out_dir, c.out_dir);
+    std::cout << "fuzz shard " << shard->name() << ": "
+              << (commit.outcome == scale::CommitOutcome::kCommitted   ? "committed "
+                  : commit.outcome == scale::CommitOutcome::kIdentical ? "already committed with "
+                                                                         "the same bytes: "
+                                                                         "accepted once, "
+                                                                       : "NONDETERMINISM: a "
+                                                                         "committed copy holds "
+                                                                         "other results; kept ")
+              << commit.path.string() << "\n  then: lblcheck merge -o OUT " << c.out_dir << "\n";
+    if (commit.outcome == scale::CommitOutcome::kDiffers) {
+      set_exit_code(kExitFailures);
+      return;
+    }
+  }
   int news = 0;
   for (const auto& f : report.failures) news += f.known ? 0 : 1;
   std::cout << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
@@ -164,6 +201,10 @@ void setup_fuzz(CLI::App& app) {
   cmd->add_flag("--stop-at-first", o->run.stop_at_first, "stop after the first failure signature");
   cmd->add_option("--replay", o->replay_file,
                   "re-check one reproducer file's property (exit 1 while it still fails)");
+  cmd->add_option("--shard", o->shard,
+                  "K/N: run shard K (0..N-1) of the campaign, the cases i with i mod N = K, and "
+                  "commit it into -o DIR (a folder all shards share); `lblcheck merge` writes "
+                  "the campaign's report (docs/scale.md)");
   cmd->add_option("-o,--out", o->out_dir,
                   "output folder: reproducers/, index.html, summary.json, junit.xml");
   cmd->callback([o] { run(*o); });

@@ -9,6 +9,7 @@
 
 #include "cli/command_registry.h"
 #include "core/exit_codes.h"
+#include "scale/fuzz_shard.h"
 #include "scale/shard_spec.h"
 #include "scale/sweep_merge.h"
 #include "sweep/report.h"
@@ -76,9 +77,39 @@ void run_sweep_merge(const MergeCliOptions& o, const std::vector<std::filesystem
   set_exit_code(failed ? kExitFailures : kExitOk);
 }
 
+void run_fuzz_merge(const MergeCliOptions& o, const std::vector<std::filesystem::path>& inputs) {
+  const scale::FuzzMerge m = scale::merge_fuzz(inputs, o.partial, o.out);
+  print_issues(m.nondeterministic, "NONDETERMINISM");
+  print_issues(m.damaged, "not a committed shard (ignored)");
+  if (m.state == scale::SweepMerge::State::kIncomplete) {
+    std::cerr << "lblcheck merge: the fuzz campaign is incomplete: " << m.missing.size() << " of "
+              << m.shards
+              << " shards have no committed folder (--array=" << scale::array_list(m.missing)
+              << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
+              << " SCRIPT, or lblcheck fuzz ... --shard K/" << m.shards
+              << "), then merge again; or merge what is there with --partial\n";
+    set_exit_code(kExitBadInput);
+    return;
+  }
+  std::cout << "merge: fuzz campaign of " << m.shards << " shards, " << m.report.cases << " cases, "
+            << m.report.failures.size() << " failure signatures (" << m.new_signatures << " new), "
+            << m.report.resource_failures.size() << " resource failures\n";
+  for (const auto& f : m.report.failures)
+    std::cout << "  " << (f.known ? "KNOWN " : "NEW ") << f.signature << ": " << f.command << "\n";
+  if (m.state == scale::SweepMerge::State::kPartial)
+    std::cout << "  PARTIAL: shards --array=" << scale::array_list(m.missing) << " missing\n";
+  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+  const bool failed = m.report.failed() || !m.nondeterministic.empty() ||
+                      m.state == scale::SweepMerge::State::kPartial;
+  set_exit_code(failed ? kExitFailures : kExitOk);
+}
+
 void run(const MergeCliOptions& o) {
   std::vector<std::filesystem::path> inputs(o.inputs.begin(), o.inputs.end());
-  run_sweep_merge(o, inputs);
+  if (scale::holds_fuzz_shards(inputs))
+    run_fuzz_merge(o, inputs);
+  else
+    run_sweep_merge(o, inputs);
 }
 
 void setup_merge(CLI::App& app) {
@@ -87,7 +118,9 @@ void setup_merge(CLI::App& app) {
       "merge",
       "Merge the shards of a sharded sweep (lblcheck sweep --shard K/N -o DIR) into the report "
       "folder the unsharded sweep writes (cells.csv, regions.json, summary.json identical), or "
-      "plan its next refinement phase. Every shard file is checked (checksum); a shard "
+      "plan its next refinement phase; or the shards of a fuzz campaign (lblcheck fuzz --shard "
+      "K/N -o DIR) into one report, one failure per signature, new vs known, new reproducers "
+      "added to the campaign's corpus. Every shard file is checked (checksum); a shard "
       "computed twice is accepted once when the bytes agree and reported as NONDETERMINISM "
       "(exit 1) when not. An incomplete set is refused (exit 2) with the missing shards as an "
       "sbatch --array list. OUT/merge.json says what was merged. docs/scale.md.");

@@ -29,17 +29,6 @@ std::string quote_arg(const std::string& s) {
   return out + "'";
 }
 
-std::string reproduce_command(const FuzzOptions& o, const std::filesystem::path& file) {
-  std::string cmd = "lblcheck fuzz --estimator " + quote_arg(o.estimator_spec);
-  for (const auto& [k, v] : o.estimator_options)
-    cmd += " --estimator-opt " + quote_arg(k + "=" + v);
-  if (o.in_process) cmd += " --in-process";
-  std::ostringstream t;
-  t << o.fix_timeout_s;
-  if (o.fix_timeout_s != 1.0) cmd += " --fix-timeout-s " + t.str();
-  return cmd + " --replay " + quote_arg(file.string());
-}
-
 // The paper's own layout (a 100 m square of 4 beacons): every LBL estimator
 // must accept it, so refusing it is a failure, not a capability limit.
 bool paper_layout(const Genome& g) {
@@ -111,8 +100,21 @@ std::string FuzzOptions::validate() const {
   if (!(fix_timeout_s > 0) || !std::isfinite(fix_timeout_s)) return "--fix-timeout-s must be > 0";
   if (out_dir.empty()) return "-o DIR is required";
   if (min_metered_fixes < 0) return "the metered-fix minimum must be >= 0";
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    return "--shard K/N needs 0 <= K < N";
   if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerances.validate();
+}
+
+std::string reproduce_command(const FuzzOptions& o, const std::filesystem::path& file) {
+  std::string cmd = "lblcheck fuzz --estimator " + quote_arg(o.estimator_spec);
+  for (const auto& [k, v] : o.estimator_options)
+    cmd += " --estimator-opt " + quote_arg(k + "=" + v);
+  if (o.in_process) cmd += " --in-process";
+  std::ostringstream t;
+  t << o.fix_timeout_s;
+  if (o.fix_timeout_s != 1.0) cmd += " --fix-timeout-s " + t.str();
+  return cmd + " --replay " + quote_arg(file.string());
 }
 
 uint64_t case_seed(uint64_t run_seed, uint64_t case_index) {
@@ -208,7 +210,8 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
   const bool counted = o.max_cases > 0;
   const auto loop0 = Clock::now();
   const size_t np = o.properties.size();
-  for (uint64_t i = 0;; ++i) {
+  for (uint64_t i = static_cast<uint64_t>(o.shard_index);;
+       i += static_cast<uint64_t>(o.shard_count)) {
     if (o.stop != nullptr && o.stop->load()) {
       report.interrupted = true;
       break;
@@ -271,7 +274,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
         reproducer_text({p, sig, cur}, r, o.estimator_spec, o.estimator_options);
     f.reproducer = repro_dir / (signature_slug(sig) + ".yaml");
     write_file_atomic(f.reproducer, text);
-    if (!o.corpus_dir.empty() && !f.known) {
+    if (!o.corpus_dir.empty() && !f.known && o.write_corpus) {
       write_file_atomic(o.corpus_dir / (signature_slug(sig) + ".yaml"), text);
       f.reproducer = o.corpus_dir / (signature_slug(sig) + ".yaml");
     }

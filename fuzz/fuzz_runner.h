@@ -40,7 +40,12 @@ struct FuzzOptions {
   // leak is judged over 1e5 fixes).
   int64_t min_metered_fixes = 0;
   const std::atomic<bool>* stop = nullptr;  // set to interrupt: the report covers the cases run
-  std::string validate() const;             // empty when valid
+  // One shard of a campaign: the cases i with i mod shard_count ==
+  // shard_index (their seeds are the run's, case_seed(seed, i)), so the
+  // shards together run the unsharded campaign's cases.
+  int shard_index = 0, shard_count = 1;
+  bool write_corpus = true;      // false: new failures only under out_dir (a merge adds them)
+  std::string validate() const;  // empty when valid
 };
 
 struct FailureRecord {
@@ -80,6 +85,9 @@ struct FuzzReport {
   bool interrupted = false;  // the stop flag ended the run early
   bool failed() const { return !failures.empty() || !resource_failures.empty(); }
 };
+
+// The command that re-checks a reproducer file with these options.
+std::string reproduce_command(const FuzzOptions& o, const std::filesystem::path& file);
 
 // Seed of case i of a run (so that case i is reproducible on its own).
 uint64_t case_seed(uint64_t run_seed, uint64_t case_index);

@@ -4,6 +4,7 @@
 find_package(ZLIB REQUIRED)
 add_library(lblcheck_scale STATIC
     framed_file.cpp
+    fuzz_shard.cpp
     resource_merge.cpp
     run_manifest.cpp
     shard_spec.cpp

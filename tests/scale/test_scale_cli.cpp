@@ -203,3 +203,85 @@ TEST(ShardedSweep, ShardsOfAnotherSweepOrShardCountAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// The signature, case, verdict and place of each failure, and the counts per
+// property: what a campaign found, without paths or timing.
+nlohmann::json findings(const fs::path& dir) {
+  const auto s = lblcheck::reports::read_json(dir / "summary.json");
+  nlohmann::json out = {{"cases", s["cases"]}, {"properties", s["properties"]}};
+  for (const auto& f : s["failures"])
+    out["failures"].push_back({f["signature"], f["case"], f["status"], f["detail"], f["where"]});
+  return out;
+}
+
+const std::string kCampaign =
+    "fuzz --estimator builtin:paper-like --properties exact,beacon-order,outlier "
+    "--max-cases 90 --seed 3";
+
+TEST(ShardedFuzz, MergedCampaignFindsWhatTheUnshardedOneFinds) {
+  const fs::path dir = scratch("fuzz");
+  const RunResult single = run_cli(kCampaign + " -o " + (dir / "single").string(), true);
+  ASSERT_EQ(single.exit_code, 1) << single.output;
+  const nlohmann::json want = findings(dir / "single");
+  ASSERT_GE(want["failures"].size(), 2u);
+  for (int k = 0; k < 3; ++k)
+    run_cli(kCampaign + " --shard " + std::to_string(k) + "/3 -o " + (dir / "run").string());
+  const RunResult m =
+      run_cli("merge -o " + (dir / "out").string() + " " + (dir / "run").string(), true);
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  EXPECT_EQ(findings(dir / "out").dump(1), want.dump(1));
+  for (const auto& f : lblcheck::reports::read_json(dir / "single/summary.json")["failures"]) {
+    const std::string name = fs::path(f["reproducer"].get<std::string>()).filename().string();
+    EXPECT_TRUE(slurp(dir / "single/reproducers" / name) == slurp(dir / "out/reproducers" / name))
+        << name;
+  }
+}
+
+TEST(ShardedFuzz, TheMergeKeepsTheCorpusNewFailuresAddedOnceKnownOnesMarked) {
+  const fs::path dir = scratch("fuzz_corpus");
+  const std::string corpus = " --corpus " + (dir / "corpus").string();
+  for (int k = 0; k < 3; ++k)
+    run_cli(kCampaign + corpus + " --shard " + std::to_string(k) + "/3 -o " +
+            (dir / "night1").string());
+  EXPECT_FALSE(fs::exists(dir / "corpus") && !fs::is_empty(dir / "corpus"))
+      << "shards must leave the corpus to the merge";
+  run_cli("merge -o " + (dir / "out1").string() + " " + (dir / "night1").string());
+  const auto first = lblcheck::reports::read_json(dir / "out1/merge.json");
+  ASSERT_GE(first["new_signatures"].get<int>(), 2);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "corpus")) files += e.is_regular_file();
+  EXPECT_EQ(files, first["signatures"].get<size_t>());
+
+  // The next night: the same defects are known, in every shard alike.
+  for (int k = 0; k < 3; ++k)
+    run_cli(kCampaign + corpus + " --shard " + std::to_string(k) + "/3 -o " +
+            (dir / "night2").string());
+  const RunResult m =
+      run_cli("merge -o " + (dir / "out2").string() + " " + (dir / "night2").string(), true);
+  EXPECT_EQ(m.exit_code, 1) << m.output;
+  const auto second = lblcheck::reports::read_json(dir / "out2/merge.json");
+  EXPECT_EQ(second["new_signatures"], 0);
+  EXPECT_EQ(second["signatures"], first["signatures"]);
+  for (const auto& f : lblcheck::reports::read_json(dir / "out2/summary.json")["failures"])
+    EXPECT_EQ(f["status"], "known") << f.dump();
+}
+
+TEST(ShardedFuzz, AnIncompleteCampaignIsRefusedAndACopyIsAcceptedOnce) {
+  const fs::path dir = scratch("fuzz_missing");
+  const std::string run = (dir / "run").string();
+  for (int k : {0, 2}) run_cli(kCampaign + " --shard " + std::to_string(k) + "/4 -o " + run);
+  const RunResult again = run_cli(kCampaign + " --shard 2/4 -o " + run, true);
+  EXPECT_NE(again.output.find("the same bytes: accepted once"), std::string::npos) << again.output;
+  const RunResult m = run_cli("merge -o " + (dir / "out").string() + " " + run, true);
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("--array=1,3"), std::string::npos) << m.output;
+  EXPECT_EQ(lblcheck::reports::read_json(dir / "out/merge.json")["state"], "incomplete");
+  const RunResult p = run_cli("merge --partial -o " + (dir / "out").string() + " " + run, true);
+  EXPECT_EQ(p.exit_code, 1) << p.output;
+  EXPECT_EQ(lblcheck::reports::read_json(dir / "out/summary.json")["partial"]["missing_array"],
+            "1,3");
+}
+
+}  // namespace
