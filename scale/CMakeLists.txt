@@ -3,6 +3,7 @@
 # arrays, GNU parallel).
 find_package(ZLIB REQUIRED)
 add_library(lblcheck_scale STATIC
+    batch_engine.cpp
     framed_file.cpp
     fuzz_shard.cpp
     resource_merge.cpp

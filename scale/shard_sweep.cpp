@@ -20,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kHeaderPrefix = "# lblcheck ";
 // Tasks held at once: enough to keep every worker busy between the
 // threads' start-ups, small enough to bound a shard's memory.
-constexpr size_t kChunkTasks = 16384;
+constexpr size_t kChunkTasks = 65536;
 
 class ShardSink : public sweep::CellSink {
  public:

@@ -7,12 +7,14 @@ packages=(
   cmake ninja-build g++ pkg-config ccache
   libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libasio-dev libfccp-dev libplplot-dev plplot-driver-cairo
-  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev zlib1g-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
   # clang + its runtime: the libFuzzer targets; chromium: the report page check;
-  # libpng: pixel-level checks of rendered figures.
-  packages+=(clang libclang-rt-14-dev chromium libpng-dev)
+  # libpng: pixel-level checks of rendered figures; Slurm, munge and GNU
+  # parallel: the sharded runs' batch engines (scripts/test-slurm.sh).
+  packages+=(clang libclang-rt-14-dev chromium libpng-dev
+             slurmctld slurmd slurm-client munge parallel)
 fi
 
 missing=()

@@ -285,3 +285,65 @@ TEST(ShardedFuzz, AnIncompleteCampaignIsRefusedAndACopyIsAcceptedOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BatchEngines, GnuParallelRunsEveryPhaseAndResumesWhatFailed) {
+  if (lblcheck::test_support::run_command("command -v parallel").exit_code != 0)
+    GTEST_SKIP() << "GNU parallel is not installed (scripts/install-deps.sh --tests)";
+  const fs::path dir = scratch("parallel");
+  const std::string args = "--spacing-m 10 --refine-levels 1 --threads 1";
+  const int single = run_cli("sweep " + args + " -o " + (dir / "single").string()).exit_code;
+  const RunResult p = run_cli(
+      "slurm sweep --engine parallel --jobs 2 --shards 3 -o " + (dir / "p").string() + " " + args,
+      true);
+  EXPECT_EQ(p.exit_code, single) << p.output;
+  expect_same_report(dir / "single", dir / "p/report");
+  EXPECT_TRUE(fs::exists(dir / "p/parallel/joblog-phase-0"));
+  // A task that failed (here: its shard file lost, its joblog entry with
+  // it): merge names it, and the same command again resumes only that task.
+  fs::remove(dir / "p/run/phase-0/shard-1-of-3.cells");
+  const fs::path joblog = dir / "p/parallel/joblog-phase-0";
+  std::string kept;
+  {
+    std::ifstream in(joblog);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("--shard 1/3") == std::string::npos) kept += line + "\n";
+  }
+  std::ofstream(joblog) << kept;
+  const RunResult m =
+      run_cli("merge -o " + (dir / "m").string() + " " + (dir / "p/run").string(), true);
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("--array=1"), std::string::npos) << m.output;
+  const RunResult again = run_cli(
+      "slurm sweep --engine parallel --jobs 2 --shards 3 -o " + (dir / "p").string() + " " + args,
+      true);
+  EXPECT_EQ(again.exit_code, single) << again.output;
+  EXPECT_NE(again.output.find("sweep shard 1/3, phase 0"), std::string::npos) << again.output;
+  EXPECT_EQ(again.output.find("sweep shard 0/3, phase 0"), std::string::npos)
+      << "a task that succeeded is not run again\n"
+      << again.output;
+  expect_same_report(dir / "single", dir / "p/report");
+}
+
+TEST(BatchEngines, SlurmDryRunPrintsAnArrayAndAMergeJobThatDependsOnIt) {
+  const fs::path dir = scratch("dry");
+  const RunResult r = run_cli(
+      "slurm sweep --shards 5 --partition short --time 0:30:00 --mem 2G "
+      "--sbatch-opt=--account=nav --dry-run -o " +
+          (dir / "s").string() + " --spacing-m 10 --estimator builtin:reference",
+      true);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* want :
+       {"#SBATCH --array=0-4", "#SBATCH --partition=short", "#SBATCH --time=0:30:00",
+        "#SBATCH --mem=2G", "#SBATCH --account=nav", "--shard \"$SLURM_ARRAY_TASK_ID/5\"",
+        "--spacing-m 10", "--estimator builtin:reference", "merge -o",
+        "--dependency=afterany:", "a file system all nodes share"})
+    EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(dir / "s/slurm/shard.sbatch")) << "a dry run submits and writes nothing";
+  const RunResult bad =
+      run_cli("slurm sweep --shards 2 -o " + (dir / "b").string() + " --shard 0/2", true);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
+}  // namespace
