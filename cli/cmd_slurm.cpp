@@ -57,7 +57,7 @@ void run(SlurmCliOptions& o, CLI::App& cmd, const std::string& kind) {
   std::cout << "submitted: job array " << sub.array_job_id << " (" << job.shards
             << " shards), merge job " << sub.merge_job_id << " (afterany:" << sub.array_job_id
             << ")\n  scripts: " << sub.shard_script.string() << ", " << sub.merge_script.string()
-            << "\n  report: " << (job.dir / "report").string() << "\n";
+            << "\n  report: " << (job.dir / "report").string() << std::endl;
   if (!o.wait) {
     set_exit_code(kExitOk);
     return;

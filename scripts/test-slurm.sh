@@ -108,16 +108,27 @@ wait_run_jobs() {  # until no job of the run's name is queued
 # what the merge asks for, and waits for the final merge.
 run_through_slurm() {
   local kind=$1 dir=$2; shift 2
-  out=$("$lblcheck" slurm "$kind" --shards 4 -o "$dir" "$@") || fail "submit: $out"
-  echo "$out"
-  job=$(sed -n 's/submitted: job array \([0-9]*\).*/\1/p' <<<"$out")
+  # --wait in the background: it must return once the run's jobs have
+  # ended, with the merge's exit (2: the set is incomplete).
+  "$lblcheck" slurm "$kind" --shards 4 --wait -o "$dir" "$@" > "$dir.submit.log" 2>&1 &
+  local waiter=$! job=""
+  for _ in $(seq 100); do
+    job=$(sed -n 's/submitted: job array \([0-9]*\).*/\1/p' "$dir.submit.log")
+    [[ -n $job ]] && break
+    sleep 0.1
+  done
+  [[ -n $job ]] || fail "submit: $(cat "$dir.submit.log")"
+  cat "$dir.submit.log"
   cancel_task_midway "$job" 2
+  wait "$waiter"
+  local waited=$?
   name=lblcheck-$kind-$(cat "$dir/slurm/token")
-  wait_run_jobs "$name"
+  [[ -z $(squeue -h -n "$name" -o %i) ]] || fail "--wait returned while jobs of the run were queued"
   state=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state'])" "$dir/report/merge.json")
   if [[ $state == incomplete ]]; then
     missing=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['missing_array'])" "$dir/report/merge.json")
     [[ $missing == 2 ]] || fail "$kind: the merge names shards '$missing' missing, not 2"
+    [[ $waited == 2 ]] || fail "$kind: --wait exited $waited, not the refusing merge's 2"
     grep -q "sbatch --parsable --array=2" "$dir"/slurm/merge-*.log || fail "$kind: the merge job does not say what to resubmit"
     jid=$(sbatch --parsable --array="$missing" "$dir/slurm/shard.sbatch") || fail "resubmit"
     sbatch --parsable --dependency=afterany:"$jid" "$dir/slurm/merge.sbatch" >/dev/null || fail "resubmit merge"
