@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -134,42 +135,56 @@ CommitResult FramedWriter::commit() {
 }
 
 FramedInfo verify_framed_file(const std::filesystem::path& path) {
+  // In blocks, not lines: the merge checks every shard before reading it,
+  // so this pass is a large part of a merge's cost.
   FramedInfo info;
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
     info.why = "cannot be read";
     return info;
   }
-  unsigned long crc = crc32(0L, Z_NULL, 0);
-  std::string line, last;
-  bool torn = false, first = true, have_trailer = false;
-  uint64_t lines = 0;
-  while (read_line(f, line, torn)) {
-    if (torn) break;
-    info.bytes += line.size() + 1;
-    if (have_trailer) {  // something after the trailer
-      have_trailer = false;
-      break;
-    }
-    if (line.rfind(kTrailerPrefix, 0) == 0) {
-      have_trailer = true;
-      last = line;
-      continue;
-    }
-    crc = crc_update(crc, line + "\n");
-    if (first) {
-      info.header = line;
-      first = false;
-    } else {
-      ++lines;
-    }
-  }
-  std::fclose(f);
-  if (torn || !have_trailer) {
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  info.bytes = size > 0 ? static_cast<uintmax_t>(size) : 0;
+  // The trailer is the last line; it is short.
+  const long tail_len = std::min<long>(size, 256);
+  std::string tail(static_cast<size_t>(tail_len), '\0');
+  std::fseek(f, size - tail_len, SEEK_SET);
+  if (tail_len > 0 && std::fread(tail.data(), 1, tail.size(), f) != tail.size()) tail.clear();
+  const size_t last_start =
+      tail.size() >= 2 ? tail.rfind('\n', tail.size() - 2) : std::string::npos;
+  const std::string last =
+      tail.empty() || tail.back() != '\n'
+          ? std::string()
+          : tail.substr(last_start == std::string::npos ? 0 : last_start + 1,
+                        tail.size() - 1 - (last_start == std::string::npos ? 0 : last_start + 1));
+  if (last.rfind(kTrailerPrefix, 0) != 0 || (last_start == std::string::npos && tail_len == size)) {
+    std::fclose(f);
     info.why = "has no trailer (not committed: written by a task that did not finish)";
     return info;
   }
-  if (last != trailer(lines, crc).substr(0, trailer(lines, crc).size() - 1)) {
+  const long body = size - static_cast<long>(last.size()) - 1;
+  std::fseek(f, 0, SEEK_SET);
+  unsigned long crc = crc32(0L, Z_NULL, 0);
+  uint64_t newlines = 0;
+  std::vector<char> buf(1 << 20);
+  bool first_line = true;
+  for (long done = 0; done < body;) {
+    const size_t want =
+        static_cast<size_t>(std::min<long>(body - done, static_cast<long>(buf.size())));
+    if (std::fread(buf.data(), 1, want, f) != want) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), static_cast<uInt>(want));
+    if (first_line) {
+      const char* nl = static_cast<const char*>(std::memchr(buf.data(), '\n', want));
+      info.header.assign(buf.data(), nl ? static_cast<size_t>(nl - buf.data()) : want);
+      first_line = nl == nullptr;
+    }
+    newlines += static_cast<uint64_t>(std::count(buf.data(), buf.data() + want, '\n'));
+    done += static_cast<long>(want);
+  }
+  std::fclose(f);
+  const uint64_t lines = newlines > 0 ? newlines - 1 : 0;  // the header is not a record
+  if (newlines == 0 || last != trailer(lines, crc).substr(0, trailer(lines, crc).size() - 1)) {
     info.why = "is damaged: its trailer '" + last + "' does not match its " +
                std::to_string(lines) + " records (crc32 " + hex8(crc) + ")";
     return info;

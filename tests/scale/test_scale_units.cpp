@@ -52,6 +52,15 @@ TEST(FramedFile, CommitsOnceAndAcceptsAnIdenticalCopyOnce) {
   EXPECT_EQ(files, 2);
 }
 
+TEST(FramedFile, AShardWithoutRecordsIsCommittedToo) {
+  const fs::path dir = scratch("empty");
+  write_framed(dir / "e.cells", {});
+  const FramedInfo info = verify_framed_file(dir / "e.cells");
+  ASSERT_TRUE(info.valid) << info.why;
+  EXPECT_EQ(info.records, 0u);
+  EXPECT_EQ(info.header, "# header");
+}
+
 TEST(FramedFile, AnUncommittedWriterLeavesNothing) {
   const fs::path dir = scratch("abandon");
   {
