@@ -232,7 +232,8 @@ TEST(ShardedFuzz, MergedCampaignFindsWhatTheUnshardedOneFinds) {
       run_cli("merge -o " + (dir / "out").string() + " " + (dir / "run").string(), true);
   EXPECT_EQ(m.exit_code, 1) << m.output;
   EXPECT_EQ(findings(dir / "out").dump(1), want.dump(1));
-  for (const auto& f : lblcheck::reports::read_json(dir / "single/summary.json")["failures"]) {
+  const nlohmann::json single_summary = lblcheck::reports::read_json(dir / "single/summary.json");
+  for (const auto& f : single_summary["failures"]) {
     const std::string name = fs::path(f["reproducer"].get<std::string>()).filename().string();
     EXPECT_TRUE(slurp(dir / "single/reproducers" / name) == slurp(dir / "out/reproducers" / name))
         << name;
@@ -264,8 +265,8 @@ TEST(ShardedFuzz, TheMergeKeepsTheCorpusNewFailuresAddedOnceKnownOnesMarked) {
   const auto second = lblcheck::reports::read_json(dir / "out2/merge.json");
   EXPECT_EQ(second["new_signatures"], 0);
   EXPECT_EQ(second["signatures"], first["signatures"]);
-  for (const auto& f : lblcheck::reports::read_json(dir / "out2/summary.json")["failures"])
-    EXPECT_EQ(f["status"], "known") << f.dump();
+  const nlohmann::json summary2 = lblcheck::reports::read_json(dir / "out2/summary.json");
+  for (const auto& f : summary2["failures"]) EXPECT_EQ(f["status"], "known") << f.dump();
 }
 
 TEST(ShardedFuzz, AnIncompleteCampaignIsRefusedAndACopyIsAcceptedOnce) {
