@@ -2,6 +2,7 @@
 
 #include "acoustics/image_method.h"
 #include "acoustics/signal.h"
+#include "replies/internal/trigger_reply.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
 
@@ -46,17 +47,12 @@ class ImageReplySource final : public ReplySource {
     std::vector<BeaconReply> out(beacons_.size());
     Arrivals arrivals;
     for (size_t b = 0; b < beacons_.size(); ++b) {
-      if ((vehicle_end_m - beacons_[b].pos_end_m).norm() < 1e-9) {
-        // At the beacon itself the 1/S amplitude is unbounded: the reply is
-        // immediate, as a transponder touching the beacon would hear it.
-        out[b].replied = true;
+      if (touches_beacon(vehicle_end_m, beacons_[b].pos_end_m)) {
+        out[b] = immediate_reply();
         continue;
       }
       image_arrivals_into(water_, beacons_[b].pos_end_m, vehicle_end_m, max_bounces_, arrivals);
-      const TriggerResult trigger = detect_trigger(arrivals, tone_, level_);
-      out[b].replied = trigger.replied;
-      out[b].one_way_s = trigger.replied ? trigger.time_s : 0.0;
-      out[b].bounces = trigger.replied ? trigger.bounces : 0;
+      out[b] = reply_from_trigger(detect_trigger(arrivals, tone_, level_));
     }
     return out;
   }

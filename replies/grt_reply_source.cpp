@@ -5,6 +5,7 @@
 
 #include "acoustics/grt_model.h"
 #include "replies/grt_scenario_options.h"
+#include "replies/internal/trigger_reply.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck {
@@ -29,14 +30,9 @@ class GrtReplySource final : public ReplySource {
   std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const override {
     std::vector<BeaconReply> out(models_.size());
     for (size_t b = 0; b < models_.size(); ++b) {
-      if ((vehicle_end_m - beacons_[b]).norm() < 1e-9) {
-        out[b].replied = true;  // at the beacon itself: an immediate reply
-        continue;
-      }
-      const TriggerResult t = models_[b]->trigger(vehicle_end_m, tone_, level_);
-      out[b].replied = t.replied;
-      out[b].one_way_s = t.replied ? t.time_s : 0.0;
-      out[b].bounces = t.replied ? t.bounces : 0;
+      out[b] = touches_beacon(vehicle_end_m, beacons_[b])
+                   ? immediate_reply()
+                   : reply_from_trigger(models_[b]->trigger(vehicle_end_m, tone_, level_));
     }
     return out;
   }
