@@ -12,8 +12,9 @@ packages=(
 if [[ "${1:-}" == "--tests" ]]; then
   # clang + its runtime: the libFuzzer targets; chromium: the report page check;
   # libpng: pixel-level checks of rendered figures; Slurm, munge and GNU
-  # parallel: the sharded runs' batch engines (scripts/test-slurm.sh).
-  packages+=(clang libclang-rt-14-dev chromium libpng-dev
+  # parallel: the sharded runs' batch engines (scripts/test-slurm.sh); python3: the
+  # layering check (tests/architecture) and the Slurm test's JSON reading.
+  packages+=(clang libclang-rt-14-dev chromium libpng-dev python3
              slurmctld slurmd slurm-client munge parallel)
 fi
 

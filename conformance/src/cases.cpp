@@ -5,18 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "conformance/src/random_stream.h"
+
 namespace lblcheck::conformance {
 namespace {
-
-uint64_t mix(uint64_t& s) {
-  uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-double unit(uint64_t& s) {
-  return static_cast<double>(mix(s) >> 11) * 0x1.0p-53;
-}
 
 // Square corners first (paper order: counter-clockwise from lower-left), then
 // edge midpoints for 5..8 beacons.

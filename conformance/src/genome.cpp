@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "conformance/src/random_stream.h"
+
 namespace lblcheck::conformance {
 namespace {
 
@@ -44,16 +46,6 @@ constexpr GeneSpec kGenes[kGeneCount] = {
     {"streak_start", 5, 12, 5, true, 0.3},
     {"streak_length", 1, 10, 3, true, 0.3},
 };
-
-uint64_t splitmix64(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-double unit(uint64_t& state) {
-  return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
-}
 
 }  // namespace
 
