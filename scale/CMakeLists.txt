@@ -8,6 +8,7 @@ add_library(lblcheck_scale STATIC
     fuzz_shard.cpp
     resource_merge.cpp
     run_manifest.cpp
+    shard_record.cpp
     shard_spec.cpp
     shard_sweep.cpp
     sweep_merge.cpp

@@ -10,6 +10,7 @@
 #include "reports/json_io.h"
 #include "scale/resource_merge.h"
 #include "scale/run_layout.h"
+#include "scale/shard_record.h"
 #include "scale/task_plan.h"
 #include "sweep/cell_engine.h"
 
@@ -26,12 +27,27 @@ constexpr size_t kChunkTasks = 65536;
 class ShardSink : public sweep::CellSink {
  public:
   explicit ShardSink(FramedWriter& w) : w_(w) {}
-  void append(const sweep::CellResult& cell) override { w_.line(sweep::format_cell_record(cell)); }
+  void append(const sweep::CellResult& cell) override {
+    encode_cell(cell, record_);
+    w_.record(record_.data(), record_.size());
+  }
   void flush() override { w_.flush(); }
 
  private:
   FramedWriter& w_;
+  CellRecord record_{};
 };
+
+// A copy committed by an lblcheck of another format would differ from this
+// one in every byte: refused before the work, not reported as
+// nondeterminism after it.
+void refuse_other_format(const std::filesystem::path& committed) {
+  std::error_code ec;
+  if (!std::filesystem::exists(committed, ec)) return;
+  const FramedInfo frame = read_frame(committed);
+  if (!frame.valid) return;
+  require_cell_format(parse_header(frame.header, committed), committed);
+}
 
 }  // namespace
 
@@ -72,8 +88,10 @@ ShardSweepResult run_sweep_shard(const SweepManifest& manifest,
   result.phase = phase ? *phase : latest_planned_phase(run_dir, grid.max_level);
   if (result.phase < 0 || result.phase > grid.max_level) {
     throw InputError::option("phase", "must be 0.." + std::to_string(grid.max_level) +
-                                    " (the base grid, then one phase per refinement level)");
+                                          " (the base grid, then one phase per refinement level)");
   }
+  const std::filesystem::path file = shard_file(run_dir, result.phase, shard.index, shard.count);
+  refuse_other_format(file);
   std::optional<TaskPlanReader> plan;
   if (result.phase > 0) plan.emplace(plan_file(run_dir, result.phase), manifest.fingerprint, grid);
 
@@ -86,16 +104,17 @@ ShardSweepResult run_sweep_shard(const SweepManifest& manifest,
   ensure_directory(phase_dir(run_dir, result.phase));
   // Only what determines the cells goes into the file, so two copies of a
   // shard agree byte for byte unless a cell does.
-  FramedWriter writer(shard_file(run_dir, result.phase, shard.index, shard.count),
-                      shard_header({{"kind", "sweep-shard"},
-                                    {"fingerprint", manifest.fingerprint},
-                                    {"phase", result.phase},
-                                    {"shard", shard.index},
-                                    {"shards", shard.count},
-                                    {"capabilities", engine.capabilities()},
-                                    {"times", engine.times_description()},
-                                    {"trigger_level", engine.trigger_level()},
-                                    {"create_failure", create_failure}}));
+  nlohmann::json header = {{"kind", "sweep-shard"},
+                           {"fingerprint", manifest.fingerprint},
+                           {"phase", result.phase},
+                           {"shard", shard.index},
+                           {"shards", shard.count},
+                           {"capabilities", engine.capabilities()},
+                           {"times", engine.times_description()},
+                           {"trigger_level", engine.trigger_level()},
+                           {"create_failure", create_failure}};
+  header.update(cell_format_json());
+  FramedWriter writer(file, shard_header(header));
   ShardSink sink(writer);
 
   const int64_t base_count = static_cast<int64_t>(grid.nx) * grid.ny;

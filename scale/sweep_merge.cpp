@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -12,6 +13,7 @@
 #include "scale/framed_file.h"
 #include "scale/resource_merge.h"
 #include "scale/run_layout.h"
+#include "scale/shard_record.h"
 #include "scale/shard_spec.h"
 #include "scale/shard_sweep.h"
 #include "scale/task_plan.h"
@@ -32,46 +34,61 @@ struct ChosenShard {
   fs::path file;
   fs::path run_dir;
   nlohmann::json header;
+  uint64_t records = 0;
 };
+
+// A chosen copy whose checksum, computed as its cells were read, is not its
+// trailer's: the merge starts again without it (rare, so the simple way).
+struct DamagedCopy : std::runtime_error {
+  DamagedCopy(fs::path f, const std::string& why) : std::runtime_error(why), file(std::move(f)) {}
+  fs::path file;
+};
+
+// What a header that does not fit says: a damaged file when its bytes are
+// damaged (the checksum says so), otherwise what is wrong with it.
+std::string header_problem(const fs::path& file, const std::string& otherwise) {
+  const FramedInfo checked = verify_framed_checksum(file);
+  return checked.valid ? otherwise : checked.why;
+}
 
 class ShardCollector {
  public:
-  ShardCollector(const std::vector<fs::path>& run_dirs, const SweepManifest& m, SweepMerge& merge)
-      : run_dirs_(run_dirs), m_(m), merge_(merge) {}
+  ShardCollector(const std::vector<fs::path>& run_dirs, const SweepManifest& m, SweepMerge& merge,
+                 const std::map<fs::path, std::string>& damaged)
+      : run_dirs_(run_dirs), m_(m), merge_(merge), found_damaged_(damaged) {}
 
   // The copy of (phase, shard) to read; nullopt when none is committed.
+  // Only the frame is read here: the checksum is checked as the cells are.
   std::optional<ChosenShard> choose(int phase, int shard) {
     std::optional<ChosenShard> chosen;
     std::vector<fs::path> differing;
     for (const fs::path& dir : run_dirs_) {
-      const fs::path canonical = shard_file(dir, phase, shard, m_.shards);
-      std::vector<fs::path> copies;
-      std::error_code ec;
-      if (fs::exists(canonical, ec)) copies.push_back(canonical);
-      if (fs::is_directory(phase_dir(dir, phase), ec)) {
-        std::vector<fs::path> extra;
-        const std::string prefix = canonical.filename().string() + ".differs-";
-        for (const auto& e : fs::directory_iterator(phase_dir(dir, phase)))
-          if (e.path().filename().string().rfind(prefix, 0) == 0) extra.push_back(e.path());
-        std::sort(extra.begin(), extra.end());
-        copies.insert(copies.end(), extra.begin(), extra.end());
-      }
-      for (const fs::path& file : copies) {
-        const FramedInfo info = verify_framed_file(file);
-        if (!info.valid) {
-          merge_.damaged.push_back({phase, shard, info.why, {file}});
+      for (const fs::path& file : copies(dir, phase, shard)) {
+        if (const auto it = found_damaged_.find(file); it != found_damaged_.end()) {
+          merge_.damaged.push_back({phase, shard, it->second, {file}});
           continue;
         }
-        const nlohmann::json h = parse_header(info.header, file);
-        if (h.value("kind", "") != "sweep-shard" || h.value("fingerprint", "") != m_.fingerprint ||
-            h.value("phase", -1) != phase || h.value("shard", -1) != shard ||
-            h.value("shards", -1) != m_.shards) {
-          merge_.damaged.push_back(
-              {phase, shard, "its header names another shard or sweep", {file}});
+        const FramedInfo frame = read_frame(file);
+        if (!frame.valid) {
+          merge_.damaged.push_back({phase, shard, frame.why, {file}});
+          continue;
+        }
+        const nlohmann::json h = header_of(frame, file);
+        std::string why;
+        if (!h.is_object())
+          why = header_problem(file, "its header is not the header of a sweep shard");
+        else if (!names_this_shard(h, phase, shard))
+          why = header_problem(file, "its header names another shard or sweep");
+        if (why.empty()) {
+          require_cell_format(h, file);
+          why = record_size_problem(frame, kCellRecordBytes);
+        }
+        if (!why.empty()) {
+          merge_.damaged.push_back({phase, shard, why, {file}});
           continue;
         }
         if (!chosen) {
-          chosen = ChosenShard{file, dir, h};
+          chosen = ChosenShard{file, dir, h, frame.records};
         } else if (same_bytes(chosen->file, file)) {
           ++merge_.identical_copies;
         } else {
@@ -89,41 +106,96 @@ class ShardCollector {
   }
 
  private:
+  // The committed copy, then the differing ones kept beside it.
+  std::vector<fs::path> copies(const fs::path& dir, int phase, int shard) const {
+    const fs::path canonical = shard_file(dir, phase, shard, m_.shards);
+    std::vector<fs::path> out;
+    std::error_code ec;
+    if (fs::exists(canonical, ec)) out.push_back(canonical);
+    if (fs::is_directory(phase_dir(dir, phase), ec)) {
+      std::vector<fs::path> extra;
+      const std::string prefix = canonical.filename().string() + ".differs-";
+      for (const auto& e : fs::directory_iterator(phase_dir(dir, phase)))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) extra.push_back(e.path());
+      std::sort(extra.begin(), extra.end());
+      out.insert(out.end(), extra.begin(), extra.end());
+    }
+    return out;
+  }
+
+  // The header as JSON; null when it does not parse and the file is damaged
+  // (a header that does not parse in an undamaged file is bad input).
+  static nlohmann::json header_of(const FramedInfo& frame, const fs::path& file) {
+    try {
+      return parse_header(frame.header, file);
+    } catch (const InputError&) {
+      if (!verify_framed_checksum(file).valid) return nullptr;
+      throw;
+    }
+  }
+
+  bool names_this_shard(const nlohmann::json& h, int phase, int shard) const {
+    return h.value("kind", "") == "sweep-shard" && h.value("fingerprint", "") == m_.fingerprint &&
+           h.value("phase", -1) == phase && h.value("shard", -1) == shard &&
+           h.value("shards", -1) == m_.shards;
+  }
+
   const std::vector<fs::path>& run_dirs_;
   const SweepManifest& m_;
   SweepMerge& merge_;
+  const std::map<fs::path, std::string>& found_damaged_;
 };
 
-// Reads one phase's cells in task order from the shards that own them.
+// Reads one phase's cells in task order from the shards that own them, one
+// block of records at a time, checking each file's checksum in the same pass.
 class PhaseReader {
  public:
-  PhaseReader(std::vector<std::optional<ChosenShard>> shards) : shards_(std::move(shards)) {
-    for (const auto& s : shards_)
-      readers_.push_back(s ? std::make_unique<FramedReader>(s->file) : nullptr);
+  explicit PhaseReader(const std::vector<std::optional<ChosenShard>>& shards) {
+    for (const auto& s : shards) {
+      files_.push_back(s ? s->file : fs::path());
+      readers_.push_back(s ? std::make_unique<FramedRecordReader>(s->file, kCellRecordBytes)
+                           : nullptr);
+    }
   }
-  // The cell of `task`; nullopt when its shard is missing.
-  std::optional<sweep::CellResult> cell(const sweep::CellTask& task) {
-    const int owner = shard_of(task.key, static_cast<int>(shards_.size()));
-    auto& reader = readers_[static_cast<size_t>(owner)];
-    if (!reader) return std::nullopt;
-    const fs::path& file = shards_[static_cast<size_t>(owner)]->file;
-    const auto line = reader->next();
-    if (!line) throw InputError(file.string(), "ends before the cells its shard owns");
-    const auto c = sweep::parse_cell_record(*line);
-    if (!c || !(c->key == task.key) || c->x_m != task.x_m || c->y_m != task.y_m)
-      throw InputError(file.string(), "holds a cell this sweep does not have: '" + *line + "'");
-    return c;
+  // The cell of `task` into `out`; false when its shard is missing.
+  bool cell(const sweep::CellTask& task, sweep::CellResult& out) {
+    const auto owner = static_cast<size_t>(shard_of(task.key, static_cast<int>(readers_.size())));
+    FramedRecordReader* reader = readers_[owner].get();
+    if (!reader) return false;
+    const unsigned char* record = reader->next();
+    if (!record) fail(owner, "ends before the cells its shard owns");
+    if (!decode_cell(record, out)) fail(owner, "holds a record that is not a cell");
+    if (!(out.key == task.key) || out.x_m != task.x_m || out.y_m != task.y_m)
+      fail(owner, "holds a cell this sweep does not have: " + describe(out.key, out.x_m, out.y_m) +
+                      " where the sweep has " + describe(task.key, task.x_m, task.y_m));
+    return true;
   }
   void finish() {
     for (size_t k = 0; k < readers_.size(); ++k) {
-      if (readers_[k] && readers_[k]->next())
-        throw InputError(shards_[k]->file.string(), "holds more cells than its shard owns");
+      if (!readers_[k]) continue;
+      if (readers_[k]->next()) fail(k, "holds more cells than its shard owns");
+      if (!readers_[k]->checksum_matches())
+        throw DamagedCopy(files_[k], readers_[k]->checksum_problem());
     }
   }
 
  private:
-  std::vector<std::optional<ChosenShard>> shards_;
-  std::vector<std::unique_ptr<FramedReader>> readers_;
+  // A record that is not what the sweep computes: a damaged copy when its
+  // checksum says so (the merge then reads another copy or reports the shard
+  // missing), else a file of another sweep.
+  [[noreturn]] void fail(size_t k, const std::string& what) {
+    if (!readers_[k]->checksum_matches())
+      throw DamagedCopy(files_[k], readers_[k]->checksum_problem());
+    throw InputError(files_[k].string(), what);
+  }
+  static std::string describe(const sweep::CellKey& k, double x_m, double y_m) {
+    return "level " + std::to_string(k.level) + " cell (" + std::to_string(k.ix) + ", " +
+           std::to_string(k.iy) + ") at (" + sweep::format_double(x_m) + ", " +
+           sweep::format_double(y_m) + ")";
+  }
+
+  std::vector<fs::path> files_;
+  std::vector<std::unique_ptr<FramedRecordReader>> readers_;
 };
 
 // Every shard's header must agree on what the estimator declared and did:
@@ -171,8 +243,11 @@ std::vector<fs::path> find_run_dirs(const std::vector<fs::path>& inputs,
   return out;
 }
 
-SweepMerge merge_sweep(const std::vector<fs::path>& inputs, bool partial) {
-  const Clock::time_point start = Clock::now();
+namespace {
+
+SweepMerge merge_once(const std::vector<fs::path>& inputs, bool partial,
+                      const std::map<fs::path, std::string>& found_damaged,
+                      Clock::time_point start) {
   SweepMerge merge;
   merge.run_dirs = find_run_dirs(inputs, "run.json");
   if (merge.run_dirs.empty())
@@ -195,7 +270,7 @@ SweepMerge merge_sweep(const std::vector<fs::path>& inputs, bool partial) {
   for (const fs::path& dir : merge.run_dirs)
     last_phase = std::max(last_phase, latest_planned_phase(dir, r.grid.max_level));
 
-  ShardCollector collector(merge.run_dirs, m, merge);
+  ShardCollector collector(merge.run_dirs, m, merge, found_damaged);
   std::optional<nlohmann::json> reference;
   std::vector<ResourceSummary> timing;
   sweep::LeafIndex leaves(r.grid);
@@ -224,10 +299,14 @@ SweepMerge merge_sweep(const std::vector<fs::path>& inputs, bool partial) {
       }
     }
     PhaseReader reader(shards);
+    uint64_t records = 0;
+    for (const auto& s : shards) records += s ? s->records : 0;
+    r.cells.reserve(r.cells.size() + records);
+    sweep::CellResult cell;
     auto take = [&](const sweep::CellTask& t) {
-      if (auto c = reader.cell(t)) {
-        leaves.set(c->key, static_cast<int64_t>(r.cells.size()));
-        r.cells.push_back(*c);
+      if (reader.cell(t, cell)) {
+        leaves.set(cell.key, static_cast<int64_t>(r.cells.size()));
+        r.cells.push_back(cell);
       }
     };
     if (phase == 0) {
@@ -280,6 +359,22 @@ SweepMerge merge_sweep(const std::vector<fs::path>& inputs, bool partial) {
   merge.regions = sweep::find_regions(r.grid, r.cells);
   r.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   return merge;
+}
+
+}  // namespace
+
+SweepMerge merge_sweep(const std::vector<fs::path>& inputs, bool partial) {
+  const Clock::time_point start = Clock::now();
+  // Each pass that finds a damaged copy leaves it out of the next; a pass
+  // without one is the merge.
+  std::map<fs::path, std::string> found_damaged;
+  for (;;) {
+    try {
+      return merge_once(inputs, partial, found_damaged, start);
+    } catch (const DamagedCopy& d) {
+      found_damaged[d.file] = d.what();
+    }
+  }
 }
 
 namespace {

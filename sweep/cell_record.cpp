@@ -1,22 +1,30 @@
 #include <charconv>
 #include <cmath>
-#include <sstream>
-#include <vector>
+#include <limits>
 
 #include "sweep/cell_result.h"
 
 namespace lblcheck::sweep {
 
-std::string format_double(double value) {
-  if (std::isnan(value)) return "nan";
+void append_double(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, res.ptr);
+  out.append(buf, res.ptr);
+}
+
+std::string format_double(double value) {
+  std::string out;
+  append_double(out, value);
+  return out;
 }
 
 namespace {
 
-bool parse_double(const std::string& text, double& out) {
+bool parse_double(std::string_view text, double& out) {
   if (text == "nan") {
     out = std::numeric_limits<double>::quiet_NaN();
     return true;
@@ -25,36 +33,73 @@ bool parse_double(const std::string& text, double& out) {
   return res.ec == std::errc() && res.ptr == text.data() + text.size();
 }
 
-bool parse_int(const std::string& text, int64_t& out) {
+bool parse_int(std::string_view text, int64_t& out) {
   const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
   return res.ec == std::errc() && res.ptr == text.data() + text.size();
 }
 
+void append_int(std::string& out, int64_t value) {
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, res.ptr);
+}
+
 constexpr size_t kFields = 12;
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
+
+// Splits `line` at whitespace runs, as `istream >> string` does; false when
+// it does not hold exactly kFields fields.
+bool split_fields(std::string_view line, std::string_view (&f)[kFields]) {
+  size_t n = 0;
+  for (size_t i = 0; i < line.size();) {
+    if (is_space(line[i])) {
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end < line.size() && !is_space(line[end])) ++end;
+    if (n == kFields) return false;
+    f[n++] = line.substr(i, end - i);
+    i = end;
+  }
+  return n == kFields;
+}
 
 }  // namespace
 
-std::string format_cell_record(const CellResult& c) {
-  std::string line;
-  line.reserve(160);
-  line +=
-      std::to_string(c.key.level) + ' ' + std::to_string(c.key.ix) + ' ' + std::to_string(c.key.iy);
-  for (double v : {c.x_m, c.y_m}) line += ' ' + format_double(v);
+void append_cell_record(std::string& line, const CellResult& c) {
+  append_int(line, c.key.level);
+  line += ' ';
+  append_int(line, c.key.ix);
+  line += ' ';
+  append_int(line, c.key.iy);
+  for (double v : {c.x_m, c.y_m}) {
+    line += ' ';
+    append_double(line, v);
+  }
   line += ' ';
   line += to_string(c.verdict);
   line += ' ';
   line += c.attribution == Attribution::kNone ? "-" : to_string(c.attribution);
   for (double v : {c.est_x_m, c.est_y_m, c.err_m, c.oracle_err_m, c.hdop}) {
-    line += ' ' + format_double(v);
+    line += ' ';
+    append_double(line, v);
   }
+}
+
+std::string format_cell_record(const CellResult& c) {
+  std::string line;
+  line.reserve(160);
+  append_cell_record(line, c);
   return line;
 }
 
-std::optional<CellResult> parse_cell_record(const std::string& line) {
-  std::vector<std::string> f;
-  std::istringstream in(line);
-  for (std::string tok; in >> tok;) f.push_back(tok);
-  if (f.size() != kFields) return std::nullopt;
+std::optional<CellResult> parse_cell_record(std::string_view line) {
+  std::string_view f[kFields];
+  if (!split_fields(line, f)) return std::nullopt;
   CellResult c;
   int64_t level = 0;
   if (!parse_int(f[0], level) || level < 0 || level > 16) return std::nullopt;

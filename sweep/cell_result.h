@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "sweep/grid.h"
 #include "sweep/verdict.h"
@@ -28,10 +29,14 @@ struct CellResult {
 // One line of the cells.partial stream (no newline), every double written in
 // its shortest round-trip form so a resumed sweep reproduces files bit-exactly.
 std::string format_cell_record(const CellResult& cell);
+// The same line appended to `out`: a sweep writes one per cell, so no
+// field goes through a string of its own.
+void append_cell_record(std::string& out, const CellResult& cell);
 // Parses a line written by format_cell_record; nullopt for a torn or foreign line.
-std::optional<CellResult> parse_cell_record(const std::string& line);
+std::optional<CellResult> parse_cell_record(std::string_view line);
 
 // Shortest round-trip decimal text for a double ("nan" for NaN).
 std::string format_double(double value);
+void append_double(std::string& out, double value);
 
 }  // namespace lblcheck::sweep

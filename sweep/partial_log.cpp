@@ -64,7 +64,7 @@ PartialLog::~PartialLog() {
 }
 
 void PartialLog::append(const CellResult& cell) {
-  buffer_ += format_cell_record(cell);
+  append_cell_record(buffer_, cell);
   buffer_ += '\n';
 }
 

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,9 @@ void write_sweep_report(const std::filesystem::path& dir, const SweepReportInput
 
 // The parts, for tests and other reports.
 std::string cells_csv(const std::vector<CellResult>& cells);
+// The same text written to `path` atomically a chunk at a time, so a report
+// of 10^7 cells never holds its 1.3 GB of text.
+void write_cells_csv(const std::filesystem::path& path, const std::vector<CellResult>& cells);
 nlohmann::json summary_json(const SweepReportInputs& in);
 // Writes reproducers/R<id>.yaml under dir and returns the regions array.
 nlohmann::json write_regions_and_reproducers(const std::filesystem::path& dir,

@@ -10,10 +10,6 @@
 namespace lblcheck::sweep {
 
 namespace {
-std::string csv_number(double v) {
-  return std::isfinite(v) ? format_double(v) : std::string();
-}
-
 nlohmann::json verdict_counts_json(const std::array<int, kVerdictCount>& counts) {
   nlohmann::json j = nlohmann::json::object();
   for (int v = 1; v < kVerdictCount; ++v) {
@@ -35,24 +31,50 @@ bool has_estimator_defect(const std::vector<Region>& regions) {
   return false;
 }
 
-std::string cells_csv(const std::vector<CellResult>& cells) {
-  std::string out = "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop\n";
-  out.reserve(out.size() + cells.size() * 96);
-  for (const CellResult& c : cells) {
-    out += format_double(c.x_m);
+namespace {
+
+constexpr std::string_view kCellsCsvHeader =
+    "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop\n";
+
+void append_csv_row(std::string& out, const CellResult& c) {
+  append_double(out, c.x_m);
+  out += ',';
+  append_double(out, c.y_m);
+  out += ',';
+  out += to_string(c.verdict);
+  out += ',';
+  out += to_string(c.attribution);
+  for (double v : {c.est_x_m, c.est_y_m, c.err_m, c.oracle_err_m, c.hdop}) {
     out += ',';
-    out += format_double(c.y_m);
-    out += ',';
-    out += to_string(c.verdict);
-    out += ',';
-    out += to_string(c.attribution);
-    for (double v : {c.est_x_m, c.est_y_m, c.err_m, c.oracle_err_m, c.hdop}) {
-      out += ',';
-      out += csv_number(v);
-    }
-    out += '\n';
+    if (std::isfinite(v)) append_double(out, v);
   }
+  out += '\n';
+}
+
+}  // namespace
+
+std::string cells_csv(const std::vector<CellResult>& cells) {
+  std::string out(kCellsCsvHeader);
+  out.reserve(out.size() + cells.size() * 96);
+  for (const CellResult& c : cells) append_csv_row(out, c);
   return out;
+}
+
+void write_cells_csv(const std::filesystem::path& path, const std::vector<CellResult>& cells) {
+  constexpr size_t kChunkBytes = size_t{1} << 20;
+  AtomicOfstream file(path);
+  std::string chunk(kCellsCsvHeader);
+  chunk.reserve(kChunkBytes + 256);
+  auto write_chunk = [&] {
+    file.stream().write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    chunk.clear();
+  };
+  for (const CellResult& c : cells) {
+    append_csv_row(chunk, c);
+    if (chunk.size() >= kChunkBytes) write_chunk();
+  }
+  write_chunk();
+  file.commit();
 }
 
 nlohmann::json summary_json(const SweepReportInputs& in) {
@@ -218,7 +240,7 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
 
 void write_sweep_report(const std::filesystem::path& dir, const SweepReportInputs& in) {
   ensure_directory(dir);
-  write_file_atomic(dir / "cells.csv", cells_csv(in.result.cells));
+  write_cells_csv(dir / "cells.csv", in.result.cells);
   const nlohmann::json regions = write_regions_and_reproducers(dir, in);
   reports::write_json(dir / "regions.json", regions);
   reports::write_json(dir / "summary.json", summary_json(in));

@@ -48,14 +48,14 @@ const char* to_string(Attribution a) {
   return kAttributionNames[static_cast<int>(a)];
 }
 
-std::optional<Verdict> parse_verdict(const std::string& text) {
+std::optional<Verdict> parse_verdict(std::string_view text) {
   for (int i = 0; i < kVerdictCount; ++i) {
     if (text == kVerdictNames[i]) return static_cast<Verdict>(i);
   }
   return std::nullopt;
 }
 
-std::optional<Attribution> parse_attribution(const std::string& text) {
+std::optional<Attribution> parse_attribution(std::string_view text) {
   for (int i = 0; i < kAttributionCount; ++i) {
     if (text == kAttributionNames[i]) return static_cast<Attribution>(i);
   }

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/geometry.h"
@@ -29,13 +30,13 @@ enum class Verdict : int {
 };
 inline constexpr int kVerdictCount = 8;
 const char* to_string(Verdict v);
-std::optional<Verdict> parse_verdict(const std::string& text);
+std::optional<Verdict> parse_verdict(std::string_view text);
 
 // Why a failing cell fails. kNone for passing cells.
 enum class Attribution : int { kNone = 0, kEstimatorDefect, kGeometryLimit, kSignal };
 inline constexpr int kAttributionCount = 4;
 const char* to_string(Attribution a);  // "" for kNone
-std::optional<Attribution> parse_attribution(const std::string& text);
+std::optional<Attribution> parse_attribution(std::string_view text);
 
 // WRONG_FIX when the horizontal error exceeds floor_m + k * (the oracle's
 // Cramer-Rao horizontal bound for the timing noise in use), or, with a depth

@@ -13,26 +13,18 @@
 
 #include "lblcheck_test_plugins.h"
 #include "reports/json_io.h"
+#include "tests/scale/scale_test_files.h"
 #include "tests/support/cli_runner.h"
-#include "tests/support/scratch_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using lblcheck::test_support::file_bytes;
 using lblcheck::test_support::run_cli;
 using lblcheck::test_support::RunResult;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = lblcheck::test_support::fresh_scratch_dir("scale_cli_" + name);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return lblcheck::test_support::scale_scratch("scale_cli_" + name);
 }
 
 // summary.json without its timing (the resources measured, and their verdict).
@@ -65,13 +57,37 @@ int run_sharded(const std::string& args, int n, const fs::path& run, const fs::p
   return -1;
 }
 
+// index.html without its Resources section: timing, and said per shard in a merge.
+std::string untimed_page(const fs::path& dir) {
+  std::string page = file_bytes(dir / "index.html");
+  const size_t from = page.find("<h2>Resources</h2>"), to = page.find("<h2>Files</h2>");
+  EXPECT_TRUE(from != std::string::npos && to != std::string::npos && from < to) << dir;
+  if (from < to && to != std::string::npos) page.erase(from, to - from);
+  return page;
+}
+
+// The file names in `dir` (sorted).
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 void expect_same_report(const fs::path& single, const fs::path& merged) {
   for (const char* f : {"cells.csv", "regions.json"})
-    EXPECT_TRUE(slurp(single / f) == slurp(merged / f)) << f << " differs";
+    EXPECT_TRUE(file_bytes(single / f) == file_bytes(merged / f)) << f << " differs";
   EXPECT_EQ(untimed_summary(single).dump(1), untimed_summary(merged).dump(1));
-  EXPECT_TRUE(fs::exists(merged / "index.html"));
+  EXPECT_TRUE(untimed_page(single) == untimed_page(merged)) << "index.html differs";
   EXPECT_TRUE(fs::exists(merged / "junit.xml"));
-  EXPECT_TRUE(slurp(single / "reproducers/R1.yaml") == slurp(merged / "reproducers/R1.yaml"));
+  EXPECT_EQ(names_in(single / "figures").size(), 4u);
+  for (const char* folder : {"figures", "reproducers"}) {
+    if (!fs::exists(single / folder) && !fs::exists(merged / folder)) continue;
+    ASSERT_EQ(names_in(single / folder), names_in(merged / folder)) << folder;
+    for (const std::string& f : names_in(single / folder))
+      EXPECT_TRUE(file_bytes(single / folder / f) == file_bytes(merged / folder / f))
+          << folder << "/" << f << " differs";
+  }
 }
 
 // The paper's hole in the paper-like estimator: an ESTIMATOR_DEFECT region
@@ -91,6 +107,7 @@ TEST(ShardedSweep, MergedReportIsTheUnshardedOneForOneThreeAndSevenShards) {
     EXPECT_EQ(run_sharded(kSweep, n, run, out), 1);  // the same exit as the sweep
     EXPECT_EQ(merge_state(out), "complete");
     expect_same_report(dir / "single", out);
+    EXPECT_TRUE(fs::exists(out / "reproducers/R1.yaml"));
   }
 }
 
@@ -114,7 +131,7 @@ TEST(ShardedSweep, MergeRefusesAnIncompleteSetAndNamesTheMissingShards) {
   const auto s = lblcheck::reports::read_json(out / "summary.json");
   EXPECT_EQ(s["complete"], false);
   EXPECT_EQ(s["partial"]["missing_array"], "2,5-6");
-  const std::string cells = slurp(out / "cells.csv");
+  const std::string cells = file_bytes(out / "cells.csv");
   const auto lines = std::count(cells.begin(), cells.end(), '\n');
   EXPECT_GT(lines, 1);
   EXPECT_LT(lines - 1, 100);  // 10 x 10 base cells, three shards' worth missing
@@ -152,7 +169,7 @@ TEST(ShardedSweep, AShardComputedTwiceIsAcceptedOnceWhenItsBytesAgree) {
   EXPECT_EQ(status["identical_copies"], 1);
   EXPECT_TRUE(status["nondeterministic"].empty());
   ASSERT_EQ(run_cli("sweep " + args + " -o " + (dir / "single").string()).exit_code, 0);
-  EXPECT_TRUE(slurp(dir / "single/cells.csv") == slurp(out / "cells.csv"));
+  EXPECT_TRUE(file_bytes(dir / "single/cells.csv") == file_bytes(out / "cells.csv"));
 }
 
 TEST(ShardedSweep, AShardWhoseCopiesDisagreeIsNondeterminism) {
@@ -235,7 +252,8 @@ TEST(ShardedFuzz, MergedCampaignFindsWhatTheUnshardedOneFinds) {
   const nlohmann::json single_summary = lblcheck::reports::read_json(dir / "single/summary.json");
   for (const auto& f : single_summary["failures"]) {
     const std::string name = fs::path(f["reproducer"].get<std::string>()).filename().string();
-    EXPECT_TRUE(slurp(dir / "single/reproducers" / name) == slurp(dir / "out/reproducers" / name))
+    EXPECT_TRUE(file_bytes(dir / "single/reproducers" / name) ==
+                file_bytes(dir / "out/reproducers" / name))
         << name;
   }
 }

@@ -9,7 +9,7 @@
 #include "core/errors.h"
 #include "scale/framed_file.h"
 #include "scale/shard_spec.h"
-#include "tests/support/scratch_dir.h"
+#include "tests/scale/scale_test_files.h"
 
 namespace {
 
@@ -17,9 +17,7 @@ namespace fs = std::filesystem;
 using namespace lblcheck::scale;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = lblcheck::test_support::fresh_scratch_dir("scale_units_" + name);
-  fs::create_directories(d);
-  return d;
+  return lblcheck::test_support::scale_scratch("scale_units_" + name);
 }
 
 CommitResult write_framed(const fs::path& path, const std::vector<std::string>& lines) {
