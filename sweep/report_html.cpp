@@ -110,30 +110,36 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
   const Raster raster = rasterise(in.result.grid, in.result.cells);
   const std::vector<reports::Series> marks = overlays(in);
 
-  reports::Heatmap verdict =
-      heatmap(in, raster, marks, "Verdict per cell", "verdict",
-              [](const CellResult& c) { return static_cast<double>(c.verdict); });
-  verdict.palette = reports::Palette::kCategorical;
-  for (int v = 0; v < kVerdictCount; ++v)
-    verdict.category_labels.push_back(to_string(static_cast<Verdict>(v)));
-  verdict.v_min = 0;
-  verdict.v_max = kVerdictCount - 1;
-  reports::Heatmap est = heatmap(in, raster, marks, "Estimator horizontal error", "error (m, log)",
-                                 [](const CellResult& c) { return floored_error(c.err_m); });
-  est.log_scale = true;
-  reports::Heatmap oracle =
-      heatmap(in, raster, marks, "Oracle horizontal error", "error (m, log)",
-              [](const CellResult& c) { return floored_error(c.oracle_err_m); });
-  oracle.log_scale = true;
-  reports::Heatmap hdop = heatmap(in, raster, marks, "Oracle HDOP", "HDOP",
-                                  [](const CellResult& c) { return std::min(c.hdop, 20.0); });
-
-  const std::vector<std::pair<reports::Heatmap*, std::string>> maps = {
-      {&verdict, "verdict.png"},
-      {&est, "estimator_error.png"},
-      {&oracle, "oracle_error.png"},
-      {&hdop, "hdop.png"}};
-  for (const auto& [map, name] : maps) reports::render_heatmap(*map, figures / name);
+  // Each map is drawn as soon as it is filled: one raster of values at a
+  // time, not four (80 MB each for 10^7 cells).
+  {
+    reports::Heatmap verdict =
+        heatmap(in, raster, marks, "Verdict per cell", "verdict",
+                [](const CellResult& c) { return static_cast<double>(c.verdict); });
+    verdict.palette = reports::Palette::kCategorical;
+    for (int v = 0; v < kVerdictCount; ++v)
+      verdict.category_labels.push_back(to_string(static_cast<Verdict>(v)));
+    verdict.v_min = 0;
+    verdict.v_max = kVerdictCount - 1;
+    reports::render_heatmap(verdict, figures / "verdict.png");
+  }
+  {
+    reports::Heatmap est =
+        heatmap(in, raster, marks, "Estimator horizontal error", "error (m, log)",
+                [](const CellResult& c) { return floored_error(c.err_m); });
+    est.log_scale = true;
+    reports::render_heatmap(est, figures / "estimator_error.png");
+  }
+  {
+    reports::Heatmap oracle =
+        heatmap(in, raster, marks, "Oracle horizontal error", "error (m, log)",
+                [](const CellResult& c) { return floored_error(c.oracle_err_m); });
+    oracle.log_scale = true;
+    reports::render_heatmap(oracle, figures / "oracle_error.png");
+  }
+  reports::render_heatmap(heatmap(in, raster, marks, "Oracle HDOP", "HDOP",
+                                  [](const CellResult& c) { return std::min(c.hdop, 20.0); }),
+                          figures / "hdop.png");
 
   const SweepResult& r = in.result;
   size_t failing = 0;
