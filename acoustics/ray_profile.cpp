@@ -1,4 +1,4 @@
-#include "acoustics/internal/ray_profile.h"
+#include "acoustics/ray_profile.h"
 
 #include <cmath>
 #include <cstdio>

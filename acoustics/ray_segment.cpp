@@ -1,4 +1,4 @@
-#include "acoustics/internal/ray_segment.h"
+#include "acoustics/ray_segment.h"
 
 #include <cmath>
 

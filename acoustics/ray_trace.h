@@ -11,8 +11,8 @@
 
 #include <vector>
 
-#include "acoustics/internal/ray_profile.h"
-#include "acoustics/internal/ray_segment.h"
+#include "acoustics/ray_profile.h"
+#include "acoustics/ray_segment.h"
 
 namespace lblcheck {
 

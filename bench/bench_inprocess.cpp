@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "core/straight_line_times.h"
 #include "estimators/builtin_registry.h"
 #include "estimators/range_measurements.h"
 #include "estimators/reference_solver.h"
@@ -28,8 +29,7 @@ LblConfig paper_square() {
 
 Ping exact_ping(const LblConfig& config, const Vec3& pos_end_m) {
   Ping ping;
-  for (const Beacon& b : config.beacons)
-    ping.twtt_s.push_back(2.0 * (pos_end_m - b.pos_end_m).norm() / config.sound_speed_mps);
+  ping.twtt_s = straight_line_twtt_s(config, pos_end_m);
   ping.depth_m = pos_end_m.z();
   return ping;
 }
@@ -97,7 +97,7 @@ void BM_InProcessClientFix(benchmark::State& state) {
     FixOutcome fix = client->fix(ping);
     benchmark::DoNotOptimize(fix);
   }
-  if (std::fabs(client->fix(ping).pos_end_m.x() - kTruth.x()) > 1e-6)
+  if (std::fabs(position_or_nan(client->fix(ping)).x() - kTruth.x()) > 1e-6)
     state.SkipWithError("wrong fix");
 }
 BENCHMARK(BM_InProcessClientFix);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/straight_line_times.h"
 #include "transport/estimator_client.h"
 #include "transport/out_of_process.h"
 #include "transport/process_client.h"
@@ -41,10 +42,7 @@ std::vector<Ping> grid_pings(const LblConfig& config, size_t count) {
                      5.0 + static_cast<double>(i / 30 % 30) * 3.0, 12.0);
     Ping ping;
     ping.t_s = static_cast<double>(i);
-    for (const Beacon& b : config.beacons) {
-      ping.twtt_s.push_back(
-          round_trip_s((truth - b.pos_end_m).norm() / config.sound_speed_mps, config.turnaround_s));
-    }
+    ping.twtt_s = straight_line_twtt_s(config, truth);
     ping.depth_m = truth.z();
     pings.push_back(ping);
   }

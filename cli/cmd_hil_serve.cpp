@@ -10,6 +10,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/mission_flags.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/errors.h"
@@ -28,14 +29,11 @@ struct HilCliOptions {
   std::string scenario;
   RunControl run;
   std::string listen = "127.0.0.1:0";
-  std::string loop = "open";
-  std::string helm = "vehicle";
-  bool no_depth = false;
+  MissionFlags flags;
   double accept_timeout_s = 60.0;
   double fix_timeout_s = 2.0;
   double reconnect_timeout_s = 5.0;
   std::string output_dir;
-  sim::MissionOptions mission;
 };
 
 void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
@@ -57,19 +55,12 @@ void run(HilCliOptions& o) {
   if (!scenario.mission) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   }
-  o.mission.loop = sim::parse_loop_mode(o.loop);
-  // --helm vehicle is the default here, and means nothing in open loop.
-  const bool vehicle_steers =
-      sim::parse_helm(o.helm) == sim::Helm::kVehicle && o.mission.loop == sim::LoopMode::kClosed;
-  o.mission.helm = vehicle_steers ? sim::Helm::kVehicle : sim::Helm::kSimulator;
-  o.mission.give_depth = !o.no_depth;
-  if (const std::string why = o.mission.validate(); !why.empty()) {
-    throw InputError("mission", why);
-  }
+  const sim::MissionOptions mission = resolve_mission_options(o.flags);
+  const bool vehicle_steers = mission.helm == sim::Helm::kVehicle;
   if (!(o.accept_timeout_s > 0.0)) {
     throw InputError("--accept-timeout-s", "must be > 0 s");
   }
-  const EstimatorOptions eo = resolve_link_options(o.fix_timeout_s, o.mission.seed);
+  const EstimatorOptions eo = resolve_link_options(o.fix_timeout_s, mission.seed);
   if (!(o.reconnect_timeout_s >= 0.0)) {
     throw InputError("--reconnect-timeout-s", "must be >= 0 s");
   }
@@ -93,7 +84,7 @@ void run(HilCliOptions& o) {
   const InterruptibleRun interruptible(o.run);
   control.stop = o.run.stop;
   const sim::MissionResult result =
-      sim::fly_mission_with_client(scenario, o.mission, *vehicle, label, o.output_dir, control);
+      sim::fly_mission_with_client(scenario, mission, *vehicle, label, o.output_dir, control);
   vehicle.reset();  // says BYE to a vehicle still connected
 
   const sim::MissionStats s = sim::mission_stats(result.pings);
@@ -118,26 +109,7 @@ void setup_hil_serve(CLI::App& app) {
   add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
   cmd->add_option("--listen", o->listen, "HOST:PORT to listen on (port 0: any free port, printed)")
       ->capture_default_str();
-  cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
-      ->capture_default_str();
-  cmd->add_option("--trigger", o->mission.trigger_level,
-                  "trigger level (volts) for image/grt times (0 = the scenario's first)")
-      ->capture_default_str();
-  cmd->add_option("--loop", o->loop,
-                  "open: the vehicle follows the plan exactly | closed: it is steered from its "
-                  "navigation, so navigation errors change the path")
-      ->capture_default_str();
-  cmd->add_option("--helm", o->helm,
-                  "who steers in closed loop: vehicle (the vehicle software gets the plan and "
-                  "its sensors, PLAN and NAV, and answers heading and speed set-points, HELM; "
-                  "docs/protocol.md) | simulator (the simulator steers from the vehicle's fixes)")
-      ->capture_default_str();
-  cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
-  cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();
-  cmd->add_flag("--no-depth", o->no_depth, "do not give the vehicle software the depth");
-  cmd->add_option("--max-duration-s", o->mission.max_duration_s,
-                  "stop after this much simulated time (s); 0 = fly the whole plan")
-      ->capture_default_str();
+  add_mission_options(*cmd, o->flags, "vehicle", "vehicle software");
   cmd->add_option("--accept-timeout-s", o->accept_timeout_s,
                   "how long to wait for the vehicle to connect (s)")
       ->capture_default_str();

@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/mission_flags.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
@@ -28,23 +29,15 @@ struct MissionCliOptions {
   std::string scenario;
   EstimatorFlags estimator;
   RunControl run;
-  std::string loop = "open";
-  std::string helm = "simulator";
-  bool no_depth = false;
+  MissionFlags flags;
   std::string output_dir;
-  sim::MissionOptions mission;
 };
 
 void run(MissionCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  o.mission.loop = sim::parse_loop_mode(o.loop);
-  o.mission.helm = sim::parse_helm(o.helm);
-  o.mission.give_depth = !o.no_depth;
+  const sim::MissionOptions mission = resolve_mission_options(o.flags);
   const EstimatorUnderTest estimator =
-      resolve_estimator(o.estimator, scenario.estimator, o.mission.seed);
-  if (const std::string why = o.mission.validate(); !why.empty()) {
-    throw InputError("mission", why);
-  }
+      resolve_estimator(o.estimator, scenario.estimator, mission.seed);
   if (!scenario.mission) {
     throw InputError(scenario.source, "mission", "the scenario has no mission");
   }
@@ -54,7 +47,7 @@ void run(MissionCliOptions& o) {
   const InterruptibleRun interruptible(o.run);
   control.stop = o.run.stop;
   const sim::MissionResult result =
-      sim::fly_mission_to_dir(scenario, o.mission, estimator.spec, estimator.options, dir, control);
+      sim::fly_mission_to_dir(scenario, mission, estimator.spec, estimator.options, dir, control);
   const sim::MissionStats s = sim::mission_stats(result.pings);
   std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
             << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "
@@ -84,29 +77,7 @@ void setup_mission(CLI::App& app) {
       "stopped early.");
   add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
-  cmd->add_option("--times", o->mission.times, "reply times: exact | image | grt | table:FILE")
-      ->capture_default_str();
-  cmd->add_option("--trigger", o->mission.trigger_level,
-                  "trigger level (volts) for image/grt times (0 = the scenario's first)")
-      ->capture_default_str();
-  cmd->add_option("--loop", o->loop,
-                  "open: the vehicle follows the plan; closed: it steers from its estimated "
-                  "position (last fix + dead reckoning)")
-      ->capture_default_str();
-  cmd->add_option("--helm", o->helm,
-                  "who steers in closed loop: simulator (its guidance from the estimator's fixes) "
-                  "| vehicle (the estimator is vehicle software, exec:COMMAND or tcp://HOST:PORT, "
-                  "that takes the plan and answers heading and speed set-points; "
-                  "docs/protocol.md)")
-      ->capture_default_str();
-  cmd->add_flag("--realtime", o->mission.realtime, "pace pings to wall-clock time (1 sim s = 1 s)");
-  cmd->add_option("--seed", o->mission.seed, "estimator create() seed")->capture_default_str();
-  cmd->add_flag("--no-depth", o->no_depth, "do not give the estimator the vehicle depth");
-  cmd->add_option("--max-duration-s", o->mission.max_duration_s,
-                  "stop after this much simulated time (s); 0 = fly the whole plan")
-      ->capture_default_str();
-  cmd->add_option("--step-s", o->mission.step_s, "vehicle model integration step (s)")
-      ->capture_default_str();
+  add_mission_options(*cmd, o->flags, "simulator", "estimator");
   cmd->add_option("-o,--output", o->output_dir, "output folder")->required();
   cmd->callback([o] { run(*o); });
 }

@@ -6,7 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "demo/demo_options.h"
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "reports/html_page.h"
 #include "scenarios/scenario.h"
 

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <string>
 
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "sim/mission_files.h"
 #include "sim/mission_report.h"
 

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <string>
 
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "replies/model_std_report.h"
 
 namespace lblcheck::demo {

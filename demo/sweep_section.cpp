@@ -5,7 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/option_problem.h"
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "sweep/regions.h"
 #include "sweep/report.h"
 #include "sweep/sweep_runner.h"

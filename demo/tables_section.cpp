@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "replies/reply_table.h"
 #include "replies/reply_table_csv.h"
 #include "replies/trigger_study.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "estimators/builtin_tables.h"
+#include "estimators/internal/builtin_tables.h"
 
 namespace lblcheck {
 namespace {

@@ -1,4 +1,4 @@
-#include "estimators/fix_result.h"
+#include "estimators/internal/fix_result.h"
 
 #include <cstring>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "estimators/gauss_newton.h"
+#include "estimators/internal/gauss_newton.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "estimators/linearised_start.h"
+#include "estimators/internal/linearised_start.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "estimators/numeric_options.h"
+#include "estimators/internal/numeric_options.h"
 
 #include <cerrno>
 #include <cmath>

@@ -28,12 +28,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "estimators/abi_adapter.h"
-#include "estimators/builtin_tables.h"
-#include "estimators/centred_problem.h"
-#include "estimators/gauss_newton.h"
-#include "estimators/linearised_start.h"
-#include "estimators/numeric_options.h"
+#include "estimators/internal/abi_adapter.h"
+#include "estimators/internal/builtin_tables.h"
+#include "estimators/internal/centred_problem.h"
+#include "estimators/internal/gauss_newton.h"
+#include "estimators/internal/linearised_start.h"
+#include "estimators/internal/numeric_options.h"
 
 namespace lblcheck::estimators {
 namespace {

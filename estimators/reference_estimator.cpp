@@ -6,9 +6,9 @@
 #include <cstring>
 #include <memory>
 
-#include "estimators/abi_adapter.h"
-#include "estimators/builtin_tables.h"
-#include "estimators/numeric_options.h"
+#include "estimators/internal/abi_adapter.h"
+#include "estimators/internal/builtin_tables.h"
+#include "estimators/internal/numeric_options.h"
 #include "estimators/reference_solver.h"
 
 namespace lblcheck::estimators {

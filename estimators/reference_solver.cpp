@@ -8,9 +8,9 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "estimators/centred_problem.h"
-#include "estimators/gauss_newton.h"
-#include "estimators/linearised_start.h"
+#include "estimators/internal/centred_problem.h"
+#include "estimators/internal/gauss_newton.h"
+#include "estimators/internal/linearised_start.h"
 
 namespace lblcheck::estimators {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/axis_range.h"
+#include "reports/internal/axis_range.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "reports/axis_ticks.h"
+#include "reports/internal/axis_ticks.h"
 
 #include <algorithm>
 #include <cmath>

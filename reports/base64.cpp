@@ -1,4 +1,4 @@
-#include "reports/base64.h"
+#include "reports/internal/base64.h"
 
 #include <cstdint>
 

@@ -1,7 +1,7 @@
 #include "reports/csv_format.h"
 
 #include "reports/number_format.h"
-#include "reports/utf8.h"
+#include "reports/internal/utf8.h"
 
 namespace lblcheck::reports {
 

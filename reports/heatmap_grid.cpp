@@ -1,4 +1,4 @@
-#include "reports/heatmap_grid.h"
+#include "reports/internal/heatmap_grid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "reports/axis_range.h"
+#include "reports/internal/axis_range.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -6,9 +6,9 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "reports/base64.h"
-#include "reports/markup_escape.h"
-#include "reports/png_info.h"
+#include "reports/internal/base64.h"
+#include "reports/internal/markup_escape.h"
+#include "reports/internal/png_info.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
-#include "reports/markup_escape.h"
+#include "reports/internal/markup_escape.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reports/axis_range.h"
+#include "reports/internal/axis_range.h"
 #include "reports/plot.h"
-#include "reports/plot_layout.h"
-#include "reports/plot_series.h"
-#include "reports/plot_session.h"
-#include "reports/plot_text.h"
+#include "reports/internal/plot_layout.h"
+#include "reports/internal/plot_series.h"
+#include "reports/internal/plot_session.h"
+#include "reports/internal/plot_text.h"
 
 namespace lblcheck::reports {
 namespace {

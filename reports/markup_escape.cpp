@@ -1,6 +1,6 @@
-#include "reports/markup_escape.h"
+#include "reports/internal/markup_escape.h"
 
-#include "reports/utf8.h"
+#include "reports/internal/utf8.h"
 
 namespace lblcheck::reports {
 

@@ -1,4 +1,4 @@
-#include "reports/plot_layout.h"
+#include "reports/internal/plot_layout.h"
 
 #include <plplot/plplot.h>
 
@@ -7,9 +7,9 @@
 #include <cstring>
 
 #include "core/errors.h"
-#include "reports/axis_ticks.h"
-#include "reports/plot_session.h"
-#include "reports/plot_text.h"
+#include "reports/internal/axis_ticks.h"
+#include "reports/internal/plot_session.h"
+#include "reports/internal/plot_text.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/plot_series.h"
+#include "reports/internal/plot_series.h"
 
 #include <plplot/plplot.h>
 
@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "core/errors.h"
-#include "reports/plot_layout.h"
-#include "reports/plot_session.h"
-#include "reports/plot_text.h"
+#include "reports/internal/plot_layout.h"
+#include "reports/internal/plot_session.h"
+#include "reports/internal/plot_text.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/plot_session.h"
+#include "reports/internal/plot_session.h"
 
 #include <plplot/plplot.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <system_error>
 
 #include "core/errors.h"
-#include "reports/png_info.h"
+#include "reports/internal/png_info.h"
 
 // LeakSanitizer: fontconfig (loaded by cairo for text) keeps its font cache
 // until exit by design, a fixed amount however many figures are drawn. This

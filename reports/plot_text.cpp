@@ -1,6 +1,6 @@
-#include "reports/plot_text.h"
+#include "reports/internal/plot_text.h"
 
-#include "reports/utf8.h"
+#include "reports/internal/utf8.h"
 
 namespace lblcheck::reports {
 

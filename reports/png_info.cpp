@@ -1,4 +1,4 @@
-#include "reports/png_info.h"
+#include "reports/internal/png_info.h"
 
 #include <fstream>
 #include <string>

@@ -1,4 +1,4 @@
-#include "reports/utf8.h"
+#include "reports/internal/utf8.h"
 
 #include <cstdint>
 

@@ -3,7 +3,7 @@
 #include <charconv>
 
 #include "core/errors.h"
-#include "sweep/cell_ping.h"
+#include "core/splitmix64.h"
 
 namespace lblcheck::scale {
 
@@ -36,9 +36,9 @@ ShardId parse_shard(const std::string& text, const std::string& option) {
 
 int shard_of(const sweep::CellKey& key, int count) {
   const uint64_t h =
-      sweep::splitmix64(sweep::splitmix64(sweep::splitmix64(static_cast<uint64_t>(key.level)) ^
-                                          static_cast<uint64_t>(key.ix)) ^
-                        static_cast<uint64_t>(key.iy));
+      splitmix64_hash(splitmix64_hash(splitmix64_hash(static_cast<uint64_t>(key.level)) ^
+                                      static_cast<uint64_t>(key.ix)) ^
+                      static_cast<uint64_t>(key.iy));
   return static_cast<int>(h % static_cast<uint64_t>(count));
 }
 

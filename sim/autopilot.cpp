@@ -1,7 +1,7 @@
 #include "sim/autopilot.h"
 
 #include "core/errors.h"
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 
 namespace lblcheck::sim {
 namespace {

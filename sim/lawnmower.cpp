@@ -1,4 +1,4 @@
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "scenarios/mission_lanes.h"
-#include "sim/vehicle_model.h"
+#include "sim/internal/vehicle_model.h"
 
 namespace lblcheck::sim {
 namespace {

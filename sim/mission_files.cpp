@@ -5,7 +5,7 @@
 #include "reports/json_io.h"
 #include "scenarios/lbl_config.h"
 #include "sim/mission_report.h"
-#include "sim/wire_autopilot.h"
+#include "sim/internal/wire_autopilot.h"
 
 namespace lblcheck::sim {
 MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions& options,

@@ -6,7 +6,7 @@
 
 #include "reports/palette.h"
 #include "reports/plot.h"
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 
 namespace lblcheck::sim {
 
@@ -33,9 +33,10 @@ void PingCsvStream::write(const PingRow& row) {
   f.emplace_back(row.t_s);
   f.emplace_back(row.true_pos_end_m.x());
   f.emplace_back(row.true_pos_end_m.y());
-  f.emplace_back(row.fix.valid ? 1 : 0);
-  f.push_back(row.fix.valid ? reports::CsvField(row.fix.pos_end_m.x()) : reports::CsvField::none());
-  f.push_back(row.fix.valid ? reports::CsvField(row.fix.pos_end_m.y()) : reports::CsvField::none());
+  const bool has_fix = row.fix.has_position();
+  f.emplace_back(has_fix ? 1 : 0);
+  f.push_back(has_fix ? reports::CsvField(row.fix.pos_end_m->x()) : reports::CsvField::none());
+  f.push_back(has_fix ? reports::CsvField(row.fix.pos_end_m->y()) : reports::CsvField::none());
   for (std::size_t i = 0; i < beacon_count_; ++i) {
     f.emplace_back(i < row.twtt_s.size() ? row.twtt_s[i] : std::nan(""));
   }
@@ -48,7 +49,7 @@ std::vector<MissingInterval> missing_intervals(const std::vector<PingRow>& pings
   std::vector<MissingInterval> out;
   bool open = false;
   for (const PingRow& p : pings) {
-    if (p.fix.valid) {
+    if (p.fix.has_position()) {
       open = false;
       continue;
     }
@@ -68,11 +69,11 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
   s.pings = static_cast<int>(pings.size());
   double sum = 0.0, sum2 = 0.0;
   for (const PingRow& p : pings) {
-    if (!p.fix.valid) {
+    if (!p.fix.has_position()) {
       continue;
     }
     ++s.fixes;
-    const double e = (p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
+    const double e = (*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
     sum += e;
     sum2 += e * e;
     s.error_max_m = std::max(s.error_max_m, e);
@@ -196,9 +197,9 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
   reports::Series missing{
       "no fix", {}, {}, reports::SeriesStyle::kCrosses, reports::colour::kGreen};
   for (const PingRow& p : result.pings) {
-    if (p.fix.valid && p.fix.pos_end_m.allFinite()) {
-      fixes.x.push_back(p.fix.pos_end_m.x());
-      fixes.y.push_back(p.fix.pos_end_m.y());
+    if (p.fix.has_position()) {
+      fixes.x.push_back(p.fix.pos_end_m->x());
+      fixes.y.push_back(p.fix.pos_end_m->y());
     } else {
       missing.x.push_back(p.true_pos_end_m.x());
       missing.y.push_back(p.true_pos_end_m.y());

@@ -6,13 +6,13 @@
 #include <memory>
 #include <numbers>
 
-#include "replies/reply_source_factory.h"
 #include "core/errors.h"
 #include "core/ping.h"
+#include "replies/reply_source_factory.h"
 #include "scenarios/lbl_config.h"
-#include "sim/lawnmower.h"
-#include "sim/realtime_pacer.h"
-#include "sim/vehicle_model.h"
+#include "sim/internal/lawnmower.h"
+#include "sim/internal/realtime_pacer.h"
+#include "sim/internal/vehicle_model.h"
 
 namespace lblcheck::sim {
 namespace {
@@ -162,8 +162,8 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
       ping.prior_pos_end_m = nav_pos_end_m;
       row.fix = client.fix(ping);
       ++ping_index;
-      if (row.fix.valid && row.fix.pos_end_m.allFinite()) {
-        nav_pos_end_m = row.fix.pos_end_m;
+      if (row.fix.has_position()) {
+        nav_pos_end_m = *row.fix.pos_end_m;
       }
       result.pings.push_back(row);
       fix_now = &result.pings.back().fix;

@@ -1,4 +1,4 @@
-#include "sim/realtime_pacer.h"
+#include "sim/internal/realtime_pacer.h"
 
 #include <thread>
 

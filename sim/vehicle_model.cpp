@@ -1,4 +1,4 @@
-#include "sim/vehicle_model.h"
+#include "sim/internal/vehicle_model.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "sim/wire_autopilot.h"
+#include "sim/internal/wire_autopilot.h"
 
 #include "core/errors.h"
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 
 namespace lblcheck::sim {
 namespace {

@@ -5,8 +5,8 @@
 #include <mutex>
 #include <thread>
 
-#include "replies/reply_source_factory.h"
 #include "oracle/multilateration.h"
+#include "replies/reply_source_factory.h"
 #include "scenarios/lbl_config.h"
 #include "sweep/cell_ping.h"
 #include "transport/metered_client.h"
@@ -49,9 +49,8 @@ CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const 
   c.x_m = task.x_m, c.y_m = task.y_m;
   c.verdict = j.verdict;
   c.attribution = j.attribution;
-  const bool has_fix = est.valid && est.pos_end_m.allFinite();
-  c.est_x_m = has_fix ? est.pos_end_m.x() : std::numeric_limits<double>::quiet_NaN();
-  c.est_y_m = has_fix ? est.pos_end_m.y() : std::numeric_limits<double>::quiet_NaN();
+  c.est_x_m = est.has_position() ? est.pos_end_m->x() : std::numeric_limits<double>::quiet_NaN();
+  c.est_y_m = est.has_position() ? est.pos_end_m->y() : std::numeric_limits<double>::quiet_NaN();
   c.err_m = j.est_err_m;
   c.oracle_err_m = j.oracle_err_m;
   c.hdop = oracle.usable ? oracle.hdop : std::numeric_limits<double>::quiet_NaN();

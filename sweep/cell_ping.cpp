@@ -5,14 +5,9 @@
 #include <limits>
 #include <numbers>
 
-namespace lblcheck::sweep {
+#include "core/splitmix64.h"
 
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+namespace lblcheck::sweep {
 
 namespace {
 double unit_open(uint64_t bits) {  // (0, 1), never 0 so log() is finite
@@ -21,8 +16,8 @@ double unit_open(uint64_t bits) {  // (0, 1), never 0 so log() is finite
 }  // namespace
 
 double seeded_normal(uint64_t seed, uint64_t stream) {
-  const uint64_t a = splitmix64(seed ^ splitmix64(stream));
-  const uint64_t b = splitmix64(a);
+  const uint64_t a = splitmix64_hash(seed ^ splitmix64_hash(stream));
+  const uint64_t b = splitmix64_hash(a);
   return std::sqrt(-2.0 * std::log(unit_open(a))) * std::cos(2.0 * std::numbers::pi * unit_open(b));
 }
 
@@ -33,8 +28,8 @@ CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
   const std::vector<BeaconReply> replies = source.replies(vehicle_end_m);
   // The position's bit pattern names the noise stream: same place, same noise.
   const uint64_t cell_stream =
-      splitmix64(std::bit_cast<uint64_t>(vehicle_end_m.x())) ^
-      std::rotl(splitmix64(std::bit_cast<uint64_t>(vehicle_end_m.y())), 17);
+      splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.x())) ^
+      std::rotl(splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.y())), 17);
   out.ping.twtt_s.resize(replies.size());
   out.direct.resize(replies.size());
   out.labels.resize(replies.size());

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "replies/reply_source.h"
 #include "core/ping.h"
+#include "replies/reply_source.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::sweep {
@@ -34,9 +34,6 @@ struct CellPing {
 
 CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
                         const Vec3& vehicle_end_m);
-
-// A 64-bit mixing function (splitmix64's finaliser): portable hashing of cells.
-uint64_t splitmix64(uint64_t x);
 
 // Deterministic standard normal from a seed and a stream index (splitmix64 +
 // Box-Muller): portable, unlike std::normal_distribution.

@@ -1,4 +1,4 @@
-#include "sweep/partial_log.h"
+#include "sweep/internal/partial_log.h"
 
 #include <sys/stat.h>
 

@@ -1,7 +1,7 @@
 #include "sweep/replay.h"
 
-#include "core/option_problem.h"
 #include "core/errors.h"
+#include "core/option_problem.h"
 #include "oracle/multilateration.h"
 #include "scenarios/lbl_config.h"
 #include "sweep/cell_ping.h"
@@ -45,8 +45,8 @@ ReplayResult replay_pings(const Scenario& scenario, EstimatorClient& client,
     out.note = rec.note;
     const OracleFix oracle = solve_fix(config, ping, oracle_options);
     out.truth_recorded = rec.true_pos_end_m.has_value();
-    Vec3 truth =
-        rec.true_pos_end_m.value_or(oracle.usable ? oracle.pos_end_m : out.outcome.pos_end_m);
+    Vec3 truth = rec.true_pos_end_m.value_or(oracle.usable ? oracle.pos_end_m
+                                                           : position_or_nan(out.outcome));
     if (!truth.allFinite()) truth = Vec3::Zero();
     out.judgement =
         judge(truth, out.outcome, oracle, ping.twtt_s, {}, tolerance, ping.prior_pos_end_m);

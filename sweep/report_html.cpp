@@ -10,7 +10,7 @@
 #include "reports/plot.h"
 #include "sweep/leaf_index.h"
 #include "sweep/report.h"
-#include "sweep/reproducer.h"
+#include "sweep/internal/reproducer.h"
 
 namespace lblcheck::sweep {
 

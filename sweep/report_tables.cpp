@@ -5,7 +5,7 @@
 #include "reports/json_io.h"
 #include "reports/junit.h"
 #include "sweep/report.h"
-#include "sweep/reproducer.h"
+#include "sweep/internal/reproducer.h"
 
 namespace lblcheck::sweep {
 

@@ -1,4 +1,4 @@
-#include "sweep/reproducer.h"
+#include "sweep/internal/reproducer.h"
 
 #include "replies/reply_source_factory.h"
 

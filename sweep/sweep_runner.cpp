@@ -8,7 +8,7 @@
 #include "sweep/cell_engine.h"
 #include "sweep/fingerprint.h"
 #include "sweep/leaf_index.h"
-#include "sweep/partial_log.h"
+#include "sweep/internal/partial_log.h"
 #include "sweep/refinement.h"
 
 namespace lblcheck::sweep {

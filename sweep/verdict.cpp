@@ -63,7 +63,8 @@ std::optional<Attribution> parse_attribution(const std::string& text) {
 }
 
 std::string ToleranceOptions::validate() const {
-  if (!std::isfinite(floor_m) || floor_m <= 0.0) return "floor_m: the tolerance floor must be > 0 m";
+  if (!std::isfinite(floor_m) || floor_m <= 0.0)
+    return "floor_m: the tolerance floor must be > 0 m";
   if (!std::isfinite(k_sigma) || k_sigma < 0.0) return "k_sigma: the tolerance k must be >= 0";
   if (!std::isfinite(noise_sigma_s) || noise_sigma_s < 0.0) return "noise_sigma_s: must be >= 0 s";
   return {};
@@ -89,10 +90,9 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
                              : 0.0;
   j.tolerance_m = tolerance.floor_m + tolerance.k_sigma * bound_m;
   j.oracle_err_m = oracle.usable ? horizontal_m(oracle.pos_end_m, truth_end_m) : kNaN;
-  const bool est_finite = estimate.pos_end_m.allFinite();
-  j.est_err_m = estimate.valid && est_finite ? horizontal_m(estimate.pos_end_m, truth_end_m) : kNaN;
-  j.est_dz_m =
-      estimate.valid && est_finite ? std::fabs(estimate.pos_end_m.z() - truth_end_m.z()) : kNaN;
+  const bool has_fix = estimate.has_position();
+  j.est_err_m = has_fix ? horizontal_m(*estimate.pos_end_m, truth_end_m) : kNaN;
+  j.est_dz_m = has_fix ? std::fabs(estimate.pos_end_m->z() - truth_end_m.z()) : kNaN;
   // With a depth reading (a 2-D solve) z is known exactly: judged too.
   const bool depth_given = oracle.solved_dims == 2;
 
@@ -114,7 +114,7 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
       j.verdict = Verdict::kInvalid;
       break;
     case FixKind::kOk:
-      if (!estimate.valid || !est_finite) {
+      if (!has_fix) {
         j.verdict = Verdict::kInvalid;  // "OK" without a usable position breaks the contract
       } else {
         const bool z_wrong = depth_given && j.est_dz_m > j.tolerance_m;
@@ -124,10 +124,9 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
   }
   // The wrong root, confidently: the estimator's own defect, whatever the
   // reply times (both roots fit them) and the geometry (it could have said so).
-  if (estimate.kind == FixKind::kOk && estimate.valid && est_finite &&
-      (estimate.flags & kFlagAmbiguous) == 0) {
+  if (estimate.kind == FixKind::kOk && has_fix && (estimate.flags & kFlagAmbiguous) == 0) {
     const std::optional<Vec3> wrong = wrong_root(oracle, truth_end_m, prior_end_m, j.tolerance_m);
-    if (wrong && (estimate.pos_end_m - *wrong).norm() <= j.tolerance_m) {
+    if (wrong && (*estimate.pos_end_m - *wrong).norm() <= j.tolerance_m) {
       j.verdict = Verdict::kUnflaggedAmbiguity;
       j.attribution = Attribution::kEstimatorDefect;
       return j;
@@ -157,7 +156,7 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
     // (trigger delay inside the ramp). Agreeing with the oracle is then the
     // best possible answer; departing from it is still the estimator's fault.
     const bool agrees = j.verdict == Verdict::kWrongFix &&
-                        horizontal_m(estimate.pos_end_m, oracle.pos_end_m) <= j.tolerance_m;
+                        horizontal_m(*estimate.pos_end_m, oracle.pos_end_m) <= j.tolerance_m;
     j.attribution = agrees ? Attribution::kSignal : Attribution::kEstimatorDefect;
   }
   return j;

@@ -248,7 +248,6 @@ FixOutcome from_abi_fix(const lblcheck_fix& fix) {
   out.flags = flags;
   out.used_beacons =
       LBLCHECK_COVERS(fix.struct_size, lblcheck_fix, used_beacons) ? fix.used_beacons : 0u;
-  out.valid = true;
   out.pos_end_m = pos;
   return out;
 }

@@ -59,8 +59,11 @@ enum class LinkStatus : uint8_t {
 
 struct FixOutcome {
   FixKind kind = FixKind::kError;
-  bool valid = false;  // position holds a fix
-  Vec3 pos_end_m = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  // The position the estimator gave, present only with one. Every transport
+  // refuses a non-finite one as a contract violation before callers see it;
+  // has_position() is still the one test callers make, so that an outcome
+  // built by hand (a test double, a decoded message) is read the same way.
+  std::optional<Vec3> pos_end_m;
   std::optional<Eigen::Matrix3d> covariance_m2;
   std::string reason;         // shown in reports, never judged
   uint32_t flags = 0;         // FixFlag bits the estimator raised
@@ -69,7 +72,15 @@ struct FixOutcome {
   // transport included); NaN when not measured.
   double latency_s = std::numeric_limits<double>::quiet_NaN();
   LinkStatus link = LinkStatus::kUp;
+
+  bool has_position() const { return pos_end_m.has_value() && pos_end_m->allFinite(); }
 };
+
+// The position as three numbers, NaN without one: for the formats that always
+// carry three (the wire's FIX, the ABI's lblcheck_fix) and a separate flag.
+inline Vec3 position_or_nan(const FixOutcome& outcome) {
+  return outcome.pos_end_m.value_or(Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+}
 
 // The outcome is the link's failure, not an answer: no answer in time, an
 // answer that broke the protocol, or no link to send on. A CRASH is not

@@ -1,4 +1,4 @@
-#include "transport/inprocess_client.h"
+#include "transport/internal/inprocess_client.h"
 
 #include <dlfcn.h>
 

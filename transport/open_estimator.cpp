@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "estimators/builtin_registry.h"
 #include "transport/estimator_client.h"
-#include "transport/inprocess_client.h"
+#include "transport/internal/inprocess_client.h"
 #include "transport/out_of_process.h"
 
 namespace lblcheck {

@@ -31,9 +31,9 @@
 
 #include "core/errors.h"
 #include "transport/estimator_client.h"
-#include "transport/sandbox.h"
+#include "transport/internal/sandbox.h"
 #include "transport/tcp_client.h"
-#include "transport/wire_server.h"
+#include "transport/internal/wire_server.h"
 
 #ifndef LBLCHECK_VERSION
 #define LBLCHECK_VERSION "unknown"

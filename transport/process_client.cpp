@@ -18,7 +18,7 @@
 #include "core/errors.h"
 #include "transport/out_of_process.h"
 #include "transport/sandbox_limits.h"
-#include "transport/spawn_thread.h"
+#include "transport/internal/spawn_thread.h"
 
 extern char** environ;
 

@@ -1,4 +1,4 @@
-#include "transport/resident_memory.h"
+#include "transport/internal/resident_memory.h"
 
 #include <fcntl.h>
 #include <unistd.h>

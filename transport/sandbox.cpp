@@ -1,4 +1,4 @@
-#include "transport/sandbox.h"
+#include "transport/internal/sandbox.h"
 
 #include <errno.h>
 #include <pthread.h>

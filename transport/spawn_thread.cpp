@@ -1,4 +1,4 @@
-#include "transport/spawn_thread.h"
+#include "transport/internal/spawn_thread.h"
 
 #include <condition_variable>
 #include <deque>

@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "lblcheck/estimator_abi.h"
 #include "transport/abi_convert.h"
-#include "transport/resident_memory.h"
+#include "transport/internal/resident_memory.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
 
@@ -62,10 +62,11 @@ FixOutcome judge_by_contract(const FixOutcome& received) {
   lblcheck_fix fix{};
   fix.struct_size = sizeof fix;
   fix.status = abi_status(received.kind);
-  fix.valid = received.valid ? 1 : 0;
-  fix.x_m = received.pos_end_m.x();
-  fix.y_m = received.pos_end_m.y();
-  fix.z_m = received.pos_end_m.z();
+  fix.valid = received.pos_end_m ? 1 : 0;
+  const Vec3 pos_end_m = position_or_nan(received);
+  fix.x_m = pos_end_m.x();
+  fix.y_m = pos_end_m.y();
+  fix.z_m = pos_end_m.z();
   fix.has_covariance = received.covariance_m2.has_value() ? 1 : 0;
   if (received.covariance_m2) {
     for (int row = 0; row < 3; ++row) {

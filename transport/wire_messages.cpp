@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "transport/wire_text.h"
+#include "transport/internal/wire_text.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -295,10 +295,11 @@ void encode_fix(uint64_t id, const FixOutcome& outcome, std::string* payload, ui
   append_uint(out, id);
   out += ' ';
   out += status_name(outcome.kind);
-  out += outcome.valid ? " 1" : " 0";
+  out += outcome.pos_end_m ? " 1" : " 0";
+  const Vec3 pos_end_m = position_or_nan(outcome);
   for (int axis = 0; axis < 3; ++axis) {
     out += ' ';
-    append_number(out, outcome.pos_end_m[axis]);
+    append_number(out, pos_end_m[axis]);
   }
   if (outcome.covariance_m2) {
     out += " 9";
@@ -342,10 +343,14 @@ bool decode_fix(std::string_view payload, FixReply* out, std::string* reason) {
   if (r.ok() && !known) {
     r.fail("status", "unknown status '" + std::string(status) + "'");
   }
-  fix.valid = r.u64("valid", 1) != 0;
+  const bool has_position = r.u64("valid", 1) != 0;
+  Vec3 pos_end_m;
   for (int axis = 0; axis < 3; ++axis) {
-    fix.pos_end_m[axis] = r.number("position");
+    pos_end_m[axis] = r.number("position");
   }
+  // Kept as sent, finite or not: the ABI contract judges it (wire_client).
+  fix.pos_end_m.reset();
+  if (has_position) fix.pos_end_m = pos_end_m;
   const uint64_t num_cov = r.u64("num_covariance", 9);
   if (r.ok() && num_cov != 0 && num_cov != 9) {
     r.fail("num_covariance", "must be 0 or 9");

@@ -1,4 +1,4 @@
-#include "transport/wire_server.h"
+#include "transport/internal/wire_server.h"
 
 #include <errno.h>
 #include <poll.h>
@@ -10,7 +10,7 @@
 #include <exception>
 
 #include "transport/abi_convert.h"
-#include "transport/inprocess_client.h"
+#include "transport/internal/inprocess_client.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"

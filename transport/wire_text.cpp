@@ -1,4 +1,4 @@
-#include "transport/wire_text.h"
+#include "transport/internal/wire_text.h"
 
 #include <charconv>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "acoustics/internal/ray_profile.h"
+#include "acoustics/ray_profile.h"
 #include "core/geometry.h"
 
 namespace lblcheck {

@@ -26,7 +26,7 @@ std::string where(const Vec3& p) {
 
 std::string describe(const FixOutcome& fix) {
   std::string out = to_string(fix.kind);
-  if (fix.valid) out += " at " + where(fix.pos_end_m);
+  if (fix.pos_end_m) out += " at " + where(*fix.pos_end_m);
   if (!fix.reason.empty()) out += ": " + fix.reason;
   return out;
 }
@@ -55,7 +55,7 @@ CheckResult expect_exact_fixes(EstimatorClient& client, const LblConfig& config,
     client.reset();
     const FixOutcome fix = client.fix(exact_ping(config, truth));
     const double error_m = position_error_m(fix, truth);  // NaN without a position
-    const bool ok = fix.kind == FixKind::kOk && fix.valid && error_m <= tolerance_m;
+    const bool ok = fix.kind == FixKind::kOk && fix.pos_end_m && error_m <= tolerance_m;
     if (std::isfinite(error_m)) worst_m = std::max(worst_m, error_m);
     if (ok) continue;
     if (failures++ == 0) first = "truth " + where(truth) + " -> " + describe(fix);
@@ -75,7 +75,7 @@ CheckResult expect_declined(EstimatorClient& client, const LblConfig& config,
   for (const auto& [label, ping] : pings) {
     client.reset();
     const FixOutcome fix = client.fix(ping);
-    if (fix.valid || !declined(fix)) return fail(label + " -> " + describe(fix));
+    if (fix.pos_end_m || !declined(fix)) return fail(label + " -> " + describe(fix));
   }
   return pass(std::to_string(pings.size()) + " pings declined");
 }
@@ -118,7 +118,7 @@ CheckResult check_one_dropout(Subject& s) {
       ping.twtt_s[drop] = kNaN;
       s.client().reset();
       const FixOutcome fix = s.client().fix(ping);
-      if (!fix.valid || (fix.pos_end_m - truth).norm() > kExactToleranceM)
+      if (!fix.pos_end_m || (*fix.pos_end_m - truth).norm() > kExactToleranceM)
         return fail(numbered("no reply from beacon ", static_cast<int>(drop) + 1) + ", truth " +
                     where(truth) + " -> " + describe(fix));
     }
@@ -179,10 +179,9 @@ CheckResult check_reset_repeats(Subject& s) {
     client.fix(exact_ping(config, other));
   client.reset();
   const FixOutcome again = client.fix(probe);
-  const bool same = first.kind == again.kind && first.valid == again.valid &&
-                    (!first.valid || (first.pos_end_m - again.pos_end_m).norm() <= 1e-9);
-  if (!same) return fail("first " + describe(first) + ", after reset " + describe(again));
-  if (!first.valid) return fail("no fix to compare: " + describe(first));
+  if (!same_fix(first, again, 1e-9))
+    return fail("first " + describe(first) + ", after reset " + describe(again));
+  if (!first.pos_end_m) return fail("no fix to compare: " + describe(first));
   return pass("same fix after reset");
 }
 
@@ -196,7 +195,8 @@ CheckResult check_permutation(Subject& s) {
     const FixOutcome plain = s.client().fix(exact_ping(config, truth));
     s.client().configure(permuted);
     const FixOutcome shuffled = s.client().fix(exact_ping(permuted, truth));
-    if (!plain.valid || !shuffled.valid || (plain.pos_end_m - shuffled.pos_end_m).norm() > 1e-6)
+    if (!plain.pos_end_m || !shuffled.pos_end_m ||
+        (*plain.pos_end_m - *shuffled.pos_end_m).norm() > 1e-6)
       return fail("truth " + where(truth) + ": " + describe(plain) + " vs permuted " +
                   describe(shuffled));
   }

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "conformance/src/random_stream.h"
+#include "core/straight_line_times.h"
 
 namespace lblcheck::conformance {
 namespace {
@@ -104,12 +105,7 @@ double ping_time_s(const Genome& g) {
 }
 
 std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_m) {
-  std::vector<double> out;
-  out.reserve(config.beacons.size());
-  for (const Beacon& b : config.beacons)
-    out.push_back(round_trip_s((b.pos_end_m - truth_end_m).norm() / config.sound_speed_mps,
-                               config.turnaround_s));
-  return out;
+  return straight_line_twtt_s(config, truth_end_m);
 }
 
 Ping exact_ping(const Case& c) {

@@ -17,15 +17,17 @@ bool declined(const FixOutcome& f) {
 }
 
 bool usable_fix(const FixOutcome& f) {
-  return f.kind == FixKind::kOk && f.valid && f.pos_end_m.allFinite();
+  return f.kind == FixKind::kOk && f.has_position();
 }
 
 bool identical(const FixOutcome& a, const FixOutcome& b) {
-  if (a.kind != b.kind || a.valid != b.valid || a.flags != b.flags) {
+  if (a.kind != b.kind || a.pos_end_m.has_value() != b.pos_end_m.has_value() ||
+      a.flags != b.flags) {
     return false;
   }
+  if (!a.pos_end_m) return true;
   for (int i = 0; i < 3; ++i) {
-    const double x = a.pos_end_m[i], y = b.pos_end_m[i];
+    const double x = (*a.pos_end_m)[i], y = (*b.pos_end_m)[i];
     // Bit for bit, not by value.
     // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     if (std::memcmp(&x, &y, sizeof x) != 0 && !(std::isnan(x) && std::isnan(y))) {
@@ -35,18 +37,23 @@ bool identical(const FixOutcome& a, const FixOutcome& b) {
   return true;
 }
 
+bool same_fix(const FixOutcome& a, const FixOutcome& b, double tol_m) {
+  if (a.kind != b.kind || a.pos_end_m.has_value() != b.pos_end_m.has_value()) return false;
+  return !a.pos_end_m || (*a.pos_end_m - *b.pos_end_m).norm() <= tol_m;
+}
+
 double horizontal_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) {
+  if (!f.has_position()) {
     return kNaN;
   }
-  return (f.pos_end_m - truth_end_m).head<2>().norm();
+  return (*f.pos_end_m - truth_end_m).head<2>().norm();
 }
 
 double position_error_m(const FixOutcome& f, const Vec3& truth_end_m) {
-  if (!f.valid) {
+  if (!f.has_position()) {
     return kNaN;
   }
-  return (f.pos_end_m - truth_end_m).norm();
+  return (*f.pos_end_m - truth_end_m).norm();
 }
 
 int reply_count(const Ping& ping) {

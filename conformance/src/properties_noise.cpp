@@ -76,11 +76,11 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
       return fail(config, p, c.truth_end_m, f, to_string(f.kind), "noisy replies");
     }
     if (auto bad = check_fix_contract(client, config, p, c.truth_end_m, f)) return *bad;
-    if (std::fabs(f.pos_end_m.z() - *p.depth_m) > tol_m) {
+    if (std::fabs(f.pos_end_m->z() - *p.depth_m) > tol_m) {
       return fail(config, p, c.truth_end_m, f, "WRONG_DEPTH",
                   "noisy replies: z of the fix is not the depth reading");
     }
-    const Eigen::Vector2d e = (f.pos_end_m - c.truth_end_m).head<2>();
+    const Eigen::Vector2d e = (*f.pos_end_m - c.truth_end_m).head<2>();
     sum_err2 += e.squaredNorm();
     ++fixes;
     if (e.norm() > worst_err) worst_err = e.norm(), worst_ping = p, worst = f;

@@ -80,9 +80,7 @@ PropertyResult check_time_invariance(EstimatorClient& client, const Genome& g,
   const std::vector<FixOutcome> b = client.fix_batch(late.pings);
   const double tol_m = tol.invariance_m + tol.fix_relative * c.scale_m;
   for (size_t k = 0; k < a.size() && k < b.size(); ++k) {
-    const bool same_kind = a[k].kind == b[k].kind && a[k].valid == b[k].valid;
-    const bool same_place = !a[k].valid || (a[k].pos_end_m - b[k].pos_end_m).norm() <= tol_m;
-    if (same_kind && same_place) continue;
+    if (same_fix(a[k], b[k], tol_m)) continue;
     return fail_at(c, late, k, b[k], "NOT_INVARIANT",
                    "the same " + std::to_string(k + 1) +
                        " pings started at t = " + std::to_string(late_t0_s) +

@@ -18,12 +18,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool same_fix(const FixOutcome& a, const FixOutcome& b, double tol_m) {
-  if (a.kind != b.kind || a.valid != b.valid) return false;
-  if (!a.valid) return true;
-  return (a.pos_end_m - b.pos_end_m).norm() <= tol_m;
-}
-
 bool oracle_well_posed(const LblConfig& config, const Ping& ping) {
   const OracleFix o = solve_fix(config, ping);
   return o.usable && o.geometry == GeometryClass::kWellPosed;
@@ -90,7 +84,7 @@ PropertyResult check_translation(EstimatorClient& client, const Genome& g,
   for (Beacon& b : moved.beacons) b.pos_end_m = move(b.pos_end_m);
   const FixOutcome other = fix_fresh(client, moved, ping);  // same reply times
   FixOutcome expected = base;
-  if (base.valid) expected.pos_end_m = move(base.pos_end_m);
+  if (base.pos_end_m) expected.pos_end_m = move(*base.pos_end_m);
   if (same_fix(expected, other, tol.invariance_m + tol.fix_relative * c.scale_m)) return pass();
   return fail(moved, ping, move(c.truth_end_m), other, "NOT_INVARIANT",
               std::string("translated/rotated scene: the untransformed scene gave ") +
@@ -260,10 +254,10 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
   // "No costlier" within a tenth of one range variance: along a flat valley
   // a fix that far from the optimum in cost cannot be told from it by the
   // replies, however far it is in metres.
-  const double est_cost_m2 = least_squares_cost_m2(c.config, ping, f.pos_end_m);
+  const double est_cost_m2 = least_squares_cost_m2(c.config, ping, *f.pos_end_m);
   const double range_sigma_m = OracleOptions{}.timing_sigma_s * c.config.sound_speed_mps;
   const double same_cost_m2 = std::max(1e-6 * ls_cost_m2, 0.1 * range_sigma_m * range_sigma_m);
-  if (est_cost_m2 <= ls_cost_m2 + same_cost_m2 || (f.pos_end_m - o.pos_end_m).norm() <= tol_m) {
+  if (est_cost_m2 <= ls_cost_m2 + same_cost_m2 || (*f.pos_end_m - o.pos_end_m).norm() <= tol_m) {
     return pass();
   }
   return fail(c.config, ping, c.truth_end_m, f, "COSTLIER_THAN_LS",

@@ -103,7 +103,7 @@ PropertyResult fail(const LblConfig& config, const Ping& ping, const Vec3& truth
   r.config = config;
   r.ping = ping;
   r.truth_end_m = truth_end_m;
-  r.fix_end_m = f.pos_end_m;
+  r.fix_end_m = position_or_nan(f);
   r.detail = std::move(detail) + " (got " + to_string(f.kind);
   if (f.flags != 0) r.detail += " [" + flags_to_string(f.flags) + "]";
   if (!f.reason.empty()) r.detail += ": " + f.reason;
@@ -127,13 +127,13 @@ bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const V
   const double sigma_s = config.timing_sigma_s > 0.0 ? config.timing_sigma_s : 1e-5;
   const double range_sigma_m = sigma_s * config.sound_speed_mps;
   const double n = std::max(reply_count(ping), 1);
-  const double fix_cost_m2 = least_squares_cost_m2(config, ping, f.pos_end_m);
+  const double fix_cost_m2 = least_squares_cost_m2(config, ping, *f.pos_end_m);
   if (!(std::sqrt(fix_cost_m2 / n) <= 3.0 * range_sigma_m)) return false;
   // A root is a minimum: a step of 1 mm towards the truth must not lower the
   // cost (a sloppy fix beside the truth lies on the slope into its basin).
-  const Vec3 towards = truth_end_m - f.pos_end_m;
+  const Vec3 towards = truth_end_m - *f.pos_end_m;
   if (!(towards.norm() > 0.0)) return false;
-  const Vec3 probe = f.pos_end_m + 1e-3 * towards.normalized();
+  const Vec3 probe = *f.pos_end_m + 1e-3 * towards.normalized();
   return least_squares_cost_m2(config, ping, probe) >= fix_cost_m2 * (1.0 - 1e-9) - 1e-12;
 }
 
@@ -200,8 +200,8 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const Case& c, const Lbl
         (*mirror - *ping.prior_pos_end_m).norm() < (truth_end_m - *ping.prior_pos_end_m).norm()) {
       std::swap(right, wrong);
     }
-    if ((f.pos_end_m - right).norm() <= tol_m) return pass();
-    if ((f.pos_end_m - wrong).norm() <= tol_m) {
+    if ((*f.pos_end_m - right).norm() <= tol_m) return pass();
+    if ((*f.pos_end_m - wrong).norm() <= tol_m) {
       if ((f.flags & kFlagAmbiguous) != 0) return pass();
       PropertyResult r =
           fail(config, ping, truth_end_m, f, "UNFLAGGED_AMBIGUITY",
@@ -245,7 +245,7 @@ PropertyResult judge_exact_fix(EstimatorClient& client, const Case& c, const Lbl
                (horizontal_ok ? (depth_known ? " (z is not the depth reading)" : " (in z)") : ""));
   if (!horizontal_ok) {
     // A wrong root is exact to the solver's precision: the fix tolerance.
-    r.shape = wrong_fix_shape(config, truth_end_m, f.pos_end_m, tol_m);
+    r.shape = wrong_fix_shape(config, truth_end_m, *f.pos_end_m, tol_m);
   }
   return r;
 }

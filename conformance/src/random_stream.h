@@ -5,13 +5,12 @@
 
 #include <cstdint>
 
+#include "core/splitmix64.h"
+
 namespace lblcheck::conformance {
 
 inline uint64_t splitmix64(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
+  return splitmix64_next(state);
 }
 
 // Uniform in [0, 1) from the stream's top 53 bits.

@@ -11,7 +11,7 @@
 #include "acoustics/internal/grt_general.h"
 #include "acoustics/grt_model.h"
 #include "acoustics/ray_fan.h"
-#include "acoustics/internal/ray_profile.h"
+#include "acoustics/ray_profile.h"
 #include "core/errors.h"
 #include "grt_test_util.h"
 #include "replies/grt_scenario_options.h"

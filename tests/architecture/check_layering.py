@@ -1,16 +1,18 @@
 #!/usr/bin/env python3
 """Checks that the rooms of lblcheck include only what docs/ARCHITECTURE.md allows.
 
-Two rules, read off every #include "room/..." of the sources:
+Three rules, read off every #include "room/..." of the sources:
 1. A library folder includes only the rooms below it (ALLOWED), so the
    dependency direction stays one way: scenarios, acoustics and oracle know
    nothing of estimators, transports, reports or the CLI.
 2. A room's internal/ headers are its own: only that room, its tests
    (tests/ROOM/) and the benchmarks include them.
+3. A room's public headers (the top of its folder) do not include its
+   internal/ ones, which would hand them to every room that includes them.
 
 Usage: check_layering.py SOURCE_DIR. Exit 0 when both hold, 1 with every
 offending line listed. check_layering.py --self-test shows that it catches
-both kinds of offence in a small tree it writes itself.
+each kind of offence in a small tree it writes itself.
 """
 import os
 import re
@@ -74,6 +76,12 @@ def check(root):
                         if not own_tests and room != "bench":
                             problems.append(f"{where}: {target}/internal/ is {target}'s own "
                                             f"(include a header from the top of {target}/)")
+                    public_header = name.endswith((".h", ".hpp")) and \
+                        os.path.dirname(rel) == room and room in ALLOWED
+                    if rest.startswith("internal/") and target == room and public_header:
+                        problems.append(f"{where}: a public header of {room} includes its "
+                                        f"internal/ (move the header to {room}/internal/ too, "
+                                        f"or the include to a .cpp)")
     return problems, checked
 
 
@@ -86,6 +94,8 @@ def self_test():
             "sweep/peeks.cpp": '#include "oracle/internal/multilateration_detail.h"\n',
             "tests/oracle/own.cpp": '#include "oracle/internal/x.h"\n',
             "cli/anything.cpp": '#include "sweep/sweep_runner.h"\n',
+            "oracle/leaks.h": '#include "oracle/internal/x.h"\n',
+            "oracle/internal/fine.h": '#include "oracle/internal/x.h"\n',
         }
         for rel, text in files.items():
             os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
@@ -93,7 +103,7 @@ def self_test():
                 f.write(text)
         problems, checked = check(root)
     found = sorted(p.split(":")[0] for p in problems)
-    expected = ["oracle/upward.cpp", "sweep/peeks.cpp"]
+    expected = ["oracle/leaks.h", "oracle/upward.cpp", "sweep/peeks.cpp"]
     print(f"check_layering self-test: {checked} includes, flagged {found}")
     return 0 if found == expected else 1
 

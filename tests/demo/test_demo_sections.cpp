@@ -2,7 +2,7 @@
 // the whole demo through the binary).
 #include <gtest/gtest.h>
 
-#include "demo/demo_sections.h"
+#include "demo/internal/demo_sections.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::demo {

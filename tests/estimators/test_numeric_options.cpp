@@ -3,7 +3,7 @@
 #include <array>
 #include <cstring>
 
-#include "estimators/numeric_options.h"
+#include "estimators/internal/numeric_options.h"
 
 namespace lblcheck::estimators {
 namespace {

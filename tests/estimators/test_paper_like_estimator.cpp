@@ -28,7 +28,7 @@ TEST(PaperLikeEstimator, NoFixAtTheCentreWithExactTimes) {
   const FixOutcome fix =
       open("builtin:paper-like")->fix(exact_ping(standard_config(), {50, 50, 10}));
   EXPECT_EQ(fix.kind, FixKind::kNoFix);
-  EXPECT_FALSE(fix.valid);
+  EXPECT_FALSE(fix.pos_end_m.has_value());
   EXPECT_NE(fix.reason.find("stalled"), std::string::npos) << fix.reason;
 }
 
@@ -42,7 +42,7 @@ TEST(PaperLikeEstimator, TheHoleHasTheRadiusOfTheStallThreshold) {
         << angle_deg;
     const FixOutcome fix = client->fix(exact_ping(standard_config(), outside));
     ASSERT_EQ(fix.kind, FixKind::kOk) << angle_deg << ": " << fix.reason;
-    EXPECT_LT((fix.pos_end_m - outside).norm(), 1e-6);
+    EXPECT_LT((position_or_nan(fix) - outside).norm(), 1e-6);
   }
 }
 
@@ -50,7 +50,7 @@ TEST(PaperLikeEstimator, ZeroStallThresholdClosesTheHole) {
   const FixOutcome fix = open("builtin:paper-like", {{"stall_threshold_m", "0"}})
                              ->fix(exact_ping(standard_config(), {50, 50, 10}));
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - Vec3(50, 50, 10)).norm(), 1e-9);
+  EXPECT_LT((position_or_nan(fix) - Vec3(50, 50, 10)).norm(), 1e-9);
 }
 
 // Away from the hole it agrees with builtin:reference, inside and well
@@ -67,7 +67,7 @@ TEST(PaperLikeEstimator, AgreesWithTheReferenceOutsideTheHole) {
       const FixOutcome a = paper->fix(ping), b = reference->fix(ping);
       ASSERT_EQ(a.kind, FixKind::kOk) << "at " << x << ", " << y << ": " << a.reason;
       ASSERT_EQ(b.kind, FixKind::kOk);
-      EXPECT_LT((a.pos_end_m - b.pos_end_m).norm(), 1e-6) << x << ", " << y;
+      EXPECT_LT((position_or_nan(a) - position_or_nan(b)).norm(), 1e-6) << x << ", " << y;
       ++compared;
     }
   EXPECT_GT(compared, 1500);

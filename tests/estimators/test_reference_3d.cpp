@@ -34,7 +34,7 @@ TEST(Reference3d, BeaconsOffOnePlaneGiveTheUniqueFix) {
   for (const Vec3& truth : {Vec3(50, 50, 30), Vec3(20, 80, 2), Vec3(140, -30, 60)}) {
     const FixOutcome fix = fix_without_depth(config, truth);
     ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-    EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-6);
+    EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-6);
   }
 }
 
@@ -42,7 +42,7 @@ TEST(Reference3d, CoplanarBeaconsTakeTheShallowerRootAndSaySo) {
   // Seabed-moored transponders at 40 m, the vehicle above them.
   const FixOutcome fix = fix_without_depth(square_at_depth(40), Vec3(30, 60, 15));
   ASSERT_EQ(fix.kind, FixKind::kOk);
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 15)).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 15)).norm(), 1e-6);
   EXPECT_NE(fix.reason.find("shallower root"), std::string::npos) << fix.reason;
   EXPECT_EQ(fix.flags, kFlagAmbiguous) << "a convention chose, not the data";
   EXPECT_EQ(fix.used_beacons, 0b1111u);
@@ -64,21 +64,21 @@ TEST(Reference3d, ARootAboveTheSurfaceIsNeverChosen) {
   // Beacons at 5 m, vehicle at 15 m: the mirror root is at -5 m, in the air.
   const FixOutcome fix = fix_without_depth(square_at_depth(5), Vec3(30, 60, 15));
   ASSERT_EQ(fix.kind, FixKind::kOk);
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 15)).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 15)).norm(), 1e-6);
 }
 
 TEST(Reference3d, APriorPicksTheRootOnItsSide) {
   // Vehicle BELOW beacons at 40 m: the default would be wrong, the prior fixes it.
   const FixOutcome fix = fix_without_depth(square_at_depth(40), Vec3(30, 60, 70), Vec3(25, 55, 60));
   ASSERT_EQ(fix.kind, FixKind::kOk);
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 70)).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 70)).norm(), 1e-6);
   EXPECT_NE(fix.reason.find("prior"), std::string::npos) << fix.reason;
 }
 
 TEST(Reference3d, VehicleInTheBeaconPlaneFixes) {
   const FixOutcome fix = fix_without_depth(square_at_depth(40), Vec3(30, 60, 40));
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 40)).norm(), 1e-3);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 40)).norm(), 1e-3);
 }
 
 TEST(Reference3d, ThreeBeaconsWithoutDepthStillFix) {
@@ -86,7 +86,7 @@ TEST(Reference3d, ThreeBeaconsWithoutDepthStillFix) {
   config.beacons.pop_back();
   const FixOutcome fix = fix_without_depth(config, Vec3(30, 60, 10));
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 10)).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 10)).norm(), 1e-6);
 }
 
 TEST(Reference3d, CollinearBeaconsGiveNoFix) {

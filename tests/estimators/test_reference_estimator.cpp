@@ -51,14 +51,14 @@ RC_GTEST_PROP(ReferenceEstimator, ExactRepliesGiveTheTruthAnywhere, ()) {
   for (const Beacon& b : config.beacons) RC_PRE((truth - b.pos_end_m).norm() > 0.01);
   const FixOutcome fix = reference(config)->fix(exact_ping(config, truth));
   RC_ASSERT(fix.kind == FixKind::kOk);
-  RC_ASSERT((fix.pos_end_m - truth).norm() < 1e-6);
+  RC_ASSERT((position_or_nan(fix) - truth).norm() < 1e-6);
 }
 
 TEST(ReferenceEstimator, CentreOfTheSquareFixesExactly) {
   const LblConfig config = standard_config();
   const FixOutcome fix = reference(config)->fix(exact_ping(config, Vec3(50, 50, 10)));
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - Vec3(50, 50, 10)).norm(), 1e-9);
+  EXPECT_LT((position_or_nan(fix) - Vec3(50, 50, 10)).norm(), 1e-9);
   EXPECT_EQ(fix.reason, "");
 }
 
@@ -68,7 +68,7 @@ TEST(ReferenceEstimator, TwoRepliesAtKnownDepthGiveNoFix) {
   ping.twtt_s[0] = ping.twtt_s[2] = kNaN;
   const FixOutcome fix = reference(config)->fix(ping);
   EXPECT_EQ(fix.kind, FixKind::kNoFix);
-  EXPECT_FALSE(fix.valid);
+  EXPECT_FALSE(fix.pos_end_m.has_value());
   EXPECT_NE(fix.reason.find("2 replies"), std::string::npos) << fix.reason;
 }
 
@@ -116,7 +116,7 @@ TEST(ReferenceEstimator, ASingleOutlierIsRejectedAndNamed) {
   ping.twtt_s[2] += 2.0 * 10.0 / config.sound_speed_mps;  // beacon 3 reads 10 m long (multipath)
   const FixOutcome fix = reference(config)->fix(ping);
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-6);
   EXPECT_NE(fix.reason.find("beacon 3 rejected"), std::string::npos) << fix.reason;
 }
 
@@ -146,7 +146,7 @@ TEST(ReferenceEstimator, OutlierThresholdIsAnOption) {
   ping.twtt_s[0] += 2.0 * 15.0 / config.sound_speed_mps;
   const FixOutcome fix = reference(config, {{"outlier_rms_m", "100"}})->fix(ping);
   EXPECT_EQ(fix.kind, FixKind::kOk);  // tolerated: the user asked for it
-  EXPECT_GT((fix.pos_end_m - Vec3(35, 62, 10)).norm(), 1.0);
+  EXPECT_GT((position_or_nan(fix) - Vec3(35, 62, 10)).norm(), 1.0);
 }
 
 TEST(ReferenceEstimator, GivesACovarianceWithNoDepthVarianceWhenDepthIsKnown) {

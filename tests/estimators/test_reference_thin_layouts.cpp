@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "oracle/multilateration.h"
 #include "lblcheck/conformance/battery.h"
+#include "oracle/multilateration.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck {
@@ -36,8 +36,9 @@ double benchmark_error_if_same_fix_m(const LblConfig& config, const Ping& ping, 
   EXPECT_EQ(fix.kind, FixKind::kOk) << fix.reason;
   EXPECT_TRUE(benchmark.usable) << benchmark.message;
   if (fix.kind != FixKind::kOk || !benchmark.usable) return HUGE_VAL;
-  EXPECT_LT((fix.pos_end_m - benchmark.pos_end_m).head<2>().norm(), 0.01)
-      << "fix " << fix.pos_end_m.transpose() << ", benchmark " << benchmark.pos_end_m.transpose();
+  EXPECT_LT((position_or_nan(fix) - benchmark.pos_end_m).head<2>().norm(), 0.01)
+      << "fix " << position_or_nan(fix).transpose() << ", benchmark "
+      << benchmark.pos_end_m.transpose();
   return (benchmark.pos_end_m - truth).head<2>().norm();
 }
 
@@ -81,7 +82,7 @@ TEST(ReferenceThinLayouts, ExactPingsOnBothSidesOfTheLineFixExactly) {
     client->configure(config);
     const FixOutcome fix = client->fix(conformance::exact_ping(config, truth));
     ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-    EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-6) << truth.transpose();
+    EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-6) << truth.transpose();
   }
 }
 

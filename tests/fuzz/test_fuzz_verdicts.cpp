@@ -193,7 +193,6 @@ class FlagsEverything : public EstimatorClient {
   FixOutcome fix(const Ping&) override {
     FixOutcome f;
     f.kind = FixKind::kOk;
-    f.valid = true;
     f.pos_end_m = at_;
     f.flags = kFlagAmbiguous;
     return f;

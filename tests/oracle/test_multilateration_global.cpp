@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/straight_line_times.h"
 #include "oracle/multilateration.h"
 #include "tests/oracle/dense_least_squares.h"
 
@@ -41,11 +42,11 @@ Ping ping_from(const LblConfig& config, const Vec3& truth, bool with_depth, std:
                int late_index = -1, double late_one_way_s = 0.0) {
   std::normal_distribution<double> noise(0.0, kTimingSigmaS);
   Ping ping;
-  for (size_t i = 0; i < config.beacons.size(); ++i) {
-    double one_way_s = (truth - config.beacons[i].pos_end_m).norm() / config.sound_speed_mps;
-    one_way_s += noise(rng);
+  ping.twtt_s = straight_line_one_way_s(config, truth);
+  for (size_t i = 0; i < ping.twtt_s.size(); ++i) {
+    double one_way_s = ping.twtt_s[i] + noise(rng);
     if (static_cast<int>(i) == late_index) one_way_s += late_one_way_s;
-    ping.twtt_s.push_back(round_trip_s(one_way_s, config.turnaround_s));
+    ping.twtt_s[i] = round_trip_s(one_way_s, config.turnaround_s);
   }
   if (with_depth) ping.depth_m = truth.z();
   return ping;

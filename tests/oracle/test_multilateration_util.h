@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/ping.h"
+#include "core/straight_line_times.h"
 #include "oracle/multilateration.h"
 
 namespace lblcheck::mlat_test {
@@ -51,11 +52,10 @@ inline LblConfig tilted_array() {
 inline std::vector<double> twtt_from(const LblConfig& config, const Vec3& truth,
                                      double sigma_s = 0.0, std::mt19937_64* rng = nullptr) {
   std::normal_distribution<double> noise(0.0, 1.0);
-  std::vector<double> out;
-  for (const Beacon& b : config.beacons) {
-    double one_way_s = (truth - b.pos_end_m).norm() / config.sound_speed_mps;
-    if (rng != nullptr) one_way_s += sigma_s * noise(*rng);
-    out.push_back(round_trip_s(one_way_s, config.turnaround_s));
+  std::vector<double> out = straight_line_one_way_s(config, truth);
+  for (double& t_s : out) {
+    if (rng != nullptr) t_s += sigma_s * noise(*rng);
+    t_s = round_trip_s(t_s, config.turnaround_s);
   }
   return out;
 }

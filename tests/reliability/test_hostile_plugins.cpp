@@ -158,7 +158,7 @@ TEST(HostilePlugins, PrintingAtLoadTimeDoesNotBreakTheHandshake) {
   auto client = open_configured(test_plugins::kPrintAtLoad, options_with_timeout(5.0));
   const FixOutcome out = client->fix(exact_ping(standard_config(), Vec3(40, 60, 10)));
   EXPECT_EQ(out.kind, FixKind::kOk) << out.reason;
-  EXPECT_NEAR((out.pos_end_m - Vec3(40, 60, 10)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((position_or_nan(out) - Vec3(40, 60, 10)).norm(), 0.0, 1e-6);
 }
 
 TEST(HostilePlugins, TheHostAndItsForksEndWhenTheHarnessIsKilled) {

@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "reports/axis_range.h"
-#include "reports/axis_ticks.h"
+#include "reports/internal/axis_range.h"
+#include "reports/internal/axis_ticks.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/heatmap_grid.h"
+#include "reports/internal/heatmap_grid.h"
 
 #include <gtest/gtest.h>
 

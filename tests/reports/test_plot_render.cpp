@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "figure_fixtures.h"
 #include "reports/plot.h"
-#include "reports/png_info.h"
+#include "reports/internal/png_info.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -5,13 +5,13 @@
 
 #include <limits>
 
-#include "reports/base64.h"
-#include "reports/markup_escape.h"
+#include "reports/internal/base64.h"
+#include "reports/internal/markup_escape.h"
 #include "reports/number_format.h"
 #include "reports/palette.h"
-#include "reports/plot_text.h"
-#include "reports/png_info.h"
-#include "reports/utf8.h"
+#include "reports/internal/plot_text.h"
+#include "reports/internal/png_info.h"
+#include "reports/internal/utf8.h"
 
 namespace lblcheck::reports {
 namespace {

@@ -12,7 +12,7 @@
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
 #include "sim/autopilot.h"
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 #include "sim/mission_report.h"
 #include "sim/mission_runner.h"
 #include "transport/estimator_client.h"

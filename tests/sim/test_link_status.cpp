@@ -9,9 +9,9 @@
 
 #include "core/errors.h"
 #include "scenarios/scenario.h"
-#include "sim/lawnmower.h"
+#include "sim/internal/lawnmower.h"
 #include "sim/mission_runner.h"
-#include "sim/wire_autopilot.h"
+#include "sim/internal/wire_autopilot.h"
 #include "transport/estimator_client.h"
 #include "transport/vehicle_helm.h"
 

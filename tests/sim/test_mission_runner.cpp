@@ -27,8 +27,8 @@ TEST(MissionRunner, ExactTimesAndReferenceFixEveryPingWithinOneCentimetre) {
   EXPECT_TRUE(r.complete);
   ASSERT_GT(r.pings.size(), 250u);  // ~533 s at a ping every 2 s
   for (const PingRow& p : r.pings) {
-    ASSERT_TRUE(p.fix.valid) << "t=" << p.t_s << " " << to_string(p.fix.kind);
-    EXPECT_LT((p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm(), 0.01) << "t=" << p.t_s;
+    ASSERT_TRUE(p.fix.has_position()) << "t=" << p.t_s << " " << to_string(p.fix.kind);
+    EXPECT_LT((*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm(), 0.01) << "t=" << p.t_s;
   }
   const MissionStats s = mission_stats(r.pings);
   EXPECT_EQ(s.fixes, s.pings);
@@ -40,7 +40,7 @@ TEST(MissionRunner, PaperLikeLosesFixesOnlyNearTheCentreLane) {
   EXPECT_TRUE(r.complete);
   int missing = 0;
   for (const PingRow& p : r.pings) {
-    if (p.fix.valid) continue;
+    if (p.fix.has_position()) continue;
     ++missing;
     const double from_centre_m = (p.true_pos_end_m.head<2>() - Eigen::Vector2d(50, 50)).norm();
     EXPECT_LT(from_centre_m, 6.0) << "t=" << p.t_s << " at " << p.true_pos_end_m.transpose();
@@ -72,7 +72,7 @@ TEST(MissionRunner, ClosedLoopNavigationErrorsChangeThePath) {
     void reset() override {}
     FixOutcome fix(const Ping& p) override {
       FixOutcome f = inner_->fix(p);
-      if (f.valid) f.pos_end_m.x() += 3.0;
+      if (f.pos_end_m) f.pos_end_m->x() += 3.0;
       return f;
     }
     std::string describe() const override { return "biased"; }

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "sim/lawnmower.h"
-#include "sim/vehicle_model.h"
+#include "sim/internal/lawnmower.h"
+#include "sim/internal/vehicle_model.h"
 
 namespace lblcheck::sim {
 namespace {

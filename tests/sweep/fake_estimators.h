@@ -30,15 +30,13 @@ class DiscDefectEstimator final : public EstimatorClient {
       return out;
     }
     out.kind = FixKind::kOk;
-    out.valid = true;
     out.pos_end_m = o.pos_end_m;
     if (std::hypot(o.pos_end_m.x() - disc_.cx_m, o.pos_end_m.y() - disc_.cy_m) < disc_.radius_m) {
       if (disc_.inside == FixKind::kOk) {
-        out.pos_end_m.x() += 1.0;
+        out.pos_end_m->x() += 1.0;
       } else {
         out.kind = disc_.inside;
-        out.valid = false;
-        out.pos_end_m.setConstant(std::nan(""));
+        out.pos_end_m.reset();
       }
     }
     return out;

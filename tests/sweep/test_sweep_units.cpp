@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "replies/reply_source_factory.h"
 #include "core/errors.h"
+#include "replies/reply_source_factory.h"
 #include "scenarios/scenario.h"
 #include "sweep/cell_ping.h"
 #include "sweep/cell_result.h"
@@ -87,7 +87,6 @@ OracleFix good_oracle(const Vec3& at) {
 FixOutcome fix_at(const Vec3& at) {
   FixOutcome f;
   f.kind = FixKind::kOk;
-  f.valid = true;
   f.pos_end_m = at;
   return f;
 }

@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "core/errors.h"
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/battery.h"
+#include "lblcheck_test_plugins.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 #include "transport/wire_client.h"
@@ -181,7 +181,7 @@ TEST(FlagsAndCapabilities, AVersion1PeerIsSpokenToInVersion1) {
   client->configure(c.config);
   const FixOutcome fix = client->fix(c.ping);
   ASSERT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-  EXPECT_LT((fix.pos_end_m - Vec3(30, 60, 10)).norm(), 1e-6);
+  EXPECT_LT((position_or_nan(fix) - Vec3(30, 60, 10)).norm(), 1e-6);
   EXPECT_EQ(fix.flags, 0u);
   EXPECT_EQ(client->capabilities().describe(), "none declared");
   // A restart after a crash goes straight to version 1.

@@ -192,8 +192,7 @@ TEST(AbiConvert, DeclinedFixesKeepTheirKindAndNoPosition) {
     fix.x_m = 1;  // stale coordinates of a declined fix are ignored
     const FixOutcome out = from_abi_fix(fix);
     EXPECT_EQ(out.kind, kind);
-    EXPECT_FALSE(out.valid);
-    EXPECT_TRUE(std::isnan(out.pos_end_m.x()));
+    EXPECT_FALSE(out.pos_end_m.has_value());
   }
 }
 

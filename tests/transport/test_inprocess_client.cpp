@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/battery.h"
-#include "transport/inprocess_client.h"
+#include "lblcheck_test_plugins.h"
+#include "transport/internal/inprocess_client.h"
 
 namespace lblcheck {
 namespace {
@@ -53,7 +53,7 @@ TEST(InProcessClient, ReconfigureReplacesTheEstimator) {
   client->configure(standard_config());
   const FixOutcome fix = client->fix(exact_ping(standard_config(), truth));
   ASSERT_EQ(fix.kind, FixKind::kOk);
-  EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-9);
+  EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-9);
 }
 
 TEST(InProcessClient, RefusedConfigurationThrowsAndLeavesNoInstance) {
@@ -99,8 +99,8 @@ TEST(InProcessClient, TwoPluginsLoadedTogetherDoNotInterfere) {
   reference->configure(standard_config());
   mirror->configure(standard_config());
   const Ping ping = exact_ping(standard_config(), Vec3(30, 80, 10));
-  EXPECT_LT((reference->fix(ping).pos_end_m - Vec3(30, 80, 10)).norm(), 1e-9);
-  EXPECT_LT((mirror->fix(ping).pos_end_m - Vec3(30, -80, 10)).norm(), 1e-9);
+  EXPECT_LT((position_or_nan(reference->fix(ping)) - Vec3(30, 80, 10)).norm(), 1e-9);
+  EXPECT_LT((position_or_nan(mirror->fix(ping)) - Vec3(30, -80, 10)).norm(), 1e-9);
 }
 
 TEST(InProcessClient, SeedAndOptionsReachTheEstimator) {

@@ -7,7 +7,7 @@
 
 #include "lblcheck/conformance/battery.h"
 #include "transport/abi_convert.h"
-#include "transport/inprocess_client.h"
+#include "transport/internal/inprocess_client.h"
 
 namespace lblcheck {
 namespace {
@@ -128,7 +128,7 @@ TEST(InProcessContract, EachViolationIsAnErrorThatSaysWhat) {
   for (const auto& [misdeed, words] : cases) {
     const FixOutcome fix = fix_with(misdeed);
     EXPECT_EQ(fix.kind, FixKind::kError) << words;
-    EXPECT_FALSE(fix.valid) << words;
+    EXPECT_FALSE(fix.pos_end_m.has_value()) << words;
     EXPECT_NE(fix.reason.find("contract violation"), std::string::npos) << fix.reason;
     EXPECT_NE(fix.reason.find(words), std::string::npos) << fix.reason;
   }

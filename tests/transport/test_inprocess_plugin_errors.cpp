@@ -9,7 +9,7 @@
 #include "core/errors.h"
 #include "lblcheck_test_plugins.h"
 #include "tests/support/scratch_dir.h"
-#include "transport/inprocess_client.h"
+#include "transport/internal/inprocess_client.h"
 
 namespace lblcheck {
 namespace {

@@ -7,8 +7,8 @@
 #include <chrono>
 
 #include "core/errors.h"
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/battery.h"
+#include "lblcheck_test_plugins.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 
@@ -54,11 +54,11 @@ void expect_contained(EstimatorClient& client, FixKind kind, const std::string& 
   for (int i = 0; i < 6; ++i) {
     if (i == 3) {
       EXPECT_EQ(out[i].kind, kind) << out[i].reason;
-      EXPECT_FALSE(out[i].valid);
+      EXPECT_FALSE(out[i].pos_end_m.has_value());
       EXPECT_TRUE(contains(out[i].reason, reason_part)) << out[i].reason;
     } else {
       EXPECT_EQ(out[i].kind, FixKind::kOk) << "ping " << i << ": " << out[i].reason;
-      EXPECT_EQ(out[i].pos_end_m.x(), i) << "ping " << i << " answered by the right request";
+      EXPECT_EQ(position_or_nan(out[i]).x(), i) << "ping " << i << " answered by the right request";
     }
   }
 }
@@ -133,7 +133,7 @@ TEST(Isolation, BrokenTestPluginsOfTheEstimatorsFolderAreContained) {
   EXPECT_EQ(hung[1].kind, FixKind::kOk);
   EXPECT_EQ(hung[2].kind, FixKind::kTimeout) << hung[2].reason;
   EXPECT_EQ(hung[3].kind, FixKind::kOk) << hung[3].reason;
-  EXPECT_NEAR((hung[3].pos_end_m - Vec3(30, 70, 10)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((position_or_nan(hung[3]) - Vec3(30, 70, 10)).norm(), 0.0, 1e-6);
 }
 
 TEST(Isolation, ExecCommandsAreContainedToo) {

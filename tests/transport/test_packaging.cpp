@@ -38,7 +38,7 @@ void expect_exact_fixes(EstimatorClient& client) {
   for (const Vec3& truth : {Vec3(50, 50, 10), Vec3(20, 75, 12), Vec3(140, -30, 8)}) {
     const FixOutcome fix = client.fix(exact_ping(standard_config(), truth));
     EXPECT_EQ(fix.kind, FixKind::kOk) << client.describe() << ": " << fix.reason;
-    EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-6) << client.describe();
+    EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-6) << client.describe();
   }
 }
 

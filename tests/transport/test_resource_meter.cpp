@@ -10,7 +10,7 @@
 #include "lblcheck/conformance/battery.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/metered_client.h"
-#include "transport/resident_memory.h"
+#include "transport/internal/resident_memory.h"
 #include "transport/resource_meter.h"
 
 #include <unistd.h>

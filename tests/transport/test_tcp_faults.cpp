@@ -104,7 +104,6 @@ class FakePeer {
             }
             FixOutcome fix;
             fix.kind = FixKind::kOk;
-            fix.valid = true;
             fix.pos_end_m = Vec3(n, 0, 10);
             std::string out;
             wire::encode_fix(ping.id, fix, &out);
@@ -160,8 +159,8 @@ void expect_only_ping_2_lost(const std::vector<FixOutcome>& out, FixKind kind,
     }
     EXPECT_EQ(out[i].kind, FixKind::kOk) << "ping " << i << ": " << out[i].reason;
   }
-  EXPECT_EQ(out[0].pos_end_m.x(), 0);
-  EXPECT_EQ(out[1].pos_end_m.x(), 1);
+  EXPECT_EQ(position_or_nan(out[0]).x(), 0);
+  EXPECT_EQ(position_or_nan(out[1]).x(), 1);
 }
 
 void send_raw(int fd, const std::string& bytes) {

@@ -32,7 +32,7 @@ TEST(VehicleClient, AnswersPingsOverTcpLikeTheCPlugin) {
   for (const Vec3& truth : {Vec3(50, 50, 10), Vec3(12.5, 80.25, 7)}) {
     const FixOutcome fix = client->fix(exact_ping(config, truth));
     EXPECT_EQ(fix.kind, FixKind::kOk) << fix.reason;
-    EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-6);
+    EXPECT_LT((position_or_nan(fix) - truth).norm(), 1e-6);
   }
   client->reset();
 

@@ -12,7 +12,7 @@
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
-#include "transport/wire_text.h"
+#include "transport/internal/wire_text.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -166,7 +166,6 @@ TEST(WireMessages, PingRefusesAPartialPriorAndTooManyBeacons) {
 TEST(WireMessages, FixRoundTripsWithCovarianceAndReason) {
   FixOutcome in;
   in.kind = FixKind::kOk;
-  in.valid = true;
   in.pos_end_m = Vec3(48.60982949322515, -0.1, 1e-310);
   Eigen::Matrix3d cov;
   cov << 1, 2, 3, 4, 5, 6, 7, 8, 9.000000000000002;
@@ -179,9 +178,9 @@ TEST(WireMessages, FixRoundTripsWithCovarianceAndReason) {
   ASSERT_TRUE(decode_fix(payload, &out, &reason)) << reason;
   EXPECT_EQ(out.id, 77u);
   EXPECT_EQ(out.outcome.kind, FixKind::kOk);
-  EXPECT_TRUE(out.outcome.valid);
+  ASSERT_TRUE(out.outcome.pos_end_m.has_value());
   for (int i = 0; i < 3; ++i) {
-    EXPECT_TRUE(same_bits(out.outcome.pos_end_m[i], in.pos_end_m[i]));
+    EXPECT_TRUE(same_bits((*out.outcome.pos_end_m)[i], (*in.pos_end_m)[i]));
   }
   ASSERT_TRUE(out.outcome.covariance_m2.has_value());
   EXPECT_EQ(*out.outcome.covariance_m2, cov) << "row-major on the wire, same matrix back";
@@ -191,7 +190,6 @@ TEST(WireMessages, FixRoundTripsWithCovarianceAndReason) {
 TEST(WireMessages, FixFlagsAndUsedBeaconsTravelInVersion2Only) {
   FixOutcome in;
   in.kind = FixKind::kOk;
-  in.valid = true;
   in.pos_end_m = Vec3(1, 2, 3);
   in.flags = kFlagOutlier | kFlagAmbiguous;
   in.used_beacons = 0b11011;

@@ -9,12 +9,13 @@
 
 #include "core/errors.h"
 #include "estimators/builtin_registry.h"
+#include "lblcheck/conformance/cases.h"
 #include "transport/tcp_client.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_client.h"
 #include "transport/wire_messages.h"
-#include "transport/wire_server.h"
+#include "transport/internal/wire_server.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -37,7 +38,6 @@ class FakeEstimator final : public EstimatorClient {
       throw std::runtime_error("negative time");
     }
     out.kind = FixKind::kOk;
-    out.valid = true;
     const auto it = options_.options.find("offset");
     out.pos_end_m = Vec3(ping.t_s, static_cast<double>(num_beacons_),
                          it == options_.options.end() ? 0.0 : std::stod(it->second));
@@ -291,12 +291,8 @@ TEST(WireClientServer, ServedAbiTableMatchesInProcessAndARefusedReconnectIsAnOut
   }
   client->configure(config);
   reference->configure(config);
-  Ping ping;
   const Vec3 truth(40, 55, 12);
-  for (const Beacon& b : config.beacons) {
-    ping.twtt_s.push_back(round_trip_s((truth - b.pos_end_m).norm() / 1535.0, 0.0));
-  }
-  ping.depth_m = truth.z();
+  const Ping ping = conformance::exact_ping(config, truth);
   const FixOutcome over_wire = client->fix(ping);
   const FixOutcome direct = reference->fix(ping);
   EXPECT_EQ(over_wire.kind, FixKind::kOk) << over_wire.reason;

@@ -98,9 +98,9 @@ bool same_bits(double a, double b) {
 
 std::string show(const FixOutcome& f) {
   char text[200];
+  const Vec3 p = position_or_nan(f);
   std::snprintf(text, sizeof text, "%s valid=%d (%.17g, %.17g, %.17g) cov=%d", to_string(f.kind),
-                f.valid ? 1 : 0, f.pos_end_m.x(), f.pos_end_m.y(), f.pos_end_m.z(),
-                f.covariance_m2 ? 1 : 0);
+                f.pos_end_m ? 1 : 0, p.x(), p.y(), p.z(), f.covariance_m2 ? 1 : 0);
   return std::string(text) + " flags=" + std::to_string(f.flags) +
          " used_beacons=" + std::to_string(f.used_beacons) + " reason='" + f.reason + "'";
 }
@@ -108,12 +108,13 @@ std::string show(const FixOutcome& f) {
 }  // namespace
 
 ::testing::AssertionResult same_outcome(const FixOutcome& expected, const FixOutcome& actual) {
-  bool same = expected.kind == actual.kind && expected.valid == actual.valid &&
+  bool same = expected.kind == actual.kind &&
+              expected.pos_end_m.has_value() == actual.pos_end_m.has_value() &&
               expected.reason == actual.reason && expected.flags == actual.flags &&
               expected.used_beacons == actual.used_beacons &&
               expected.covariance_m2.has_value() == actual.covariance_m2.has_value();
-  for (int i = 0; i < 3 && same; ++i) {
-    same = same_bits(expected.pos_end_m[i], actual.pos_end_m[i]);
+  for (int i = 0; i < 3 && same && expected.pos_end_m; ++i) {
+    same = same_bits((*expected.pos_end_m)[i], (*actual.pos_end_m)[i]);
   }
   if (same && expected.covariance_m2) {
     for (int i = 0; i < 9 && same; ++i) {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "estimators/fix_result.h"
+#include "estimators/internal/fix_result.h"
 #include "tests/estimators/broken/wrapped_reference.h"
 
 namespace {

@@ -4,7 +4,7 @@
 // seconds) that is harmless; after about 3 years of uptime (t = 1e8 s) a
 // float resolves 8 s, so pings 2 s apart look like duplicates and most
 // fixes are refused. Every fix it does make is the reference's.
-#include "estimators/fix_result.h"
+#include "estimators/internal/fix_result.h"
 #include "tests/estimators/broken/wrapped_reference.h"
 
 namespace {

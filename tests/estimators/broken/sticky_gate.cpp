@@ -5,7 +5,7 @@
 // (1.5 m/s over a few 2 s pings) is never fixed again until reset().
 #include <cmath>
 
-#include "estimators/fix_result.h"
+#include "estimators/internal/fix_result.h"
 #include "tests/estimators/broken/wrapped_reference.h"
 
 namespace {

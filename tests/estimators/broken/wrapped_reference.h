@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "estimators/abi_adapter.h"
+#include "estimators/internal/abi_adapter.h"
 #include "estimators/builtin_registry.h"
 
 namespace lblcheck::test_plugins {

@@ -39,8 +39,8 @@
 #include <string>
 #include <vector>
 
-#include "estimators/abi_adapter.h"
-#include "estimators/fix_result.h"
+#include "estimators/internal/abi_adapter.h"
+#include "estimators/internal/fix_result.h"
 #include "lblcheck/estimator_abi.h"
 
 namespace {

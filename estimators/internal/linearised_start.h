@@ -5,7 +5,7 @@
 // without a depth (two mirror roots).
 #pragma once
 
-#include "estimators/centred_problem.h"
+#include "estimators/internal/centred_problem.h"
 
 namespace lblcheck::estimators {
 

@@ -23,7 +23,7 @@
 #include <memory>
 #include <string>
 
-#include "estimators/fix_result.h"
+#include "estimators/internal/fix_result.h"
 #include "lblcheck/estimator_abi.h"
 
 namespace lblcheck::estimators {

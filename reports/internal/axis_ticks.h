@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "reports/axis_range.h"
+#include "reports/internal/axis_range.h"
 
 namespace lblcheck::reports {
 

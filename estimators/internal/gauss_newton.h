@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "estimators/centred_problem.h"
+#include "estimators/internal/centred_problem.h"
 
 namespace lblcheck::estimators {
 
