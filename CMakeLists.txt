@@ -62,7 +62,7 @@ include(cmake/LblcheckTesting.cmake)
 # docs/ARCHITECTURE.md. A folder joins the build once it has a CMakeLists.txt.
 set(LBLCHECK_LIBRARY_DIRS
     include/lblcheck core scenarios acoustics oracle reports replies estimators transport conformance
-    sweep fuzz sim demo scale)
+    sweep fuzz sim demo scale diff)
 foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

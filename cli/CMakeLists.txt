@@ -16,5 +16,5 @@ target_link_libraries(lblcheck
     PRIVATE lblcheck_cli_options lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_oracle
             lblcheck_replies lblcheck_reports lblcheck_estimators lblcheck_transport
             lblcheck_conformance lblcheck_sweep lblcheck_fuzz lblcheck_sim lblcheck_demo
-            lblcheck_scale CLI11::CLI11 nlohmann_json::nlohmann_json lblcheck_warnings)
+            lblcheck_scale lblcheck_diff CLI11::CLI11 nlohmann_json::nlohmann_json lblcheck_warnings)
 install(TARGETS lblcheck RUNTIME DESTINATION bin)

@@ -1,7 +1,7 @@
 // The sweep's report folder:
 //   index.html      self-contained page: heatmaps (verdict, estimator error,
 //                   oracle error, HDOP) with colour bars, beacons, regions
-//   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop
+//   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy
 //   regions.json    one object per failure region, with its reproducer
 //   summary.json    cells, failing_cells, regions per attribution, settings,
 //                   resources (latency, resident memory: timing) and their verdicts

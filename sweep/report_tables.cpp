@@ -1,5 +1,7 @@
 // cells.csv, regions.json (+ reproducers), summary.json and junit.xml.
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "core/atomic_file.h"
 #include "reports/json_io.h"
@@ -36,7 +38,10 @@ bool has_estimator_defect(const std::vector<Region>& regions) {
 }
 
 std::string cells_csv(const std::vector<CellResult>& cells) {
-  std::string out = "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop\n";
+  // level, ix, iy name the leaf (its size is the base cell's / 3^level), so
+  // that a later run can be compared leaf by leaf (`lblcheck diff`).
+  std::string out =
+      "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy\n";
   out.reserve(out.size() + cells.size() * 96);
   for (const CellResult& c : cells) {
     out += format_double(c.x_m);
@@ -49,6 +54,10 @@ std::string cells_csv(const std::vector<CellResult>& cells) {
     for (double v : {c.est_x_m, c.est_y_m, c.err_m, c.oracle_err_m, c.hdop}) {
       out += ',';
       out += csv_number(v);
+    }
+    for (int64_t k : {static_cast<int64_t>(c.key.level), c.key.ix, c.key.iy}) {
+      out += ',';
+      out += std::to_string(k);
     }
     out += '\n';
   }

@@ -33,6 +33,7 @@ ALLOWED = {
     "fuzz": {"core", "scenarios", "oracle", "replies", "reports", "transport", "conformance"},
     "sim": {"core", "scenarios", "replies", "reports", "transport"},
     "demo": {"core", "scenarios", "replies", "reports", "sim", "sweep", "transport"},
+    "diff": {"core", "reports", "sweep"},
 }
 # Folders whose includes are not limited by rule 1 (they sit on top).
 UNLIMITED = {"cli", "tests", "bench"}

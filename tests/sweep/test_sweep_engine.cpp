@@ -229,7 +229,7 @@ TEST(SweepReport, WritesEveryFileAndAReplayableReproducer) {
   }
   const std::string csv = slurp(dir / "cells.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop");
+            "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy");
   EXPECT_NE(csv.find(",NO_FIX,ESTIMATOR_DEFECT,"), std::string::npos);
 
   const auto rj = reports::read_json(dir / "regions.json");
