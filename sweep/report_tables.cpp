@@ -1,11 +1,14 @@
 // cells.csv, regions.json (+ reproducers), summary.json and junit.xml.
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "core/atomic_file.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
+#include "sweep/internal/reproducer.h"
 #include "sweep/report.h"
-#include "sweep/reproducer.h"
 
 namespace lblcheck::sweep {
 
@@ -33,8 +36,16 @@ bool has_estimator_defect(const std::vector<Region>& regions) {
 
 namespace {
 
+// level, ix, iy name the leaf (its size is the base cell's / 3^level), so
+// that a later run can be compared leaf by leaf (`lblcheck diff`).
 constexpr std::string_view kCellsCsvHeader =
-    "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop\n";
+    "x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy\n";
+
+void append_int(std::string& out, int64_t value) {
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, res.ptr);
+}
 
 void append_csv_row(std::string& out, const CellResult& c) {
   append_double(out, c.x_m);
@@ -47,6 +58,10 @@ void append_csv_row(std::string& out, const CellResult& c) {
   for (double v : {c.est_x_m, c.est_y_m, c.err_m, c.oracle_err_m, c.hdop}) {
     out += ',';
     if (std::isfinite(v)) append_double(out, v);
+  }
+  for (int64_t k : {static_cast<int64_t>(c.key.level), c.key.ix, c.key.iy}) {
+    out += ',';
+    append_int(out, k);
   }
   out += '\n';
 }
