@@ -43,6 +43,8 @@ void setup_arrivals_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("arrivals", setup_arrivals_command);
+LBLCHECK_REGISTER_COMMAND("arrivals",
+                          "image-method eigen-rays between a source and a receiver, as CSV",
+                          setup_arrivals_command);
 
 }  // namespace lblcheck::cli

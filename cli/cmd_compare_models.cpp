@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "replies/model_std_report.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/exit_codes.h"
+#include "replies/model_std_report.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::cli {
@@ -69,6 +69,8 @@ void setup_compare_models_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("compare-models", setup_compare_models_command);
+LBLCHECK_REGISTER_COMMAND("compare-models",
+                          "Gaussian ray tracing against the image method over the grid (Figure 6)",
+                          setup_compare_models_command);
 
 }  // namespace lblcheck::cli

@@ -63,7 +63,9 @@ void setup_conform(CLI::App& app) {
   cmd->callback([o] { run(*o); });
 }
 
-LBLCHECK_REGISTER_COMMAND("conform", setup_conform);
+LBLCHECK_REGISTER_COMMAND(
+    "conform", "conformance certificate of an estimator: the whole battery, HTML and JUnit",
+    setup_conform);
 
 }  // namespace
 }  // namespace lblcheck::cli

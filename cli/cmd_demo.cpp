@@ -57,6 +57,8 @@ void setup_demo(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("demo", setup_demo);
+LBLCHECK_REGISTER_COMMAND("demo",
+                          "the paper end to end: sweep, missions, models, trigger study, tables",
+                          setup_demo);
 
 }  // namespace lblcheck::cli

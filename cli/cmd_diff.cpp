@@ -85,6 +85,8 @@ void setup_diff(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("diff", setup_diff);
+LBLCHECK_REGISTER_COMMAND("diff",
+                          "compare two sweep or fuzz report folders: what is new, what is fixed",
+                          setup_diff);
 
 }  // namespace lblcheck::cli

@@ -180,6 +180,8 @@ void setup_fix_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("fix", setup_fix_command);
+LBLCHECK_REGISTER_COMMAND("fix",
+                          "solve one ping with the oracle: the fix and its geometry, as JSON",
+                          setup_fix_command);
 
 }  // namespace lblcheck::cli

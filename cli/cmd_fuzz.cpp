@@ -198,7 +198,9 @@ void setup_fuzz(CLI::App& app) {
   cmd->callback([o] { run(*o); });
 }
 
-LBLCHECK_REGISTER_COMMAND("fuzz", setup_fuzz);
+LBLCHECK_REGISTER_COMMAND("fuzz",
+                          "property-based fuzzing of an estimator; failures shrunk to reproducers",
+                          setup_fuzz);
 
 }  // namespace
 }  // namespace lblcheck::cli

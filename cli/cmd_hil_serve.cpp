@@ -125,6 +125,8 @@ void setup_hil_serve(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("hil-serve", setup_hil_serve);
+LBLCHECK_REGISTER_COMMAND("hil-serve",
+                          "hardware in the loop: fly the mission with vehicle software over TCP",
+                          setup_hil_serve);
 
 }  // namespace lblcheck::cli

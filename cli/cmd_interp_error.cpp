@@ -8,14 +8,14 @@
 #include <memory>
 #include <string>
 
-#include "replies/interp_error.h"
-#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "replies/interp_error.h"
+#include "replies/reply_table_csv.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
@@ -141,6 +141,8 @@ void setup_interp_error_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("interp-error", setup_interp_error_command);
+LBLCHECK_REGISTER_COMMAND("interp-error",
+                          "bilinear interpolation error of a reply-time table (Figure 11)",
+                          setup_interp_error_command);
 
 }  // namespace lblcheck::cli

@@ -136,6 +136,7 @@ void setup_merge(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("merge", setup_merge);
+LBLCHECK_REGISTER_COMMAND("merge", "merge the shards of a sweep or a fuzz campaign into one report",
+                          setup_merge);
 
 }  // namespace lblcheck::cli

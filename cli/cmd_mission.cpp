@@ -84,6 +84,8 @@ void setup_mission(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("mission", setup_mission);
+LBLCHECK_REGISTER_COMMAND("mission",
+                          "fly the scenario's lawnmower mission with an estimator (HIL simulation)",
+                          setup_mission);
 
 }  // namespace lblcheck::cli

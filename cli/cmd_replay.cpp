@@ -129,6 +129,8 @@ void setup_replay(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("replay", setup_replay);
+LBLCHECK_REGISTER_COMMAND("replay",
+                          "replay a reproducer (a scenario file of pings) against an estimator",
+                          setup_replay);
 
 }  // namespace lblcheck::cli

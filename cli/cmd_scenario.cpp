@@ -54,6 +54,6 @@ void setup_scenario_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("scenario", setup_scenario_command);
+LBLCHECK_REGISTER_COMMAND("scenario", "show or check a scenario file", setup_scenario_command);
 
 }  // namespace lblcheck::cli

@@ -7,13 +7,13 @@
 #include <memory>
 #include <string>
 
+#include "acoustics/image_method.h"
+#include "acoustics/signal.h"
 #include "cli/command_registry.h"
 #include "cli/image_path_options.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
-#include "acoustics/image_method.h"
-#include "acoustics/signal.h"
 #include "reports/csv_format.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
@@ -138,6 +138,8 @@ void setup_signal_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("signal", setup_signal_command);
+LBLCHECK_REGISTER_COMMAND(
+    "signal", "received signal between a source and a receiver, reply time per trigger (Figure 4)",
+    setup_signal_command);
 
 }  // namespace lblcheck::cli

@@ -115,6 +115,8 @@ void setup_slurm(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("slurm", setup_slurm);
+LBLCHECK_REGISTER_COMMAND("slurm",
+                          "a sweep or fuzz campaign in shards on Slurm, or with GNU parallel",
+                          setup_slurm);
 
 }  // namespace lblcheck::cli

@@ -233,6 +233,8 @@ void setup_sweep(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("sweep", setup_sweep);
+LBLCHECK_REGISTER_COMMAND("sweep",
+                          "sweep a grid of positions: failure regions, attribution, reproducers",
+                          setup_sweep);
 
 }  // namespace lblcheck::cli

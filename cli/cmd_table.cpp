@@ -7,12 +7,12 @@
 #include <memory>
 #include <string>
 
-#include "replies/reply_table.h"
-#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/exit_codes.h"
+#include "replies/reply_table.h"
+#include "replies/reply_table_csv.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
 
@@ -72,6 +72,8 @@ void setup_table_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("table", setup_table_command);
+LBLCHECK_REGISTER_COMMAND("table",
+                          "reply-time table over the receiver area (the paper's HIL tables)",
+                          setup_table_command);
 
 }  // namespace lblcheck::cli

@@ -8,11 +8,11 @@
 #include <optional>
 #include <string>
 
+#include "acoustics/signal.h"
 #include "cli/command_registry.h"
 #include "cli/scenario_option.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
-#include "acoustics/signal.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
 
@@ -99,6 +99,8 @@ void setup_trigger_bound_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("trigger-bound", setup_trigger_bound_command);
+LBLCHECK_REGISTER_COMMAND("trigger-bound",
+                          "upper bound on the trigger level, R Q / r_max (the paper's 0.0067 V)",
+                          setup_trigger_bound_command);
 
 }  // namespace lblcheck::cli

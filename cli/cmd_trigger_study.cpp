@@ -9,13 +9,13 @@
 #include <memory>
 #include <string>
 
-#include "replies/trigger_study.h"
+#include "acoustics/signal.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
-#include "acoustics/signal.h"
+#include "replies/trigger_study.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
@@ -132,6 +132,9 @@ void setup_trigger_study_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("trigger-study", setup_trigger_study_command);
+LBLCHECK_REGISTER_COMMAND(
+    "trigger-study",
+    "per trigger level: where the direct path, a later arrival or nothing triggers",
+    setup_trigger_study_command);
 
 }  // namespace lblcheck::cli

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cli/help_format.h"
 #include "cli/option_errors.h"
 #include "cli/parse_guards.h"
 #include "core/errors.h"
@@ -15,6 +16,12 @@ namespace lblcheck::cli {
 std::vector<CommandEntry>& command_registry() {
   static std::vector<CommandEntry> registry;
   return registry;
+}
+
+std::string command_summary(const std::string& name) {
+  for (const CommandEntry& e : command_registry())
+    if (e.key == name) return e.summary;
+  return {};
 }
 
 namespace {
@@ -38,6 +45,8 @@ int main(int argc, char** argv) {
       "input, 3 internal error.",
       "lblcheck"};
   app.require_subcommand(1);
+  app.formatter(std::make_shared<cli::SummaryFormatter>());
+  app.footer("lblcheck SUBCOMMAND --help explains a subcommand and its options.");
   app.set_version_flag("--version", std::string("lblcheck ") + LBLCHECK_VERSION);
   auto& registry = cli::command_registry();
   std::sort(registry.begin(), registry.end(),

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lblcheck::cli {
 
@@ -14,7 +15,13 @@ namespace lblcheck::cli {
 void harden_number_options(CLI::App& app);
 
 // The error for `lblcheck WORD ...` when WORD is not a subcommand, naming the
-// subcommands; nullopt when argv is fine so far.
+// subcommands and the nearest ones (did you mean); nullopt when argv is fine
+// so far.
 std::optional<std::string> unknown_subcommand(const CLI::App& app, int argc, char** argv);
+
+// The names nearest to `word` (fewest edits, within a third of its length,
+// or that it begins), for "did you mean"; empty when none is near.
+std::vector<std::string> closest_names(const std::string& word,
+                                       const std::vector<std::string>& names);
 
 }  // namespace lblcheck::cli

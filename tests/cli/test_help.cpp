@@ -1,0 +1,45 @@
+// `lblcheck --help` is a list of one-line summaries; the paragraph that
+// explains a subcommand is in its own --help.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "tests/support/cli_runner.h"
+
+namespace {
+
+using lblcheck::test_support::run_cli;
+
+TEST(Help, EverySubcommandIsOneShortLine) {
+  const auto r = run_cli("--help", true);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const size_t start = r.output.find("Subcommands:");
+  ASSERT_NE(start, std::string::npos) << r.output;
+  std::istringstream lines(r.output.substr(start));
+  std::string line;
+  int commands = 0;
+  std::getline(lines, line);  // "Subcommands:"
+  while (std::getline(lines, line) && !line.empty()) {
+    ++commands;
+    EXPECT_LE(line.size(), 120u) << line;
+  }
+  EXPECT_GE(commands, 18) << r.output;
+  EXPECT_NE(r.output.find("sweep a grid of positions"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Exit 1 when an ESTIMATOR_DEFECT region"), std::string::npos)
+      << "the paragraph belongs to `lblcheck sweep --help`";
+}
+
+TEST(Help, TheSubcommandsOwnHelpHasTheParagraph) {
+  const auto r = run_cli("sweep --help", true);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Exit 1 when an ESTIMATOR_DEFECT region"), std::string::npos) << r.output;
+}
+
+TEST(Help, ATypoIsAnsweredWithTheNearestSubcommand) {
+  const auto r = run_cli("swep -o /nonexistent", true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("did you mean 'sweep'?"), std::string::npos) << r.output;
+}
+
+}  // namespace
