@@ -147,7 +147,7 @@ void setup_fix_command(CLI::App& app) {
       "Solve one ping with the multilateration oracle and print the fix and geometry diagnostics "
       "as JSON (x_m, y_m, z_m, class, hdop, gdop, crb, covariance, residuals, mirror). Class "
       "AMBIGUOUS reports both mirror solutions; a failed fix is still printed (exit 0)");
-  add_scenario_option(*command, args->scenario, ScenarioDefault::kRequired);
+  add_scenario_option(*command, args->scenario, ScenarioDefault::kPaper);
   command
       ->add_option("--twtt", args->twtt,
                    "Round-trip reply times in seconds, one per beacon in scenario order, "

@@ -193,7 +193,7 @@ void setup_fuzz(CLI::App& app) {
                   "K/N: run shard K (0..N-1) of the campaign, the cases i with i mod N = K, and "
                   "commit it into -o DIR (a folder all shards share); `lblcheck merge` writes "
                   "the campaign's report (docs/scale.md)");
-  cmd->add_option("-o,--out", o->out_dir,
+  cmd->add_option("-o,--output,--out", o->out_dir,
                   "output folder: reproducers/, index.html, summary.json, junit.xml");
   cmd->callback([o] { run(*o); });
 }

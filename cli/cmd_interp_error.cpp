@@ -125,7 +125,7 @@ void setup_interp_error_command(CLI::App& app) {
       "Bilinear interpolation error of a reply-time table against the exact time (distance / "
       "sound speed) on a finer grid, per beacon (the paper's Figure 11): DIR/interp_error.csv "
       "(x_m,y_m,beacon,error_s,error_m) and DIR/interp_error_BEACON.png.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired,
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper,
                       "the one the table was built for");
   command->add_option("--table", options->table, "Table CSV written by 'lblcheck table'")
       ->required();

@@ -52,7 +52,7 @@ void setup_table_command(CLI::App& app) {
       "every node of a grid over the scenario's receiver area (x0..x1, y0..y1 at its depth, "
       "nodes on both edges), with the arrival that triggered it (direct, bounce:K, none). "
       "CSV: a '# key: value' comment block, then x_m,y_m,beacon,time_s,arrival.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command
       ->add_option("--model", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "

@@ -115,7 +115,7 @@ void setup_trigger_study_command(CLI::App& app) {
       "direct path triggers, where a later arrival does (with the range error it causes) and "
       "where nothing does, per beacon, beside the bound R Q / r_max. Writes "
       "DIR/trigger_study.csv and a range-error map per level and beacon.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
       ->required();
   command

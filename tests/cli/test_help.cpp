@@ -43,3 +43,22 @@ TEST(Help, ATypoIsAnsweredWithTheNearestSubcommand) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Help, ScenarioDefaultsToThePaperAndOutputIsDashOEverywhere) {
+  for (const char* name : {"arrivals", "compare-models", "demo", "fix", "hil-serve", "interp-error",
+                           "mission", "signal", "sweep", "table", "trigger-study"}) {
+    const auto r = lblcheck::test_support::run_cli(std::string(name) + " --help", true);
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("--scenario TEXT=paper"), std::string::npos) << name << r.output;
+  }
+  for (const char* name :
+       {"compare-models", "conform", "demo", "diff", "fuzz", "hil-serve", "interp-error", "merge",
+        "mission", "signal", "slurm sweep", "sweep", "table", "trigger-study"}) {
+    const auto r = lblcheck::test_support::run_cli(std::string(name) + " --help", true);
+    EXPECT_NE(r.output.find("-o,--output"), std::string::npos) << name << r.output;
+  }
+}
+
+}  // namespace
