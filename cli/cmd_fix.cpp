@@ -43,19 +43,19 @@ nlohmann::json point(const Vec3& p) {
 }
 
 std::vector<double> parse_twtt(const FixArgs& args, const LblConfig& config) {
-  std::vector<double> twtt = parse_double_list(args.twtt, "--twtt", /*allow_nan=*/true);
+  std::vector<double> twtt = parse_double_list(args.twtt, "--twtt-s", /*allow_nan=*/true);
   if (twtt.size() != config.beacons.size()) {
     std::ostringstream why;
     why << "expected " << config.beacons.size() << " round-trip times (one per beacon of scenario '"
         << args.scenario << "', nan for no reply), got " << twtt.size();
-    throw InputError("--twtt", why.str());
+    throw InputError("--twtt-s", why.str());
   }
   for (size_t i = 0; i < twtt.size(); ++i) {
     if (!std::isnan(twtt[i]) && twtt[i] < config.turnaround_s) {
       std::ostringstream why;
       why << "time " << i + 1 << " (" << twtt[i] << " s) is "
           << (twtt[i] < 0.0 ? "negative" : "shorter than the turnaround delay") << "";
-      throw InputError("--twtt", why.str());
+      throw InputError("--twtt-s", why.str());
     }
   }
   return twtt;
@@ -129,8 +129,8 @@ void run_fix(const FixArgs& args) {
   const OracleOptions options = parse_options(args);
   Ping ping;
   ping.twtt_s = parse_twtt(args, config);
-  if (!args.depth.empty()) ping.depth_m = parse_finite_double(args.depth, "--depth");
-  if (!args.prior.empty()) ping.prior_pos_end_m = parse_vec3(args.prior, "--prior");
+  if (!args.depth.empty()) ping.depth_m = parse_finite_double(args.depth, "--depth-m");
+  if (!args.prior.empty()) ping.prior_pos_end_m = parse_vec3(args.prior, "--prior-m");
   const OracleFix fix = solve_fix(config, ping, options);
   // Everything the command checks is checked above; what remains is the
   // scenario itself (e.g. a beacon the oracle cannot use).
@@ -149,16 +149,16 @@ void setup_fix_command(CLI::App& app) {
       "AMBIGUOUS reports both mirror solutions; a failed fix is still printed (exit 0)");
   add_scenario_option(*command, args->scenario, ScenarioDefault::kPaper);
   command
-      ->add_option("--twtt", args->twtt,
+      ->add_option("--twtt-s,--twtt", args->twtt,
                    "Round-trip reply times in seconds, one per beacon in scenario order, "
                    "comma-separated; 'nan' = no reply")
       ->required();
   command->add_option(
-      "--depth", args->depth,
+      "--depth-m,--depth", args->depth,
       "Vehicle depth from a depth sensor (m, positive down): solve 2-D at it. "
       "Without it the solve is 3-D (mirror-ambiguous when the beacons are coplanar)");
   command->add_option(
-      "--prior", args->prior,
+      "--prior-m,--prior", args->prior,
       "X,Y,Z prior position (m, END frame): picks the primary of two mirror solutions");
   command->add_option("--sigma-s", args->sigma_s,
                       "One-way timing noise sigma in seconds for covariance and CRB (range sigma = "

@@ -65,7 +65,7 @@ void write_signal(const SignalOptions& options) {
   const double t1_s = std::isnan(options.t_end_s) ? arrivals.back().time_s + 1.1 * tone.duration_s
                                                   : options.t_end_s;
   if (!std::isfinite(t0_s) || !std::isfinite(t1_s) || t1_s <= t0_s) {
-    throw InputError("--t-start/--t-end", "need finite times with t-start < t-end (seconds)");
+    throw InputError("--t-start-s/--t-end-s", "need finite times with t-start < t-end (seconds)");
   }
   const SampledSignal signal = sample_signal(arrivals, tone, t0_s, t1_s);
 
@@ -127,10 +127,10 @@ void setup_signal_command(CLI::App& app) {
   add_image_path_options(*command, options->path, "water, signal and trigger levels");
   command->add_option("-o,--output", options->output_dir, "Output directory (created if missing)")
       ->required();
-  command->add_option("--t-start", options->t_start_s,
+  command->add_option("--t-start-s,--t-start", options->t_start_s,
                       "Start of the sampled window, seconds after emission; default: just "
                       "before the direct arrival");
-  command->add_option("--t-end", options->t_end_s,
+  command->add_option("--t-end-s,--t-end", options->t_end_s,
                       "End of the sampled window, seconds after emission; default: the end "
                       "of the last arrival's burst");
   command->callback([options] { write_signal(*options); });

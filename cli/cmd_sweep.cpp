@@ -92,8 +92,8 @@ void run_shard(SweepCliOptions& o, const Scenario& scenario, const EstimatorUnde
 void run(SweepCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   if (!o.area.empty()) {
-    const std::vector<double> a = parse_double_list(o.area, "--area", false);
-    if (a.size() != 4) throw InputError("--area", "expected X0,Y0,X1,Y1 (metres)");
+    const std::vector<double> a = parse_double_list(o.area, "--area-m", false);
+    if (a.size() != 4) throw InputError("--area-m", "expected X0,Y0,X1,Y1 (metres)");
     o.sweep.area = std::array<double, 4>{a[0], a[1], a[2], a[3]};
   }
   o.sweep.give_depth = !o.no_depth;
@@ -184,7 +184,7 @@ void setup_sweep(CLI::App& app) {
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
   cmd->add_option("--times", o->sweep.times, "reply times: exact | image | grt | table:FILE")
       ->capture_default_str();
-  cmd->add_option("--trigger", o->sweep.trigger_level,
+  cmd->add_option("--trigger-v,--trigger", o->sweep.trigger_level,
                   "trigger level (volts) for image/grt times (default: the scenario's first)");
   cmd->add_option("--noise-sigma-s", o->sweep.tolerance.noise_sigma_s,
                   "one-way timing noise added per ping (seconds, 1 sigma)")
@@ -194,7 +194,7 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--spacing-m", o->sweep.spacing_m,
                   "base grid spacing (m), adjusted to divide the area evenly")
       ->capture_default_str();
-  cmd->add_option("--area", o->area,
+  cmd->add_option("--area-m,--area", o->area,
                   "X0,Y0,X1,Y1 (m) area to sweep (default: the beacons' bounding box)");
   cmd->add_option("--refine-levels", o->sweep.refine_levels,
                   "adaptive refinement levels: 3 x 3 splits where neighbouring verdicts differ")

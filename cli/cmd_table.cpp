@@ -58,7 +58,7 @@ void setup_table_command(CLI::App& app) {
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
                    "images + trigger detection) or grt (Gaussian ray tracing + trigger)")
       ->default_val("exact");
-  command->add_option("--trigger", options->build.trigger_level,
+  command->add_option("--trigger-v,--trigger", options->build.trigger_level,
                       "Trigger level, volts (Q R = 1 in the paper; needed by image and grt)");
   command
       ->add_option("--spacing-m", options->build.spacing_m,

@@ -11,7 +11,7 @@ void add_mission_options(CLI::App& command, MissionFlags& flags, const std::stri
   command.add_option("--times", m.times, "reply times: exact | image | grt | table:FILE")
       ->capture_default_str();
   command
-      .add_option("--trigger", m.trigger_level,
+      .add_option("--trigger-v,--trigger", m.trigger_level,
                   "trigger level (volts) for image/grt times (0 = the scenario's first)")
       ->capture_default_str();
   command

@@ -9,7 +9,7 @@ namespace {
 // Fields whose flag is not their name with dashes.
 const std::map<std::string, std::string>& renamed_fields() {
   static const std::map<std::string, std::string> renamed{
-      {"trigger_level", "--trigger"},
+      {"trigger_level", "--trigger-v"},
       {"estimator_spec", "--estimator"},
       {"estimator_options", "--estimator-opt"},
       {"out_dir", "--output"},

@@ -62,3 +62,22 @@ TEST(Help, ScenarioDefaultsToThePaperAndOutputIsDashOEverywhere) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Help, OptionNamesCarryTheirUnitsAndTheOldNamesStillWork) {
+  using lblcheck::test_support::run_cli;
+  const auto now = run_cli("trigger-bound --r-max-m 150", true);
+  const auto old = run_cli("trigger-bound --r-max 150", true);
+  ASSERT_EQ(now.exit_code, 0) << now.output;
+  EXPECT_EQ(now.output, old.output);
+  EXPECT_NE(now.output.find("0.00666667"), std::string::npos) << now.output;  // the paper's 0.0067
+  const auto sweep = run_cli("sweep --help", true);
+  for (const char* name : {"--trigger-v,--trigger", "--area-m,--area"})
+    EXPECT_NE(sweep.output.find(name), std::string::npos) << name << sweep.output;
+  const auto fix = run_cli("fix --help", true);
+  for (const char* name : {"--twtt-s,--twtt", "--depth-m,--depth", "--prior-m,--prior"})
+    EXPECT_NE(fix.output.find(name), std::string::npos) << name << fix.output;
+}
+
+}  // namespace
