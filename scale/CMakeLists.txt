@@ -1,7 +1,6 @@
 # Sharded runs (sweeps and fuzz campaigns split over a cluster's tasks),
 # their exactly-once merge, and the batch engines that run them (Slurm job
 # arrays, GNU parallel).
-find_package(ZLIB REQUIRED)
 add_library(lblcheck_scale STATIC
     batch_engine.cpp
     framed_file.cpp

@@ -17,7 +17,7 @@ add_library(lblcheck_transport STATIC
 )
 target_link_libraries(lblcheck_transport
     PUBLIC lblcheck_core lblcheck_abi
-    PRIVATE lblcheck_estimators ${CMAKE_DL_LIBS} lblcheck_warnings)
+    PRIVATE lblcheck_estimators ZLIB::ZLIB ${CMAKE_DL_LIBS} lblcheck_warnings)
 
 # The resources part of fuzz and sweep reports (JSON, HTML, JUnit), written
 # once for both; apart from lblcheck_transport, which knows no report format.

@@ -1,31 +1,9 @@
 #include "transport/wire_checksum.h"
 
-#include <array>
+#include <zlib.h>
 
 namespace lblcheck::wire {
 namespace {
-
-// Slicing-by-8 (eight bytes per step, eight 256-entry tables) because the
-// harness checksums every message at over 100,000 messages per second; the
-// result is the same as the ten-line bitwise loop of docs/protocol.md.
-using CrcTables = std::array<std::array<uint32_t, 256>, 8>;
-constexpr CrcTables make_crc_tables() {
-  CrcTables t{};
-  for (uint32_t i = 0; i < 256; ++i) {
-    uint32_t c = i;
-    for (int bit = 0; bit < 8; ++bit) {
-      c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
-    }
-    t[0][i] = c;
-  }
-  for (uint32_t i = 0; i < 256; ++i) {
-    for (size_t k = 1; k < 8; ++k) {
-      t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
-    }
-  }
-  return t;
-}
-constexpr CrcTables kCrc = make_crc_tables();
 
 constexpr char kHexDigits[] = "0123456789abcdef";
 
@@ -45,20 +23,12 @@ int hex_value(char c) {
 }  // namespace
 
 uint32_t crc32(std::string_view bytes) {
-  uint32_t c = 0xFFFFFFFFu;
-  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
-  size_t n = bytes.size();
-  for (; n >= 8; n -= 8, p += 8) {
-    // Byte by byte into the word, so the result does not depend on endianness.
-    const uint32_t lo =
-        c ^ (uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24);
-    c = kCrc[7][lo & 0xFFu] ^ kCrc[6][(lo >> 8) & 0xFFu] ^ kCrc[5][(lo >> 16) & 0xFFu] ^
-        kCrc[4][lo >> 24] ^ kCrc[3][p[4]] ^ kCrc[2][p[5]] ^ kCrc[1][p[6]] ^ kCrc[0][p[7]];
-  }
-  for (; n > 0; --n, ++p) {
-    c = kCrc[0][(c ^ *p) & 0xFFu] ^ (c >> 8);
-  }
-  return c ^ 0xFFFFFFFFu;
+  // zlib's CRC-32 is this very CRC (ISO-HDLC), and fast (braided, several
+  // bytes per step): every message of the harness is checksummed.
+  uLong c = ::crc32_z(0L, Z_NULL, 0);
+  const auto* p = reinterpret_cast<const Bytef*>(bytes.data());
+  c = ::crc32_z(c, p, bytes.size());
+  return static_cast<uint32_t>(c);
 }
 
 void append_sealed_line(std::string& out, std::string_view payload) {

@@ -11,8 +11,8 @@
 
 namespace lblcheck::wire {
 
-// CRC-32/ISO-HDLC (the zlib/Ethernet CRC): reflected, poly 0xEDB88320,
-// init and final xor 0xFFFFFFFF. crc32("123456789") == 0xCBF43926.
+// CRC-32/ISO-HDLC (the zlib/Ethernet CRC, computed by zlib): reflected, poly
+// 0xEDB88320, init and final xor 0xFFFFFFFF. crc32("123456789") == 0xCBF43926.
 uint32_t crc32(std::string_view bytes);
 
 // Appends "*XXXXXXXX\n" (lower-case hex) to payload.
