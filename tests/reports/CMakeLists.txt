@@ -1,8 +1,12 @@
 set(REPORTS_TEST_SOURCES
-    figure_fixtures.cpp mini_xml.cpp
+    figure_fixtures.cpp
     test_axis.cpp test_csv.cpp test_heatmap_grid.cpp test_html_page.cpp test_json_io.cpp
     test_junit.cpp test_plot_render.cpp test_text.cpp)
-set(REPORTS_TEST_LIBS lblcheck_reports lblcheck_fccp)
+# libxml2, a conforming XML parser (stricter than pugixml or tinyxml2, which
+# accept undefined entities and repeated attributes): junit.xml is proven
+# well-formed and read back with it.
+find_package(LibXml2 REQUIRED)
+set(REPORTS_TEST_LIBS lblcheck_reports lblcheck_fccp LibXml2::LibXml2)
 # Pixel-level checks need a PNG decoder; libpng is usually present (cairo
 # and freetype pull it in) but is not a hard dependency of the project.
 find_package(PNG QUIET)

@@ -6,8 +6,9 @@
 #include <limits>
 #include <sstream>
 
+#include <libxml/parser.h>
+#include <libxml/xpath.h>
 #include "figure_fixtures.h"
-#include "mini_xml.h"
 
 namespace lblcheck::reports {
 namespace {
@@ -48,6 +49,58 @@ std::vector<JunitSuite> sample_suites() {
   return {regions, checks};
 }
 
+// The document parsed by libxml2, a conforming XML 1.0 parser: a malformed
+// document, an undefined entity, an unescaped '&' or a repeated attribute is
+// an error, so that a writer that forgets to escape cannot pass.
+struct XmlDoc {
+  xmlDocPtr doc = nullptr;
+  XmlDoc() = default;
+  XmlDoc(const XmlDoc&) = delete;
+  XmlDoc& operator=(const XmlDoc&) = delete;
+  ~XmlDoc() {
+    if (doc != nullptr) xmlFreeDoc(doc);
+  }
+  xmlNodePtr root() const { return xmlDocGetRootElement(doc); }
+};
+
+::testing::AssertionResult parses(const std::string& xml, XmlDoc* out) {
+  out->doc = xmlReadMemory(xml.data(), static_cast<int>(xml.size()), "junit.xml", "UTF-8",
+                           XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+  if (out->doc != nullptr) return ::testing::AssertionSuccess();
+  const xmlError* e = xmlGetLastError();
+  return ::testing::AssertionFailure() << (e != nullptr ? e->message : "not XML") << "\n" << xml;
+}
+
+// Every element named `name` below `node`, in document order.
+std::vector<xmlNodePtr> all(const XmlDoc& d, xmlNodePtr node, const char* name) {
+  std::vector<xmlNodePtr> out;
+  xmlXPathContextPtr ctx = xmlXPathNewContext(d.doc);
+  ctx->node = node;
+  const std::string path = std::string(".//") + name;
+  xmlXPathObjectPtr found = xmlXPathEvalExpression(BAD_CAST path.c_str(), ctx);
+  if (found != nullptr && found->nodesetval != nullptr)
+    for (int i = 0; i < found->nodesetval->nodeNr; ++i)
+      out.push_back(found->nodesetval->nodeTab[i]);
+  xmlXPathFreeObject(found);
+  xmlXPathFreeContext(ctx);
+  return out;
+}
+
+std::string owned(xmlChar* text) {
+  std::string out = text != nullptr ? reinterpret_cast<const char*>(text) : "";
+  xmlFree(text);
+  return out;
+}
+std::string attr(xmlNodePtr node, const char* key) {
+  return owned(xmlGetProp(node, BAD_CAST key));
+}
+std::string text(xmlNodePtr node) {
+  return owned(xmlNodeGetContent(node));
+}
+std::string name(xmlNodePtr node) {
+  return reinterpret_cast<const char*>(node->name);
+}
+
 TEST(Junit, CountsPerOutcome) {
   const JunitCounts c = junit_counts(sample_suites());
   EXPECT_EQ(c.tests, 5u);
@@ -59,57 +112,65 @@ TEST(Junit, CountsPerOutcome) {
 
 TEST(Junit, WellFormedAndReadsBack) {
   const std::string xml = junit_xml(sample_suites());
-  std::string error;
-  const auto doc = test::parse_xml(xml, &error);
-  ASSERT_TRUE(doc.has_value()) << error << "\n" << xml;
-  EXPECT_EQ(doc->name, "testsuites");
-  EXPECT_EQ(doc->attr("tests"), "5");
-  EXPECT_EQ(doc->attr("failures"), "1");
-  EXPECT_EQ(doc->attr("errors"), "1");
-  EXPECT_EQ(doc->attr("skipped"), "1");
+  XmlDoc parsed;
+  ASSERT_TRUE(parses(xml, &parsed));
+  const xmlNodePtr doc = parsed.root();
+  EXPECT_EQ(name(doc), "testsuites");
+  EXPECT_EQ(attr(doc, "tests"), "5");
+  EXPECT_EQ(attr(doc, "failures"), "1");
+  EXPECT_EQ(attr(doc, "errors"), "1");
+  EXPECT_EQ(attr(doc, "skipped"), "1");
 
-  const auto suites = doc->all("testsuite");
+  const auto suites = all(parsed, doc, "testsuite");
   ASSERT_EQ(suites.size(), 2u);
-  EXPECT_EQ(suites[0]->attr("name"), "sweep.regions");
-  EXPECT_EQ(suites[0]->attr("tests"), "3");
-  EXPECT_EQ(suites[0]->attr("timestamp"), "2024-05-01T12:00:00");
-  EXPECT_EQ(suites[1]->attr("tests"), "2");
-  EXPECT_EQ(suites[1]->attr("failures"), "0");
+  EXPECT_EQ(attr(suites[0], "name"), "sweep.regions");
+  EXPECT_EQ(attr(suites[0], "tests"), "3");
+  EXPECT_EQ(attr(suites[0], "timestamp"), "2024-05-01T12:00:00");
+  EXPECT_EQ(attr(suites[1], "tests"), "2");
+  EXPECT_EQ(attr(suites[1], "failures"), "0");
 
-  const auto props = suites[0]->all("property");
+  const auto props = all(parsed, suites[0], "property");
   ASSERT_EQ(props.size(), 2u);
-  EXPECT_EQ(props[1]->attr("value"), "builtin:paper-like");
+  EXPECT_EQ(attr(props[1], "value"), "builtin:paper-like");
 
-  const auto cases = doc->all("testcase");
+  const auto cases = all(parsed, doc, "testcase");
   ASSERT_EQ(cases.size(), 5u);
-  EXPECT_EQ(cases[0]->attr("name"), "region 1 <ESTIMATOR_DEFECT> at (50, 50)");
-  const auto failures = doc->all("failure");
+  EXPECT_EQ(attr(cases[0], "name"), "region 1 <ESTIMATOR_DEFECT> at (50, 50)");
+  const auto failures = all(parsed, doc, "failure");
   ASSERT_EQ(failures.size(), 1u);
-  EXPECT_EQ(failures[0]->attr("message"), "error 12.5 m > tolerance & \"bound\"");
-  EXPECT_EQ(failures[0]->attr("type"), "ESTIMATOR_DEFECT");
-  EXPECT_EQ(failures[0]->text, "lblcheck replay region-1.yaml --estimator builtin:paper-like");
-  EXPECT_EQ(doc->all("error").size(), 1u);
-  EXPECT_EQ(doc->all("skipped").size(), 1u);
-  EXPECT_EQ(cases[3]->attr("time"), "0.000000");
-  ASSERT_EQ(doc->all("system-out").size(), 1u);
-  EXPECT_EQ(doc->all("system-out")[0]->text, "1000000 cells, 0 disagreements");
+  EXPECT_EQ(attr(failures[0], "message"), "error 12.5 m > tolerance & \"bound\"");
+  EXPECT_EQ(attr(failures[0], "type"), "ESTIMATOR_DEFECT");
+  EXPECT_EQ(text(failures[0]), "lblcheck replay region-1.yaml --estimator builtin:paper-like");
+  EXPECT_EQ(all(parsed, doc, "error").size(), 1u);
+  EXPECT_EQ(all(parsed, doc, "skipped").size(), 1u);
+  EXPECT_EQ(attr(cases[3], "time"), "0.000000");
+  ASSERT_EQ(all(parsed, doc, "system-out").size(), 1u);
+  EXPECT_EQ(text(all(parsed, doc, "system-out")[0]), "1000000 cells, 0 disagreements");
 }
 
 TEST(Junit, ControlCharactersAndBadUtf8NeverBreakTheDocument) {
   const std::string xml = junit_xml(sample_suites());
   EXPECT_EQ(xml.find('\x01'), std::string::npos);
   EXPECT_EQ(xml.find('\xff'), std::string::npos);
-  const auto doc = test::parse_xml(xml);
-  ASSERT_TRUE(doc.has_value());
-  const auto errors = doc->all("error");
+  XmlDoc parsed;
+  ASSERT_TRUE(parses(xml, &parsed));
+  const auto errors = all(parsed, parsed.root(), "error");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0]->attr("message").find("\xEF\xBF\xBD"), std::string::npos);
+  EXPECT_NE(attr(errors[0], "message").find("\xEF\xBF\xBD"), std::string::npos);
 }
 
 TEST(Junit, EmptyReportIsValid) {
-  const auto doc = test::parse_xml(junit_xml({}));
-  ASSERT_TRUE(doc.has_value());
-  EXPECT_EQ(doc->attr("tests"), "0");
+  XmlDoc parsed;
+  ASSERT_TRUE(parses(junit_xml({}), &parsed));
+  EXPECT_EQ(attr(parsed.root(), "tests"), "0");
+}
+
+TEST(Junit, TheParserRefusesWhatIsNotXml) {
+  // The checks above mean something only if the parser is strict enough.
+  XmlDoc parsed;
+  EXPECT_FALSE(parses("<a><b></a>", &parsed));
+  EXPECT_FALSE(parses("<a x=\"1\" x=\"2\"/>", &parsed));
+  EXPECT_FALSE(parses("<a>&bogus;</a>", &parsed));
 }
 
 TEST(Junit, WrittenAtomically) {
