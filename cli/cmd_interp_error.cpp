@@ -8,14 +8,14 @@
 #include <memory>
 #include <string>
 
-#include "replies/interp_error.h"
-#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "replies/interp_error.h"
+#include "replies/reply_table_csv.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
@@ -125,7 +125,7 @@ void setup_interp_error_command(CLI::App& app) {
       "Bilinear interpolation error of a reply-time table against the exact time (distance / "
       "sound speed) on a finer grid, per beacon (the paper's Figure 11): DIR/interp_error.csv "
       "(x_m,y_m,beacon,error_s,error_m) and DIR/interp_error_BEACON.png.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired,
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper,
                       "the one the table was built for");
   command->add_option("--table", options->table, "Table CSV written by 'lblcheck table'")
       ->required();
@@ -141,6 +141,8 @@ void setup_interp_error_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("interp-error", setup_interp_error_command);
+LBLCHECK_REGISTER_COMMAND("interp-error",
+                          "bilinear interpolation error of a reply-time table (Figure 11)",
+                          setup_interp_error_command);
 
 }  // namespace lblcheck::cli

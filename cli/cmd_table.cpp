@@ -7,12 +7,12 @@
 #include <memory>
 #include <string>
 
-#include "replies/reply_table.h"
-#include "replies/reply_table_csv.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/exit_codes.h"
+#include "replies/reply_table.h"
+#include "replies/reply_table_csv.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
 
@@ -52,13 +52,13 @@ void setup_table_command(CLI::App& app) {
       "every node of a grid over the scenario's receiver area (x0..x1, y0..y1 at its depth, "
       "nodes on both edges), with the arrival that triggered it (direct, bounce:K, none). "
       "CSV: a '# key: value' comment block, then x_m,y_m,beacon,time_s,arrival.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command
       ->add_option("--model", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
                    "images + trigger detection) or grt (Gaussian ray tracing + trigger)")
       ->default_val("exact");
-  command->add_option("--trigger", options->build.trigger_level,
+  command->add_option("--trigger-v,--trigger", options->build.trigger_level,
                       "Trigger level, volts (Q R = 1 in the paper; needed by image and grt)");
   command
       ->add_option("--spacing-m", options->build.spacing_m,
@@ -72,6 +72,8 @@ void setup_table_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("table", setup_table_command);
+LBLCHECK_REGISTER_COMMAND("table",
+                          "reply-time table over the receiver area (the paper's HIL tables)",
+                          setup_table_command);
 
 }  // namespace lblcheck::cli

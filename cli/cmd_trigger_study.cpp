@@ -9,13 +9,13 @@
 #include <memory>
 #include <string>
 
-#include "replies/trigger_study.h"
+#include "acoustics/signal.h"
 #include "cli/command_registry.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
-#include "acoustics/signal.h"
+#include "replies/trigger_study.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
@@ -115,7 +115,7 @@ void setup_trigger_study_command(CLI::App& app) {
       "direct path triggers, where a later arrival does (with the range error it causes) and "
       "where nothing does, per beacon, beside the bound R Q / r_max. Writes "
       "DIR/trigger_study.csv and a range-error map per level and beacon.");
-  add_scenario_option(*command, options->scenario, ScenarioDefault::kRequired);
+  add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
       ->required();
   command
@@ -132,6 +132,9 @@ void setup_trigger_study_command(CLI::App& app) {
 
 }  // namespace
 
-LBLCHECK_REGISTER_COMMAND("trigger-study", setup_trigger_study_command);
+LBLCHECK_REGISTER_COMMAND(
+    "trigger-study",
+    "per trigger level: where the direct path, a later arrival or nothing triggers",
+    setup_trigger_study_command);
 
 }  // namespace lblcheck::cli
