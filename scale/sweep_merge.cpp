@@ -91,6 +91,10 @@ class ShardCollector {
           chosen = ChosenShard{file, dir, h, frame.records};
         } else if (same_bytes(chosen->file, file)) {
           ++merge_.identical_copies;
+        } else if (const FramedInfo checked = verify_framed_checksum(file); !checked.valid) {
+          // Other bytes because they are damaged: not another result. (The
+          // chosen copy's checksum is checked as it is read.)
+          merge_.damaged.push_back({phase, shard, checked.why, {file}});
         } else {
           differing.push_back(file);
         }

@@ -76,6 +76,25 @@ TEST(ShardFiles, ADamagedCopyIsLeftOutAndAnIntactCopyMerged) {
   EXPECT_TRUE(file_bytes(dir / "single/cells.csv") == file_bytes(out / "cells.csv"));
 }
 
+TEST(ShardFiles, ADamagedSecondCopyIsDamageNotNondeterminism) {
+  const fs::path dir = scratch("damaged_second");
+  const fs::path run = dir / "run", again = dir / "again", out = dir / "out";
+  for (int k : {0, 1}) run_shard(k, 2, run);
+  run_shard(1, 2, again);
+  // The copy compared with the one merged, not the one merged.
+  const fs::path damaged = scale::shard_file(again, 0, 1, 2);
+  flip(damaged, 11, 60);
+  const RunResult m =
+      run_cli("merge -o " + out.string() + " " + run.string() + " " + again.string(), true);
+  EXPECT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_EQ(m.output.find("NONDETERMINISM"), std::string::npos) << m.output;
+  const nlohmann::json status = merge_status(out);
+  EXPECT_EQ(status["state"], "complete");
+  EXPECT_TRUE(status["nondeterministic"].empty()) << status.dump(1);
+  ASSERT_EQ(status["damaged"].size(), 1u) << status.dump(1);
+  EXPECT_EQ(status["damaged"][0]["files"][0], damaged.string());
+}
+
 TEST(ShardFiles, ADamagedOnlyCopyIsAMissingShard) {
   const fs::path dir = scratch("damaged_only");
   const fs::path run = dir / "run", out = dir / "out";
