@@ -36,13 +36,13 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(PLplot MODULE REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32: wire messages and shard files
-find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
 
-add_library(lblcheck_asio INTERFACE)
-target_include_directories(lblcheck_asio SYSTEM INTERFACE ${ASIO_INCLUDE_DIR})
-target_compile_definitions(lblcheck_asio INTERFACE ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(lblcheck_asio INTERFACE Threads::Threads)
+# No Asio: every transport (tcp://, exec: and the plugin host's pipes, the
+# HIL listener) is one poll()-driven WireLink with a deadline per message,
+# and names and IPv6 come from getaddrinfo (transport/tcp_client.cpp). Asio
+# would wrap the same calls for TCP only, and the pipes would still need
+# the POSIX path: two ways to do one thing (docs/protocol.md, Roles and transport).
 
 add_library(lblcheck_fccp INTERFACE)
 target_include_directories(lblcheck_fccp SYSTEM INTERFACE ${FCCP_INCLUDE_DIR})

@@ -20,6 +20,7 @@
 #include "sim/mission_files.h"
 #include "sim/mission_report.h"
 #include "sim/mission_runner.h"
+#include "transport/host_port.h"
 #include "transport/tcp_client.h"
 
 namespace lblcheck::cli {
@@ -36,20 +37,6 @@ struct HilCliOptions {
   std::string output_dir;
 };
 
-void parse_listen(const std::string& text, std::string* host, uint16_t* port) {
-  const size_t colon = text.rfind(':');
-  if (colon == std::string::npos || colon == 0) {
-    throw InputError("--listen", "expected HOST:PORT, got '" + text + "'");
-  }
-  *host = text.substr(0, colon);
-  const std::string p = text.substr(colon + 1);
-  if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos ||
-      std::stoul(p) > 65535) {
-    throw InputError("--listen", "port must be 0..65535, got '" + p + "'");
-  }
-  *port = static_cast<uint16_t>(std::stoul(p));
-}
-
 void run(HilCliOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   if (!scenario.mission) {
@@ -64,13 +51,13 @@ void run(HilCliOptions& o) {
   if (!(o.reconnect_timeout_s >= 0.0)) {
     throw InputError("--reconnect-timeout-s", "must be >= 0 s");
   }
-  std::string host;
-  uint16_t port = 0;
-  parse_listen(o.listen, &host, &port);
+  std::string why;
+  const std::optional<wire::HostPort> at = wire::parse_host_port(o.listen, true, &why);
+  if (!at) throw InputError("--listen", why + " (got '" + o.listen + "')");
 
-  auto acceptor = std::make_shared<wire::TcpAcceptor>(host, port);
-  std::cout << "hil-serve: listening on " << acceptor->host() << ":" << acceptor->port()
-            << std::endl;
+  auto acceptor = std::make_shared<wire::TcpAcceptor>(at->host, at->port);
+  std::cout << "hil-serve: listening on "
+            << wire::host_port_text(acceptor->host(), acceptor->port()) << std::endl;
   std::unique_ptr<wire::WireClient> vehicle =
       wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s, o.reconnect_timeout_s);
   vehicle->configure(make_lbl_config(scenario));
@@ -107,7 +94,9 @@ void setup_hil_serve(CLI::App& app) {
       "(streamed), DIR/summary.json and DIR/trajectory.png. Exit 1 when pings went without a "
       "fix or the vehicle disconnected or stopped answering (results so far are kept).");
   add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
-  cmd->add_option("--listen", o->listen, "HOST:PORT to listen on (port 0: any free port, printed)")
+  cmd->add_option("--listen", o->listen,
+                  "HOST:PORT to listen on: a name (localhost), an IPv4 address, or an IPv6 one "
+                  "in brackets ([::1]:5555); port 0: any free port, printed")
       ->capture_default_str();
   add_mission_options(*cmd, o->flags, "vehicle", "vehicle software");
   cmd->add_option("--accept-timeout-s", o->accept_timeout_s,

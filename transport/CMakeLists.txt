@@ -12,7 +12,7 @@ add_library(lblcheck_transport STATIC
     option_blame.cpp  # a refused create(): the options or the estimator
     sandbox_limits.cpp  # what the isolated plugin host's sandbox allows
     # out-of-process transports:
-    process_client.cpp spawn_thread.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
+    host_port.cpp process_client.cpp spawn_thread.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
     wire_messages.cpp wire_server.cpp wire_text.cpp
 )
 target_link_libraries(lblcheck_transport

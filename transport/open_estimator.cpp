@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "estimators/builtin_registry.h"
 #include "transport/estimator_client.h"
+#include "transport/host_port.h"
 #include "transport/internal/inprocess_client.h"
 #include "transport/out_of_process.h"
 
@@ -23,20 +24,10 @@ constexpr std::string_view kTcp = "tcp://";
 
 std::unique_ptr<EstimatorClient> open_tcp(const std::string& spec, std::string_view address,
                                           const EstimatorOptions& options) {
-  const size_t colon = address.rfind(':');
-  if (colon == std::string_view::npos)
-    throw SetupError(spec + ": expected tcp://HOST:PORT (no port given)");
-  std::string_view host = address.substr(0, colon);
-  const std::string_view port_text = address.substr(colon + 1);
-  if (host.size() >= 2 && host.front() == '[' && host.back() == ']')
-    host = host.substr(1, host.size() - 2);  // [::1]:5000
-  if (host.empty()) throw SetupError(spec + ": expected tcp://HOST:PORT (no host given)");
-  unsigned port = 0;
-  const auto [end, ec] =
-      std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-  if (ec != std::errc() || end != port_text.data() + port_text.size() || port < 1 || port > 65535)
-    throw SetupError(spec + ": the port must be a number in 1..65535");
-  return open_tcp_estimator(std::string(host), static_cast<uint16_t>(port), options);
+  std::string why;
+  const std::optional<wire::HostPort> at = wire::parse_host_port(address, false, &why);
+  if (!at) throw SetupError(spec + ": tcp://HOST:PORT: " + why);
+  return open_tcp_estimator(at->host, at->port, options);
 }
 
 }  // namespace

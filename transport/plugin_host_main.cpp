@@ -31,9 +31,10 @@
 
 #include "core/errors.h"
 #include "transport/estimator_client.h"
+#include "transport/host_port.h"
 #include "transport/internal/sandbox.h"
-#include "transport/tcp_client.h"
 #include "transport/internal/wire_server.h"
+#include "transport/tcp_client.h"
 
 #ifndef LBLCHECK_VERSION
 #define LBLCHECK_VERSION "unknown"
@@ -93,23 +94,6 @@ bool take_stdio(int* in_fd, int* out_fd) {
   return true;
 }
 
-bool parse_listen(std::string_view text, std::string* host, uint16_t* port) {
-  const size_t colon = text.rfind(':');
-  if (colon == std::string_view::npos || colon == 0) {
-    return false;
-  }
-  *host = std::string(text.substr(0, colon));
-  const std::string_view port_text = text.substr(colon + 1);
-  unsigned value = 0;
-  const auto [end, ec] =
-      std::from_chars(port_text.data(), port_text.data() + port_text.size(), value);
-  if (ec != std::errc() || end != port_text.data() + port_text.size() || value > 65535) {
-    return false;
-  }
-  *port = static_cast<uint16_t>(value);
-  return true;
-}
-
 void reap_sessions(int* running, bool block) {
   while (*running > 0) {
     const pid_t pid = waitpid(-1, nullptr, block ? 0 : WNOHANG);
@@ -126,7 +110,7 @@ int serve_tcp(wire::WireServer& server, const std::string& host, uint16_t port, 
               int max_clients) {
   wire::TcpAcceptor acceptor(host, port);
   const std::string line =
-      "listening on " + acceptor.host() + ":" + std::to_string(acceptor.port()) + "\n";
+      "listening on " + wire::host_port_text(acceptor.host(), acceptor.port()) + "\n";
   if (::write(out_fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
     return kExitUsage;
   }
@@ -227,8 +211,12 @@ int main(int argc, char** argv) {
   std::string host;
   uint16_t port = 0;
   const bool networked = !listen.empty() || !connect.empty();
-  if (networked && !parse_listen(listen.empty() ? connect : listen, &host, &port)) {
-    return usage(listen.empty() ? "--connect expects HOST:PORT" : "--listen expects HOST:PORT");
+  if (networked) {
+    std::string why;
+    const std::optional<wire::HostPort> at =
+        wire::parse_host_port(listen.empty() ? connect : listen, !listen.empty(), &why);
+    if (!at) return usage(((listen.empty() ? "--connect: " : "--listen: ") + why).c_str());
+    host = at->host, port = at->port;
   }
   // Before the plugin is loaded: what it prints at load time goes to stderr.
   int in_fd = -1;

@@ -11,18 +11,29 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <chrono>
 #include <cstdio>
 
 #include "core/errors.h"
 #include "transport/out_of_process.h"
 
+#include "transport/host_port.h"
+
 namespace lblcheck::wire {
 namespace {
 
 std::string address_text(const std::string& host, uint16_t port) {
-  return (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" +
-         std::to_string(port);
+  return host_port_text(host, port);
+}
+
+// The numeric address and port of a socket address, for messages.
+std::string numeric_text(const sockaddr* addr, socklen_t len) {
+  char host[NI_MAXHOST] = "?";
+  char serv[NI_MAXSERV] = "?";
+  getnameinfo(addr, len, host, sizeof host, serv, sizeof serv, NI_NUMERICHOST | NI_NUMERICSERV);
+  return host_port_text(host, static_cast<uint16_t>(std::atoi(serv)));
 }
 
 std::string seconds_text(double seconds) {
@@ -146,27 +157,41 @@ std::unique_ptr<WireLink> connect_tcp(const std::string& host, uint16_t port, do
 }
 
 TcpAcceptor::TcpAcceptor(const std::string& host, uint16_t port) : host_(host) {
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(port);
-  if (inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
-    throw SetupError("cannot listen on '" + host + "': not an IPv4 address");
+  // A name (localhost), an IPv4 or an IPv6 address: the first address it
+  // resolves to that can be bound.
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
+  addrinfo* found = nullptr;
+  const std::string port_text = std::to_string(port);
+  if (const int gai = getaddrinfo(host.c_str(), port_text.c_str(), &hints, &found); gai != 0) {
+    throw SetupError("cannot listen on '" + host + "': " + gai_strerror(gai));
   }
-  fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  int err = 0;
+  for (const addrinfo* ai = found; ai != nullptr && fd_ < 0; ai = ai->ai_next) {
+    fd_ = socket(ai->ai_family, ai->ai_socktype | SOCK_CLOEXEC, ai->ai_protocol);
+    if (fd_ < 0) {
+      err = errno;
+      continue;
+    }
+    const int one = 1;
+    setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    if (bind(fd_, ai->ai_addr, ai->ai_addrlen) != 0 || listen(fd_, 4) != 0) {
+      err = errno;
+      close(fd_);
+      fd_ = -1;
+    }
+  }
+  freeaddrinfo(found);
   if (fd_ < 0) {
-    throw SetupError(std::string("socket: ") + strerror(errno));
-  }
-  const int one = 1;
-  setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  if (bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || listen(fd_, 4) != 0) {
-    const int err = errno;
-    close(fd_);
-    fd_ = -1;
     throw SetupError("cannot listen on " + address_text(host, port) + ": " + strerror(err));
   }
+  sockaddr_storage addr{};
   socklen_t len = sizeof addr;
   getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-  port_ = ntohs(addr.sin_port);
+  port_ = ntohs(addr.ss_family == AF_INET6 ? reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port
+                                           : reinterpret_cast<sockaddr_in*>(&addr)->sin_port);
 }
 
 TcpAcceptor::~TcpAcceptor() {
@@ -184,7 +209,7 @@ std::unique_ptr<WireLink> TcpAcceptor::accept_link(double timeout_s) {
     if (!wait_ready(fd_, POLLIN, deadline)) {
       throw SetupError("no estimator connected to " + where + " within " + seconds_text(timeout_s));
     }
-    sockaddr_in peer{};
+    sockaddr_storage peer{};
     socklen_t len = sizeof peer;
     const int fd = accept4(fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC);
     if (fd < 0) {
@@ -194,10 +219,8 @@ std::unique_ptr<WireLink> TcpAcceptor::accept_link(double timeout_s) {
       throw SetupError("accept on " + where + ": " + strerror(errno));
     }
     set_nodelay(fd);
-    char peer_host[INET_ADDRSTRLEN] = "?";
-    inet_ntop(AF_INET, &peer.sin_addr, peer_host, sizeof peer_host);
     return std::make_unique<SocketLink>(
-        fd, std::string("vehicle ") + peer_host + ":" + std::to_string(ntohs(peer.sin_port)));
+        fd, "vehicle " + numeric_text(reinterpret_cast<const sockaddr*>(&peer), len));
   }
 }
 

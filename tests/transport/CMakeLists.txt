@@ -26,6 +26,7 @@ add_dependencies(lblcheck_transport_test_support lblcheck-plugin-host
 
 lblcheck_add_test(NAME test_wire
     SOURCES test_wire_format.cpp test_wire_server.cpp test_estimator_under_test.cpp
+            test_host_port.cpp
     LIBS lblcheck_transport lblcheck_estimators lblcheck_conformance)
 
 lblcheck_add_test(NAME test_out_of_process
