@@ -37,6 +37,12 @@ find_package(PLplot MODULE REQUIRED)
 find_package(Threads REQUIRED)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
+# Debian's libgeographiclib-dev ships a find module, not a package config.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+add_library(lblcheck_geographiclib INTERFACE)
+target_include_directories(lblcheck_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(lblcheck_geographiclib INTERFACE ${GeographicLib_LIBRARIES})
 
 add_library(lblcheck_asio INTERFACE)
 target_include_directories(lblcheck_asio SYSTEM INTERFACE ${ASIO_INCLUDE_DIR})
@@ -62,7 +68,7 @@ include(cmake/LblcheckTesting.cmake)
 # docs/ARCHITECTURE.md. A folder joins the build once it has a CMakeLists.txt.
 set(LBLCHECK_LIBRARY_DIRS
     include/lblcheck core scenarios acoustics oracle reports replies estimators transport conformance
-    sweep fuzz sim demo scale)
+    sweep fuzz sim logs demo scale)
 foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -5,9 +5,11 @@ file(GLOB LBLCHECK_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 # a library of its own, so that tests/cli checks their parsing and help.
 add_library(lblcheck_cli_options STATIC
     estimator_options.cpp image_path_options.cpp option_errors.cpp parse_guards.cpp
-    resource_options.cpp run_control_options.cpp scenario_option.cpp sigint_flag.cpp)
+    resource_options.cpp run_control_options.cpp scenario_option.cpp sigint_flag.cpp
+    tolerance_options.cpp)
 target_link_libraries(lblcheck_cli_options
     PUBLIC CLI11::CLI11 lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_transport
+           lblcheck_sweep
     PRIVATE lblcheck_warnings)
 add_executable(lblcheck main.cpp ${LBLCHECK_COMMAND_SOURCES})
 target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
@@ -15,5 +17,6 @@ target_link_libraries(lblcheck
     PRIVATE lblcheck_cli_options lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_oracle
             lblcheck_replies lblcheck_reports lblcheck_estimators lblcheck_transport
             lblcheck_conformance lblcheck_sweep lblcheck_fuzz lblcheck_sim lblcheck_demo
-            lblcheck_scale CLI11::CLI11 nlohmann_json::nlohmann_json lblcheck_warnings)
+            lblcheck_scale lblcheck_logs CLI11::CLI11 nlohmann_json::nlohmann_json
+            lblcheck_warnings)
 install(TARGETS lblcheck RUNTIME DESTINATION bin)

@@ -9,6 +9,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/tolerance_options.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "core/parse_values.h"
@@ -113,10 +114,7 @@ void setup_replay(CLI::App& app) {
   cmd->add_option("--noise-sigma-s", o->tolerance.noise_sigma_s,
                   "timing noise the pings were recorded with (s, 1 sigma); widens the tolerance")
       ->capture_default_str();
-  cmd->add_option("--tolerance-m", o->tolerance.floor_m, "WRONG_FIX tolerance floor (m)")
-      ->capture_default_str();
-  cmd->add_option("--tolerance-k", o->tolerance.k_sigma, "multiple of the oracle's bound")
-      ->capture_default_str();
+  add_tolerance_options(*cmd, o->tolerance);
   cmd->add_option("--seed", o->seed, "the estimator's create() seed")->capture_default_str();
   cmd->add_option(
       "--prior-offset-m", o->prior_offset,

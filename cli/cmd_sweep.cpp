@@ -13,6 +13,7 @@
 #include "cli/resource_options.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
+#include "cli/tolerance_options.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
@@ -199,12 +200,7 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--refine-levels", o->sweep.refine_levels,
                   "adaptive refinement levels: 3 x 3 splits where neighbouring verdicts differ")
       ->capture_default_str();
-  cmd->add_option("--tolerance-m", o->sweep.tolerance.floor_m,
-                  "WRONG_FIX tolerance floor (m), plus k x the oracle's bound for the noise")
-      ->capture_default_str();
-  cmd->add_option("--tolerance-k", o->sweep.tolerance.k_sigma,
-                  "multiple k of the oracle's Cramer-Rao bound added to the tolerance")
-      ->capture_default_str();
+  add_tolerance_options(*cmd, o->sweep.tolerance);
   cmd->add_flag("--no-depth", o->no_depth, "do not give the estimator the vehicle depth");
   cmd->add_option("--prior-offset-m", o->prior_offset,
                   "give every ping a dead-reckoning prior at the truth plus DX,DY[,DZ] (m); where "

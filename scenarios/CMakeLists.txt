@@ -12,12 +12,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS paper.yaml)
 
 add_library(lblcheck_scenarios STATIC
     field_locations.cpp
+    geo_frame.cpp
     lbl_config.cpp
     read_environment.cpp
     read_model.cpp
     read_runs.cpp
     receiver_grid.cpp
     scenario_load.cpp
+    scenario_geo.cpp
     scenario_parse.cpp
     scenario_validate.cpp
     scenario_writer.cpp
@@ -25,4 +27,5 @@ add_library(lblcheck_scenarios STATIC
     yaml_numbers.cpp
     yaml_reader.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_paper.cpp)
-target_link_libraries(lblcheck_scenarios PUBLIC lblcheck_core yaml-cpp lblcheck_warnings)
+target_link_libraries(lblcheck_scenarios PUBLIC lblcheck_core yaml-cpp lblcheck_warnings
+    PRIVATE lblcheck_geographiclib)

@@ -1,4 +1,6 @@
 // The physical world of a scenario: water column, beacons, emitted signal.
+#include <algorithm>
+
 #include "scenarios/scenario_reader.h"
 
 namespace lblcheck::scenario_reader {
@@ -43,18 +45,63 @@ Waveguide read_water(YamlReader& reader, const LocatedNode& at) {
   return water;
 }
 
-std::vector<Beacon> read_beacons(YamlReader& reader, const LocatedNode& at) {
-  std::vector<Beacon> beacons;
+std::optional<LatLon> read_lat_lon(YamlReader& reader, const YamlReader::Fields& fields,
+                                   const LocatedNode& parent, std::string_view lat_key,
+                                   std::string_view lon_key) {
+  const LocatedNode* lat = YamlReader::find(fields, lat_key);
+  const LocatedNode* lon = YamlReader::find(fields, lon_key);
+  if (lat == nullptr && lon == nullptr) {
+    return std::nullopt;
+  }
+  LatLon p;
+  p.lat_deg = reader.number(
+      lat != nullptr ? *lat
+                     : reader.require(fields, parent, lat_key, std::string(lat_key) + ": 43.25"));
+  p.lon_deg = reader.number(
+      lon != nullptr ? *lon
+                     : reader.require(fields, parent, lon_key, std::string(lon_key) + ": 5.37"));
+  return p;
+}
+
+std::optional<LatLon> read_origin(YamlReader& reader, const LocatedNode& at) {
+  const auto fields = reader.mapping(at, {"lat_deg", "lon_deg"});
+  reader.require(fields, at, "lat_deg", "lat_deg: 43.25");
+  return read_lat_lon(reader, fields, at, "lat_deg", "lon_deg");
+}
+
+BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_origin) {
+  BeaconList list;
   for (const auto& element : reader.sequence(at)) {
-    const auto fields = reader.mapping(element, {"id", "x_m", "y_m", "z_m"});
+    const auto fields = reader.mapping(element, {"id", "x_m", "y_m", "lat_deg", "lon_deg", "z_m"});
     Beacon beacon;
     beacon.id = reader.text(reader.require(fields, element, "id", "id: B1"));
-    beacon.pos_end_m.x() = reader.number(reader.require(fields, element, "x_m", "x_m: 0"));
-    beacon.pos_end_m.y() = reader.number(reader.require(fields, element, "y_m", "y_m: 0"));
+    const LocatedNode* x = YamlReader::find(fields, "x_m");
+    const LocatedNode* y = YamlReader::find(fields, "y_m");
+    std::optional<LatLon> surveyed = read_lat_lon(reader, fields, element, "lat_deg", "lon_deg");
+    if (surveyed && (x != nullptr || y != nullptr)) {
+      reader.fail(x != nullptr ? *x : *y,
+                  "give the beacon either x_m/y_m (local frame) or lat_deg/lon_deg (WGS-84), "
+                  "not both");
+    }
+    if (surveyed && !has_origin) {
+      reader.fail(*YamlReader::find(fields, "lat_deg"),
+                  "a beacon in latitude/longitude needs the local frame's origin: add "
+                  "'origin: {lat_deg: ..., lon_deg: ...}' at the top level");
+    }
+    if (!surveyed) {
+      beacon.pos_end_m.x() = reader.number(reader.require(
+          fields, element, "x_m", "x_m: 0 (or lat_deg and lon_deg, with an origin)"));
+      beacon.pos_end_m.y() = reader.number(reader.require(fields, element, "y_m", "y_m: 0"));
+    }
     beacon.pos_end_m.z() = reader.number(reader.require(fields, element, "z_m", "z_m: 10"));
-    beacons.push_back(std::move(beacon));
+    list.beacons.push_back(std::move(beacon));
+    list.lat_lon.push_back(surveyed);
   }
-  return beacons;
+  if (std::none_of(list.lat_lon.begin(), list.lat_lon.end(),
+                   [](const std::optional<LatLon>& p) { return p.has_value(); })) {
+    list.lat_lon.clear();  // all local: nothing surveyed to remember
+  }
+  return list;
 }
 
 ToneBurst read_signal(YamlReader& reader, const LocatedNode& at) {

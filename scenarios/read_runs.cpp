@@ -3,16 +3,52 @@
 
 namespace lblcheck::scenario_reader {
 
-MissionSpec read_mission(YamlReader& reader, const LocatedNode& at) {
-  const auto fields =
-      reader.mapping(at, {"x0_m", "y0_m", "x1_m", "y1_m", "lane_spacing_m", "speed_mps", "depth_m",
-                          "ping_interval_s", "max_turn_rate_dps", "max_speed_mps",
-                          "current_east_mps", "current_north_mps"});
+namespace {
+
+// "x0_m": appended piecewise, as `"x" + n + "_m"` trips a false GCC 12
+// -Wrestrict warning.
+std::string corner_key(const char* head, int k, const char* tail) {
+  std::string key = head;
+  key += static_cast<char>('0' + k);
+  key += tail;
+  return key;
+}
+
+// Corner k of the mission area: x{k}_m/y{k}_m or lat{k}_deg/lon{k}_deg.
+void read_corner(YamlReader& reader, const YamlReader::Fields& fields, const LocatedNode& at, int k,
+                 bool has_origin, double& x_m, double& y_m, std::optional<LatLon>& surveyed) {
+  const std::string lat_key = corner_key("lat", k, "_deg");
+  const std::string x_key = corner_key("x", k, "_m"), y_key = corner_key("y", k, "_m");
+  surveyed = read_lat_lon(reader, fields, at, lat_key, corner_key("lon", k, "_deg"));
+  if (!surveyed) {
+    reader.optional_number(fields, x_key, x_m);
+    reader.optional_number(fields, y_key, y_m);
+    return;
+  }
+  for (const std::string* key : {&x_key, &y_key}) {
+    if (const LocatedNode* local = YamlReader::find(fields, *key)) {
+      reader.fail(*local, "give a mission corner either x_m/y_m or lat_deg/lon_deg, not both");
+    }
+  }
+  if (!has_origin) {
+    reader.fail(*YamlReader::find(fields, lat_key),
+                "a mission corner in latitude/longitude needs the local frame's origin: add "
+                "'origin: {lat_deg: ..., lon_deg: ...}' at the top level");
+  }
+}
+
+}  // namespace
+
+MissionSpec read_mission(YamlReader& reader, const LocatedNode& at, bool has_origin) {
+  const auto fields = reader.mapping(
+      at, {"x0_m", "y0_m", "x1_m", "y1_m", "lat0_deg", "lon0_deg", "lat1_deg", "lon1_deg",
+           "lane_spacing_m", "speed_mps", "depth_m", "ping_interval_s", "max_turn_rate_dps",
+           "max_speed_mps", "current_east_mps", "current_north_mps"});
   MissionSpec mission;
-  reader.optional_number(fields, "x0_m", mission.x0_m);
-  reader.optional_number(fields, "y0_m", mission.y0_m);
-  reader.optional_number(fields, "x1_m", mission.x1_m);
-  reader.optional_number(fields, "y1_m", mission.y1_m);
+  read_corner(reader, fields, at, 0, has_origin, mission.x0_m, mission.y0_m,
+              mission.corner0_lat_lon);
+  read_corner(reader, fields, at, 1, has_origin, mission.x1_m, mission.y1_m,
+              mission.corner1_lat_lon);
   reader.optional_number(fields, "lane_spacing_m", mission.lane_spacing_m);
   reader.optional_number(fields, "speed_mps", mission.speed_mps);
   reader.optional_number(fields, "depth_m", mission.depth_m);

@@ -11,6 +11,7 @@
 
 #include "core/geometry.h"
 #include "core/waveguide.h"
+#include "scenarios/geo_frame.h"
 
 namespace lblcheck {
 
@@ -51,6 +52,10 @@ struct MissionSpec {
   // between fixes, as at sea.
   double current_east_mps = 0.0;
   double current_north_mps = 0.0;
+  // The area's corners (x0_m, y0_m) and (x1_m, y1_m) as surveyed, when the
+  // file gives them in latitude and longitude: x/y above are their place in
+  // the local frame, and the area is the local rectangle between them.
+  std::optional<LatLon> corner0_lat_lon, corner1_lat_lon;
 };
 
 // One recorded ping: the reply times an estimator is given. A replay
@@ -75,6 +80,13 @@ struct Scenario {
   std::string source;  // file path or "builtin:paper", for messages
   Waveguide water;
   std::vector<Beacon> beacons;
+  // The local frame's origin (x = y = 0), when positions are surveyed in
+  // WGS-84 latitude and longitude (scenarios/geo_frame.h).
+  std::optional<LatLon> origin;
+  // How each beacon was surveyed, when in latitude and longitude: empty, or
+  // one per beacon (nullopt: given in x_m/y_m). A surveyed beacon's x and y
+  // are its place in the origin's local frame.
+  std::vector<std::optional<LatLon>> beacons_lat_lon;
   double turnaround_s = 0.0;
   ToneBurst signal;
   ReceiverGrid grid;
@@ -96,6 +108,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 // in code (a reproducer about to be written, say). Throws InputError naming
 // the source and field path.
 void validate_scenario(const Scenario& scenario);
+// Sets the x and y of every surveyed beacon and mission corner from its
+// latitude and longitude about scenario.origin (left as they are when there
+// is no origin or the position is unusable: validate_scenario says why).
+void place_surveyed_positions(Scenario& scenario);
 // Serialises a scenario back to YAML (round-trips through parse_scenario).
 std::string scenario_to_yaml(const Scenario& scenario);
 // The built-in paper scenario's YAML text (scenarios/paper.yaml, compiled in).

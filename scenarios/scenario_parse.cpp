@@ -15,8 +15,8 @@ namespace {
 Scenario read_document(YamlReader& reader, const LocatedNode& root) {
   using namespace scenario_reader;
   const auto fields =
-      reader.mapping(root, {"name", "water", "surface_reflection", "bottom_reflection", "beacons",
-                            "turnaround_s", "signal", "receiver_grid", "trigger_levels",
+      reader.mapping(root, {"name", "water", "surface_reflection", "bottom_reflection", "origin",
+                            "beacons", "turnaround_s", "signal", "receiver_grid", "trigger_levels",
                             "max_bounces", "grt", "mission", "estimator", "pings"});
   Scenario s;
   reader.optional_text(fields, "name", s.name);
@@ -24,9 +24,15 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root) {
       reader, reader.require(fields, root, "water", "water: {depth_m: 20, sound_speed_mps: 1535}"));
   reader.optional_number(fields, "surface_reflection", s.water.surface_reflection);
   reader.optional_number(fields, "bottom_reflection", s.water.bottom_reflection);
-  s.beacons = read_beacons(
+  if (const LocatedNode* at = YamlReader::find(fields, "origin")) {
+    s.origin = read_origin(reader, *at);
+  }
+  BeaconList beacons = read_beacons(
       reader,
-      reader.require(fields, root, "beacons", "beacons: [{id: B1, x_m: 0, y_m: 0, z_m: 10}, ...]"));
+      reader.require(fields, root, "beacons", "beacons: [{id: B1, x_m: 0, y_m: 0, z_m: 10}, ...]"),
+      s.origin.has_value());
+  s.beacons = std::move(beacons.beacons);
+  s.beacons_lat_lon = std::move(beacons.lat_lon);
   reader.optional_number(fields, "turnaround_s", s.turnaround_s);
   if (const LocatedNode* at = YamlReader::find(fields, "signal")) {
     s.signal = read_signal(reader, *at);
@@ -42,7 +48,7 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root) {
     s.grt = read_grt(reader, *at);
   }
   if (const LocatedNode* at = YamlReader::find(fields, "mission")) {
-    s.mission = read_mission(reader, *at);
+    s.mission = read_mission(reader, *at, s.origin.has_value());
   }
   if (const LocatedNode* at = YamlReader::find(fields, "estimator")) {
     s.estimator = read_estimator(reader, *at);
@@ -50,6 +56,7 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root) {
   if (const LocatedNode* at = YamlReader::find(fields, "pings")) {
     s.pings = read_pings(reader, *at);
   }
+  place_surveyed_positions(s);
   return s;
 }
 

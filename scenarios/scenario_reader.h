@@ -12,12 +12,24 @@ namespace lblcheck::scenario_reader {
 // water: {depth_m, sound_speed_mps | sound_speed_profile}, plus the top-level
 // surface_reflection and bottom_reflection, read by the caller.
 Waveguide read_water(YamlReader& reader, const LocatedNode& at);
-std::vector<Beacon> read_beacons(YamlReader& reader, const LocatedNode& at);
+// origin: {lat_deg, lon_deg}
+std::optional<LatLon> read_origin(YamlReader& reader, const LocatedNode& at);
+// `lat_key` and `lon_key` of a mapping, both or neither (nullopt).
+std::optional<LatLon> read_lat_lon(YamlReader& reader, const YamlReader::Fields& fields,
+                                   const LocatedNode& parent, std::string_view lat_key,
+                                   std::string_view lon_key);
+struct BeaconList {
+  std::vector<Beacon> beacons;                 // x, y of surveyed beacons still unset
+  std::vector<std::optional<LatLon>> lat_lon;  // Scenario::beacons_lat_lon
+};
+// Each beacon in x_m/y_m or lat_deg/lon_deg (the latter only `has_origin`).
+BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_origin);
 ToneBurst read_signal(YamlReader& reader, const LocatedNode& at);
 ReceiverGrid read_receiver_grid(YamlReader& reader, const LocatedNode& at);
 std::vector<double> read_number_list(YamlReader& reader, const LocatedNode& at);
 GrtParams read_grt(YamlReader& reader, const LocatedNode& at);
-MissionSpec read_mission(YamlReader& reader, const LocatedNode& at);
+// Each corner in x/y or lat/lon (the latter only `has_origin`).
+MissionSpec read_mission(YamlReader& reader, const LocatedNode& at, bool has_origin);
 EstimatorSpec read_estimator(YamlReader& reader, const LocatedNode& at);
 std::vector<PingRecord> read_pings(YamlReader& reader, const LocatedNode& at);
 

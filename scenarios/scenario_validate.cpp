@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "core/config_limits.h"
 #include "core/errors.h"
@@ -97,6 +98,58 @@ void check_water(const Checker& check, const Scenario& s) {
     check.finite(value, path);
     check.require(value >= -1.0 && value <= 1.0, path,
                   "a reflection coefficient must lie between -1 and 1, got " + num(value));
+  }
+}
+
+// A surveyed position: usable, near the origin, and placed where its
+// latitude and longitude say (a scenario built in code may forget to call
+// place_surveyed_positions, or move a beacon without its survey).
+void check_surveyed(const Checker& check, const Scenario& s, const LatLon& p,
+                    const Eigen::Vector2d& local_m, const std::string& path,
+                    const std::string& lat_key, const std::string& what) {
+  check.require(s.origin.has_value(), path + "." + lat_key,
+                what +
+                    " is given in latitude/longitude but the scenario has no origin; add "
+                    "'origin: {lat_deg: ..., lon_deg: ...}' at the top level");
+  const std::string problem = lat_lon_problem(p);
+  check.require(problem.empty(), path + "." + lat_key,
+                what + ": " + problem + ", got " + num(p.lat_deg) + ", " + num(p.lon_deg));
+  const Eigen::Vector2d placed_m = GeoFrame(*s.origin).to_local_m(p);
+  check.require(placed_m.norm() <= kMaxGeoDistanceM, path + "." + lat_key,
+                what + " lies " + num(std::round(placed_m.norm())) +
+                    " m from the origin, more than the " + num(kMaxGeoDistanceM) +
+                    " m the flat local frame allows; choose an origin near the beacons");
+  check.require((placed_m - local_m).norm() <= 1e-6, path,
+                what +
+                    ": its x/y do not match its latitude/longitude (call "
+                    "place_surveyed_positions after changing either)");
+}
+
+void check_geo(const Checker& check, const Scenario& s) {
+  if (s.origin) {
+    const std::string problem = lat_lon_problem(*s.origin, /*origin=*/true);
+    check.require(problem.empty(), "origin.lat_deg",
+                  "the origin: " + problem + ", got " + num(s.origin->lat_deg) + ", " +
+                      num(s.origin->lon_deg));
+  }
+  check.require(s.beacons_lat_lon.empty() || s.beacons_lat_lon.size() == s.beacons.size(),
+                "beacons", "beacons_lat_lon must be empty or hold one entry per beacon");
+  for (size_t i = 0; i < s.beacons_lat_lon.size(); ++i) {
+    if (const auto& p = s.beacons_lat_lon[i]) {
+      check_surveyed(check, s, *p, s.beacons[i].pos_end_m.head<2>(), indexed("beacons", i),
+                     "lat_deg", "beacon '" + s.beacons[i].id + "'");
+    }
+  }
+  if (s.mission) {
+    for (const auto& [p, x, y, lat_key, what] :
+         {std::tuple{s.mission->corner0_lat_lon, s.mission->x0_m, s.mission->y0_m, "lat0_deg",
+                     "mission corner 0"},
+          std::tuple{s.mission->corner1_lat_lon, s.mission->x1_m, s.mission->y1_m, "lat1_deg",
+                     "mission corner 1"}}) {
+      if (p) {
+        check_surveyed(check, s, *p, Eigen::Vector2d(x, y), "mission", lat_key, what);
+      }
+    }
   }
 }
 
@@ -244,6 +297,7 @@ void check_pings(const Checker& check, const Scenario& s) {
 void validate_scenario(const Scenario& scenario, const FieldLocations& locations) {
   const Checker check(locations);
   check_water(check, scenario);
+  check_geo(check, scenario);
   check_beacons(check, scenario);
   check_signal(check, scenario.signal);
   check_model(check, scenario);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "scenarios/scenario.h"
 #include "scenarios/yaml_numbers.h"
@@ -49,15 +50,46 @@ void emit_water(YAML::Emitter& out, const Waveguide& water) {
   out << YAML::Key << "bottom_reflection" << YAML::Value << Num{water.bottom_reflection};
 }
 
-void emit_beacons(YAML::Emitter& out, const std::vector<Beacon>& beacons) {
+// With an origin, each beacon's other frame follows as a comment, so the
+// file shows both: "# x_m 120.5, y_m -33.2" after a surveyed beacon.
+// Millimetres and 1e-9 degrees (0.1 mm): the comment is for reading.
+std::string other_frame_comment(const Scenario& s, size_t i) {
+  const Vec3& p = s.beacons[i].pos_end_m;
+  char text[96];
+  if (i < s.beacons_lat_lon.size() && s.beacons_lat_lon[i]) {
+    std::snprintf(text, sizeof text, "x_m %.3f, y_m %.3f", std::round(p.x() * 1e3) / 1e3 + 0.0,
+                  std::round(p.y() * 1e3) / 1e3 + 0.0);
+  } else {
+    const LatLon ll = GeoFrame(*s.origin).to_lat_lon(p.head<2>());
+    std::snprintf(text, sizeof text, "lat_deg %.9f, lon_deg %.9f", ll.lat_deg, ll.lon_deg);
+  }
+  return text;
+}
+
+void emit_beacons(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "beacons" << YAML::Value << YAML::BeginSeq;
-  for (const Beacon& b : beacons) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << Text{b.id}
-        << YAML::Key << "x_m" << YAML::Value << Num{b.pos_end_m.x()} << YAML::Key << "y_m"
-        << YAML::Value << Num{b.pos_end_m.y()} << YAML::Key << "z_m" << YAML::Value
-        << Num{b.pos_end_m.z()} << YAML::EndMap;
+  for (size_t i = 0; i < s.beacons.size(); ++i) {
+    const Beacon& b = s.beacons[i];
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << Text{b.id};
+    if (i < s.beacons_lat_lon.size() && s.beacons_lat_lon[i]) {
+      out << YAML::Key << "lat_deg" << YAML::Value << Num{s.beacons_lat_lon[i]->lat_deg}
+          << YAML::Key << "lon_deg" << YAML::Value << Num{s.beacons_lat_lon[i]->lon_deg};
+    } else {
+      out << YAML::Key << "x_m" << YAML::Value << Num{b.pos_end_m.x()} << YAML::Key << "y_m"
+          << YAML::Value << Num{b.pos_end_m.y()};
+    }
+    out << YAML::Key << "z_m" << YAML::Value << Num{b.pos_end_m.z()} << YAML::EndMap;
+    if (s.origin) {
+      out << YAML::Comment(other_frame_comment(s, i));
+    }
   }
   out << YAML::EndSeq;
+}
+
+void emit_origin(YAML::Emitter& out, const LatLon& origin) {
+  out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "lat_deg" << YAML::Value << Num{origin.lat_deg} << YAML::Key << "lon_deg" << YAML::Value
+      << Num{origin.lon_deg} << YAML::EndMap;
 }
 
 void emit_signal(YAML::Emitter& out, const ToneBurst& t) {
@@ -100,12 +132,21 @@ void emit_model(YAML::Emitter& out, const Scenario& s) {
   out << YAML::EndMap;
 }
 
+void emit_corner(YAML::Emitter& out, const char* lat_key, const char* lon_key, const char* x_key,
+                 const char* y_key, const std::optional<LatLon>& surveyed, double x_m, double y_m) {
+  if (surveyed) {
+    out << YAML::Key << lat_key << YAML::Value << Num{surveyed->lat_deg};
+    out << YAML::Key << lon_key << YAML::Value << Num{surveyed->lon_deg};
+  } else {
+    out << YAML::Key << x_key << YAML::Value << Num{x_m};
+    out << YAML::Key << y_key << YAML::Value << Num{y_m};
+  }
+}
+
 void emit_mission(YAML::Emitter& out, const MissionSpec& m) {
   out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "x0_m" << YAML::Value << Num{m.x0_m};
-  out << YAML::Key << "y0_m" << YAML::Value << Num{m.y0_m};
-  out << YAML::Key << "x1_m" << YAML::Value << Num{m.x1_m};
-  out << YAML::Key << "y1_m" << YAML::Value << Num{m.y1_m};
+  emit_corner(out, "lat0_deg", "lon0_deg", "x0_m", "y0_m", m.corner0_lat_lon, m.x0_m, m.y0_m);
+  emit_corner(out, "lat1_deg", "lon1_deg", "x1_m", "y1_m", m.corner1_lat_lon, m.x1_m, m.y1_m);
   out << YAML::Key << "lane_spacing_m" << YAML::Value << Num{m.lane_spacing_m};
   out << YAML::Key << "speed_mps" << YAML::Value << Num{m.speed_mps};
   out << YAML::Key << "depth_m" << YAML::Value << Num{m.depth_m};
@@ -169,7 +210,10 @@ std::string scenario_to_yaml(const Scenario& s) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << Text{s.name};
   emit_water(out, s.water);
-  emit_beacons(out, s.beacons);
+  if (s.origin) {
+    emit_origin(out, *s.origin);
+  }
+  emit_beacons(out, s);
   out << YAML::Key << "turnaround_s" << YAML::Value << Num{s.turnaround_s};
   emit_signal(out, s.signal);
   emit_model(out, s);

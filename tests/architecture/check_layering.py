@@ -30,6 +30,7 @@ ALLOWED = {
     "sweep": {"core", "scenarios", "oracle", "replies", "reports", "transport"},
     "fuzz": {"core", "scenarios", "oracle", "replies", "reports", "transport", "conformance"},
     "sim": {"core", "scenarios", "replies", "reports", "transport"},
+    "logs": {"core", "scenarios", "oracle", "reports", "sweep", "transport"},
     "demo": {"core", "scenarios", "replies", "reports", "sim", "sweep", "transport"},
 }
 # Folders whose includes are not limited by rule 1 (they sit on top).

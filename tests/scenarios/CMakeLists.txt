@@ -8,7 +8,8 @@ lblcheck_add_test(NAME scenarios_test
             lbl_config_test.cpp
             scenario_garbage_test.cpp
             yaml_numbers_test.cpp
-    LIBS lblcheck_scenarios)
+            geo_frame_test.cpp
+    LIBS lblcheck_scenarios lblcheck_geographiclib)
 
 # End-to-end tests of `lblcheck scenario ...` through the built binary.
 lblcheck_add_test(NAME scenarios_cli_test SOURCES scenario_cli_test.cpp LIBS lblcheck_scenarios)
