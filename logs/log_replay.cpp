@@ -23,6 +23,13 @@ Ping to_ping(const LoggedPing& logged) {
 
 }  // namespace
 
+std::optional<Vec3> fix_position(const FixOutcome& outcome) {
+  if (outcome.kind != FixKind::kOk || !outcome.valid || !outcome.pos_end_m.allFinite()) {
+    return std::nullopt;
+  }
+  return outcome.pos_end_m;
+}
+
 std::string LogReplayOptions::validate() const {
   if (std::string why = tolerance.validate(); !why.empty()) return why;
   if (!std::isfinite(outlier_floor_m) || outlier_floor_m <= 0.0)
@@ -110,8 +117,8 @@ LogReplayResult replay_log(const PingLog& log, const Scenario& scenario,
     // Judged against the oracle's fix (see the header); where the oracle
     // has none, the estimate is its own reference, so only its kind counts.
     const OracleFix& oracle = out.oracle.fix;
-    Vec3 reference = oracle.usable ? oracle.pos_end_m : out.estimate.pos_end_m;
-    if (!reference.allFinite()) reference = Vec3::Zero();
+    const Vec3 reference =
+        oracle.usable ? oracle.pos_end_m : fix_position(out.estimate).value_or(Vec3::Zero());
     // A rejected reply counts as a signal fault, so disagreeing with the
     // screened oracle there is put down to the signal, not the estimator.
     std::vector<double> twtt_s = ping.twtt_s;

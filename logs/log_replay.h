@@ -43,6 +43,9 @@ struct ScreenedOracle {
 ScreenedOracle solve_screened(const LblConfig& config, const Ping& ping,
                               const OracleOptions& options, double consistent_rms_m);
 
+// The estimator's position when it made a fix (kind OK and a finite position).
+std::optional<Vec3> fix_position(const FixOutcome& outcome);
+
 struct ReplayedLogPing {
   std::size_t log_index = 0;  // into PingLog::pings
   FixOutcome estimate;

@@ -16,8 +16,8 @@ namespace {
 
 // The estimator's position when it made a fix.
 std::optional<Eigen::Vector2d> estimate_m(const FixOutcome& f) {
-  if (f.kind != FixKind::kOk || !f.valid || !f.pos_end_m.allFinite()) return std::nullopt;
-  return f.pos_end_m.head<2>();
+  const std::optional<Vec3> p = fix_position(f);
+  return p ? std::optional<Eigen::Vector2d>(p->head<2>()) : std::nullopt;
 }
 
 std::optional<Eigen::Vector2d> oracle_m(const ScreenedOracle& o) {
@@ -93,7 +93,7 @@ void write_results_csv(const PingLog& log, const Scenario& s, const LogReplayRes
                            opt(logged.heading_deg), opt(logged.speed_mps),
                            to_string(p.estimate.kind), flags_to_string(p.estimate.flags)});
     if (est) {
-      row.insert(row.end(), {est->x(), est->y(), p.estimate.pos_end_m.z()});
+      row.insert(row.end(), {est->x(), est->y(), fix_position(p.estimate)->z()});
     } else {
       row.insert(row.end(), {nan, nan, nan});
     }

@@ -33,17 +33,20 @@ ALLOWED = {
     "logs": {"core", "scenarios", "oracle", "reports", "sweep", "transport"},
     "demo": {"core", "scenarios", "replies", "reports", "sim", "sweep", "transport"},
 }
-# Folders whose includes are not limited by rule 1 (they sit on top).
-UNLIMITED = {"cli", "tests", "bench"}
+# Folders whose includes are not limited by rule 1 (they sit on top; the
+# libFuzzer targets, one executable per parser, are tests of every room).
+UNLIMITED = {"cli", "tests", "bench", "fuzz/targets"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/([^"]+)"')
 SOURCE = (".h", ".hpp", ".cpp", ".cc", ".c")
 
 
 def room_of(rel_path):
-    top = rel_path.split(os.sep)[0]
-    if top == "include":
+    parts = rel_path.split(os.sep)
+    if parts[0] == "include":
         return "lblcheck"
-    return top
+    if parts[:2] == ["fuzz", "targets"]:
+        return "fuzz/targets"
+    return parts[0]
 
 
 def check(root):
