@@ -31,7 +31,9 @@ struct ReplayLogCliOptions {
 };
 
 void print_stats(const std::string& label, const std::optional<HorizontalErrorStats>& e) {
-  if (!e || e->count == 0) return;
+  if (!e || e->count == 0) {
+    return;
+  }
   std::cout << "  " << label << ": median " << e->median_m << " m, p95 " << e->p95_m << " m, CEP50 "
             << e->cep50_m << " m, CEP95 " << e->cep95_m << " m, 2DRMS " << e->drms2_m << " m ("
             << e->count << " fixes)\n";

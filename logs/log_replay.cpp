@@ -31,9 +31,12 @@ std::optional<Vec3> fix_position(const FixOutcome& outcome) {
 }
 
 std::string LogReplayOptions::validate() const {
-  if (std::string why = tolerance.validate(); !why.empty()) return why;
-  if (!std::isfinite(outlier_floor_m) || outlier_floor_m <= 0.0)
+  if (std::string why = tolerance.validate(); !why.empty()) {
+    return why;
+  }
+  if (!std::isfinite(outlier_floor_m) || outlier_floor_m <= 0.0) {
     return "outlier_floor_m: must be a finite distance > 0 m";
+  }
   return "";
 }
 
@@ -56,7 +59,9 @@ ScreenedOracle solve_screened(const LblConfig& config, const Ping& ping,
   OracleFix found_fix;
   int agreeing = 0;
   for (std::size_t b = 0; b < ping.twtt_s.size(); ++b) {
-    if (!Ping::is_reply(ping.twtt_s[b])) continue;
+    if (!Ping::is_reply(ping.twtt_s[b])) {
+      continue;
+    }
     Ping without = ping;
     without.twtt_s[b] = std::nan("");
     OracleFix fix = solve_fix(config, without, options);
@@ -77,7 +82,9 @@ ScreenedOracle solve_screened(const LblConfig& config, const Ping& ping,
 
 int LogReplayResult::estimator_failures() const {
   int n = 0;
-  for (const ReplayedLogPing& p : pings) n += p.estimator_failure;
+  for (const ReplayedLogPing& p : pings) {
+    n += p.estimator_failure;
+  }
   return n;
 }
 
@@ -122,7 +129,9 @@ LogReplayResult replay_log(const PingLog& log, const Scenario& scenario,
     // A rejected reply counts as a signal fault, so disagreeing with the
     // screened oracle there is put down to the signal, not the estimator.
     std::vector<double> twtt_s = ping.twtt_s;
-    if (out.oracle.outlier_beacon) twtt_s[*out.oracle.outlier_beacon] = std::nan("");
+    if (out.oracle.outlier_beacon) {
+      twtt_s[*out.oracle.outlier_beacon] = std::nan("");
+    }
     out.judgement =
         sweep::judge(reference, out.estimate, oracle, twtt_s, {}, options.tolerance, std::nullopt);
     out.estimator_failure = out.judgement.verdict != sweep::Verdict::kPass &&

@@ -21,7 +21,9 @@ std::optional<Eigen::Vector2d> estimate_m(const FixOutcome& f) {
 }
 
 std::optional<Eigen::Vector2d> oracle_m(const ScreenedOracle& o) {
-  if (!o.fix.usable) return std::nullopt;
+  if (!o.fix.usable) {
+    return std::nullopt;
+  }
   return o.fix.pos_end_m.head<2>();
 }
 
@@ -41,7 +43,9 @@ nlohmann::json stats_json(const HorizontalErrorStats& s) {
 // Residual of beacon b in the oracle's fix; NaN when it was not used.
 double residual_m(const OracleFix& fix, std::size_t b) {
   for (std::size_t k = 0; k < fix.beacons_used.size(); ++k) {
-    if (static_cast<std::size_t>(fix.beacons_used[k]) == b) return fix.residuals_m[k];
+    if (static_cast<std::size_t>(fix.beacons_used[k]) == b) {
+      return fix.residuals_m[k];
+    }
   }
   return std::nan("");
 }
@@ -50,20 +54,30 @@ std::vector<std::string> results_header(const Scenario& s, bool geo) {
   std::vector<std::string> h{"line",        "t_s",       "replies",    "depth_m",
                              "heading_deg", "speed_mps", "est_status", "est_flags",
                              "est_x_m",     "est_y_m",   "est_z_m"};
-  if (geo) h.insert(h.end(), {"est_lat_deg", "est_lon_deg"});
+  if (geo) {
+    h.insert(h.end(), {"est_lat_deg", "est_lon_deg"});
+  }
   h.insert(h.end(), {"oracle_status", "oracle_class", "oracle_x_m", "oracle_y_m"});
-  if (geo) h.insert(h.end(), {"oracle_lat_deg", "oracle_lon_deg"});
+  if (geo) {
+    h.insert(h.end(), {"oracle_lat_deg", "oracle_lon_deg"});
+  }
   h.insert(h.end(),
            {"oracle_outlier", "oracle_rms_all_m", "est_minus_oracle_m", "truth_x_m", "truth_y_m"});
-  if (geo) h.insert(h.end(), {"truth_lat_deg", "truth_lon_deg"});
+  if (geo) {
+    h.insert(h.end(), {"truth_lat_deg", "truth_lon_deg"});
+  }
   h.insert(h.end(), {"est_error_m", "oracle_error_m", "tolerance_m", "verdict", "attribution"});
-  for (const Beacon& b : s.beacons) h.push_back("residual_" + b.id + "_m");
+  for (const Beacon& b : s.beacons) {
+    h.push_back("residual_" + b.id + "_m");
+  }
   return h;
 }
 
 void add_lat_lon(std::vector<reports::CsvField>& row, const std::optional<GeoFrame>& frame,
                  const std::optional<Eigen::Vector2d>& p) {
-  if (!frame) return;
+  if (!frame) {
+    return;
+  }
   if (!p) {
     row.insert(row.end(), {reports::CsvField::none(), reports::CsvField::none()});
     return;
@@ -116,7 +130,9 @@ void write_results_csv(const PingLog& log, const Scenario& s, const LogReplayRes
     row.push_back(p.judgement.tolerance_m);
     row.push_back(sweep::to_string(p.judgement.verdict));
     row.push_back(sweep::to_string(p.judgement.attribution));
-    for (std::size_t b = 0; b < s.beacons.size(); ++b) row.push_back(residual_m(p.oracle.fix, b));
+    for (std::size_t b = 0; b < s.beacons.size(); ++b) {
+      row.push_back(residual_m(p.oracle.fix, b));
+    }
     csv.row(row);
   }
   csv.commit();
@@ -125,12 +141,16 @@ void write_results_csv(const PingLog& log, const Scenario& s, const LogReplayRes
 // Gaps in the log: an interval between pings over 2.5 times the median one.
 nlohmann::json gaps_json(const PingLog& log) {
   std::vector<double> intervals;
-  for (std::size_t i = 1; i < log.pings.size(); ++i)
+  for (std::size_t i = 1; i < log.pings.size(); ++i) {
     intervals.push_back(log.pings[i].t_s - log.pings[i - 1].t_s);
+  }
   nlohmann::json out = nlohmann::json::array();
-  if (intervals.empty()) return out;
+  if (intervals.empty()) {
+    return out;
+  }
   std::vector<double> sorted = intervals;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   const double median_s = sorted[sorted.size() / 2];
   for (std::size_t i = 0; i < intervals.size(); ++i) {
     if (median_s > 0.0 && intervals[i] > 2.5 * median_s) {
@@ -175,7 +195,9 @@ void write_trajectory(const PingLog& log, const Scenario& s, const LogReplayResu
     beacons.y.push_back(b.pos_end_m.y());
   }
   for (reports::Series* series : {&truth, &orc, &est, &beacons}) {
-    if (!series->x.empty()) plot.series.push_back(*series);
+    if (!series->x.empty()) {
+      plot.series.push_back(*series);
+    }
   }
   reports::render_line_plot(plot, path);
 }
@@ -212,7 +234,9 @@ void write_error_plot(const PingLog& log, const LogReplayResult& r,
     }
   }
   for (reports::Series* series : {&est_truth, &orc_truth, &est_orc}) {
-    if (!series->x.empty()) plot.series.push_back(*series);
+    if (!series->x.empty()) {
+      plot.series.push_back(*series);
+    }
   }
   if (plot.series.empty()) {  // no fix at all: an empty, labelled figure
     plot.series.push_back(
@@ -283,9 +307,15 @@ LogStats log_stats(const PingLog& log, const LogReplayResult& r) {
     s.estimator_fixes += e.has_value();
     s.oracle_fixes += o.has_value();
     s.outlier_pings += p.oracle.outlier_beacon.has_value();
-    if (e && o) est_orc.push_back(*e - *o);
-    if (e && t) est_truth.push_back(*e - *t);
-    if (o && t) orc_truth.push_back(*o - *t);
+    if (e && o) {
+      est_orc.push_back(*e - *o);
+    }
+    if (e && t) {
+      est_truth.push_back(*e - *t);
+    }
+    if (o && t) {
+      orc_truth.push_back(*o - *t);
+    }
   }
   s.estimator_failures = r.estimator_failures();
   s.fix_rate = s.pings > 0 ? static_cast<double>(s.estimator_fixes) / s.pings : 0.0;
@@ -371,7 +401,9 @@ nlohmann::json log_summary_json(const PingLog& log, const Scenario& scenario,
   }
   nlohmann::json outliers = nlohmann::json::array();
   for (const ReplayedLogPing& p : r.pings) {
-    if (!p.oracle.outlier_beacon && !p.oracle.inconsistent) continue;
+    if (!p.oracle.outlier_beacon && !p.oracle.inconsistent) {
+      continue;
+    }
     const LoggedPing& logged = log.pings[p.log_index];
     outliers.push_back(
         {{"line", logged.line},

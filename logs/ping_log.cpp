@@ -32,9 +32,12 @@ namespace {
 constexpr unsigned kReadColumns = 6 + kMaxConfigBeacons;
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
     s.remove_suffix(1);
+  }
   return s;
 }
 
@@ -62,7 +65,9 @@ Header read_header_names(std::string_view text, const std::string& source) {
     ++h.line;
     const std::string_view line = text.substr(pos, eol - pos);
     pos = eol + 1;
-    if (is_blank_or_comment(line)) continue;
+    if (is_blank_or_comment(line)) {
+      continue;
+    }
     std::size_t from = 0;
     while (true) {
       const std::size_t comma = std::min(line.find(',', from), line.size());
@@ -81,7 +86,9 @@ Header read_header_names(std::string_view text, const std::string& source) {
                          "column '" + column + "' appears twice in the header row");
       }
       h.names.push_back(column);
-      if (comma == line.size()) break;
+      if (comma == line.size()) {
+        break;
+      }
       from = comma + 1;
     }
     return h;
@@ -103,7 +110,9 @@ struct Column {
 
 std::string beacon_list(const Scenario& s) {
   std::string out;
-  for (const Beacon& b : s.beacons) out += (out.empty() ? "" : ", ") + b.id;
+  for (const Beacon& b : s.beacons) {
+    out += (out.empty() ? "" : ", ") + b.id;
+  }
   return out;
 }
 
@@ -116,7 +125,10 @@ std::vector<std::string> reply_columns(const Header& h, const Scenario& s,
   bool any_by_id = false;
   for (std::size_t b = 0; b < s.beacons.size(); ++b) {
     const std::string& id = s.beacons[b].id;
-    const std::string plain = id, named = "twtt_" + id + "_s";
+    const std::string& plain = id;
+    std::string named = "twtt_";
+    named += id;
+    named += "_s";
     if (h.has(plain) && h.has(named)) {
       throw InputError(where, named,
                        "beacon '" + id + "' has two reply-time columns, '" + plain + "' and '" +
@@ -159,7 +171,9 @@ std::pair<std::string, std::string> truth_columns(const Header& h, bool mission_
                                                   const std::string& where) {
   std::vector<std::pair<std::string, std::string>> pairs{
       {"x_m", "y_m"}, {"lat", "lon"}, {"lat_deg", "lon_deg"}};
-  if (mission_form) pairs.insert(pairs.begin(), {"true_x_m", "true_y_m"});
+  if (mission_form) {
+    pairs.insert(pairs.begin(), {"true_x_m", "true_y_m"});
+  }
   std::pair<std::string, std::string> found;
   for (const auto& [a, b] : pairs) {
     if (h.has(a) != h.has(b)) {
@@ -167,7 +181,9 @@ std::pair<std::string, std::string> truth_columns(const Header& h, bool mission_
                        "truth column '" + (h.has(a) ? a : b) + "' without '" + (h.has(a) ? b : a) +
                            "'; give both or neither");
     }
-    if (!h.has(a)) continue;
+    if (!h.has(a)) {
+      continue;
+    }
     if (!found.first.empty()) {
       throw InputError(where, a,
                        "two sets of truth columns (" + found.first + "," + found.second + " and " +
@@ -189,14 +205,20 @@ class RowChecker {
   // A finite number, or nothing for an empty field (or NaN, when allowed).
   std::optional<double> value(const Column& c, const char* text, bool nan_is_empty) const {
     const std::string_view raw = text == nullptr ? std::string_view() : trim(text);
-    if (raw.empty()) return std::nullopt;
+    if (raw.empty()) {
+      return std::nullopt;
+    }
     double v = 0.0;
     const auto [end, ec] = std::from_chars(raw.data(), raw.data() + raw.size(), v);
     if (ec != std::errc() || end != raw.data() + raw.size()) {
       fail(c, "'" + std::string(raw.substr(0, 40)) + "' is not a number");
     }
-    if (std::isnan(v) && nan_is_empty) return std::nullopt;
-    if (!std::isfinite(v)) fail(c, "'" + std::string(raw.substr(0, 40)) + "' is not finite");
+    if (std::isnan(v) && nan_is_empty) {
+      return std::nullopt;
+    }
+    if (!std::isfinite(v)) {
+      fail(c, "'" + std::string(raw.substr(0, 40)) + "' is not finite");
+    }
     return v;
   }
 
@@ -245,9 +267,15 @@ PingLog parse_ping_log(std::string_view text, const std::string& source, const S
     columns.push_back({name, role, beacon, header.index(name)});
   };
   add("t_s", Role::kTime);
-  if (header.has("depth_m")) add("depth_m", Role::kDepth);
-  if (header.has("heading_deg")) add("heading_deg", Role::kHeading);
-  if (header.has("speed_mps")) add("speed_mps", Role::kSpeed);
+  if (header.has("depth_m")) {
+    add("depth_m", Role::kDepth);
+  }
+  if (header.has("heading_deg")) {
+    add("heading_deg", Role::kHeading);
+  }
+  if (header.has("speed_mps")) {
+    add("speed_mps", Role::kSpeed);
+  }
   const auto [truth_a, truth_b] = truth_columns(header, log.mission_form, where);
   const bool truth_geo = truth_a == "lat" || truth_a == "lat_deg";
   if (truth_geo && !scenario.origin) {
@@ -303,7 +331,9 @@ PingLog parse_ping_log(std::string_view text, const std::string& source, const S
         switch (c.role) {
           case Role::kTime: {
             const std::optional<double> t = check.value(c, fields[i], false);
-            if (!t) check.fail(c, "empty; every ping needs its time (s)");
+            if (!t) {
+              check.fail(c, "empty; every ping needs its time (s)");
+            }
             ping.t_s = *t;
             if (!log.pings.empty() && ping.t_s < log.pings.back().t_s) {
               check.fail(c, "time goes backwards (" + std::to_string(ping.t_s) + " s after " +
@@ -343,14 +373,17 @@ PingLog parse_ping_log(std::string_view text, const std::string& source, const S
       if (truth_a_value) {
         if (frame) {
           const LatLon p{*truth_a_value, *truth_b_value};
-          if (const std::string why = lat_lon_problem(p); !why.empty())
+          if (const std::string why = lat_lon_problem(p); !why.empty()) {
             check.fail(*truth_column, why);
+          }
           ping.truth_end_m = frame->to_local_m(p);
         } else {
           ping.truth_end_m = Eigen::Vector2d(*truth_a_value, *truth_b_value);
         }
       }
-      if (log.mission_form && !header.has("depth_m")) ping.depth_m = mission_depth_m;
+      if (log.mission_form && !header.has("depth_m")) {
+        ping.depth_m = mission_depth_m;
+      }
       log.pings.push_back(std::move(ping));
     }
   } catch (const io::error::base& e) {
@@ -372,10 +405,14 @@ PingLog load_ping_log(const std::filesystem::path& path, const Scenario& scenari
     throw InputError(path.string(), "the log is larger than 256 MiB; split it into several files");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open the log for reading");
+  if (!in) {
+    throw InputError(path.string(), "cannot open the log for reading");
+  }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), "cannot read the log");
+  if (in.bad()) {
+    throw InputError(path.string(), "cannot read the log");
+  }
   return parse_ping_log(text.str(), path.string(), scenario);
 }
 
