@@ -24,7 +24,7 @@ struct ReplayLogCliOptions {
   std::string log_file;
   std::string scenario;
   EstimatorFlags estimator;
-  RunControl run;
+  RunControl run;  // Ctrl-C only: a log is one sequence, replayed on one thread
   uint64_t seed = 1;
   logs::LogReplayOptions replay;
   std::string output_dir;
@@ -85,7 +85,6 @@ void setup_replay_log(CLI::App& app) {
                       "gives the beacons (their ids name the log's reply columns), the sound "
                       "speed, the turnaround and, for lat/lon truth, the origin");
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
-  add_run_control_options(*cmd, o->run);
   cmd->add_option("--seed", o->seed, "the estimator's create() seed")->capture_default_str();
   cmd->add_option("--noise-sigma-s", o->replay.tolerance.noise_sigma_s,
                   "one-way timing noise of the log (s, 1 sigma): widens the tolerance and sets "
