@@ -68,7 +68,7 @@ include(cmake/LblcheckTesting.cmake)
 # docs/ARCHITECTURE.md. A folder joins the build once it has a CMakeLists.txt.
 set(LBLCHECK_LIBRARY_DIRS
     include/lblcheck core scenarios acoustics oracle reports replies estimators transport conformance
-    sweep fuzz sim logs demo scale)
+    sweep fuzz sim logs demo scale diff)
 foreach(dir IN LISTS LBLCHECK_LIBRARY_DIRS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -24,7 +24,7 @@ Ping to_ping(const LoggedPing& logged) {
 }  // namespace
 
 std::optional<Vec3> fix_position(const FixOutcome& outcome) {
-  if (outcome.kind != FixKind::kOk || !outcome.valid || !outcome.pos_end_m.allFinite()) {
+  if (outcome.kind != FixKind::kOk || !outcome.has_position()) {
     return std::nullopt;
   }
   return outcome.pos_end_m;
