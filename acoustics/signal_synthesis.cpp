@@ -5,10 +5,10 @@
 #include <numeric>
 #include <string>
 
-#include "core/errors.h"
-#include "acoustics/signal.h"
 #include "acoustics/internal/signal_evaluator.h"
 #include "acoustics/internal/trigger_internal.h"
+#include "acoustics/signal.h"
+#include "core/errors.h"
 
 namespace lblcheck {
 namespace detail {
@@ -26,46 +26,61 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
   const size_t n = arrivals.size();
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
+  const auto earlier = [&](int a, int b) { return arrivals[a].time_s < arrivals[b].time_s; };
   // Stable: equal times keep their input order, so the result is deterministic.
-  std::stable_sort(order_.begin(), order_.end(),
-                   [&](int a, int b) { return arrivals[a].time_s < arrivals[b].time_s; });
+  // (Image-method lists come sorted: no sort, and no sort buffer, then.)
+  if (!std::is_sorted(order_.begin(), order_.end(), earlier)) {
+    std::stable_sort(order_.begin(), order_.end(), earlier);
+  }
   // Arrivals at exactly the same time (the pairs at mid-water) are merged:
   // their phasors add, so a cancelling pair weighs nothing in the bounds.
+  // re_ holds each entry's summed amplitude until it becomes the phasor.
   time_s_.reserve(n);
   re_.reserve(n);
-  im_.reserve(n);
-  std::vector<double> amp_sum;
-  amp_sum.reserve(n);
-  std::vector<int> merged_order;
-  merged_order.reserve(n);
+  size_t m = 0;  // entries so far; order_[0, m) is rewritten in place
   for (size_t k = 0; k < n; ++k) {
-    const Arrival& a = arrivals[order_[k]];
+    const int index = order_[k];
+    const Arrival& a = arrivals[index];
     if (time_s_.empty() || a.time_s != time_s_.back()) {
       time_s_.push_back(a.time_s);
-      amp_sum.push_back(0.0);
-      merged_order.push_back(order_[k]);
+      re_.push_back(0.0);
+      ++m;
     }
-    amp_sum.back() += shape.qr * a.amplitude;
-    merged_order.back() = order_[k];  // the last of a tie is the latest begun
+    re_.back() += shape.qr * a.amplitude;
+    order_[m - 1] = index;  // the last of a tie is the latest begun
   }
-  order_ = std::move(merged_order);
-  const size_t m = time_s_.size();
-  re_.resize(m);
+  order_.resize(m);
   im_.resize(m);
   abs_prefix_.assign(m + 1, 0.0);
-  re_prefix_.assign(m + 1, 0.0);
-  im_prefix_.assign(m + 1, 0.0);
   for (size_t k = 0; k < m; ++k) {
-    re_[k] = amp_sum[k] * std::cos(shape.omega_rad_s * time_s_[k]);
-    im_[k] = -amp_sum[k] * std::sin(shape.omega_rad_s * time_s_[k]);
-    abs_prefix_[k + 1] = abs_prefix_[k] + std::abs(amp_sum[k]);
-    re_prefix_[k + 1] = re_prefix_[k] + re_[k];
-    im_prefix_[k + 1] = im_prefix_[k] + im_[k];
+    abs_prefix_[k + 1] = abs_prefix_[k] + std::abs(re_[k]);
+  }
+  // The phasors' prefix sums serve only ranges longer than kSplitAbove; a
+  // shorter list turns its amplitudes into phasors as the scan reaches them
+  // (a reply usually comes long before the last arrival).
+  if (m > kSplitAbove) {
+    make_phasors(m);
+    re_prefix_.assign(m + 1, 0.0);
+    im_prefix_.assign(m + 1, 0.0);
+    for (size_t k = 0; k < m; ++k) {
+      re_prefix_[k + 1] = re_prefix_[k] + re_[k];
+      im_prefix_[k + 1] = im_prefix_[k] + im_[k];
+    }
   }
 }
 
-SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const {
-  double zr = 0.0, zi = 0.0;
+void SignalEvaluator::make_phasors(size_t upto) const {
+  for (; phasors_ < upto; ++phasors_) {
+    const double amp_sum = re_[phasors_];
+    re_[phasors_] = amp_sum * std::cos(shape_.omega_rad_s * time_s_[phasors_]);
+    im_[phasors_] = -amp_sum * std::sin(shape_.omega_rad_s * time_s_[phasors_]);
+  }
+}
+
+void SignalEvaluator::phasor_sum(double t_s, const Range& range, double& zr, double& zi) const {
+  make_phasors(range.last);
+  zr = 0.0;
+  zi = 0.0;
   const auto add_enveloped = [&](size_t from, size_t to) {
     for (size_t k = from; k < to; ++k) {
       const double w = shape_.envelope(t_s - time_s_[k]);
@@ -91,8 +106,20 @@ SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const
     zi += im_prefix_[plateau_last] - im_prefix_[plateau_first];
     add_enveloped(plateau_last, range.last);
   }
+}
+
+SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const {
+  double zr = 0.0, zi = 0.0;
+  phasor_sum(t_s, range, zr, zi);
   const double phase = shape_.omega_rad_s * t_s;
   return {std::sin(phase) * zr + std::cos(phase) * zi, std::hypot(zr, zi)};
+}
+
+double SignalEvaluator::voltage_at(double t_s, const Range& range) const {
+  double zr = 0.0, zi = 0.0;
+  phasor_sum(t_s, range, zr, zi);
+  const double phase = shape_.omega_rad_s * t_s;
+  return std::sin(phase) * zr + std::cos(phase) * zi;
 }
 
 size_t SignalEvaluator::first_sounding_at(double t_s) const {
@@ -145,7 +172,7 @@ SampledSignal sample_signal(const Arrivals& arrivals, const ToneBurst& tone, dou
   for (size_t k = 0; k < n; ++k) {
     const double t_s = t0_s + static_cast<double>(k) * out.dt_s;
     evaluator.advance(range, t_s, t_s);
-    out.voltage[k] = evaluator.at(t_s, range).voltage;
+    out.voltage[k] = evaluator.voltage_at(t_s, range);
   }
   return out;
 }

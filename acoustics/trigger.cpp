@@ -5,9 +5,9 @@
 #include <limits>
 #include <string>
 
-#include "core/errors.h"
-#include "acoustics/signal.h"
 #include "acoustics/internal/trigger_internal.h"
+#include "acoustics/signal.h"
+#include "core/errors.h"
 
 namespace lblcheck {
 namespace {
@@ -50,8 +50,8 @@ TriggerResult reply(const Arrivals& arrivals, double time_s, int index) {
 TriggerResult scan(const Arrivals& arrivals, const ToneBurst& tone, double level, double t_start_s,
                    bool lone_shortcut) {
   const detail::SignalEvaluator evaluator(arrivals, detail::ToneShape(tone));
-  const auto t =
-      detail::scan_for_trigger(evaluator, level, t_start_s, scan_step_s(tone), lone_shortcut);
+  const auto t = detail::scan_for_trigger(evaluator, level, t_start_s, scan_step_s(tone),
+                                          lone_shortcut, lone_shortcut);
   if (!t) {
     return no_reply();
   }

@@ -27,7 +27,7 @@ double refine_crossing(const SignalEvaluator& ev, const Range& range, double lev
     if (!(t > a && t < b)) {
       t = 0.5 * (a + b);
     }
-    const double g = std::abs(ev.at(t, range).voltage) - level;
+    const double g = std::abs(ev.voltage_at(t, range)) - level;
     if (g >= 0.0) {
       b = t;
       gb = g;
@@ -60,7 +60,7 @@ std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, 
                                  double a, double b) {
   constexpr double kGolden = 0.6180339887498949;
   double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
-  double f1 = std::abs(ev.at(x1, range).voltage), f2 = std::abs(ev.at(x2, range).voltage);
+  double f1 = std::abs(ev.voltage_at(x1, range)), f2 = std::abs(ev.voltage_at(x2, range));
   for (int it = 0; it < 80; ++it) {
     if (f1 >= level) {
       return Probe{x1, f1};
@@ -76,13 +76,13 @@ std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, 
       x1 = x2;
       f1 = f2;
       x2 = a + kGolden * (b - a);
-      f2 = std::abs(ev.at(x2, range).voltage);
+      f2 = std::abs(ev.voltage_at(x2, range));
     } else {
       b = x2;
       x2 = x1;
       f2 = f1;
       x1 = b - kGolden * (b - a);
-      f1 = std::abs(ev.at(x1, range).voltage);
+      f1 = std::abs(ev.voltage_at(x1, range));
     }
   }
   return std::nullopt;
@@ -110,10 +110,87 @@ std::optional<double> lone_entry_crossing(const SignalEvaluator& ev, size_t j, d
   return std::nullopt;
 }
 
+// How long from t_s the envelope |Z| provably stays below `level`, given
+// |Z(t_s)| = envelope: the arrivals sounding at t_s keep their envelope
+// phase (rising ramp, plateau, falling ramp) until the earliest of their
+// phase ends and the next arrival's start. Over such a stretch the plateau
+// arrivals add a constant phasor and each ramping one at most |a| times its
+// largest envelope there (a rising ramp's at the stretch's end, a falling
+// one's at its start), which bounds |Z| analytically; it is tried once per
+// stretch (`failed_until_s` remembers one where it did not hold), and
+// |Z'| <= max|w'| times the ramping arrivals' summed |a| gives a shorter
+// stretch otherwise. Where every sounding arrival is on its plateau |Z| is
+// constant, so none of the stretch's samples can cross: this is what spares
+// the scan the long plateaus of the overlapping bursts of later arrivals.
+double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s, double envelope,
+                       double level, double& failed_until_s) {
+  // Beyond this many sounding arrivals (GRT-sized lists) the stretch is not looked at.
+  constexpr size_t kMaxBounded = 64;
+  const ToneShape& shape = ev.shape();
+  // A relative margin for rounding in |Z|, the envelopes and the phase boundaries.
+  const double below = level * (1.0 - 1e-9);
+  if (!(envelope < below) || range.last - range.first > kMaxBounded) {
+    return 0.0;  // (GRT-sized lists: the caller's bound alone, no pass over the arrivals)
+  }
+  double until_s =
+      range.last < ev.size() ? ev.time_s(range.last) : std::numeric_limits<double>::infinity();
+  double ramp_abs_sum = 0.0;
+  double fixed_re = 0.0, fixed_im = 0.0;  // the plateau arrivals' phasor sum
+  for (size_t i = range.first; i < range.last; ++i) {
+    const double t_i = ev.time_s(i);
+    const double tau_s = t_s - t_i;
+    if (!(tau_s < shape.duration_s)) {
+      continue;  // over: silent from here on
+    }
+    double phase_end_s;
+    if (tau_s < shape.ramp_s) {
+      phase_end_s = t_i + shape.ramp_s;
+      ramp_abs_sum += ev.abs_sum(Range{i, i + 1});
+    } else if (tau_s < shape.duration_s - shape.ramp_s) {
+      phase_end_s = t_i + shape.duration_s - shape.ramp_s;
+      fixed_re += ev.phasor_re(i);
+      fixed_im += ev.phasor_im(i);
+    } else {
+      phase_end_s = t_i + shape.duration_s;
+      ramp_abs_sum += ev.abs_sum(Range{i, i + 1});
+    }
+    until_s = std::min(until_s, phase_end_s);
+  }
+  if (!(until_s > t_s)) {
+    return 0.0;
+  }
+  const double stretch_s = (until_s - t_s) * (1.0 - 1e-9);
+  if (ramp_abs_sum == 0.0) {
+    return stretch_s;
+  }
+  const double slope_safe_s =
+      std::min(stretch_s, (below - envelope) / (shape.max_envelope_slope() * ramp_abs_sum));
+  if (until_s == failed_until_s) {
+    return slope_safe_s;
+  }
+  double bound = std::hypot(fixed_re, fixed_im);
+  for (size_t i = range.first; i < range.last; ++i) {
+    const double tau_s = t_s - ev.time_s(i);
+    if (!(tau_s < shape.duration_s)) {
+      continue;
+    }
+    if (tau_s < shape.ramp_s) {
+      bound += ev.abs_sum(Range{i, i + 1}) * shape.envelope(until_s - ev.time_s(i));
+    } else if (!(tau_s < shape.duration_s - shape.ramp_s)) {
+      bound += ev.abs_sum(Range{i, i + 1}) * shape.envelope(tau_s);
+    }
+  }
+  if (bound < below) {
+    return stretch_s;
+  }
+  failed_until_s = until_s;
+  return slope_safe_s;
+}
+
 }  // namespace
 
 std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, double t_start_s,
-                                       double step_s, bool lone_shortcut) {
+                                       double step_s, bool lone_shortcut, bool plateau_skip) {
   if (ev.size() == 0 || ev.total_abs_sum() < level) {
     return std::nullopt;  // |V| <= sum |a|
   }
@@ -132,6 +209,7 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
   const double w1 = shape.max_envelope_slope(), w2 = shape.max_envelope_curvature();
 
   Range range;
+  double failed_until_s = -std::numeric_limits<double>::infinity();
   ev.advance(range, t_begin, t_begin);
   SignalEvaluator::Value prev = ev.at(t_begin, range);
   if (std::abs(prev.voltage) >= level) {
@@ -187,7 +265,11 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
     if (cur.envelope < level) {
       const double next_start_s =
           range.last < ev.size() ? ev.time_s(range.last) : std::numeric_limits<double>::infinity();
-      const double safe_s = std::min((level - cur.envelope) / (w1 * abs_sum), next_start_s - t);
+      double safe_s = std::min((level - cur.envelope) / (w1 * abs_sum), next_start_s - t);
+      if (plateau_skip) {
+        safe_s =
+            std::max(safe_s, envelope_safe_s(ev, range, t, cur.envelope, level, failed_until_s));
+      }
       const double skip = std::floor(safe_s / step_s);
       if (skip >= 2.0) {
         k += static_cast<long>(std::min(skip, 1e12));

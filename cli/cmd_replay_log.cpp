@@ -81,7 +81,7 @@ void setup_replay_log(CLI::App& app) {
       "truth: median, p95, CEP50, CEP95, 2DRMS, outlier pings, gaps), trajectory.png, error.png "
       "and junit.xml. Exit 1 when the estimator fails pings the oracle fixes.");
   cmd->add_option("log", o->log_file, "the log (CSV with a header row)")->required();
-  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kRequired,
+  add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper,
                       "gives the beacons (their ids name the log's reply columns), the sound "
                       "speed, the turnaround and, for lat/lon truth, the origin");
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);

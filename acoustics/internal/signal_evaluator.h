@@ -35,6 +35,15 @@ class SignalEvaluator {
   // Index in the input of the entry's arrival (of the last of a merged tie).
   int original_index(size_t sorted_i) const { return order_[sorted_i]; }
   const ToneShape& shape() const { return shape_; }
+  // The entry's phasor Q R a exp(-i w t) (its term of Z on the plateau).
+  double phasor_re(size_t sorted_i) const {
+    make_phasors(sorted_i + 1);
+    return re_[sorted_i];
+  }
+  double phasor_im(size_t sorted_i) const {
+    make_phasors(sorted_i + 1);
+    return im_[sorted_i];
+  }
 
   // Moves `range` forward to the arrivals sounding at some instant of
   // [t_a_s, t_b_s]; calls must come with non-decreasing times.
@@ -57,6 +66,8 @@ class SignalEvaluator {
 
   // V and |Z| at t, summing `range` (which must contain every arrival sounding at t).
   Value at(double t_s, const Range& range) const;
+  // at(t_s, range).voltage without the envelope (its square root).
+  double voltage_at(double t_s, const Range& range) const;
   // First entry (time order) still sounding at t (its burst ends after t).
   size_t first_sounding_at(double t_s) const;
   // Index (time order) of the latest arrival that has begun by t, or -1.
@@ -66,8 +77,16 @@ class SignalEvaluator {
   // Above this many arrivals in range, plateau arrivals are summed by prefix sums.
   static constexpr size_t kSplitAbove = 24;
 
+  // Z(t) = zr + i zi over the range.
+  void phasor_sum(double t_s, const Range& range, double& zr, double& zi) const;
+
   ToneShape shape_;
-  std::vector<double> time_s_, re_, im_;
+  // Turns entries [phasors_, upto) from summed amplitudes (in re_) into phasors.
+  void make_phasors(size_t upto) const;
+
+  std::vector<double> time_s_;
+  mutable std::vector<double> re_, im_;  // phasors of entries [0, phasors_), then amplitudes
+  mutable size_t phasors_ = 0;
   std::vector<double> re_prefix_, im_prefix_;  // prefix sums of the phasors
   std::vector<double> abs_prefix_;             // abs_prefix_[k] = sum of Q R |a| over the first k
   std::vector<int> order_;                     // original index of each sorted arrival

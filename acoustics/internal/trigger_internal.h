@@ -27,7 +27,12 @@ std::optional<double> lone_burst_crossing_s(const ToneShape& shape, double relat
 // With lone_shortcut, an arrival that starts alone after a stretch where
 // nothing could cross is solved like a lone burst instead of scanned (a
 // "bounce:K" reply at a level the direct path cannot reach).
+// With plateau_skip, stretches where the envelope provably stays below the
+// level (its arrivals on their plateaus, or ramping too little to reach it)
+// are skipped whole: only samples that cannot cross are skipped, so the
+// answer is the same, bit for bit, as without it.
 std::optional<double> scan_for_trigger(const SignalEvaluator& evaluator, double level,
-                                       double t_start_s, double step_s, bool lone_shortcut);
+                                       double t_start_s, double step_s, bool lone_shortcut,
+                                       bool plateau_skip);
 
 }  // namespace lblcheck::detail

@@ -48,7 +48,7 @@ namespace {
 
 TEST(Help, ScenarioDefaultsToThePaperAndOutputIsDashOEverywhere) {
   for (const char* name : {"arrivals", "compare-models", "demo", "fix", "hil-serve", "interp-error",
-                           "mission", "signal", "sweep", "table", "trigger-study"}) {
+                           "replay-log", "mission", "signal", "sweep", "table", "trigger-study"}) {
     const auto r = lblcheck::test_support::run_cli(std::string(name) + " --help", true);
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
     EXPECT_NE(r.output.find("--scenario TEXT=paper"), std::string::npos) << name << r.output;
