@@ -68,12 +68,14 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
   MissionStats s;
   s.pings = static_cast<int>(pings.size());
   double sum = 0.0, sum2 = 0.0;
+  std::vector<Eigen::Vector2d> errors_m;
   for (const PingRow& p : pings) {
     if (!p.fix.has_position()) {
       continue;
     }
     ++s.fixes;
-    const double e = (*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
+    errors_m.push_back((*p.fix.pos_end_m - p.true_pos_end_m).head<2>());
+    const double e = errors_m.back().norm();
     sum += e;
     sum2 += e * e;
     s.error_max_m = std::max(s.error_max_m, e);
@@ -85,6 +87,7 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
     s.error_mean_m = sum / s.fixes;
     s.error_rms_m = std::sqrt(sum2 / s.fixes);
   }
+  s.errors = horizontal_error_stats(errors_m);
   return s;
 }
 
@@ -128,6 +131,12 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   j["error_mean_m"] = s.error_mean_m;
   j["error_rms_m"] = s.error_rms_m;
   j["error_max_m"] = s.error_max_m;
+  // The statistics every summary.json gives (NaN, written null, without a fix).
+  j["median_m"] = s.errors.median_m;
+  j["p95_m"] = s.errors.p95_m;
+  j["cep50_m"] = s.errors.cep50_m;
+  j["cep95_m"] = s.errors.cep95_m;
+  j["drms2_m"] = s.errors.drms2_m;
   nlohmann::json kinds = nlohmann::json::object();
   for (const PingRow& p : result.pings) {
     kinds[to_string(p.fix.kind)] = kinds.value(to_string(p.fix.kind), 0) + 1;

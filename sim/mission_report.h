@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error_stats.h"
 #include "reports/csv_writer.h"
 #include "scenarios/scenario.h"
 #include "sim/mission_runner.h"
@@ -43,6 +44,7 @@ struct MissionStats {
   int pings = 0, fixes = 0;
   double fix_rate = 0.0;
   double error_mean_m = 0.0, error_rms_m = 0.0, error_max_m = 0.0;  // horizontal, valid fixes
+  HorizontalErrorStats errors;  // median, p95, CEP50, CEP95, 2DRMS of the same errors
 };
 MissionStats mission_stats(const std::vector<PingRow>& pings);
 

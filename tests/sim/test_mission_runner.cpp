@@ -174,6 +174,25 @@ TEST(MissionRunner, AnEstimatorThatStopsAnsweringEndsTheMissionAfterThreeTimeout
   EXPECT_NE(r.stop_reason.find("stopped answering"), std::string::npos);
 }
 
+// Hand-made pings: errors (3, 4), (0, 1) and (0, 0) m, and one ping without a fix.
+TEST(MissionStats, TheErrorStatisticsOfTheFixesAsComputedByHand) {
+  std::vector<PingRow> pings(4);
+  const Vec3 errors[] = {{3, 4, 0}, {0, 1, 0}, {0, 0, 0}};
+  for (int i = 0; i < 3; ++i) {
+    pings[i].true_pos_end_m = Vec3(10.0 * i, 20, 10);
+    pings[i].fix.kind = FixKind::kOk;
+    pings[i].fix.pos_end_m = pings[i].true_pos_end_m + errors[i];
+  }
+  pings[3].fix.kind = FixKind::kNoFix;
+  const MissionStats s = mission_stats(pings);
+  EXPECT_EQ(s.fixes, 3);
+  EXPECT_EQ(s.errors.count, 3);
+  EXPECT_DOUBLE_EQ(s.errors.median_m, 1.0);  // of |e| = 5, 1, 0
+  EXPECT_DOUBLE_EQ(s.errors.drms2_m, 2.0 * std::sqrt(26.0 / 3.0));
+  EXPECT_NEAR(s.errors.p95_m, 1.0 + 0.9 * 4.0, 1e-12);  // between 1 and 5 at rank 1.9 of 0..2
+  EXPECT_GT(s.errors.cep95_m, s.errors.cep50_m);
+}
+
 TEST(MissionRunner, ScenarioWithoutMissionIsInputError) {
   Scenario scenario = load_scenario("paper");
   scenario.mission.reset();
