@@ -16,3 +16,8 @@ lblcheck_add_test(NAME test_careful_lm
     SOURCES test_careful_lm.cpp
     LIBS lblcheck_conformance lblcheck_test_plugins ${CMAKE_DL_LIBS})
 add_dependencies(test_careful_lm lblcheck-plugin-host)
+
+# The Python example estimator (exec:), swept, fuzzed and certified end to end.
+lblcheck_add_test(NAME test_python_example SOURCES test_python_example.cpp LIBS lblcheck_reports)
+target_include_directories(test_python_example PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_python_example lblcheck)
