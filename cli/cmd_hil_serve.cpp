@@ -72,6 +72,7 @@ void run(HilCliOptions& o) {
   control.stop = o.run.stop;
   const sim::MissionResult result =
       sim::fly_mission_with_client(scenario, mission, *vehicle, label, o.output_dir, control);
+  export_mission(o.flags, result, o.output_dir);
   vehicle.reset();  // says BYE to a vehicle still connected
 
   const sim::MissionStats s = sim::mission_stats(result.pings);

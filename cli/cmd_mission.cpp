@@ -48,6 +48,7 @@ void run(MissionCliOptions& o) {
   control.stop = o.run.stop;
   const sim::MissionResult result =
       sim::fly_mission_to_dir(scenario, mission, estimator.spec, estimator.options, dir, control);
+  export_mission(o.flags, result, dir);
   const sim::MissionStats s = sim::mission_stats(result.pings);
   std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
             << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "

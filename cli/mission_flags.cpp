@@ -1,6 +1,7 @@
 #include "cli/mission_flags.h"
 
 #include "core/errors.h"
+#include "sim/mission_report.h"
 
 namespace lblcheck::cli {
 
@@ -37,6 +38,11 @@ void add_mission_options(CLI::App& command, MissionFlags& flags, const std::stri
       ->capture_default_str();
   command.add_option("--step-s", m.step_s, "vehicle model integration step (s)")
       ->capture_default_str();
+  command
+      .add_option("--export", flags.export_format,
+                  "tum: also write DIR/truth.tum and DIR/estimate.tum, the trajectories in the "
+                  "TUM format evo reads (evo_ape tum DIR/truth.tum DIR/estimate.tum)")
+      ->check(CLI::IsMember({"tum"}));
 }
 
 sim::MissionOptions resolve_mission_options(const MissionFlags& flags) {
@@ -50,6 +56,11 @@ sim::MissionOptions resolve_mission_options(const MissionFlags& flags) {
     throw InputError("mission", why);
   }
   return m;
+}
+
+void export_mission(const MissionFlags& flags, const sim::MissionResult& result,
+                    const std::filesystem::path& dir) {
+  if (flags.export_format == "tum") sim::write_mission_tum(result, dir);
 }
 
 }  // namespace lblcheck::cli

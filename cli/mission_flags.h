@@ -15,6 +15,7 @@ struct MissionFlags {
   std::string helm;                          // set by add_mission_options to the command's default
   const CLI::Option* helm_option = nullptr;  // to tell a --helm given from the default
   bool no_depth = false;
+  std::string export_format;  // "" | "tum": trajectories for evo (DIR/truth.tum, DIR/estimate.tum)
   sim::MissionOptions mission;
 };
 
@@ -28,5 +29,9 @@ void add_mission_options(CLI::App& command, MissionFlags& flags, const std::stri
 // loop: a default helm of vehicle falls back to the simulator in open loop,
 // a --helm vehicle given in open loop is an error.
 sim::MissionOptions resolve_mission_options(const MissionFlags& flags);
+
+// Writes what --export asked for into `dir` after the flight.
+void export_mission(const MissionFlags& flags, const sim::MissionResult& result,
+                    const std::filesystem::path& dir);
 
 }  // namespace lblcheck::cli

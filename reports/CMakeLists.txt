@@ -19,6 +19,7 @@ add_library(lblcheck_reports STATIC
     plot_session.cpp
     plot_text.cpp
     png_info.cpp
+    tum_trajectory.cpp
     utf8.cpp)
 target_link_libraries(lblcheck_reports
     PUBLIC lblcheck_core nlohmann_json::nlohmann_json

@@ -6,6 +6,7 @@
 
 #include "reports/palette.h"
 #include "reports/plot.h"
+#include "reports/tum_trajectory.h"
 #include "sim/internal/lawnmower.h"
 
 namespace lblcheck::sim {
@@ -89,6 +90,16 @@ MissionStats mission_stats(const std::vector<PingRow>& pings) {
   }
   s.errors = horizontal_error_stats(errors_m);
   return s;
+}
+
+void write_mission_tum(const MissionResult& result, const std::filesystem::path& dir) {
+  std::vector<reports::TimedPosition> truth, estimate;
+  for (const PingRow& p : result.pings) {
+    truth.push_back({p.t_s, p.true_pos_end_m});
+    if (p.fix.has_position()) estimate.push_back({p.t_s, *p.fix.pos_end_m});
+  }
+  reports::write_tum(dir / "truth.tum", truth);
+  reports::write_tum(dir / "estimate.tum", estimate);
 }
 
 double max_cross_track_m(const MissionResult& result, double end_margin_m) {

@@ -48,6 +48,11 @@ struct MissionStats {
 };
 MissionStats mission_stats(const std::vector<PingRow>& pings);
 
+// The mission's trajectories in the TUM format (evo): DIR/truth.tum (the true
+// position at each ping) and DIR/estimate.tum (each fix), so that
+// `evo_ape tum DIR/truth.tum DIR/estimate.tum` compares them.
+void write_mission_tum(const MissionResult& result, const std::filesystem::path& dir);
+
 // Line keeping: the largest distance (m) of the true path from the lane being
 // flown, away from the turns: more than end_margin_m from a lane end. In
 // closed loop it shows the navigation errors; in open loop, a current's offset.

@@ -263,3 +263,42 @@ TEST(HilServe, BadListenAddressExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// evo reads TUM lines: "t x y z qx qy qz qw", eight numbers, no header.
+std::vector<std::vector<double>> tum_rows(const std::filesystem::path& file) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<double> row;
+    double v = 0;
+    while (fields >> v) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(MissionExport, TumTrajectoriesForEvo) {
+  const auto d = lblcheck::test_support::fresh_scratch_dir("mission_tum");
+  const auto r = lblcheck::test_support::run_cli(
+      "mission --estimator builtin:paper-like --export tum -o " + d.string(), true);
+  ASSERT_EQ(r.exit_code, 1) << r.output;  // the paper's hole: pings without a fix
+  const auto truth = tum_rows(d / "truth.tum"), estimate = tum_rows(d / "estimate.tum");
+  const auto summary = lblcheck::reports::read_json(d / "summary.json");
+  EXPECT_EQ(truth.size(), summary["pings"].get<size_t>());
+  EXPECT_EQ(estimate.size(), summary["fixes"].get<size_t>());  // the hole has no estimate
+  ASSERT_FALSE(estimate.empty());
+  for (const auto& row : estimate) {
+    ASSERT_EQ(row.size(), 8u);
+    EXPECT_EQ(row[7], 1.0);  // identity orientation
+  }
+  EXPECT_LT(truth.front()[0], truth.back()[0]);  // time increases
+  const auto bad =
+      lblcheck::test_support::run_cli("mission --export kitti -o " + (d / "bad").string(), true);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
+}  // namespace
