@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "reports/csv_writer.h"
+#include "reports/error_stats_json.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
 #include "reports/palette.h"
@@ -29,15 +30,6 @@ std::optional<Eigen::Vector2d> oracle_m(const ScreenedOracle& o) {
 
 nlohmann::json number(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-nlohmann::json stats_json(const HorizontalErrorStats& s) {
-  return {{"count", s.count},
-          {"median_m", number(s.median_m)},
-          {"p95_m", number(s.p95_m)},
-          {"cep50_m", number(s.cep50_m)},
-          {"cep95_m", number(s.cep95_m)},
-          {"drms2_m", number(s.drms2_m)}};
 }
 
 // Residual of beacon b in the oracle's fix; NaN when it was not used.
@@ -389,15 +381,13 @@ nlohmann::json log_summary_json(const PingLog& log, const Scenario& scenario,
   if (scenario.origin) {
     j["origin"] = {{"lat_deg", scenario.origin->lat_deg}, {"lon_deg", scenario.origin->lon_deg}};
   }
-  j["estimator_minus_oracle"] = stats_json(s.estimator_minus_oracle);
+  j["estimator_minus_oracle"] = reports::error_stats_json(s.estimator_minus_oracle);
   if (s.estimator_vs_truth) {
-    j["estimator_vs_truth"] = stats_json(*s.estimator_vs_truth);
-    j["oracle_vs_truth"] = stats_json(*s.oracle_vs_truth);
+    j["estimator_vs_truth"] = reports::error_stats_json(*s.estimator_vs_truth);
+    j["oracle_vs_truth"] = reports::error_stats_json(*s.oracle_vs_truth);
     // The estimator's error statistics at the top level too, the keys
     // every summary.json gives.
-    for (const char* key : {"median_m", "p95_m", "cep50_m", "cep95_m", "drms2_m"}) {
-      j[key] = j["estimator_vs_truth"][key];
-    }
+    reports::add_error_stats(j, *s.estimator_vs_truth);
   }
   nlohmann::json outliers = nlohmann::json::array();
   for (const ReplayedLogPing& p : r.pings) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reports/error_stats_json.h"
 #include "reports/palette.h"
 #include "reports/plot.h"
 #include "reports/tum_trajectory.h"
@@ -142,12 +143,7 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
   j["error_mean_m"] = s.error_mean_m;
   j["error_rms_m"] = s.error_rms_m;
   j["error_max_m"] = s.error_max_m;
-  // The statistics every summary.json gives (NaN, written null, without a fix).
-  j["median_m"] = s.errors.median_m;
-  j["p95_m"] = s.errors.p95_m;
-  j["cep50_m"] = s.errors.cep50_m;
-  j["cep95_m"] = s.errors.cep95_m;
-  j["drms2_m"] = s.errors.drms2_m;
+  reports::add_error_stats(j, s.errors);  // the statistics every summary.json gives
   nlohmann::json kinds = nlohmann::json::object();
   for (const PingRow& p : result.pings) {
     kinds[to_string(p.fix.kind)] = kinds.value(to_string(p.fix.kind), 0) + 1;
