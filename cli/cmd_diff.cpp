@@ -32,6 +32,7 @@ void run_sweeps(const DiffCliOptions& o) {
   }
   std::cout << "diff: " << d.count(diff::RegionStatus::kNew) << " new, "
             << d.count(diff::RegionStatus::kGrown) << " grown, "
+            << d.count(diff::RegionStatus::kWorse) << " worse, "
             << d.count(diff::RegionStatus::kShrunk) << " shrunk, "
             << d.count(diff::RegionStatus::kSame) << " unchanged, "
             << d.count(diff::RegionStatus::kFixed) << " fixed regions; report " << o.output_dir
@@ -69,9 +70,10 @@ void setup_diff(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "diff",
       "Compare two sweep (or two fuzz) report folders, e.g. two versions of one estimator: "
-      "failure regions new, fixed, grown or shrunk (area and IoU, matched within one "
-      "attribution), fuzz signatures new and gone. Writes DIR/diff.json, DIR/junit.xml and "
-      "DIR/index.html (both verdict maps). Exit 1 when anything is new: what a navigation "
+      "failure regions new, grown, worse (a more severe verdict), shrunk or fixed (area and IoU, "
+      "matched within one attribution), fuzz signatures new and gone. Writes DIR/diff.json, "
+      "DIR/junit.xml and DIR/index.html (both verdict maps). Exit 1 when anything is new or "
+      "worse: what a navigation "
       "library's CI runs on each change.");
   cmd->add_option("BEFORE", o->before, "report folder of the earlier run")
       ->required()

@@ -48,6 +48,8 @@ std::string change_summary(const RegionChange& c) {
     case RegionStatus::kGrown:
       return "grew by " + m2(c.new_area_m2) + " (IoU " + reports::format_significant(c.iou, 3) +
              ")";
+    case RegionStatus::kWorse:
+      return "a more severe verdict on " + m2(c.worse_m2) + " of it";
     case RegionStatus::kShrunk:
       return "shrank from " + m2(c.area_before_m2) + " to " + m2(c.area_after_m2);
     case RegionStatus::kSame:
@@ -71,13 +73,14 @@ json sweep_diff_json(const SweepFolder& before, const SweepFolder& after, const 
                        {"area_after_m2", c.area_after_m2},
                        {"shared_m2", c.shared_m2},
                        {"new_area_m2", c.new_area_m2},
+                       {"worse_m2", c.worse_m2},
                        {"iou", c.iou},
                        {"centroid_m", c.centroid_m},
                        {"bbox_m", c.bbox_m}});
   }
   json counts;
-  for (RegionStatus s : {RegionStatus::kNew, RegionStatus::kGrown, RegionStatus::kShrunk,
-                         RegionStatus::kSame, RegionStatus::kFixed})
+  for (RegionStatus s : {RegionStatus::kNew, RegionStatus::kGrown, RegionStatus::kWorse,
+                         RegionStatus::kShrunk, RegionStatus::kSame, RegionStatus::kFixed})
     counts[to_string(s)] = d.count(s);
   return {{"kind", "sweep"},  {"before", side_json(before)}, {"after", side_json(after)},
           {"counts", counts}, {"regions", changes},          {"anything_new", d.anything_new()}};
@@ -117,7 +120,8 @@ void write_sweep_diff(const fs::path& out_dir, const SweepFolder& before, const 
     reports::JunitCase t;
     t.classname = "diff.regions." + attribution_name(c.attribution);
     t.name = (c.after.empty() ? joined(c.before) : c.after) + " " + to_string(c.status);
-    const bool bad = c.status == RegionStatus::kNew || c.status == RegionStatus::kGrown;
+    const bool bad = c.status == RegionStatus::kNew || c.status == RegionStatus::kGrown ||
+                     c.status == RegionStatus::kWorse;
     t.outcome = bad ? reports::JunitOutcome::kFailure : reports::JunitOutcome::kPassed;
     if (bad) {
       t.message = change_summary(c);
@@ -137,6 +141,7 @@ void write_sweep_diff(const fs::path& out_dir, const SweepFolder& before, const 
         "did not compute cannot be compared.");
   page.paragraph(std::to_string(d.count(RegionStatus::kNew)) + " new, " +
                  std::to_string(d.count(RegionStatus::kGrown)) + " grown, " +
+                 std::to_string(d.count(RegionStatus::kWorse)) + " worse, " +
                  std::to_string(d.count(RegionStatus::kShrunk)) + " shrunk, " +
                  std::to_string(d.count(RegionStatus::kSame)) + " unchanged, " +
                  std::to_string(d.count(RegionStatus::kFixed)) + " fixed failure regions.");

@@ -16,26 +16,29 @@ struct KeyHash {
     return std::hash<int64_t>()(k.ix * 1000003 + k.iy) ^ (static_cast<size_t>(k.level) << 58);
   }
 };
-using RegionOfLeaf = std::unordered_map<sweep::CellKey, int, KeyHash>;
+struct FailingLeaf {
+  int region = -1;  // index in the side's regions
+  sweep::Verdict verdict = sweep::Verdict::kPass;
+};
+using FailingLeaves = std::unordered_map<sweep::CellKey, FailingLeaf, KeyHash>;
 
-// Leaf -> index of its region in `regions`.
-RegionOfLeaf leaf_regions(const std::vector<sweep::CellResult>& cells,
-                          const std::vector<sweep::Region>& regions) {
-  RegionOfLeaf out;
+FailingLeaves failing_leaves(const std::vector<sweep::CellResult>& cells,
+                             const std::vector<sweep::Region>& regions) {
+  FailingLeaves out;
   for (size_t r = 0; r < regions.size(); ++r)
-    for (size_t c : regions[r].cells) out[cells[c].key] = static_cast<int>(r);
+    for (size_t c : regions[r].cells) out[cells[c].key] = {static_cast<int>(r), cells[c].verdict};
   return out;
 }
 
-// The region holding `key` or a coarser leaf containing it (levels
-// from..key.level), or -1.
-int region_containing(const RegionOfLeaf& leaves, const sweep::CellKey& key, int from_level,
-                      int to_level) {
+// The failing leaf that is `key` or a coarser leaf containing it (levels
+// from_level..to_level), or nullptr.
+const FailingLeaf* leaf_containing(const FailingLeaves& leaves, const sweep::CellKey& key,
+                                   int from_level, int to_level) {
   for (int level = from_level; level <= to_level; ++level) {
     const auto it = leaves.find(sweep::SweepGrid::ancestor(key, level));
-    if (it != leaves.end()) return it->second;
+    if (it != leaves.end()) return &it->second;
   }
-  return -1;
+  return nullptr;
 }
 
 void require_same_grid(const SweepFolder& a, const SweepFolder& b) {
@@ -56,6 +59,8 @@ const char* to_string(RegionStatus status) {
       return "new";
     case RegionStatus::kGrown:
       return "grown";
+    case RegionStatus::kWorse:
+      return "worse";
     case RegionStatus::kShrunk:
       return "shrunk";
     case RegionStatus::kSame:
@@ -73,7 +78,7 @@ int SweepDiff::count(RegionStatus status) const {
 }
 
 bool SweepDiff::anything_new() const {
-  return count(RegionStatus::kNew) + count(RegionStatus::kGrown) > 0;
+  return count(RegionStatus::kNew) + count(RegionStatus::kGrown) + count(RegionStatus::kWorse) > 0;
 }
 
 SweepDiff diff_sweeps(const SweepFolder& before, const SweepFolder& after) {
@@ -81,22 +86,28 @@ SweepDiff diff_sweeps(const SweepFolder& before, const SweepFolder& after) {
   const sweep::SweepGrid& grid = after.grid;
   const std::vector<sweep::Region> rb = sweep::find_regions(before.grid, before.cells);
   const std::vector<sweep::Region> ra = sweep::find_regions(after.grid, after.cells);
-  const RegionOfLeaf lb = leaf_regions(before.cells, rb), la = leaf_regions(after.cells, ra);
+  const FailingLeaves lb = failing_leaves(before.cells, rb), la = failing_leaves(after.cells, ra);
 
-  // Leaves of one quadtree-like lattice either nest or do not meet: the area
-  // two regions share is each leaf of one inside a leaf (or the same leaf)
-  // of the other, counted once from the finer side.
-  std::map<std::pair<int, int>, double> shared;  // (before, after) region -> m^2
-  for (const auto& [key, r] : lb) {
-    const int other = region_containing(la, key, 0, key.level);
-    if (other >= 0 && rb[r].attribution == ra[other].attribution)
-      shared[{r, other}] += grid.area_m2(key.level);
-  }
-  for (const auto& [key, r] : la) {
-    const int other = region_containing(lb, key, 0, key.level - 1);
-    if (other >= 0 && rb[other].attribution == ra[r].attribution)
-      shared[{other, r}] += grid.area_m2(key.level);
-  }
+  // Leaves of one 3 x 3 refinement lattice either nest or do not meet: the
+  // area two regions share is each leaf of one inside a leaf (or the same
+  // leaf) of the other, counted once from the finer side. Where they share
+  // it, a more severe verdict after (NO_FIX become WRONG_FIX: a confident
+  // wrong answer where there was none) is a regression too.
+  struct Overlap {
+    double shared_m2 = 0.0, worse_m2 = 0.0;
+  };
+  std::map<std::pair<int, int>, Overlap> overlaps;  // (before, after) region
+  const auto add = [&](const FailingLeaf& b, const FailingLeaf& a, int level) {
+    if (rb[b.region].attribution != ra[a.region].attribution) return;
+    Overlap& o = overlaps[{b.region, a.region}];
+    o.shared_m2 += grid.area_m2(level);
+    if (sweep::verdict_severity(a.verdict) > sweep::verdict_severity(b.verdict))
+      o.worse_m2 += grid.area_m2(level);
+  };
+  for (const auto& [key, b] : lb)
+    if (const FailingLeaf* a = leaf_containing(la, key, 0, key.level)) add(b, *a, key.level);
+  for (const auto& [key, a] : la)
+    if (const FailingLeaf* b = leaf_containing(lb, key, 0, key.level - 1)) add(*b, a, key.level);
 
   SweepDiff out;
   std::vector<bool> before_matched(rb.size(), false);
@@ -107,11 +118,12 @@ SweepDiff diff_sweeps(const SweepFolder& before, const SweepFolder& after) {
     c.area_after_m2 = ra[a].area_m2;
     c.centroid_m = ra[a].centroid_m;
     c.bbox_m = ra[a].bbox_m;
-    for (const auto& [pair, m2] : shared) {
+    for (const auto& [pair, o] : overlaps) {
       if (pair.second != static_cast<int>(a)) continue;
       c.before.push_back(rb[pair.first].name());
       c.area_before_m2 += rb[pair.first].area_m2;
-      c.shared_m2 += m2;
+      c.shared_m2 += o.shared_m2;
+      c.worse_m2 += o.worse_m2;
       before_matched[pair.first] = true;
     }
     c.new_area_m2 = std::max(0.0, c.area_after_m2 - c.shared_m2);
@@ -123,6 +135,8 @@ SweepDiff diff_sweeps(const SweepFolder& before, const SweepFolder& after) {
       c.status = RegionStatus::kNew;
     } else if (c.new_area_m2 > eps_m2) {
       c.status = RegionStatus::kGrown;
+    } else if (c.worse_m2 > eps_m2) {
+      c.status = RegionStatus::kWorse;
     } else if (c.area_before_m2 - c.shared_m2 > eps_m2) {
       c.status = RegionStatus::kShrunk;
     } else {

@@ -13,7 +13,9 @@
 
 namespace lblcheck::diff {
 
-enum class RegionStatus { kNew, kGrown, kShrunk, kSame, kFixed };
+// kWorse: no new failing area, but a more severe verdict on some of it
+// (NO_FIX become WRONG_FIX, a fix become a CRASH).
+enum class RegionStatus { kNew, kGrown, kWorse, kShrunk, kSame, kFixed };
 const char* to_string(RegionStatus status);
 
 struct RegionChange {
@@ -26,6 +28,7 @@ struct RegionChange {
   double shared_m2 = 0.0;    // failing in both
   double iou = 0.0;          // shared / union
   double new_area_m2 = 0.0;  // failing after, not before (in this attribution)
+  double worse_m2 = 0.0;     // failing in both, with a more severe verdict after
   std::array<double, 2> centroid_m{};
   std::array<double, 4> bbox_m{};
 };
@@ -33,7 +36,9 @@ struct RegionChange {
 struct SweepDiff {
   std::vector<RegionChange> changes;  // AFTER's regions in report order, then the fixed ones
   int count(RegionStatus status) const;
-  bool anything_new() const;  // a region new or grown: failing area the BEFORE run did not have
+  // A region new, grown or worse: failing area, or a verdict on it, the BEFORE
+  // run did not have.
+  bool anything_new() const;
 };
 
 // InputError when the two sweeps do not share one grid (area, base cells,

@@ -10,27 +10,6 @@ namespace lblcheck::sweep {
 
 namespace {
 
-int severity(Verdict v) {
-  switch (v) {
-    case Verdict::kSandboxViolation:
-      return 6;
-    case Verdict::kCrash:
-      return 5;
-    case Verdict::kTimeout:
-      return 4;
-    case Verdict::kInvalid:
-      return 3;
-    case Verdict::kWrongFix:
-    case Verdict::kUnflaggedAmbiguity:
-      return 2;
-    case Verdict::kNoFix:
-      return 1;
-    case Verdict::kPass:
-      return 0;
-  }
-  return 0;
-}
-
 int attribution_rank(Attribution a) {
   switch (a) {
     case Attribution::kEstimatorDefect:
@@ -65,8 +44,8 @@ void summarise(const SweepGrid& grid, const std::vector<CellResult>& cells, Regi
   r.centroid_m = {cx / r.area_m2, cy / r.area_m2};
   auto worse = [&](size_t a, size_t b) {  // true when a is worse than b
     const CellResult &ca = cells[a], &cb = cells[b];
-    if (severity(ca.verdict) != severity(cb.verdict))
-      return severity(ca.verdict) > severity(cb.verdict);
+    if (verdict_severity(ca.verdict) != verdict_severity(cb.verdict))
+      return verdict_severity(ca.verdict) > verdict_severity(cb.verdict);
     const double ea = std::isfinite(ca.err_m) ? ca.err_m : -1.0;
     const double eb = std::isfinite(cb.err_m) ? cb.err_m : -1.0;
     if (ea != eb) return ea > eb;

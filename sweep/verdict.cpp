@@ -55,6 +55,27 @@ std::optional<Verdict> parse_verdict(std::string_view text) {
   return std::nullopt;
 }
 
+int verdict_severity(Verdict v) {
+  switch (v) {
+    case Verdict::kSandboxViolation:
+      return 6;
+    case Verdict::kCrash:
+      return 5;
+    case Verdict::kTimeout:
+      return 4;
+    case Verdict::kInvalid:
+      return 3;
+    case Verdict::kWrongFix:
+    case Verdict::kUnflaggedAmbiguity:
+      return 2;
+    case Verdict::kNoFix:
+      return 1;
+    case Verdict::kPass:
+      return 0;
+  }
+  return 0;
+}
+
 std::optional<Attribution> parse_attribution(std::string_view text) {
   for (int i = 0; i < kAttributionCount; ++i) {
     if (text == kAttributionNames[i]) return static_cast<Attribution>(i);

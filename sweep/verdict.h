@@ -31,6 +31,10 @@ enum class Verdict : int {
 inline constexpr int kVerdictCount = 8;
 const char* to_string(Verdict v);
 std::optional<Verdict> parse_verdict(std::string_view text);
+// How bad a verdict is, for ranking: PASS 0, NO_FIX 1, WRONG_FIX and
+// UNFLAGGED_AMBIGUITY 2 (a confident wrong answer), INVALID 3, TIMEOUT 4,
+// CRASH 5, SANDBOX_VIOLATION 6.
+int verdict_severity(Verdict v);
 
 // Why a failing cell fails. kNone for passing cells.
 enum class Attribution : int { kNone = 0, kEstimatorDefect, kGeometryLimit, kSignal };

@@ -80,6 +80,22 @@ TEST(RegionDiff, AShrunkRegionIsNothingNew) {
   EXPECT_FALSE(d.anything_new());
 }
 
+TEST(RegionDiff, AConfidentWrongFixWhereTheEstimatorDeclinedBeforeIsWorse) {
+  const SweepFolder before = with_failing({{2, 2}, {2, 3}});
+  SweepFolder after = before;
+  for (CellResult& c : after.cells)
+    if (c.key == CellKey{0, 2, 3}) c.verdict = Verdict::kWrongFix;  // same area, worse verdict
+  const SweepDiff d = diff_sweeps(before, after);
+  ASSERT_EQ(d.changes.size(), 1u);
+  EXPECT_EQ(d.changes[0].status, RegionStatus::kWorse);
+  EXPECT_DOUBLE_EQ(d.changes[0].worse_m2, 1.0);
+  EXPECT_TRUE(d.anything_new());
+  // The other way round (a wrong fix now declined) is no regression.
+  const SweepDiff back = diff_sweeps(after, before);
+  EXPECT_EQ(back.changes[0].status, RegionStatus::kSame);
+  EXPECT_FALSE(back.anything_new());
+}
+
 TEST(RegionDiff, ADefectWhereTheGeometryFailedBeforeIsNew) {
   const SweepDiff d = diff_sweeps(with_failing({{5, 5}}, Attribution::kGeometryLimit),
                                   with_failing({{5, 5}}, Attribution::kEstimatorDefect));
