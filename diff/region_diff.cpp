@@ -49,6 +49,15 @@ void require_same_grid(const SweepFolder& a, const SweepFolder& b) {
     throw InputError((b.dir / "summary.json").string(), "area_m",
                      "the two sweeps have different grids (area, spacing or refinement levels): "
                      "run both with the same --area-m, --spacing-m and --refine-levels");
+  // Other reply times, noise or tolerance would make a region look fixed (or
+  // new) that the estimator never changed.
+  for (const auto& [key, value] : a.experiment.items()) {
+    if (b.experiment.contains(key) && b.experiment[key] == value) continue;
+    throw InputError((b.dir / "summary.json").string(), key,
+                     "differs between the two sweeps (" + value.dump() + " before, " +
+                         (b.experiment.contains(key) ? b.experiment[key].dump() : "none") +
+                         " after): run both with the same options, only the estimator changed");
+  }
 }
 
 }  // namespace

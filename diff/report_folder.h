@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct SweepFolder {
   std::filesystem::path dir;
   std::string estimator, scenario, fingerprint;
   bool complete = true;  // false: an interrupted or --partial run
+  // The experiment: what the pings were (times, trigger, noise, depth,
+  // seed, scenario) and how they were judged (tolerance), as summary.json
+  // gives them. Two sweeps compare only when these agree.
+  nlohmann::json experiment;
   sweep::SweepGrid grid;
   std::vector<sweep::CellResult> cells;  // every leaf (cells.csv), key from level,ix,iy
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <string>
 #include <utility>
 
 #include "core/errors.h"
@@ -135,6 +136,21 @@ TEST(RegionDiff, DifferentGridsAreRefused) {
   SweepFolder other = with_failing({});
   other.grid.max_level = 3;
   EXPECT_THROW(diff_sweeps(with_failing({}), other), InputError);
+}
+
+TEST(RegionDiff, OtherReplyTimesOrToleranceAreRefusedNamingTheKey) {
+  // AFTER with exact times would make the image-method hole look fixed.
+  SweepFolder before = with_failing({{5, 5}}), after = with_failing({});
+  before.experiment["times"] = "image";
+  after.experiment["times"] = "exact";
+  try {
+    diff_sweeps(before, after);
+    FAIL() << "compared sweeps of other reply times";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("times"), std::string::npos) << e.what();
+  }
+  after.experiment["times"] = "image";
+  EXPECT_NO_THROW(diff_sweeps(before, after));
 }
 
 TEST(SignatureDiff, NewGoneAndStillBySignature) {
