@@ -12,7 +12,6 @@ target_link_libraries(lblcheck_cli_options
            lblcheck_sim lblcheck_sweep
     PRIVATE lblcheck_warnings)
 add_executable(lblcheck main.cpp ${LBLCHECK_COMMAND_SOURCES})
-target_compile_definitions(lblcheck PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lblcheck
     PRIVATE lblcheck_cli_options lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_oracle
             lblcheck_replies lblcheck_reports lblcheck_estimators lblcheck_transport

@@ -19,7 +19,9 @@
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
+#include "reports/provenance.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::cli {
 namespace {
@@ -62,11 +64,17 @@ void run_interp_error(const InterpErrorOptions& options) {
   const TableGrid& fine = result.fine;
   const double c = result.sound_speed_mps;
   {
-    reports::CsvWriter csv(dir / "interp_error.csv", {"x_m", "y_m", "beacon", "error_s", "error_m"},
-                           {"interpolation error of " + options.table + " (model " + table.model +
-                            ") against distance / " + reports::format_round_trip(c) +
-                            " m/s on a grid " + std::to_string(options.refine) +
-                            " times finer; error = interpolated - exact, empty = no reply"});
+    reports::write_csv_sidecar(
+        dir / "interp_error.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
+        {{"scenario", scenario.name},
+         {"table", options.table},
+         {"model", table.model},
+         {"sound_speed_mps", c},
+         {"refine", options.refine},
+         {"note", "interpolation error of the table against distance / sound speed on a grid "
+                  "`refine` times finer; error = interpolated - exact, empty = no reply"}});
+    reports::CsvWriter csv(dir / "interp_error.csv",
+                           {"x_m", "y_m", "beacon", "error_s", "error_m"});
     for (int ix = 0; ix < fine.nx; ++ix)
       for (int iy = 0; iy < fine.ny; ++iy)
         for (const InterpErrorMap& map : result.beacons) {

@@ -18,7 +18,9 @@
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
+#include "reports/provenance.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::cli {
 namespace {
@@ -72,10 +74,12 @@ void write_signal(const SignalOptions& options) {
   const std::filesystem::path dir = options.output_dir;
   ensure_directory(dir);
   {
-    reports::CsvWriter csv(dir / "signal.csv", {"time_s", "voltage"},
-                           {"received signal V(t) = Q R sum_i amplitude_i s(t - time_i), image "
-                            "method, scenario " +
-                            scenario.name});
+    reports::write_csv_sidecar(
+        dir / "signal.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
+        {{"scenario", scenario.name},
+         {"note",
+          "received signal V(t) = Q R sum_i amplitude_i s(t - time_i), image method"}});
+    reports::CsvWriter csv(dir / "signal.csv", {"time_s", "voltage"});
     for (size_t k = 0; k < signal.voltage.size(); ++k) {
       csv.row({signal.t0_s + static_cast<double>(k) * signal.dt_s, signal.voltage[k]});
     }

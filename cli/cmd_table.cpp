@@ -1,6 +1,6 @@
 // `lblcheck table`: the paper's reply-time table -- the one-way reply time
 // of every beacon at every node of a grid over the receiver area, and which
-// arrival triggered it -- written as a self-describing CSV that
+// arrival triggered it -- written as a CSV with a JSON sidecar that
 // `--times table:FILE` (sweeps, the HIL mission) interpolates in.
 #include <cmath>
 #include <iostream>
@@ -14,7 +14,9 @@
 #include "replies/reply_table.h"
 #include "replies/reply_table_csv.h"
 #include "reports/number_format.h"
+#include "reports/provenance.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::cli {
 namespace {
@@ -29,8 +31,8 @@ void run_table(TableCommandOptions& options) {
   const Scenario scenario = load_scenario(options.scenario);
   if (options.build.model == "exact") options.build.trigger_level = std::nan("");
   ReplyTable table = build_reply_table(scenario, options.build);
-  table.lblcheck_version = LBLCHECK_VERSION;
-  write_reply_table(table, options.output);
+  write_reply_table(table, options.output,
+                    reports::this_run_provenance(scenario_fingerprint(scenario)));
   std::size_t direct = 0, later = 0, none = 0;
   for (const BeaconReply& e : table.entries) (e.is_direct() ? direct : e.replied ? later : none)++;
   std::cout << "wrote " << options.output << ": " << table.grid.nx << " x " << table.grid.ny
@@ -51,7 +53,9 @@ void setup_table_command(CLI::App& app) {
       "Reply-time table (the paper's HIL set-up): the one-way reply time (s) of every beacon at "
       "every node of a grid over the scenario's receiver area (x0..x1, y0..y1 at its depth, "
       "nodes on both edges), with the arrival that triggered it (direct, bounce:K, none). "
-      "CSV: a '# key: value' comment block, then x_m,y_m,beacon,time_s,arrival.");
+      "CSV: the header x_m,y_m,beacon,time_s,arrival, then one row per node and beacon; how "
+      "the table was made (beacons, grid, model, trigger level) and its provenance in the "
+      "sidecar FILE.json beside it (keep the two together).");
   add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command
       ->add_option("--model", options->build.model,

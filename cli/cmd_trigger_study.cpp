@@ -19,7 +19,9 @@
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
 #include "reports/plot.h"
+#include "reports/provenance.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::cli {
 namespace {
@@ -72,15 +74,17 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
   ensure_directory(dir);
   const double paper_bound = trigger_level_bound(scenario.signal, 150.0);
   {
-    reports::CsvWriter csv(
-        dir / "trigger_study.csv",
-        {"level", "beacon", "direct_fraction", "later_fraction", "none_fraction",
-         "max_range_error_m", "mean_range_error_m"},
-        {"scenario: " + scenario.name, "model: " + options.study.model,
-         "spacing_m: " + reports::format_round_trip(options.study.spacing_m),
-         "r_max_m: " + reports::format_round_trip(result.r_max_m),
-         "trigger_level_bound: " + reports::format_round_trip(result.level_bound),
-         "fractions are of the grid nodes; range errors over the nodes that replied"});
+    reports::write_csv_sidecar(
+        dir / "trigger_study.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
+        {{"scenario", scenario.name},
+         {"model", options.study.model},
+         {"spacing_m", options.study.spacing_m},
+         {"r_max_m", result.r_max_m},
+         {"trigger_level_bound", result.level_bound},
+         {"note", "fractions are of the grid nodes; range errors over the nodes that replied"}});
+    reports::CsvWriter csv(dir / "trigger_study.csv",
+                           {"level", "beacon", "direct_fraction", "later_fraction",
+                            "none_fraction", "max_range_error_m", "mean_range_error_m"});
     for (const TriggerStudyCell& c : result.cells)
       csv.row({c.level, c.beacon_id, c.direct_fraction, c.later_fraction, c.none_fraction,
                c.max_range_error_m, c.mean_range_error_m});

@@ -8,8 +8,10 @@
 #include "cli/help_format.h"
 #include "cli/option_errors.h"
 #include "cli/parse_guards.h"
+#include "core/build_version.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "core/invocation.h"
 
 namespace lblcheck::cli {
 
@@ -38,6 +40,7 @@ int exit_code() {
 
 int main(int argc, char** argv) {
   using namespace lblcheck;
+  record_invocation(argc, argv);
   CLI::App app{
       "lblcheck: verification and bug-hunting harness for LBL (long baseline acoustic) position "
       "estimators.\nFrame: x east, y north, z depth down, metres; times in seconds.\n"
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.formatter(std::make_shared<cli::SummaryFormatter>());
   app.footer("lblcheck SUBCOMMAND --help explains a subcommand and its options.");
-  app.set_version_flag("--version", std::string("lblcheck ") + LBLCHECK_VERSION);
+  app.set_version_flag("--version", std::string("lblcheck ") + build_version());
   auto& registry = cli::command_registry();
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });

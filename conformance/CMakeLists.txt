@@ -23,8 +23,6 @@ add_library(lblcheck_conformance_objects OBJECT
     src/version.cpp)
 target_include_directories(lblcheck_conformance_objects PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_compile_definitions(lblcheck_conformance_objects PRIVATE
-    LBLCHECK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lblcheck_conformance_objects
     PUBLIC lblcheck_core lblcheck_transport
     PRIVATE lblcheck_oracle lblcheck_reports lblcheck_warnings)

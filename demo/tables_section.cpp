@@ -7,6 +7,8 @@
 #include "replies/reply_table.h"
 #include "replies/reply_table_csv.h"
 #include "replies/trigger_study.h"
+#include "reports/provenance.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::demo {
 
@@ -46,7 +48,8 @@ void tables_section(const SectionContext& c) {
     tb.spacing_m = o.table_spacing_m;
     tb.threads = o.threads;
     const fs::path csv = dir / "tables" / ("table_" + fmt(level) + ".csv");
-    write_reply_table(build_reply_table(scenario, tb), csv);
+    write_reply_table(build_reply_table(scenario, tb), csv,
+                      reports::this_run_provenance(scenario_fingerprint(scenario)));
     page.link("tables/" + csv.filename().string(), "Reply-time table at " + fmt(level) + " V");
     mission_section(c, "table:" + csv.string(), "mission-table-" + fmt(level),
                     "The lawnmower mission with reply times interpolated bilinearly from the "

@@ -5,6 +5,7 @@
 #include "reports/json_io.h"
 #include "reports/junit.h"
 #include "reports/number_format.h"
+#include "reports/provenance.h"
 
 namespace lblcheck::diff {
 namespace {
@@ -28,7 +29,23 @@ std::string attribution_name(sweep::Attribution a) {
 
 json side_json(const SweepFolder& f) {
   return {{"dir", f.dir.string()},        {"estimator", f.estimator}, {"scenario", f.scenario},
-          {"fingerprint", f.fingerprint}, {"complete", f.complete},   {"cells", f.cells.size()}};
+          {"fingerprint", f.fingerprint}, {"complete", f.complete},   {"cells", f.cells.size()},
+          {"provenance", f.provenance}};
+}
+
+// The diff's own provenance: this run, and the AFTER side's scenario and
+// estimator (the change being judged); each side's own is under "before"
+// and "after".
+reports::Provenance diff_provenance(const json& after) {
+  return reports::this_run_provenance(provenance_field(after, "scenario_fingerprint"),
+                                      provenance_field(after, "estimator_name"),
+                                      provenance_field(after, "estimator_version"));
+}
+
+void write_diff_junit(const fs::path& path, reports::JunitSuite suite, const json& after) {
+  std::vector<reports::JunitSuite> suites{std::move(suite)};
+  reports::add_provenance_properties(suites, diff_provenance(after));
+  reports::write_junit(path, suites, "lblcheck diff");
 }
 
 // A side's verdict map, when its report has one (an old or partial run may not).
@@ -82,8 +99,13 @@ json sweep_diff_json(const SweepFolder& before, const SweepFolder& after, const 
   for (RegionStatus s : {RegionStatus::kNew, RegionStatus::kGrown, RegionStatus::kWorse,
                          RegionStatus::kShrunk, RegionStatus::kSame, RegionStatus::kFixed})
     counts[to_string(s)] = d.count(s);
-  return {{"kind", "sweep"},  {"before", side_json(before)}, {"after", side_json(after)},
-          {"counts", counts}, {"regions", changes},          {"anything_new", d.anything_new()}};
+  return {{"kind", "sweep"},
+          {reports::kProvenanceKey, reports::provenance_json(diff_provenance(after.provenance))},
+          {"before", side_json(before)},
+          {"after", side_json(after)},
+          {"counts", counts},
+          {"regions", changes},
+          {"anything_new", d.anything_new()}};
 }
 
 json fuzz_diff_json(const FuzzFolder& before, const FuzzFolder& after, const FuzzDiff& d) {
@@ -91,7 +113,8 @@ json fuzz_diff_json(const FuzzFolder& before, const FuzzFolder& after, const Fuz
     return json{{"dir", f.dir.string()},
                 {"estimator", f.estimator},
                 {"cases", f.cases},
-                {"interrupted", f.interrupted}};
+                {"interrupted", f.interrupted},
+                {"provenance", f.provenance}};
   };
   json changes = json::array();
   for (const SignatureChange& c : d.changes) {
@@ -105,8 +128,13 @@ json fuzz_diff_json(const FuzzFolder& before, const FuzzFolder& after, const Fuz
   }
   json counts;
   for (const char* s : {"new", "still", "gone"}) counts[s] = d.count(s);
-  return {{"kind", "fuzz"},   {"before", side(before)}, {"after", side(after)},
-          {"counts", counts}, {"signatures", changes},  {"anything_new", d.anything_new()}};
+  return {{"kind", "fuzz"},
+          {reports::kProvenanceKey, reports::provenance_json(diff_provenance(after.provenance))},
+          {"before", side(before)},
+          {"after", side(after)},
+          {"counts", counts},
+          {"signatures", changes},
+          {"anything_new", d.anything_new()}};
 }
 
 void write_sweep_diff(const fs::path& out_dir, const SweepFolder& before, const SweepFolder& after,
@@ -129,7 +157,7 @@ void write_sweep_diff(const fs::path& out_dir, const SweepFolder& before, const 
     }
     suite.cases.push_back(std::move(t));
   }
-  reports::write_junit(out_dir / "junit.xml", {suite}, "lblcheck diff");
+  write_diff_junit(out_dir / "junit.xml", std::move(suite), after.provenance);
 
   reports::HtmlPage page("lblcheck diff: " + before.estimator + " -> " + after.estimator);
   page.paragraph("BEFORE " + before.dir.string() + " (" + before.estimator + ", scenario " +
@@ -181,7 +209,7 @@ void write_fuzz_diff(const fs::path& out_dir, const FuzzFolder& before, const Fu
     }
     suite.cases.push_back(std::move(t));
   }
-  reports::write_junit(out_dir / "junit.xml", {suite}, "lblcheck diff");
+  write_diff_junit(out_dir / "junit.xml", std::move(suite), after.provenance);
   reports::HtmlPage page("lblcheck diff: " + before.estimator + " -> " + after.estimator);
   page.paragraph("BEFORE " + before.dir.string() + " (" + std::to_string(before.cases) +
                  " cases); AFTER " + after.dir.string() + " (" + std::to_string(after.cases) +

@@ -49,6 +49,15 @@ void require_same_grid(const SweepFolder& a, const SweepFolder& b) {
     throw InputError((b.dir / "summary.json").string(), "area_m",
                      "the two sweeps have different grids (area, spacing or refinement levels): "
                      "run both with the same --area-m, --spacing-m and --refine-levels");
+  // The same scenario name may hold other beacons: the content's fingerprint
+  // decides where both folders state it (folders from before it: the name).
+  const std::string fa = provenance_field(a.provenance, "scenario_fingerprint");
+  const std::string fb = provenance_field(b.provenance, "scenario_fingerprint");
+  if (!fa.empty() && !fb.empty() && fa != fb)
+    throw InputError((b.dir / "summary.json").string(), "provenance.scenario_fingerprint",
+                     "the two sweeps ran on different scenarios (" + fa + " before, " + fb +
+                         " after), though both may be named '" + a.scenario +
+                         "': run both on the same scenario file");
   // Other reply times, noise or tolerance would make a region look fixed (or
   // new) that the estimator never changed.
   for (const auto& [key, value] : a.experiment.items()) {

@@ -15,6 +15,7 @@
 
 #include "core/errors.h"
 #include "reports/json_io.h"
+#include "reports/provenance.h"
 #include "sweep/verdict.h"
 
 namespace lblcheck::diff {
@@ -137,9 +138,16 @@ SweepFolder read_sweep_folder(const fs::path& dir) {
   for (const char* key : {"scenario", "times", "trigger_level", "noise_sigma_s", "depth_m",
                           "depth_given", "seed", "tolerance"})
     if (s.contains(key)) f.experiment[key] = s[key];
+  f.provenance = s.value(reports::kProvenanceKey, json());
   f.grid = grid_from_summary(s, file);
   f.cells = read_cells(dir / "cells.csv", f.grid);
   return f;
+}
+
+std::string provenance_field(const json& provenance, const char* key) {
+  if (!provenance.is_object() || !provenance.contains(key) || !provenance[key].is_string())
+    return {};
+  return provenance[key].get<std::string>();
 }
 
 FuzzFolder read_fuzz_folder(const fs::path& dir) {
@@ -150,6 +158,7 @@ FuzzFolder read_fuzz_folder(const fs::path& dir) {
   f.estimator = get<std::string>(s, "estimator", file);
   f.cases = get<long long>(s, "cases", file);
   f.interrupted = s.value("interrupted", false);
+  f.provenance = s.value(reports::kProvenanceKey, json());
   const json& failures = field(s, "failures", file);
   if (!failures.is_array()) throw InputError(file.string(), "failures", "expected a list");
   for (const json& j : failures) {

@@ -28,6 +28,10 @@ struct SweepFolder {
   // seed, scenario) and how they were judged (tolerance), as summary.json
   // gives them. Two sweeps compare only when these agree.
   nlohmann::json experiment;
+  // summary.json's provenance (null for a folder written before it): who
+  // made the results, never part of the comparison, except its scenario
+  // fingerprint, which must agree when both folders state it.
+  nlohmann::json provenance;
   sweep::SweepGrid grid;
   std::vector<sweep::CellResult> cells;  // every leaf (cells.csv), key from level,ix,iy
 };
@@ -48,9 +52,13 @@ struct FuzzFolder {
   std::string estimator;
   long long cases = 0;
   bool interrupted = false;
+  nlohmann::json provenance;  // as in SweepFolder
   std::vector<FuzzFailure> failures;  // one per signature, as the run reported them
 };
 
 FuzzFolder read_fuzz_folder(const std::filesystem::path& dir);
+
+// A string of a folder's provenance ("" when it has none or lacks the key).
+std::string provenance_field(const nlohmann::json& provenance, const char* key);
 
 }  // namespace lblcheck::diff

@@ -10,13 +10,19 @@
 #include "reports/html_page.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
+#include "reports/provenance.h"
 
 namespace lblcheck::fuzz {
 
 void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
                        const std::filesystem::path& dir) {
   ensure_directory(dir);
+  // The cases are generated from the seed, not read from a scenario: no
+  // scenario fingerprint.
+  const reports::Provenance provenance = reports::this_run_provenance(
+      "", report.estimator_identity.name, report.estimator_identity.version);
   nlohmann::json summary;
+  summary[reports::kProvenanceKey] = reports::provenance_json(provenance);
   summary["estimator"] = o.estimator_spec;
   summary["seed"] = o.seed;
   summary["time_budget_s"] = o.time_budget_s;
@@ -95,6 +101,7 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
   summary["resource_failures"] = resource_failures_json(report.resource_failures);
   suites.push_back(resources_junit_suite(report.resources, report.resource_failures));
   reports::write_json(dir / "summary.json", summary);
+  reports::add_provenance_properties(suites, provenance);
   reports::write_junit(dir / "junit.xml", suites);
 
   reports::HtmlPage page("lblcheck fuzz: " + o.estimator_spec);

@@ -232,6 +232,7 @@ FuzzReport run_fuzz(const FuzzOptions& o, const std::function<void(const std::st
     if (o.stop_at_first) break;
   }
   report.capabilities = client->capabilities().describe();
+  report.estimator_identity = client->identity();
   // 3. Resources over every fix of the run (corpus, cases, shrinking).
   meter.sample_now();
   const ResourceMeter* meters[] = {&meter.meter()};

@@ -68,6 +68,7 @@ struct PropertyStats {
 
 struct FuzzReport {
   std::string capabilities;  // what the estimator declared (EstimatorCapabilities::describe)
+  EstimatorIdentity estimator_identity;  // its name and version, for the provenance
   // Layouts create() refused though the harness holds them valid: capability
   // limits, not failures ("refuses layouts of 5 beacons: <its reason>" -> cases).
   std::map<std::string, int64_t> capability_limits;

@@ -109,6 +109,7 @@ LogReplayResult replay_log(const PingLog& log, const Scenario& scenario,
     return result;
   }
   result.estimator = client.describe();
+  result.estimator_identity = client.identity();
   const OracleOptions oracle_options = sweep::oracle_options_for(options.tolerance);
   const double consistent_rms_m = options.outlier_rms_m(config.sound_speed_mps);
   for (std::size_t i = 0; i < log.pings.size(); ++i) {

@@ -57,6 +57,7 @@ struct ReplayedLogPing {
 
 struct LogReplayResult {
   std::string estimator;                      // the client's describe()
+  EstimatorIdentity estimator_identity;       // its name and version
   std::optional<std::string> create_failure;  // create() crashed, hung or refused: no pings run
   std::vector<ReplayedLogPing> pings;
   bool complete = true;  // false: interrupted (the pings so far are kept)

@@ -10,7 +10,9 @@
 #include "reports/junit.h"
 #include "reports/palette.h"
 #include "reports/plot.h"
+#include "reports/provenance.h"
 #include "scenarios/lbl_config.h"
+#include "scenarios/scenario_fingerprint.h"
 
 namespace lblcheck::logs {
 namespace {
@@ -238,7 +240,7 @@ void write_error_plot(const PingLog& log, const LogReplayResult& r,
 }
 
 void write_junit_file(const PingLog& log, const LogReplayResult& r,
-                      const std::filesystem::path& path) {
+                      const reports::Provenance& provenance, const std::filesystem::path& path) {
   reports::JunitSuite suite;
   suite.name = "replay-log";
   suite.properties = {{"log", log.source}, {"estimator", r.estimator}};
@@ -281,7 +283,9 @@ void write_junit_file(const PingLog& log, const LogReplayResult& r,
   rest.system_out = std::to_string(passed) + " of " + std::to_string(r.pings.size()) +
                     " pings agree with the oracle or fail for the signal or geometry";
   suite.cases.push_back(rest);
-  reports::write_junit(path, {suite}, "lblcheck replay-log");
+  std::vector<reports::JunitSuite> suites{suite};
+  reports::add_provenance_properties(suites, provenance);
+  reports::write_junit(path, suites, "lblcheck replay-log");
 }
 
 }  // namespace
@@ -414,10 +418,14 @@ void write_log_report(const PingLog& log, const Scenario& scenario, const LogRep
                       const LogReplayOptions& options, const std::filesystem::path& dir) {
   ensure_directory(dir);
   write_results_csv(log, scenario, r, dir / "results.csv");
-  reports::write_json(dir / "summary.json", log_summary_json(log, scenario, r, options));
+  const reports::Provenance provenance = reports::this_run_provenance(
+      scenario_fingerprint(scenario), r.estimator_identity.name, r.estimator_identity.version);
+  nlohmann::json summary = log_summary_json(log, scenario, r, options);
+  summary[reports::kProvenanceKey] = reports::provenance_json(provenance);
+  reports::write_json(dir / "summary.json", summary);
   write_trajectory(log, scenario, r, dir / "trajectory.png");
   write_error_plot(log, r, dir / "error.png");
-  write_junit_file(log, r, dir / "junit.xml");
+  write_junit_file(log, r, provenance, dir / "junit.xml");
 }
 
 }  // namespace lblcheck::logs

@@ -16,30 +16,33 @@ std::string num(double v) {
 
 }  // namespace
 
+nlohmann::json reply_table_metadata(const ReplyTable& table) {
+  nlohmann::json beacons = nlohmann::json::array();
+  for (const Beacon& b : table.beacons)
+    beacons.push_back({{"x_m", b.pos_end_m.x()},
+                       {"y_m", b.pos_end_m.y()},
+                       {"z_m", b.pos_end_m.z()},
+                       {"id", b.id}});
+  return {{"table", "lblcheck reply-time table: one-way reply times (s) per grid node and beacon"},
+          {"scenario", table.scenario_name},
+          {"model", table.model},
+          {"trigger_level",
+           std::isfinite(table.trigger_level) ? nlohmann::json(table.trigger_level) : nullptr},
+          {"sound_speed_mps", table.sound_speed_mps},
+          {"spacing_m", table.spacing_m},
+          {"grid_x0_m", table.grid.x0_m},
+          {"grid_y0_m", table.grid.y0_m},
+          {"grid_x1_m", table.grid.x1_m},
+          {"grid_y1_m", table.grid.y1_m},
+          {"grid_nx", table.grid.nx},
+          {"grid_ny", table.grid.ny},
+          {"depth_m", table.grid.depth_m},
+          {"beacons", beacons}};
+}
+
 std::string reply_table_to_csv(const ReplyTable& table) {
   std::string out;
   out.reserve(64 + table.entries.size() * 40);
-  const auto key = [&out](const std::string& k, const std::string& v) {
-    out += "# " + k + ": " + v + "\n";
-  };
-  out += "# lblcheck reply-time table: one-way reply times (s) per grid node and beacon\n";
-  key("lblcheck_version", table.lblcheck_version);
-  key("scenario", table.scenario_name);
-  key("model", table.model);
-  key("trigger_level", std::isfinite(table.trigger_level) ? num(table.trigger_level) : "none");
-  key("sound_speed_mps", num(table.sound_speed_mps));
-  key("spacing_m", num(table.spacing_m));
-  key("grid_x0_m", num(table.grid.x0_m));
-  key("grid_y0_m", num(table.grid.y0_m));
-  key("grid_x1_m", num(table.grid.x1_m));
-  key("grid_y1_m", num(table.grid.y1_m));
-  key("grid_nx", std::to_string(table.grid.nx));
-  key("grid_ny", std::to_string(table.grid.ny));
-  key("depth_m", num(table.grid.depth_m));
-  // "x_m y_m z_m ID": the id last, so it may hold blanks.
-  for (const Beacon& b : table.beacons)
-    key("beacon", num(b.pos_end_m.x()) + " " + num(b.pos_end_m.y()) + " " + num(b.pos_end_m.z()) +
-                      " " + b.id);
   out += "x_m,y_m,beacon,time_s,arrival\n";
   for (int ix = 0; ix < table.grid.nx; ++ix) {
     const std::string x = num(table.grid.x_m(ix)) + ",";
@@ -60,7 +63,10 @@ std::string reply_table_to_csv(const ReplyTable& table) {
   return out;
 }
 
-void write_reply_table(const ReplyTable& table, const std::filesystem::path& csv_path) {
+void write_reply_table(const ReplyTable& table, const std::filesystem::path& csv_path,
+                       const reports::Provenance& provenance) {
+  // The sidecar first: a reader that finds the table finds its metadata.
+  reports::write_csv_sidecar(csv_path, provenance, reply_table_metadata(table));
   write_file_atomic(csv_path, reply_table_to_csv(table));
 }
 

@@ -1,6 +1,7 @@
-// Reading reply-time tables: the comment block by hand (the metadata), the
-// rows with the fccp CSV reader, every field checked so that a bad file is
-// an InputError naming its line and column, never a crash.
+// Reading reply-time tables: the metadata from the sidecar JSON (or, in a
+// table of the old form, from the leading comment block, by hand), the rows
+// with the fccp CSV reader, every field checked so that a bad file is an
+// InputError naming its line and column, never a crash.
 // fccp's error types copy names with strncpy into fixed buffers (truncation
 // is intended there); GCC flags that where it inlines them into this file.
 #pragma GCC diagnostic push
@@ -20,7 +21,9 @@
 
 #include "core/errors.h"
 #include "replies/reply_table_csv.h"
+#include "reports/json_io.h"
 #include "reports/number_format.h"
+#include "reports/provenance.h"
 
 namespace lblcheck {
 namespace {
@@ -29,8 +32,9 @@ std::string num(double v) {
   return reports::format_round_trip(v);
 }
 
+// Line 0: a value of the sidecar JSON, named by the file alone.
 std::string at_line(const std::string& source, std::size_t line) {
-  return source + ":" + std::to_string(line);
+  return line == 0 ? source : source + ":" + std::to_string(line);
 }
 
 std::string_view trim(std::string_view s) {
@@ -53,15 +57,19 @@ bool to_int(std::string_view s, long long& out) {
   return ec == std::errc() && end == s.data() + s.size();
 }
 
+// The metadata as the old comment block spelled it: text values, each with
+// the line it came from (0 in a sidecar).
 struct Metadata {
   std::map<std::string, std::pair<std::string, std::size_t>> values;  // key -> (value, line)
   std::vector<std::pair<std::string, std::size_t>> beacons;           // (value, line)
   std::size_t lines = 0;                                              // lines of the block
+  std::string where;  // where a missing key was looked for, for messages
 };
 
 // The leading `# key: value` lines; other comment lines are prose.
 Metadata read_metadata(std::string_view text, const std::string& source) {
   Metadata meta;
+  meta.where = "the table's leading comment block ('# KEY: VALUE' lines)";
   std::size_t pos = 0;
   while (pos < text.size() && text[pos] == '#') {
     const std::size_t eol = std::min(text.find('\n', pos), text.size());
@@ -84,12 +92,52 @@ Metadata read_metadata(std::string_view text, const std::string& source) {
   return meta;
 }
 
+std::string json_scalar_text(const nlohmann::json& v, const std::string& source,
+                             const std::string& key) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return num(v.get<double>());
+  if (v.is_null()) return "none";
+  throw InputError(source, key, "expected a number or a string, got " + v.dump());
+}
+
+// The sidecar's object as the comment block's values, so that one set of
+// checks judges both forms.
+Metadata metadata_of_json(const nlohmann::json& j, const std::string& source) {
+  Metadata meta;
+  meta.where = "the table's sidecar " + source;
+  if (!j.is_object()) throw InputError(source, "", "the sidecar is not a JSON object");
+  for (const auto& [key, value] : j.items()) {
+    if (key == "beacons") {
+      if (!value.is_array()) throw InputError(source, "beacons", "expected an array");
+      for (const nlohmann::json& b : value) {
+        if (!b.is_object() || !b.contains("id") || !b.contains("x_m") || !b.contains("y_m") ||
+            !b.contains("z_m"))
+          throw InputError(source, "beacons",
+                           "each beacon is {\"x_m\", \"y_m\", \"z_m\", \"id\"}, got " +
+                               b.dump());
+        meta.beacons.emplace_back(json_scalar_text(b["x_m"], source, "beacons.x_m") + " " +
+                                      json_scalar_text(b["y_m"], source, "beacons.y_m") + " " +
+                                      json_scalar_text(b["z_m"], source, "beacons.z_m") + " " +
+                                      json_scalar_text(b["id"], source, "beacons.id"),
+                                  0);
+      }
+    } else if (key == reports::kProvenanceKey) {
+      if (value.is_object() && value.contains("lblcheck_version") &&
+          value["lblcheck_version"].is_string())
+        meta.values["lblcheck_version"] = {value["lblcheck_version"].get<std::string>(), 0};
+    } else if (value.is_primitive()) {
+      meta.values[key] = {json_scalar_text(value, source, key), 0};
+    }
+  }
+  return meta;
+}
+
 const std::pair<std::string, std::size_t>& required(const Metadata& meta, const std::string& key,
                                                     const std::string& source) {
   const auto it = meta.values.find(key);
   if (it == meta.values.end())
-    throw InputError(source, key,
-                     "missing '# " + key + ": ...' in the table's leading comment block");
+    throw InputError(source, key, "missing '" + key + "' in " + meta.where);
   return it->second;
 }
 
@@ -166,7 +214,7 @@ void read_header_block(const Metadata& meta, const std::string& source, ReplyTab
                          num(g.x0_m) + ".." + num(g.x1_m) + " x " + num(g.y0_m) + ".." +
                          num(g.y1_m) + " m)");
   if (meta.beacons.empty())
-    throw InputError(source, "beacon", "no '# beacon: x_m y_m z_m ID' line in the comment block");
+    throw InputError(source, "beacon", "no beacon in " + meta.where);
   for (const auto& [value, line] : meta.beacons) {
     Beacon b = parse_beacon(value, line, source);
     for (const Beacon& other : table.beacons)
@@ -195,14 +243,18 @@ using Reader = io::CSVReader<5, io::trim_chars<' ', '\t'>, io::double_quote_esca
 
 }  // namespace
 
-ReplyTable parse_reply_table(std::string_view text, const std::string& source_name) {
+ReplyTable parse_reply_table(std::string_view text, const std::string& source_name,
+                             const nlohmann::json* metadata) {
   ReplyTable table;
-  const Metadata meta = read_metadata(text, source_name);
-  read_header_block(meta, source_name, table);
+  const std::string meta_source =
+      metadata != nullptr ? reports::csv_sidecar_path(source_name).string() : source_name;
+  const Metadata meta = metadata != nullptr ? metadata_of_json(*metadata, meta_source)
+                                            : read_metadata(text, source_name);
+  read_header_block(meta, meta_source, table);
   const std::size_t n_beacons = table.beacons.size();
   if (table.grid.nodes() > kMaxTableEntries || n_beacons > kMaxTableEntries)
     throw InputError(source_name, "grid_nx",
-                     "the comment block declares " + std::to_string(table.grid.nx) + " x " +
+                     "the metadata declares " + std::to_string(table.grid.nx) + " x " +
                          std::to_string(table.grid.ny) + " nodes, too many for a table");
   const std::size_t entries = table.grid.nodes() * n_beacons;  // < 2.5e15: no overflow
   // One row per entry: a declared size far beyond the text's line count is
@@ -212,7 +264,7 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
       static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   if (entries > lines + 1'000'000 || entries > kMaxTableEntries)
     throw InputError(source_name, "grid_nx",
-                     "the comment block declares " + std::to_string(table.grid.nx) + " x " +
+                     "the metadata declares " + std::to_string(table.grid.nx) + " x " +
                          std::to_string(table.grid.ny) + " nodes x " + std::to_string(n_beacons) +
                          " beacons = " + std::to_string(entries) + " entries, but the file has " +
                          std::to_string(lines) + " lines");
@@ -244,7 +296,7 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
       while (b < n_beacons && table.beacons[b].id != id) ++b;
       if (b == n_beacons)
         bad_field(source_name, line, 3, "beacon",
-                  "'" + id + "' is not a beacon of the table's comment block");
+                  "'" + id + "' is not a beacon of the table's metadata");
       BeaconReply reply;
       const std::string_view arrival = arrival_text;
       long long bounces = 0;
@@ -302,7 +354,15 @@ ReplyTable load_reply_table(const std::filesystem::path& csv_path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(csv_path.string(), "cannot read the reply-time table");
-  return parse_reply_table(text.str(), csv_path.string());
+  const std::string body = text.str();
+  if (body.starts_with("#")) return parse_reply_table(body, csv_path.string());  // the old form
+  const std::filesystem::path sidecar = reports::csv_sidecar_path(csv_path);
+  if (!std::filesystem::exists(sidecar, ec))
+    throw InputError(csv_path.string(),
+                     "no metadata: the table's sidecar " + sidecar.string() +
+                         " is missing (lblcheck table writes both; keep them together)");
+  const nlohmann::json metadata = reports::read_json(sidecar);
+  return parse_reply_table(body, csv_path.string(), &metadata);
 }
 
 }  // namespace lblcheck

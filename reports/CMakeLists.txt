@@ -20,6 +20,7 @@ add_library(lblcheck_reports STATIC
     plot_session.cpp
     plot_text.cpp
     png_info.cpp
+    provenance.cpp
     tum_trajectory.cpp
     utf8.cpp)
 target_link_libraries(lblcheck_reports

@@ -40,20 +40,4 @@ std::string csv_line(std::span<const CsvField> fields) {
   return out;
 }
 
-std::string csv_comment_block(std::span<const std::string> lines) {
-  std::string out;
-  for (const auto& text : lines) {
-    std::string_view rest = text;
-    // A line break inside an entry must not end the comment early.
-    while (true) {
-      const auto nl = rest.find_first_of("\r\n");
-      out += "# " + valid_utf8(rest.substr(0, nl)) + "\n";
-      if (nl == std::string_view::npos) break;
-      const bool crlf = rest[nl] == '\r' && nl + 1 < rest.size() && rest[nl + 1] == '\n';
-      rest.remove_prefix(nl + (crlf ? 2 : 1));
-    }
-  }
-  return out;
-}
-
 }  // namespace lblcheck::reports

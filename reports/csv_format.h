@@ -37,8 +37,4 @@ std::string csv_quote(std::string_view field);
 // The fields joined by commas, quoted as needed, ending in '\n'.
 std::string csv_line(std::span<const CsvField> fields);
 
-// Comment lines ("# ..."), one per line of `lines`; a describing header
-// block that a reader with a '#' comment policy skips.
-std::string csv_comment_block(std::span<const std::string> lines);
-
 }  // namespace lblcheck::reports

@@ -52,10 +52,9 @@ ExistingFile scan(const std::filesystem::path& path) {
 
 }  // namespace
 
-CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> header,
-                     std::vector<std::string> comment_lines)
+CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> header)
     : path_(std::move(path)), columns_(header.size()), out_(path_) {
-  out_.stream() << csv_comment_block(comment_lines) << header_line(header);
+  out_.stream() << header_line(header);
 }
 
 void CsvWriter::row(std::span<const CsvField> fields) {
@@ -69,7 +68,7 @@ void CsvWriter::commit() {
 }
 
 CsvAppender::CsvAppender(std::filesystem::path path, std::vector<std::string> header,
-                         std::vector<std::string> comment_lines, std::size_t flush_every_rows)
+                         std::size_t flush_every_rows)
     : path_(std::move(path)),
       columns_(header.size()),
       flush_every_rows_(flush_every_rows == 0 ? 1 : flush_every_rows) {
@@ -78,7 +77,7 @@ CsvAppender::CsvAppender(std::filesystem::path path, std::vector<std::string> he
   if (existing.empty) {
     // The header is published atomically, so a reader (or a resumed run)
     // never sees a file without it.
-    write_file_atomic(path_, csv_comment_block(comment_lines) + expected);
+    write_file_atomic(path_, expected);
   } else {
     if (existing.header != expected)
       throw InputError(path_.string(), "existing CSV has header '" +

@@ -17,10 +17,11 @@ namespace lblcheck::reports {
 
 class CsvWriter {
  public:
-  // Comment lines (written as "# ...") come before the header, so a table
-  // can describe how it was made. The file appears only at commit().
-  CsvWriter(std::filesystem::path path, std::vector<std::string> header,
-            std::vector<std::string> comment_lines = {});
+  // The header row is the file's first line (no comment lines: csv
+  // readers such as pandas take the first line as the header), so a table
+  // says how it was made in its sidecar (reports/provenance.h). The file
+  // appears only at commit().
+  CsvWriter(std::filesystem::path path, std::vector<std::string> header);
 
   // Throws InputError if the field count differs from the header's.
   void row(std::span<const CsvField> fields);
@@ -41,13 +42,14 @@ class CsvWriter {
 
 class CsvAppender {
  public:
-  // Creates `path` (comments + header) if it is missing or empty. If it
+  // Creates `path` (header row first) if it is missing or empty. If it
   // exists its header must equal `header` (else InputError: a file from
-  // another kind of run); a torn last line left by a killed run is dropped.
+  // another kind of run; leading '#' lines of an older file are skipped); a
+  // torn last line left by a killed run is dropped.
   // Rows reach the OS every `flush_every_rows` rows, at flush() and at
   // destruction, so a killed process loses at most one batch.
   CsvAppender(std::filesystem::path path, std::vector<std::string> header,
-              std::vector<std::string> comment_lines = {}, std::size_t flush_every_rows = 256);
+              std::size_t flush_every_rows = 256);
   ~CsvAppender();
   CsvAppender(const CsvAppender&) = delete;
   CsvAppender& operator=(const CsvAppender&) = delete;

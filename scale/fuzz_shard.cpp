@@ -162,6 +162,10 @@ CommitResult commit_fuzz_shard(const fuzz::FuzzOptions& options, const fuzz::Fuz
                                  {"counted", options.max_cases > 0},
                                  {"campaign", campaign}}));
     w.line(nlohmann::json({{"t", "capabilities"}, {"text", report.capabilities}}).dump());
+    w.line(nlohmann::json({{"t", "estimator"},
+                           {"name", report.estimator_identity.name},
+                           {"version", report.estimator_identity.version}})
+               .dump());
     w.line(nlohmann::json({{"t", "corpus"},
                            {"replayed", report.corpus_replayed},
                            {"still_failing", report.corpus_still_failing}})
@@ -276,6 +280,7 @@ FuzzMerge merge_fuzz(const std::vector<fs::path>& inputs, bool partial, const fs
       for (const nlohmann::json& rec : c->records) {
         const std::string type = rec["t"];
         if (type == "capabilities") r.capabilities = rec["text"];
+        if (type == "estimator") r.estimator_identity = {rec["name"], rec["version"]};
         if (type == "corpus") {
           // Every shard replays the whole corpus: the same figures, not a sum.
           r.corpus_replayed = rec["replayed"];

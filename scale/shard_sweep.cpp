@@ -110,6 +110,8 @@ ShardSweepResult run_sweep_shard(const SweepManifest& manifest,
                            {"shard", shard.index},
                            {"shards", shard.count},
                            {"capabilities", engine.capabilities()},
+                           {"estimator_name", engine.estimator_identity().name},
+                           {"estimator_version", engine.estimator_identity().version},
                            {"times", engine.times_description()},
                            {"trigger_level", engine.trigger_level()},
                            {"create_failure", create_failure}};

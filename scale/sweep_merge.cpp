@@ -210,6 +210,8 @@ void check_headers(const std::vector<std::optional<ChosenShard>>& shards, int ph
     if (!shards[k]) continue;
     nlohmann::json h = shards[k]->header;
     const nlohmann::json what = {{"capabilities", h["capabilities"]},
+                                 {"estimator_name", h.value("estimator_name", "")},
+                                 {"estimator_version", h.value("estimator_version", "")},
                                  {"times", h["times"]},
                                  {"trigger_level", h["trigger_level"]},
                                  {"create_failure", h["create_failure"]}};
@@ -348,6 +350,8 @@ SweepMerge merge_once(const std::vector<fs::path>& inputs, bool partial,
   r.computed_cells = r.cells.size();
   if (reference) {
     r.capabilities = (*reference)["capabilities"].get<std::string>();
+    r.estimator_identity = {(*reference)["estimator_name"].get<std::string>(),
+                            (*reference)["estimator_version"].get<std::string>()};
     r.times_description = (*reference)["times"].get<std::string>();
     r.trigger_level = (*reference)["trigger_level"].get<double>();
     const nlohmann::json& cf = (*reference)["create_failure"];

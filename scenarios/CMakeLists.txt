@@ -18,6 +18,7 @@ add_library(lblcheck_scenarios STATIC
     read_model.cpp
     read_runs.cpp
     receiver_grid.cpp
+    scenario_fingerprint.cpp
     scenario_load.cpp
     scenario_geo.cpp
     scenario_parse.cpp

@@ -25,7 +25,7 @@ def mission_noisy(lblcheck):
         subprocess.run([lblcheck, "mission", "--estimator", "builtin:reference", "-o", tmp],
                        check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(tmp, "pings.csv")) as f:
-            rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+            rows = list(csv.DictReader(f))
     rng = random.Random(15)
     ids = ["B1", "B2", "B3", "B4"]
     with open(os.path.join(OUT, "mission_noisy.csv"), "w", newline="") as f:

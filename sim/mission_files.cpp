@@ -3,6 +3,8 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "reports/json_io.h"
+#include "reports/provenance.h"
+#include "scenarios/scenario_fingerprint.h"
 #include "scenarios/lbl_config.h"
 #include "sim/mission_report.h"
 #include "sim/internal/wire_autopilot.h"
@@ -35,10 +37,19 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
     vehicle_helm = make_vehicle_autopilot(client, *scenario.mission);
   }
   ensure_directory(dir);
-  PingCsvStream csv(dir / "pings.csv", scenario.beacons.size(),
-                    {"lblcheck mission: scenario " + scenario.name + ", estimator " +
-                     estimator_label + ", times " + options.times + ", loop " +
-                     (options.loop == LoopMode::kClosed ? "closed" : "open")});
+  const EstimatorIdentity who = client.identity();
+  const reports::Provenance provenance =
+      reports::this_run_provenance(scenario_fingerprint(scenario), who.name, who.version);
+  // The sidecar before the first row, so a reader of a mission in flight
+  // (hil-serve) knows what it is reading.
+  reports::write_csv_sidecar(
+      dir / "pings.csv", provenance,
+      {{"what", "lblcheck mission: one row per ping"},
+       {"scenario", scenario.name},
+       {"estimator", estimator_label},
+       {"times", options.times},
+       {"loop", options.loop == LoopMode::kClosed ? "closed" : "open"}});
+  PingCsvStream csv(dir / "pings.csv", scenario.beacons.size());
   MissionControl inner = control;
   if (vehicle_helm) {
     inner.autopilot = vehicle_helm.get();
@@ -50,8 +61,9 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
     }
   };
   MissionResult result = run_mission(scenario, options, client, inner);
-  reports::write_json(dir / "summary.json",
-                      mission_summary_json(scenario, options, estimator_label, result));
+  nlohmann::json summary = mission_summary_json(scenario, options, estimator_label, result);
+  summary[reports::kProvenanceKey] = reports::provenance_json(provenance);
+  reports::write_json(dir / "summary.json", summary);
   write_trajectory_png(scenario, result, trajectory_title(options, estimator_label),
                        dir / "trajectory.png");
   return result;

@@ -21,13 +21,11 @@ std::vector<std::string> pings_csv_header(std::size_t beacon_count) {
   return h;
 }
 
-PingCsvStream::PingCsvStream(const std::filesystem::path& path, std::size_t beacon_count,
-                             std::vector<std::string> comment_lines)
+PingCsvStream::PingCsvStream(const std::filesystem::path& path, std::size_t beacon_count)
     : beacon_count_(beacon_count) {
   std::error_code ec;
   std::filesystem::remove(path, ec);  // a mission starts a fresh table
-  out_ = std::make_unique<reports::CsvAppender>(path, pings_csv_header(beacon_count),
-                                                std::move(comment_lines), 1);
+  out_ = std::make_unique<reports::CsvAppender>(path, pings_csv_header(beacon_count), 1);
 }
 
 void PingCsvStream::write(const PingRow& row) {

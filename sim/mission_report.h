@@ -23,8 +23,7 @@ std::vector<std::string> pings_csv_header(std::size_t beacon_count);
 // flushed to the OS at once (a mission is slow: a ping every few seconds).
 class PingCsvStream {
  public:
-  PingCsvStream(const std::filesystem::path& path, std::size_t beacon_count,
-                std::vector<std::string> comment_lines);
+  PingCsvStream(const std::filesystem::path& path, std::size_t beacon_count);
   void write(const PingRow& row);
 
  private:

@@ -170,6 +170,7 @@ struct CellEngine::State {
   CellContext ctx;
   std::optional<CreateFailure> create_failure;
   std::string capabilities;
+  EstimatorIdentity identity;
   double trigger_level = 0.0;
   std::string times_description;
   std::vector<std::unique_ptr<EstimatorClient>> clients;
@@ -205,6 +206,7 @@ CellEngine::CellEngine(const Scenario& scenario, const SweepOptions& options,
   s.create_failure = configure_workers(s.clients, ctx.config, control.open_without_options);
   if (s.create_failure) ctx.create_failure = &*s.create_failure;
   s.capabilities = s.clients.front()->capabilities().describe();
+  s.identity = s.clients.front()->identity();
   s.runner =
       std::make_unique<LevelRunner>(ctx, s.clients, nullptr, control, options.stop_after_cells);
 }
@@ -219,6 +221,9 @@ const std::string& CellEngine::times_description() const {
 }
 const std::string& CellEngine::capabilities() const {
   return state_->capabilities;
+}
+const EstimatorIdentity& CellEngine::estimator_identity() const {
+  return state_->identity;
 }
 const std::optional<CreateFailure>& CellEngine::create_failure() const {
   return state_->create_failure;

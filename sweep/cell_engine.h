@@ -35,6 +35,8 @@ class CellEngine {
   double trigger_level() const;
   const std::string& times_description() const;
   const std::string& capabilities() const;
+  // The estimator's name and version (of the first worker's client).
+  const EstimatorIdentity& estimator_identity() const;
   const std::optional<CreateFailure>& create_failure() const;
 
   // Computes tasks[first..) (tasks before `first` are already in `out`),

@@ -1,19 +1,9 @@
 #include "sweep/fingerprint.h"
 
-#include <cstdint>
-#include <cstdio>
-
+#include "core/fnv1a.h"
 #include "sweep/cell_result.h"
 
 namespace lblcheck::sweep {
-
-namespace {
-uint64_t fnv1a64(const std::string& text) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-}  // namespace
 
 std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& options,
                               const std::string& estimator_identity) {
@@ -35,9 +25,7 @@ std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& opti
     for (int i = 0; i < 3; ++i) id += "\nprior=" + format_double((*options.prior_offset_m)[i]);
   }
   if (options.ping_time_s != 0.0) id += "\nt=" + format_double(options.ping_time_s);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(id)));
-  return hex;
+  return fnv1a64_hex(id);
 }
 
 }  // namespace lblcheck::sweep

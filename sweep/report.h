@@ -3,7 +3,7 @@
 //                   oracle error, HDOP) with colour bars, beacons, regions
 //   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy
 //   regions.json    one object per failure region, with its reproducer
-//   summary.json    cells, failing_cells, regions per attribution, settings,
+//   summary.json    provenance (reports/provenance.h), cells, failing_cells, regions per attribution, settings,
 //                   resources (latency, resident memory: timing) and their verdicts
 //   junit.xml       a test case per region and per check
 //   reproducers/    R<id>.yaml, one failing ping each
@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/html_page.h"
+#include "reports/provenance.h"
 #include "scenarios/scenario.h"
 #include "sweep/regions.h"
 #include "sweep/sweep_options.h"
@@ -48,6 +49,9 @@ nlohmann::json write_regions_and_reproducers(const std::filesystem::path& dir,
 void write_junit_report(const std::filesystem::path& path, const SweepReportInputs& in);
 void write_html_report(const std::filesystem::path& dir, const SweepReportInputs& in,
                        const nlohmann::json& regions);
+
+// The provenance of the report: this run, the scenario, the estimator.
+reports::Provenance sweep_provenance(const SweepReportInputs& in);
 
 // True when any region is attributed to the estimator.
 bool has_estimator_defect(const std::vector<Region>& regions);

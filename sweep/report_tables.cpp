@@ -7,6 +7,8 @@
 #include "core/atomic_file.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
+#include "reports/provenance.h"
+#include "scenarios/scenario_fingerprint.h"
 #include "sweep/internal/reproducer.h"
 #include "sweep/report.h"
 
@@ -26,6 +28,12 @@ std::string region_note(const Region& r, const CellResult& c) {
          format_double(c.x_m) + ", " + format_double(c.y_m) + ")";
 }
 }  // namespace
+
+reports::Provenance sweep_provenance(const SweepReportInputs& in) {
+  return reports::this_run_provenance(scenario_fingerprint(in.scenario),
+                                      in.result.estimator_identity.name,
+                                      in.result.estimator_identity.version);
+}
 
 bool has_estimator_defect(const std::vector<Region>& regions) {
   for (const Region& r : regions) {
@@ -112,6 +120,7 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
     create_failure = {{"verdict", to_string(r.create_failure->verdict)},
                       {"reason", r.create_failure->reason}};
   return {
+      {reports::kProvenanceKey, reports::provenance_json(sweep_provenance(in))},
       {"cells", r.cells.size()},
       {"failing_cells", failing},
       {"regions", regions},
@@ -250,7 +259,9 @@ void write_junit_report(const std::filesystem::path& path, const SweepReportInpu
       if (f.verdict == verdict) why = f.signature + ": " + f.detail;
     check(name, why.empty(), JunitOutcome::kFailure, why);
   }
-  reports::write_junit(path, {regions, checks}, "lblcheck sweep");
+  std::vector<reports::JunitSuite> suites{regions, checks};
+  reports::add_provenance_properties(suites, sweep_provenance(in));
+  reports::write_junit(path, suites, "lblcheck sweep");
 }
 
 void write_sweep_report(const std::filesystem::path& dir, const SweepReportInputs& in) {

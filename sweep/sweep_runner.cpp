@@ -33,6 +33,7 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
   result.times_description = engine.times_description();
   result.create_failure = engine.create_failure();
   result.capabilities = engine.capabilities();
+  result.estimator_identity = engine.estimator_identity();
 
   result.fingerprint = sweep_fingerprint(scenario, options, estimator_identity);
   std::optional<PartialLog> log;

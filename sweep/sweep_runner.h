@@ -51,6 +51,7 @@ struct SweepResult {
   double trigger_level = 0.0;
   std::string times_description;
   std::string capabilities;  // what the estimator declared (EstimatorCapabilities::describe)
+  EstimatorIdentity estimator_identity;  // its name and version, for the provenance
   std::string fingerprint;
   double elapsed_s = 0.0;
   std::optional<CreateFailure> create_failure;

@@ -101,6 +101,14 @@ struct EstimatorCapabilities {
   std::string describe() const;  // "stateless, covariance, ..." or "none declared"
 };
 
+// The estimator's own name and version, as results state them: what the
+// plugin's ABI table declares (name, version), or what a wire peer said in
+// its HELLO. Empty where the estimator does not say.
+struct EstimatorIdentity {
+  std::string name;
+  std::string version;
+};
+
 struct EstimatorOptions {
   std::map<std::string, std::string> options;  // key=value, passed to create()
   uint64_t seed = 1;
@@ -129,6 +137,8 @@ class EstimatorClient {
     return out;
   }
   virtual std::string describe() const = 0;  // spec and estimator name/version
+  // The estimator's name and version (valid after the first configure()).
+  virtual EstimatorIdentity identity() const { return {}; }
   // What the estimator declared (valid after the first configure()).
   virtual EstimatorCapabilities capabilities() const { return {}; }
   // Resident memory of the process running the estimator, in bytes, where it

@@ -155,6 +155,10 @@ FixOutcome InProcessClient::fix_untimed(const Ping& ping) {
   return out;
 }
 
+EstimatorIdentity InProcessClient::identity() const {
+  return {api_->name != nullptr ? api_->name : "", api_->version != nullptr ? api_->version : ""};
+}
+
 std::string InProcessClient::describe() const {
   const char* name = api_->name != nullptr ? api_->name : "(unnamed)";
   const char* version = api_->version != nullptr ? api_->version : "(no version)";

@@ -21,6 +21,7 @@ class MeteredClient final : public EstimatorClient {
   FixOutcome fix(const Ping& ping) override;
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
   std::string describe() const override { return inner_->describe(); }
+  EstimatorIdentity identity() const override { return inner_->identity(); }
   EstimatorCapabilities capabilities() const override { return inner_->capabilities(); }
   std::optional<int64_t> resident_bytes() const override { return inner_->resident_bytes(); }
   // Set-points are not fixes: the helm is the inner client's, unmetered.

@@ -178,6 +178,7 @@ class CpuBudgetClient final : public EstimatorClient {
     return inner_->fix(ping);
   }
   std::string describe() const override { return inner_->describe(); }
+  EstimatorIdentity identity() const override { return inner_->identity(); }
   EstimatorCapabilities capabilities() const override { return inner_->capabilities(); }
 
  private:

@@ -247,6 +247,7 @@ bool WireClient::shake_hands(uint32_t version, std::string* refusal) {
   }
   session_version_ = theirs.protocol_version;
   peer_software_ = theirs.software + " " + theirs.software_version;
+  peer_identity_ = {theirs.software, theirs.software_version};
   return true;
 }
 
@@ -663,6 +664,24 @@ HelmAnswer WireClient::helm(const NavRequest& sensors) {
 std::optional<int64_t> WireClient::resident_bytes() const {
   if (!link_) return std::nullopt;
   return resident_bytes_of_tree(link_->process_id());
+}
+
+EstimatorIdentity WireClient::identity() const {
+  // The plugin host's HELLO names the host; the plugin it loaded describes
+  // itself in READY as "SPEC (NAME VERSION, in-process)".
+  if (peer_identity_.name != "lblcheck-plugin-host") return peer_identity_;
+  constexpr std::string_view kTail = ", in-process)";
+  const std::string& d = ready_description_;
+  const size_t open = d.rfind(" (");
+  if (open == std::string::npos || !d.ends_with(kTail)) return {};
+  const std::string inner = d.substr(open + 2, d.size() - open - 2 - kTail.size());
+  const size_t space = inner.find(' ');
+  EstimatorIdentity out{inner.substr(0, space),
+                        space == std::string::npos ? "" : inner.substr(space + 1)};
+  // InProcessClient::describe's words for a missing name or version.
+  if (out.name == "(unnamed)") out.name.clear();
+  if (out.version == "(no version)") out.version.clear();
+  return out;
 }
 
 std::string WireClient::describe() const {

@@ -79,6 +79,7 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
   std::string describe() const override;
+  EstimatorIdentity identity() const override;
   // What the peer's READY declared (version 2); none declared from a version-1 peer.
   EstimatorCapabilities capabilities() const override { return capabilities_; }
   // Of a child process (isolated host, exec:) from /proc; nullopt for a socket peer.
@@ -128,6 +129,7 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   std::optional<PlanHeader> plan_;
   std::vector<Vec3> plan_waypoints_end_m_;
   std::string peer_software_;
+  EstimatorIdentity peer_identity_;  // HELLO's software and version
   std::string ready_description_;
   EstimatorCapabilities capabilities_;
   uint32_t offer_version_ = kProtocolVersion;  // lowered to 1 once a peer refused 2

@@ -4,7 +4,9 @@
 
 #include "lblcheck/conformance/conform.h"
 #include "reports/html_page.h"
+#include "reports/json_io.h"
 #include "reports/junit.h"
+#include "reports/provenance.h"
 
 namespace lblcheck::conformance {
 namespace {
@@ -12,8 +14,8 @@ namespace {
 reports::JunitSuite suite_of(const ConformReport& report, CheckFamily family) {
   reports::JunitSuite suite;
   suite.name = std::string("conformance.") + to_string(family);
-  suite.properties = {{"lblcheck_version", report.lblcheck_version},
-                      {"estimator", report.estimator_spec},
+  // lblcheck_version with the rest of the provenance (add_provenance_properties).
+  suite.properties = {{"estimator", report.estimator_spec},
                       {"estimator_describe", report.estimator},
                       {"seed", std::to_string(report.seed)},
                       {"property_cases", std::to_string(report.property_cases)}};
@@ -51,14 +53,43 @@ std::vector<std::vector<std::string>> rows_of(const ConformReport& report, Check
   return rows;
 }
 
+nlohmann::json summary_of(const ConformReport& report, const reports::Provenance& provenance) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const CheckVerdict& v : report.checks) {
+    nlohmann::json c = {{"family", to_string(v.family)},
+                        {"name", v.name},
+                        {"passed", v.passed},
+                        {"detail", v.detail}};
+    if (v.family == CheckFamily::kProperty)
+      c.update({{"cases", v.cases},
+                {"case_passes", v.case_passes},
+                {"discards", v.discards},
+                {"failures", v.failures},
+                {"genome", v.genome}});
+    checks.push_back(std::move(c));
+  }
+  return {{reports::kProvenanceKey, reports::provenance_json(provenance)},
+          {"estimator", report.estimator_spec},
+          {"estimator_describe", report.estimator},
+          {"seed", report.seed},
+          {"property_cases", report.property_cases},
+          {"passed", report.passed()},
+          {"failed_checks", report.failed_count()},
+          {"checks", checks}};
+}
 }  // namespace
 
 void write_certificate(const ConformReport& report, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  reports::write_junit(
-      dir / "junit.xml",
-      {suite_of(report, CheckFamily::kBattery), suite_of(report, CheckFamily::kProperty)},
-      "lblcheck conform");
+  // The battery's cases are fixed in the library and the properties'
+  // generated from the seed: no scenario file, no scenario fingerprint.
+  const reports::Provenance provenance = reports::this_run_provenance(
+      "", report.estimator_identity.name, report.estimator_identity.version);
+  std::vector<reports::JunitSuite> suites{suite_of(report, CheckFamily::kBattery),
+                                          suite_of(report, CheckFamily::kProperty)};
+  reports::add_provenance_properties(suites, provenance);
+  reports::write_junit(dir / "junit.xml", suites, "lblcheck conform");
+  reports::write_json(dir / "summary.json", summary_of(report, provenance));
 
   const int total = static_cast<int>(report.checks.size());
   const int failed = report.failed_count();

@@ -20,13 +20,15 @@ double seconds_since(Clock::time_point t0) {
 // user's options; a crash or refusal of the paper's square without options
 // is the estimator's defect, which the checks report one by one.
 // Returns what the estimator says it is.
-std::string check_opens(const std::string& spec, const EstimatorOptions& options) {
+std::string check_opens(const std::string& spec, const EstimatorOptions& options,
+                        EstimatorIdentity* identity) {
   std::unique_ptr<EstimatorClient> client = open_estimator(spec, options);
   check_estimator_options(spec, options, *client);
   try {
     client->configure(standard_config());
   } catch (const EstimatorSetupFailure&) {
   }
+  *identity = client->identity();
   return client->describe();
 }
 
@@ -103,7 +105,7 @@ ConformReport run_conformance(const std::string& spec, const EstimatorOptions& o
   }
   ConformReport report;
   report.lblcheck_version = lblcheck_version();
-  report.estimator = check_opens(spec, options);
+  report.estimator = check_opens(spec, options, &report.estimator_identity);
   report.estimator_spec = spec;
   report.seed = conform.seed;
   report.property_cases = conform.property_cases;

@@ -1,10 +1,11 @@
-// The version of the build (from the top CMakeLists.txt's project()).
+// The version of the build (core/build_version.h).
+#include "core/build_version.h"
 #include "lblcheck/conformance/conform.h"
 
 namespace lblcheck::conformance {
 
 const char* lblcheck_version() {
-  return LBLCHECK_VERSION;
+  return build_version();
 }
 
 }  // namespace lblcheck::conformance

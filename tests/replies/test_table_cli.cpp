@@ -10,6 +10,7 @@
 #include <string>
 
 #include "replies/reply_table_csv.h"
+#include "reports/json_io.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
 
@@ -54,12 +55,21 @@ TEST(TableCli, WritesASelfDescribingTableAndItsInterpolationError) {
           csv.string());
   ASSERT_EQ(table.exit_code, 0) << table.output;
   const std::string text = slurp(csv);
-  EXPECT_NE(text.find("# model: image"), std::string::npos);
-  EXPECT_NE(text.find("# trigger_level: 0.005"), std::string::npos);
-  EXPECT_NE(text.find("\nx_m,y_m,beacon,time_s,arrival\n"), std::string::npos);
-  const lblcheck::ReplyTable t = lblcheck::parse_reply_table(text, csv.string());
+  // The header row first; the metadata and provenance in the sidecar.
+  EXPECT_EQ(text.rfind("x_m,y_m,beacon,time_s,arrival\n", 0), 0u);
+  const nlohmann::json sidecar = lblcheck::reports::read_json(csv.string() + ".json");
+  EXPECT_EQ(sidecar["model"], "image");
+  EXPECT_EQ(sidecar["trigger_level"], 0.005);
+  EXPECT_EQ(sidecar["file"], "table.csv");
+  const nlohmann::json& prov = sidecar["provenance"];
+  EXPECT_NE(prov["lblcheck_version"].get<std::string>(), "unknown");
+  EXPECT_FALSE(prov["lblcheck_version"].get<std::string>().empty());
+  EXPECT_NE(prov["command_line"].get<std::string>().find("table --scenario paper"),
+            std::string::npos);
+  EXPECT_EQ(prov["scenario_fingerprint"].get<std::string>().rfind("fnv1a64:", 0), 0u);
+  const lblcheck::ReplyTable t = lblcheck::load_reply_table(csv);
   EXPECT_EQ(t.entries.size(), 11u * 11u * 4u);
-  EXPECT_NE(t.lblcheck_version, "unknown");
+  EXPECT_EQ(t.lblcheck_version, prov["lblcheck_version"].get<std::string>());
 
   const fs::path out = dir / "err";
   const RunResult interp =
@@ -67,8 +77,10 @@ TEST(TableCli, WritesASelfDescribingTableAndItsInterpolationError) {
   ASSERT_EQ(interp.exit_code, 0) << interp.output;
   const std::string err = slurp(out / "interp_error.csv");
   EXPECT_NE(err.find("x_m,y_m,beacon,error_s,error_m"), std::string::npos);
-  // 101 x 101 fine points x 4 beacons, plus the comment and header lines.
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 101 * 101 * 4 + 2);
+  // 101 x 101 fine points x 4 beacons, plus the header line (first).
+  EXPECT_EQ(err.rfind("x_m,y_m,beacon,error_s,error_m\n", 0), 0u);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 101 * 101 * 4 + 1);
+  EXPECT_TRUE(fs::exists(out / "interp_error.csv.json"));
   for (const char* b : {"B1", "B2", "B3", "B4"})
     EXPECT_TRUE(fs::exists(out / ("interp_error_" + std::string(b) + ".png"))) << b;
   fs::remove_all(dir);

@@ -1,11 +1,13 @@
-// Reply-time table files: a written table reads back bit-exact; a malformed
-// file is an InputError naming its line and column; a table for another
-// scenario is refused naming what differs.
+// Reply-time table files: a written table (CSV + sidecar JSON) reads back
+// bit-exact; a table of the old form (a leading '# key: value' comment
+// block) still reads; a malformed file is an InputError naming its line and
+// column; a table for another scenario is refused naming what differs.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "replies/reply_table.h"
@@ -13,6 +15,8 @@
 #include "replies/reply_table_csv.h"
 #include "replies/internal/reply_table_source.h"
 #include "core/errors.h"
+#include "reports/json_io.h"
+#include "reports/number_format.h"
 #include "scenarios/scenario.h"
 #include "tests/support/scratch_dir.h"
 
@@ -30,9 +34,47 @@ const ReplyTable& mixed_table() {
   return t;
 }
 
+// The form lblcheck wrote before the sidecar, as it wrote it: the metadata
+// as '# key: value' lines above the header row.
+std::string old_form(const ReplyTable& table) {
+  const auto num = [](double v) { return reports::format_round_trip(v); };
+  std::string out = "# lblcheck reply-time table: one-way reply times (s) per grid node and beacon\n";
+  const auto key = [&out](const std::string& k, const std::string& v) {
+    out += "# " + k + ": " + v + "\n";
+  };
+  key("lblcheck_version", "0.1.0");
+  key("scenario", table.scenario_name);
+  key("model", table.model);
+  key("trigger_level", std::isfinite(table.trigger_level) ? num(table.trigger_level) : "none");
+  key("sound_speed_mps", num(table.sound_speed_mps));
+  key("spacing_m", num(table.spacing_m));
+  key("grid_x0_m", num(table.grid.x0_m));
+  key("grid_y0_m", num(table.grid.y0_m));
+  key("grid_x1_m", num(table.grid.x1_m));
+  key("grid_y1_m", num(table.grid.y1_m));
+  key("grid_nx", std::to_string(table.grid.nx));
+  key("grid_ny", std::to_string(table.grid.ny));
+  key("depth_m", num(table.grid.depth_m));
+  for (const Beacon& b : table.beacons)
+    key("beacon", num(b.pos_end_m.x()) + " " + num(b.pos_end_m.y()) + " " + num(b.pos_end_m.z()) +
+                      " " + b.id);
+  return out + reply_table_to_csv(table);
+}
+
+// Errors of the old form (metadata in the text).
 std::string error_of(const std::string& text) {
   try {
     parse_reply_table(text, "t.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Errors of the current form: the CSV text and its sidecar's JSON.
+std::string error_of(const std::string& text, const nlohmann::json& metadata) {
+  try {
+    parse_reply_table(text, "t.csv", &metadata);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -83,7 +125,15 @@ TEST(TableCsv, WrittenTableReadsBackBitExact) {
   ASSERT_GT(later, 0);
   ASSERT_GT(none + later, 0);
   const std::string text = reply_table_to_csv(t);
-  const ReplyTable back = parse_reply_table(text, "t.csv");
+  // The header row first, as pandas and csv.DictReader expect.
+  EXPECT_EQ(text.rfind("x_m,y_m,beacon,time_s,arrival\n", 0), 0u);
+  // Through the JSON text, as a file would carry it.
+  const nlohmann::json metadata = nlohmann::json::parse(reports::json_text(
+      {{"provenance", {{"lblcheck_version", "9.9.9"}}}, {"file", "t.csv"}}));
+  nlohmann::json sidecar = nlohmann::json::parse(reports::json_text(reply_table_metadata(t)));
+  sidecar.update(metadata);
+  const ReplyTable back = parse_reply_table(text, "t.csv", &sidecar);
+  EXPECT_EQ(back.lblcheck_version, "9.9.9");
   ASSERT_EQ(back.entries.size(), t.entries.size());
   for (std::size_t i = 0; i < t.entries.size(); ++i) {
     EXPECT_EQ(back.entries[i].replied, t.entries[i].replied);
@@ -99,12 +149,72 @@ TEST(TableCsv, WrittenTableReadsBackBitExact) {
   EXPECT_EQ(back.beacons.size(), 4u);
   EXPECT_EQ(back.beacons[2].pos_end_m, t.beacons[2].pos_end_m);
   EXPECT_EQ(reply_table_to_csv(back), text);  // and writes the same bytes again
+  EXPECT_EQ(reply_table_metadata(back), reply_table_metadata(t));
   EXPECT_NO_THROW(require_table_matches(back, paper(), "t.csv"));
+}
+
+TEST(TableCsv, OldFormWithCommentBlockStillReads) {
+  const ReplyTable& t = mixed_table();
+  const ReplyTable old = parse_reply_table(old_form(t), "old.csv");
+  ASSERT_EQ(old.entries.size(), t.entries.size());
+  for (std::size_t i = 0; i < t.entries.size(); ++i) {
+    EXPECT_EQ(old.entries[i].replied, t.entries[i].replied);
+    if (t.entries[i].replied) EXPECT_EQ(old.entries[i].one_way_s, t.entries[i].one_way_s);
+  }
+  EXPECT_EQ(old.lblcheck_version, "0.1.0");
+  EXPECT_EQ(reply_table_metadata(old), reply_table_metadata(t));
+  // And as a file, without a sidecar: load_reply_table tells the forms apart.
+  const std::filesystem::path path =
+      test_support::fresh_scratch_dir("table_old").string() + ".csv";
+  {
+    std::ofstream(path, std::ios::binary) << old_form(t);
+  }
+  EXPECT_EQ(load_reply_table(path).entries.size(), t.entries.size());
+  std::filesystem::remove(path);
+}
+
+TEST(TableCsv, CurrentFormNeedsItsSidecar) {
+  const std::filesystem::path path =
+      test_support::fresh_scratch_dir("table_nosidecar").string() + ".csv";
+  write_reply_table(mixed_table(), path, reports::this_run_provenance("fnv1a64:0"));
+  std::filesystem::remove(reports::csv_sidecar_path(path));
+  try {
+    load_reply_table(path);
+    ADD_FAILURE() << "read a table without its metadata";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sidecar"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(TableCsv, MalformedSidecarIsRefusedNamingIt) {
+  const std::string text = reply_table_to_csv(mixed_table());
+  const nlohmann::json good = reply_table_metadata(mixed_table());
+  auto with = [&](const std::string& key, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    j[key] = value;
+    return error_of(text, j);
+  };
+  EXPECT_EQ(error_of(text, good), "(no error)");
+  nlohmann::json no_model_json = good;
+  no_model_json.erase("model");
+  const std::string no_model = error_of(text, no_model_json);
+  EXPECT_NE(no_model.find("t.csv.json"), std::string::npos) << no_model;
+  EXPECT_NE(no_model.find("model"), std::string::npos) << no_model;
+  EXPECT_NE(with("spacing_m", 5.0).find("spacing_m"), std::string::npos);
+  EXPECT_NE(with("sound_speed_mps", "fast").find("sound_speed_mps"), std::string::npos);
+  EXPECT_NE(with("grid_nx", nlohmann::json::array()).find("grid_nx"), std::string::npos);
+  EXPECT_NE(with("beacons", nlohmann::json::array()).find("no beacon"), std::string::npos);
+  EXPECT_NE(with("beacons", nlohmann::json::array({nlohmann::json::object({{"id", "B1"}})}))
+                .find("beacons"),
+            std::string::npos);
+  EXPECT_NE(error_of(text, nlohmann::json::array()).find("not a JSON object"), std::string::npos);
 }
 
 TEST(TableCsv, FileRoundTripIsAtomicAndServedAsASource) {
   const std::filesystem::path path = test_support::fresh_scratch_dir("table_rt").string() + ".csv";
-  write_reply_table(mixed_table(), path);
+  write_reply_table(mixed_table(), path, reports::this_run_provenance("fnv1a64:0"));
+  EXPECT_TRUE(std::filesystem::exists(reports::csv_sidecar_path(path)));
   const auto source = make_reply_source("table:" + path.string(), paper(), 0.005);
   const auto node = mixed_table().grid.node_end_m(3, 4);
   const std::vector<BeaconReply> r = source->replies(node);
@@ -117,10 +227,11 @@ TEST(TableCsv, FileRoundTripIsAtomicAndServedAsASource) {
   // Off the table's depth slice: no reply.
   EXPECT_FALSE(source->replies(node + Vec3(0, 0, 2))[0].replied);
   std::filesystem::remove(path);
+  std::filesystem::remove(reports::csv_sidecar_path(path));
 }
 
 TEST(TableCsv, MalformedRowsNameLineAndColumn) {
-  const std::string text = reply_table_to_csv(mixed_table());
+  const std::string text = old_form(mixed_table());
   const int h = header_line(text);
   EXPECT_NE(error_of(with_line(text, h + 2, "0,10,B3,0.0x5,direct"))
                 .find("t.csv:" + std::to_string(h + 2) + ":4"),
@@ -152,7 +263,7 @@ TEST(TableCsv, MalformedRowsNameLineAndColumn) {
 }
 
 TEST(TableCsv, MalformedCommentBlockIsRefused) {
-  const std::string text = reply_table_to_csv(mixed_table());
+  const std::string text = old_form(mixed_table());
   auto replace = [&](const std::string& from, const std::string& to) {
     std::string t = text;
     t.replace(t.find(from), from.size(), to);
@@ -173,7 +284,7 @@ TEST(TableCsv, MalformedCommentBlockIsRefused) {
 // an InputError, never a crash or another exception.
 RC_GTEST_PROP(TableCsv, MutatedTablesParseOrAreInputErrors, ()) {
   static const std::string text =
-      reply_table_to_csv(build_reply_table(paper(), {"exact", std::nan(""), 50.0, 1}));
+      old_form(build_reply_table(paper(), {"exact", std::nan(""), 50.0, 1}));
   std::string mutated = text;
   const int edits = *rc::gen::inRange(1, 8);
   for (int k = 0; k < edits; ++k) {
@@ -200,7 +311,7 @@ RC_GTEST_PROP(TableCsv, MutatedTablesParseOrAreInputErrors, ()) {
 }
 
 TEST(TableCsv, TableForAnotherScenarioIsRefusedNamingTheDifference) {
-  ReplyTable t = parse_reply_table(reply_table_to_csv(mixed_table()), "t.csv");
+  ReplyTable t = parse_reply_table(old_form(mixed_table()), "t.csv");
   Scenario moved = paper();
   moved.beacons[1].pos_end_m.x() = 101.0;
   try {

@@ -46,14 +46,14 @@ TEST(CsvWriter, RoundTripsThroughFccp) {
   const std::vector<std::string> labels = {"direct",   "bounce:2",       "a,b",    "say \"hi\"",
                                            " padded ", "#not a comment", "ünïcode"};
   {
-    CsvWriter w(dir / "t.csv", {"x_m", "label", "time_s"}, {"scenario: paper", "model: image"});
+    CsvWriter w(dir / "t.csv", {"x_m", "label", "time_s"});
     for (std::size_t i = 0; i < xs.size(); ++i)
       w.row({xs[i], labels[i], i % 2 ? CsvField(kNaN) : CsvField(std::optional<double>())});
     EXPECT_EQ(w.rows_written(), xs.size());
     w.commit();
   }
-  EXPECT_EQ(slurp(dir / "t.csv").rfind("# scenario: paper\n# model: image\nx_m,label,time_s\n", 0),
-            0u);
+  // The header row first: what pandas and csv.DictReader take as the columns.
+  EXPECT_EQ(slurp(dir / "t.csv").rfind("x_m,label,time_s\n", 0), 0u);
   Reader reader((dir / "t.csv").string());
   reader.read_header(io::ignore_no_column, "x_m", "label", "time_s");
   std::string x, label, t;
@@ -114,8 +114,6 @@ TEST(CsvFormat, QuotesOnlyWhenNeeded) {
   const std::vector<CsvField> row = {1.5, "x", CsvField::none(), std::size_t{7},
                                      std::numeric_limits<double>::infinity()};
   EXPECT_EQ(csv_line(row), "1.5,x,,7,inf\n");
-  const std::vector<std::string> comments = {"one\ntwo", "three\r\nfour"};
-  EXPECT_EQ(csv_comment_block(comments), "# one\n# two\n# three\n# four\n");
 }
 
 RC_GTEST_PROP(CsvFormat, AnyDoubleRoundTrips, (double v)) {
@@ -131,21 +129,21 @@ TEST(CsvAppender, CreatesWithHeaderAndResumes) {
   const auto dir = test::fresh_dir("csv_append");
   const fs::path p = dir / "cells.csv";
   {
-    CsvAppender a(p, {"x_m", "y_m", "verdict"}, {"sweep of paper"}, 2);
+    CsvAppender a(p, {"x_m", "y_m", "verdict"}, 2);
     EXPECT_EQ(a.existing_rows(), 0u);
     a.row({0.0, 0.0, "PASS"});
     a.row({1.0, 0.0, "NO_FIX"});
     // A full batch is on disk before the appender goes away.
-    EXPECT_EQ(slurp(p), "# sweep of paper\nx_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n");
+    EXPECT_EQ(slurp(p), "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n");
     a.row({2.0, 0.0, "PASS"});
   }
   {
-    CsvAppender a(p, {"x_m", "y_m", "verdict"}, {"sweep of paper"});
+    CsvAppender a(p, {"x_m", "y_m", "verdict"});
     EXPECT_EQ(a.existing_rows(), 3u);
     a.row({3.0, 0.0, "CRASH"});
   }
   EXPECT_EQ(slurp(p),
-            "# sweep of paper\nx_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
+            "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
 }
 
 TEST(CsvAppender, DropsTornLastLineFromKilledRun) {

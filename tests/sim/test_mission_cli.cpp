@@ -26,11 +26,11 @@ fs::path fresh_dir(const std::string& name) {
   return lblcheck::test_support::fresh_scratch_dir("mission_" + name);
 }
 
+// The header is the first line (no comment lines before it).
 std::string first_data_line(const fs::path& csv, std::string* header) {
   std::ifstream in(csv);
   std::string line;
-  while (std::getline(in, line) && line.rfind("#", 0) == 0) {
-  }
+  std::getline(in, line);
   *header = line;
   std::getline(in, line);
   return line;

@@ -43,6 +43,7 @@ class InProcessClient final : public EstimatorClient {
   void reset() override;
   FixOutcome fix(const Ping& ping) override;
   std::string describe() const override;
+  EstimatorIdentity identity() const override;
   EstimatorCapabilities capabilities() const override { return capabilities_; }
 
  private:

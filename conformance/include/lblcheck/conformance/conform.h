@@ -41,13 +41,15 @@ struct CheckVerdict {
   std::string genome;  // the first failing genome (genome_to_text), replayable
 };
 
-// The version of lblcheck this library is part of ("0.1.0").
+// The version of lblcheck this library is part of: git describe of its
+// source at build time ("0.1.0+g2598ede"), or the project version ("0.1.0").
 const char* lblcheck_version();
 
 struct ConformReport {
   std::string lblcheck_version;  // of the harness that judged
   std::string estimator_spec;
   std::string estimator;  // what the estimator says it is (EstimatorClient::describe)
+  EstimatorIdentity estimator_identity;  // its name and version (EstimatorClient::identity)
   uint64_t seed = 1;
   int property_cases = 0;
   std::vector<CheckVerdict> checks;  // the battery's checks in order, then the properties
@@ -64,8 +66,10 @@ ConformReport run_conformance(const std::string& spec, const EstimatorOptions& o
                               const std::function<void(const std::string&)>& progress = {});
 
 // The certificate: DIR/index.html (one row per check, its verdict and
-// detail) and DIR/junit.xml (one suite per family, one case per check, the
-// check's name as the case name). Written atomically; DIR is created.
+// detail), DIR/junit.xml (one suite per family, one case per check, the
+// check's name as the case name, the provenance as properties) and
+// DIR/summary.json (provenance, verdict, one object per check). Written
+// atomically; DIR is created.
 void write_certificate(const ConformReport& report, const std::filesystem::path& dir);
 
 }  // namespace lblcheck::conformance
