@@ -1,6 +1,7 @@
 // `lblcheck conform`: the whole conformance battery (the fixed hand-picked
 // checks and a bounded, deterministic property run) against one estimator,
-// one verdict per check, and a certificate (index.html, junit.xml) in -o DIR.
+// one verdict per check, and a certificate (index.html, junit.xml,
+// summary.json) in -o DIR.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -35,7 +36,8 @@ void run(const ConformCliOptions& c) {
                     ? "CONFORMS, all " + std::to_string(report.checks.size()) + " checks passed"
                     : "DOES NOT CONFORM, " + std::to_string(report.failed_count()) + " of " +
                           std::to_string(report.checks.size()) + " checks failed")
-            << "; certificate " << c.out_dir << "/index.html, " << c.out_dir << "/junit.xml\n";
+            << "; certificate " << c.out_dir << "/index.html, " << c.out_dir << "/junit.xml, "
+            << c.out_dir << "/summary.json\n";
   set_exit_code(report.passed() ? kExitOk : kExitFailures);
 }
 
@@ -48,7 +50,8 @@ void setup_conform(CLI::App& app) {
       "dropouts, bad input, reset, permutation, translation, sound speed, turnaround, unknown "
       "options; the whole fix at hand-picked hard places) and a bounded, deterministic run of "
       "every fuzz property on the cases lblcheck fuzz draws for the same seed. One verdict per "
-      "check, printed and written as index.html and junit.xml into -o DIR (a check's name is "
+      "check, printed and written as index.html, junit.xml and summary.json into -o DIR (a "
+      "check's name is "
       "its JUnit test case). Exit 0 when every check passes, 1 when one fails, 2 on bad input "
       "(an estimator that cannot be opened, a refused --estimator-opt). docs/conformance.md "
       "explains the checks and the CMake kit for plugin projects.");
@@ -59,7 +62,8 @@ void setup_conform(CLI::App& app) {
   cmd->add_option("--seed", o->conform.seed,
                   "seed of the property run: the same seed gives the same cases")
       ->capture_default_str();
-  cmd->add_option("-o,--output", o->out_dir, "output folder: index.html, junit.xml")->required();
+  cmd->add_option("-o,--output", o->out_dir, "output folder: index.html, junit.xml, summary.json")
+      ->required();
   cmd->callback([o] { run(*o); });
 }
 

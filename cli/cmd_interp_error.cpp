@@ -71,8 +71,9 @@ void run_interp_error(const InterpErrorOptions& options) {
          {"model", table.model},
          {"sound_speed_mps", c},
          {"refine", options.refine},
-         {"note", "interpolation error of the table against distance / sound speed on a grid "
-                  "`refine` times finer; error = interpolated - exact, empty = no reply"}});
+         {"note",
+          "interpolation error of the table against distance / sound speed on a grid "
+          "`refine` times finer; error = interpolated - exact, empty = no reply"}});
     reports::CsvWriter csv(dir / "interp_error.csv",
                            {"x_m", "y_m", "beacon", "error_s", "error_m"});
     for (int ix = 0; ix < fine.nx; ++ix)

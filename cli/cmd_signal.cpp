@@ -77,8 +77,7 @@ void write_signal(const SignalOptions& options) {
     reports::write_csv_sidecar(
         dir / "signal.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
         {{"scenario", scenario.name},
-         {"note",
-          "received signal V(t) = Q R sum_i amplitude_i s(t - time_i), image method"}});
+         {"note", "received signal V(t) = Q R sum_i amplitude_i s(t - time_i), image method"}});
     reports::CsvWriter csv(dir / "signal.csv", {"time_s", "voltage"});
     for (size_t k = 0; k < signal.voltage.size(); ++k) {
       csv.row({signal.t0_s + static_cast<double>(k) * signal.dt_s, signal.voltage[k]});

@@ -83,8 +83,8 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
          {"trigger_level_bound", result.level_bound},
          {"note", "fractions are of the grid nodes; range errors over the nodes that replied"}});
     reports::CsvWriter csv(dir / "trigger_study.csv",
-                           {"level", "beacon", "direct_fraction", "later_fraction",
-                            "none_fraction", "max_range_error_m", "mean_range_error_m"});
+                           {"level", "beacon", "direct_fraction", "later_fraction", "none_fraction",
+                            "max_range_error_m", "mean_range_error_m"});
     for (const TriggerStudyCell& c : result.cells)
       csv.row({c.level, c.beacon_id, c.direct_fraction, c.later_fraction, c.none_fraction,
                c.max_range_error_m, c.mean_range_error_m});

@@ -52,7 +52,7 @@ struct FuzzFolder {
   std::string estimator;
   long long cases = 0;
   bool interrupted = false;
-  nlohmann::json provenance;  // as in SweepFolder
+  nlohmann::json provenance;          // as in SweepFolder
   std::vector<FuzzFailure> failures;  // one per signature, as the run reported them
 };
 

@@ -114,8 +114,7 @@ Metadata metadata_of_json(const nlohmann::json& j, const std::string& source) {
         if (!b.is_object() || !b.contains("id") || !b.contains("x_m") || !b.contains("y_m") ||
             !b.contains("z_m"))
           throw InputError(source, "beacons",
-                           "each beacon is {\"x_m\", \"y_m\", \"z_m\", \"id\"}, got " +
-                               b.dump());
+                           "each beacon is {\"x_m\", \"y_m\", \"z_m\", \"id\"}, got " + b.dump());
         meta.beacons.emplace_back(json_scalar_text(b["x_m"], source, "beacons.x_m") + " " +
                                       json_scalar_text(b["y_m"], source, "beacons.y_m") + " " +
                                       json_scalar_text(b["z_m"], source, "beacons.z_m") + " " +
@@ -213,8 +212,7 @@ void read_header_block(const Metadata& meta, const std::string& source, ReplyTab
                          std::to_string(g.nx) + " x " + std::to_string(g.ny) + " nodes over " +
                          num(g.x0_m) + ".." + num(g.x1_m) + " x " + num(g.y0_m) + ".." +
                          num(g.y1_m) + " m)");
-  if (meta.beacons.empty())
-    throw InputError(source, "beacon", "no beacon in " + meta.where);
+  if (meta.beacons.empty()) throw InputError(source, "beacon", "no beacon in " + meta.where);
   for (const auto& [value, line] : meta.beacons) {
     Beacon b = parse_beacon(value, line, source);
     for (const Beacon& other : table.beacons)

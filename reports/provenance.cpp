@@ -9,12 +9,9 @@ namespace lblcheck::reports {
 Provenance this_run_provenance(std::string scenario_fingerprint, std::string estimator_name,
                                std::string estimator_version) {
   const Invocation& run = invocation();
-  return {build_version(),
-          run.command_line,
-          run.started_utc,
-          std::move(scenario_fingerprint),
-          std::move(estimator_name),
-          std::move(estimator_version)};
+  return {build_version(),           run.command_line,
+          run.started_utc,           std::move(scenario_fingerprint),
+          std::move(estimator_name), std::move(estimator_version)};
 }
 
 namespace {
@@ -36,7 +33,8 @@ nlohmann::json provenance_json(const Provenance& p) {
 
 void add_provenance_properties(std::vector<JunitSuite>& suites, const Provenance& p) {
   const auto props = fields(p);
-  for (JunitSuite& s : suites) s.properties.insert(s.properties.begin(), props.begin(), props.end());
+  for (JunitSuite& s : suites)
+    s.properties.insert(s.properties.begin(), props.begin(), props.end());
 }
 
 std::filesystem::path csv_sidecar_path(const std::filesystem::path& csv_path) {
@@ -47,8 +45,7 @@ std::filesystem::path csv_sidecar_path(const std::filesystem::path& csv_path) {
 
 void write_csv_sidecar(const std::filesystem::path& csv_path, const Provenance& p,
                        const nlohmann::json& metadata) {
-  nlohmann::json j = {{kProvenanceKey, provenance_json(p)},
-                      {"file", csv_path.filename().string()}};
+  nlohmann::json j = {{kProvenanceKey, provenance_json(p)}, {"file", csv_path.filename().string()}};
   for (const auto& [key, value] : metadata.items()) j[key] = value;
   write_json(csv_sidecar_path(csv_path), j);
 }

@@ -153,6 +153,9 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
 for s in (a, b):
     s.pop("resources"); s.pop("resource_failure_found")
+    # What names the run, not its results: the merge is another command.
+    for run_field in ("lblcheck_version", "command_line", "date_utc"):
+        s["provenance"].pop(run_field)
 sys.exit(0 if a == b else 1)
 PY
 echo "slurm: sweep through sbatch (task cancelled, resubmitted) = single-machine sweep"

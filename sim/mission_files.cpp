@@ -4,10 +4,10 @@
 #include "core/errors.h"
 #include "reports/json_io.h"
 #include "reports/provenance.h"
-#include "scenarios/scenario_fingerprint.h"
 #include "scenarios/lbl_config.h"
-#include "sim/mission_report.h"
+#include "scenarios/scenario_fingerprint.h"
 #include "sim/internal/wire_autopilot.h"
+#include "sim/mission_report.h"
 
 namespace lblcheck::sim {
 MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions& options,
@@ -42,13 +42,12 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
       reports::this_run_provenance(scenario_fingerprint(scenario), who.name, who.version);
   // The sidecar before the first row, so a reader of a mission in flight
   // (hil-serve) knows what it is reading.
-  reports::write_csv_sidecar(
-      dir / "pings.csv", provenance,
-      {{"what", "lblcheck mission: one row per ping"},
-       {"scenario", scenario.name},
-       {"estimator", estimator_label},
-       {"times", options.times},
-       {"loop", options.loop == LoopMode::kClosed ? "closed" : "open"}});
+  reports::write_csv_sidecar(dir / "pings.csv", provenance,
+                             {{"what", "lblcheck mission: one row per ping"},
+                              {"scenario", scenario.name},
+                              {"estimator", estimator_label},
+                              {"times", options.times},
+                              {"loop", options.loop == LoopMode::kClosed ? "closed" : "open"}});
   PingCsvStream csv(dir / "pings.csv", scenario.beacons.size());
   MissionControl inner = control;
   if (vehicle_helm) {

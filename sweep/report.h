@@ -3,7 +3,8 @@
 //                   oracle error, HDOP) with colour bars, beacons, regions
 //   cells.csv       x_m,y_m,verdict,attribution,est_x_m,est_y_m,err_m,oracle_err_m,hdop,level,ix,iy
 //   regions.json    one object per failure region, with its reproducer
-//   summary.json    provenance (reports/provenance.h), cells, failing_cells, regions per attribution, settings,
+//   summary.json    provenance (reports/provenance.h), cells, failing_cells, regions per
+//   attribution, settings,
 //                   resources (latency, resident memory: timing) and their verdicts
 //   junit.xml       a test case per region and per check
 //   reproducers/    R<id>.yaml, one failing ping each

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "replies/reply_table_csv.h"
 #include "core/errors.h"
+#include "replies/reply_table_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -10,11 +10,11 @@
 #include <fstream>
 #include <string>
 
-#include "replies/reply_table.h"
-#include "replies/reply_source_factory.h"
-#include "replies/reply_table_csv.h"
-#include "replies/internal/reply_table_source.h"
 #include "core/errors.h"
+#include "replies/internal/reply_table_source.h"
+#include "replies/reply_source_factory.h"
+#include "replies/reply_table.h"
+#include "replies/reply_table_csv.h"
 #include "reports/json_io.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
@@ -38,7 +38,8 @@ const ReplyTable& mixed_table() {
 // as '# key: value' lines above the header row.
 std::string old_form(const ReplyTable& table) {
   const auto num = [](double v) { return reports::format_round_trip(v); };
-  std::string out = "# lblcheck reply-time table: one-way reply times (s) per grid node and beacon\n";
+  std::string out =
+      "# lblcheck reply-time table: one-way reply times (s) per grid node and beacon\n";
   const auto key = [&out](const std::string& k, const std::string& v) {
     out += "# " + k + ": " + v + "\n";
   };
@@ -128,8 +129,8 @@ TEST(TableCsv, WrittenTableReadsBackBitExact) {
   // The header row first, as pandas and csv.DictReader expect.
   EXPECT_EQ(text.rfind("x_m,y_m,beacon,time_s,arrival\n", 0), 0u);
   // Through the JSON text, as a file would carry it.
-  const nlohmann::json metadata = nlohmann::json::parse(reports::json_text(
-      {{"provenance", {{"lblcheck_version", "9.9.9"}}}, {"file", "t.csv"}}));
+  const nlohmann::json metadata = nlohmann::json::parse(
+      reports::json_text({{"provenance", {{"lblcheck_version", "9.9.9"}}}, {"file", "t.csv"}}));
   nlohmann::json sidecar = nlohmann::json::parse(reports::json_text(reply_table_metadata(t)));
   sidecar.update(metadata);
   const ReplyTable back = parse_reply_table(text, "t.csv", &sidecar);
@@ -164,11 +165,8 @@ TEST(TableCsv, OldFormWithCommentBlockStillReads) {
   EXPECT_EQ(old.lblcheck_version, "0.1.0");
   EXPECT_EQ(reply_table_metadata(old), reply_table_metadata(t));
   // And as a file, without a sidecar: load_reply_table tells the forms apart.
-  const std::filesystem::path path =
-      test_support::fresh_scratch_dir("table_old").string() + ".csv";
-  {
-    std::ofstream(path, std::ios::binary) << old_form(t);
-  }
+  const std::filesystem::path path = test_support::fresh_scratch_dir("table_old").string() + ".csv";
+  { std::ofstream(path, std::ios::binary) << old_form(t); }
   EXPECT_EQ(load_reply_table(path).entries.size(), t.entries.size());
   std::filesystem::remove(path);
 }

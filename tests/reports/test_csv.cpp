@@ -142,8 +142,7 @@ TEST(CsvAppender, CreatesWithHeaderAndResumes) {
     EXPECT_EQ(a.existing_rows(), 3u);
     a.row({3.0, 0.0, "CRASH"});
   }
-  EXPECT_EQ(slurp(p),
-            "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
+  EXPECT_EQ(slurp(p), "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
 }
 
 TEST(CsvAppender, DropsTornLastLineFromKilledRun) {

@@ -13,8 +13,9 @@
 namespace lblcheck::reports {
 namespace {
 
-const std::vector<std::string> kKeys = {"lblcheck_version",     "command_line",   "date_utc",
-                                        "scenario_fingerprint", "estimator_name", "estimator_version"};
+const std::vector<std::string> kKeys = {"lblcheck_version", "command_line",
+                                        "date_utc",         "scenario_fingerprint",
+                                        "estimator_name",   "estimator_version"};
 
 TEST(Provenance, VersionComesFromTheBuild) {
   const std::string v = build_version();
@@ -26,8 +27,12 @@ TEST(Provenance, VersionComesFromTheBuild) {
 }
 
 TEST(Provenance, JsonAndJunitCarryTheSameKeys) {
-  const Provenance p{"1.2.3", "lblcheck sweep -o 'a b'", "2026-01-02T03:04:05Z",
-                     "fnv1a64:0123456789abcdef", "reference", "1.0"};
+  const Provenance p{"1.2.3",
+                     "lblcheck sweep -o 'a b'",
+                     "2026-01-02T03:04:05Z",
+                     "fnv1a64:0123456789abcdef",
+                     "reference",
+                     "1.0"};
   const nlohmann::json j = provenance_json(p);
   ASSERT_EQ(j.size(), kKeys.size());
   for (const std::string& k : kKeys) EXPECT_TRUE(j.contains(k)) << k;

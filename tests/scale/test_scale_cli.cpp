@@ -27,11 +27,17 @@ fs::path scratch(const std::string& name) {
   return lblcheck::test_support::scale_scratch("scale_cli_" + name);
 }
 
-// summary.json without its timing (the resources measured, and their verdict).
+// summary.json without its timing (the resources measured, and their
+// verdict) and without what names the run rather than its results (the
+// provenance's version, command line and date: the merge is another command).
 nlohmann::json untimed_summary(const fs::path& dir) {
   nlohmann::json s = lblcheck::reports::read_json(dir / "summary.json");
   s.erase("resources");
   s.erase("resource_failure_found");
+  for (const char* run_field : {"lblcheck_version", "command_line", "date_utc"}) {
+    EXPECT_TRUE(s["provenance"].contains(run_field)) << run_field;
+    s["provenance"].erase(run_field);
+  }
   return s;
 }
 
