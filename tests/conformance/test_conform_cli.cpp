@@ -94,7 +94,11 @@ TEST(ConformCli, AMirrorPickIsNamedInTheBatteryAndTheProperties) {
 
 TEST(ConformCli, TheSameSeedGivesTheSameVerdicts) {
   const std::string args = "--estimator builtin:paper-like --seed 5 --property-cases 10";
-  const std::regex timing(" time=\"[^\"]*\"| timestamp=\"[^\"]*\"");
+  // Timing, and what names the run rather than its verdicts (its command
+  // line holds the output folder; the date may tick over between the runs).
+  const std::regex timing(
+      " time=\"[^\"]*\"| timestamp=\"[^\"]*\"|"
+      "<property name=\"(command_line|date_utc)\" value=\"[^\"]*\"/>");
   const Certificate a = conform("seed-a", args), b = conform("seed-b", args);
   EXPECT_EQ(a.run.exit_code, 1);
   EXPECT_EQ(std::regex_replace(a.junit, timing, ""), std::regex_replace(b.junit, timing, ""));

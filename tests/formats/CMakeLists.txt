@@ -27,3 +27,9 @@ add_test(NAME formats_user_files
                  ${LBLCHECK_FORMATS_ARGS})
 set_tests_properties(formats_user_files PROPERTIES
     ENVIRONMENT "LBLCHECK_PLUGIN_HOST=$<TARGET_FILE:lblcheck-plugin-host>" TIMEOUT 600)
+
+# The version results carry, from a git checkout and from a tarball.
+add_test(NAME formats_build_version
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/BuildVersion.cmake
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/version
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_build_version.cmake)

@@ -118,11 +118,15 @@ TEST(TableCli, TriggerStudyWritesItsTableAndMaps) {
       run("trigger-study --scenario paper --spacing-m 20 --threads 2 -o " + dir.string());
   ASSERT_EQ(study.exit_code, 0) << study.output;
   const std::string csv = slurp(dir / "trigger_study.csv");
-  EXPECT_NE(csv.find("level,beacon,direct_fraction,later_fraction,none_fraction,"
-                     "max_range_error_m,mean_range_error_m"),
-            std::string::npos);
+  EXPECT_EQ(csv.rfind("level,beacon,direct_fraction,later_fraction,none_fraction,"
+                      "max_range_error_m,mean_range_error_m\n",
+                      0),
+            0u);
   EXPECT_NE(csv.find("0.005,B1,1,0,0,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("trigger_level_bound: 0.00707"), std::string::npos) << csv;
+  const nlohmann::json sidecar = lblcheck::reports::read_json(dir / "trigger_study.csv.json");
+  EXPECT_NEAR(sidecar["trigger_level_bound"].get<double>(), 0.00707, 5e-6) << sidecar.dump();
+  EXPECT_EQ(sidecar["model"], "image");
+  EXPECT_EQ(sidecar["spacing_m"], 20.0);
   EXPECT_TRUE(fs::exists(dir / "range_error_0_013_B3.png"));
   fs::remove_all(dir);
 }

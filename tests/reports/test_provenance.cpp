@@ -58,6 +58,7 @@ TEST(Provenance, JsonAndJunitCarryTheSameKeys) {
 
 TEST(Provenance, SidecarSitsBesideTheCsv) {
   const auto dir = lblcheck::test_support::fresh_scratch_dir("provenance_sidecar");
+  std::filesystem::create_directories(dir);
   const std::filesystem::path csv = dir / "signal.csv";
   EXPECT_EQ(csv_sidecar_path(csv), dir / "signal.csv.json");
   write_csv_sidecar(csv, this_run_provenance("fnv1a64:0000000000000001"),
