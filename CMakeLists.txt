@@ -36,6 +36,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(PLplot MODULE REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32: wire messages and shard files
+find_package(spdlog REQUIRED)  # the CLI's levelled, timestamped log lines
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
 # Debian's libgeographiclib-dev ships a find module, not a package config.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)

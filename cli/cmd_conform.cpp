@@ -7,6 +7,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "lblcheck/conformance/conform.h"
@@ -28,14 +29,14 @@ void run(const ConformCliOptions& c) {
   const EstimatorUnderTest estimator = resolve_estimator(c.estimator, {}, c.conform.seed);
   const conformance::ConformReport report =
       conformance::run_conformance(estimator.spec, estimator.options, c.conform,
-                                   [](const std::string& line) { std::cout << line << "\n"; });
+                                   [](const std::string& line) { result_out() << line << "\n"; });
   conformance::write_certificate(report, c.out_dir);
-  std::cout << "conform: " << report.estimator_spec << ": "
-            << (report.passed()
-                    ? "CONFORMS, all " + std::to_string(report.checks.size()) + " checks passed"
-                    : "DOES NOT CONFORM, " + std::to_string(report.failed_count()) + " of " +
-                          std::to_string(report.checks.size()) + " checks failed")
-            << "; certificate " << c.out_dir << "/index.html, " << c.out_dir << "/junit.xml\n";
+  result_out() << "conform: " << report.estimator_spec << ": "
+               << (report.passed()
+                       ? "CONFORMS, all " + std::to_string(report.checks.size()) + " checks passed"
+                       : "DOES NOT CONFORM, " + std::to_string(report.failed_count()) + " of " +
+                             std::to_string(report.checks.size()) + " checks failed")
+               << "; certificate " << c.out_dir << "/index.html, " << c.out_dir << "/junit.xml\n";
   set_exit_code(report.passed() ? kExitOk : kExitFailures);
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/exit_codes.h"
@@ -24,7 +25,7 @@ struct DemoFlags {
 };
 
 void run(DemoFlags& f) {
-  f.run.on_progress = [](const std::string& line) { std::cout << "demo: " << line << std::endl; };
+  f.run.on_progress = [](const std::string& line) { log_progress("demo: " + line); };
   // The seed every estimator gets by default: the demo has no --seed.
   f.demo.estimator = resolve_estimator(f.estimator, {}, EstimatorOptions{}.seed);
   f.demo.threads = f.run.threads;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/log_output.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "diff/diff_report.h"
@@ -25,18 +26,19 @@ void run_sweeps(const DiffCliOptions& o) {
   diff::write_sweep_diff(o.output_dir, before, after, d);
   for (const diff::RegionChange& c : d.changes) {
     if (c.status == diff::RegionStatus::kSame) continue;
-    std::cout << "  " << diff::to_string(c.status) << " " << sweep::to_string(c.attribution) << " "
-              << (c.after.empty() ? "(before " + c.before.front() + ")" : c.after) << " at ("
-              << c.centroid_m[0] << ", " << c.centroid_m[1] << "): " << c.area_before_m2 << " -> "
-              << c.area_after_m2 << " m^2, IoU " << c.iou << "\n";
+    result_out() << "  " << diff::to_string(c.status) << " " << sweep::to_string(c.attribution)
+                 << " " << (c.after.empty() ? "(before " + c.before.front() + ")" : c.after)
+                 << " at (" << c.centroid_m[0] << ", " << c.centroid_m[1]
+                 << "): " << c.area_before_m2 << " -> " << c.area_after_m2 << " m^2, IoU " << c.iou
+                 << "\n";
   }
-  std::cout << "diff: " << d.count(diff::RegionStatus::kNew) << " new, "
-            << d.count(diff::RegionStatus::kGrown) << " grown, "
-            << d.count(diff::RegionStatus::kWorse) << " worse, "
-            << d.count(diff::RegionStatus::kShrunk) << " shrunk, "
-            << d.count(diff::RegionStatus::kSame) << " unchanged, "
-            << d.count(diff::RegionStatus::kFixed) << " fixed regions; report " << o.output_dir
-            << "/index.html\n";
+  result_out() << "diff: " << d.count(diff::RegionStatus::kNew) << " new, "
+               << d.count(diff::RegionStatus::kGrown) << " grown, "
+               << d.count(diff::RegionStatus::kWorse) << " worse, "
+               << d.count(diff::RegionStatus::kShrunk) << " shrunk, "
+               << d.count(diff::RegionStatus::kSame) << " unchanged, "
+               << d.count(diff::RegionStatus::kFixed) << " fixed regions; report " << o.output_dir
+               << "/index.html\n";
   set_exit_code(d.anything_new() ? kExitFailures : kExitOk);
 }
 
@@ -46,9 +48,9 @@ void run_fuzz(const DiffCliOptions& o) {
   const diff::FuzzDiff d = diff::diff_fuzz(before, after);
   diff::write_fuzz_diff(o.output_dir, before, after, d);
   for (const diff::SignatureChange& c : d.changes)
-    if (c.status != "still") std::cout << "  " << c.status << " " << c.failure.signature << "\n";
-  std::cout << "diff: " << d.count("new") << " new, " << d.count("still") << " still failing, "
-            << d.count("gone") << " gone signatures; report " << o.output_dir << "/index.html\n";
+    if (c.status != "still") result_out() << "  " << c.status << " " << c.failure.signature << "\n";
+  result_out() << "diff: " << d.count("new") << " new, " << d.count("still") << " still failing, "
+               << d.count("gone") << " gone signatures; report " << o.output_dir << "/index.html\n";
   set_exit_code(d.anything_new() ? kExitFailures : kExitOk);
 }
 

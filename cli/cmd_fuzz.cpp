@@ -14,6 +14,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/resource_options.h"
 #include "cli/run_control_options.h"
 #include "core/atomic_file.h"
@@ -58,11 +59,11 @@ int replay_one(const FuzzCliOptions& c, const EstimatorUnderTest& estimator) {
   auto client = estimator.open();
   const fuzz::ReplayOutcome r = fuzz::replay_reproducer(c.replay_file, *client, c.run.tolerances);
   if (r.result.status == fuzz::CaseStatus::kFail) {
-    std::cout << "replay: property " << fuzz::to_string(r.property) << " still FAILS ("
-              << r.signature << "): " << r.result.detail << "\n";
+    result_out() << "replay: property " << fuzz::to_string(r.property) << " still FAILS ("
+                 << r.signature << "): " << r.result.detail << "\n";
     return kExitFailures;
   }
-  std::cout << "replay: property " << fuzz::to_string(r.property) << " now holds\n";
+  result_out() << "replay: property " << fuzz::to_string(r.property) << " now holds\n";
   return kExitOk;
 }
 
@@ -96,32 +97,36 @@ void run(FuzzCliOptions c) {
   require_no_problem(c.run.validate());
   const InterruptibleRun interruptible(c.control);  // Ctrl-C ends the run early, with its report
   c.run.stop = c.control.stop;
-  c.control.on_progress = [](const std::string& line) { std::cout << line << "\n" << std::flush; };
+  // Each failure as one line; its reproduce commands with --verbose (and in
+  // the report).
+  c.control.on_progress = [](const std::string& line) { log_progress(line); };
   const fuzz::FuzzReport report =
       fuzz::run_fuzz(c.run, [&](const std::string& line) { c.control.progress(line); });
   if (report.interrupted) {
-    std::cerr << "lblcheck fuzz: interrupted after " << report.cases
-              << " cases; the report below covers them, and every reproducer found is written\n";
+    log_warning()
+        << "lblcheck fuzz: interrupted after " << report.cases
+        << " cases; the report below covers them, and every reproducer found is written\n";
   }
   fuzz::write_fuzz_report(c.run, report, c.run.out_dir);
   if (shard) {
     if (report.interrupted) {
       std::filesystem::remove_all(c.run.out_dir);
-      std::cerr << "lblcheck fuzz: shard " << shard->name() << " not committed: run it again\n";
+      log_warning() << "lblcheck fuzz: shard " << shard->name() << " not committed: run it again\n";
       set_exit_code(kExitFailures);
       return;
     }
     const scale::CommitResult commit =
         scale::commit_fuzz_shard(c.run, report, *shard, c.run.out_dir, c.out_dir);
-    std::cout << "fuzz shard " << shard->name() << ": "
-              << (commit.outcome == scale::CommitOutcome::kCommitted   ? "committed "
-                  : commit.outcome == scale::CommitOutcome::kIdentical ? "already committed with "
-                                                                         "the same bytes: "
-                                                                         "accepted once, "
-                                                                       : "NONDETERMINISM: a "
-                                                                         "committed copy holds "
-                                                                         "other results; kept ")
-              << commit.path.string() << "\n  then: lblcheck merge -o OUT " << c.out_dir << "\n";
+    result_out() << "fuzz shard " << shard->name() << ": "
+                 << (commit.outcome == scale::CommitOutcome::kCommitted ? "committed "
+                     : commit.outcome == scale::CommitOutcome::kIdentical
+                         ? "already committed with "
+                           "the same bytes: "
+                           "accepted once, "
+                         : "NONDETERMINISM: a "
+                           "committed copy holds "
+                           "other results; kept ")
+                 << commit.path.string() << "\n  then: lblcheck merge -o OUT " << c.out_dir << "\n";
     if (commit.outcome == scale::CommitOutcome::kDiffers) {
       set_exit_code(kExitFailures);
       return;
@@ -129,16 +134,17 @@ void run(FuzzCliOptions c) {
   }
   int news = 0;
   for (const auto& f : report.failures) news += f.known ? 0 : 1;
-  std::cout << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
-            << c.run.seed << ", " << report.failures.size() << " failure signatures (" << news
-            << " new), " << report.resource_failures.size() << " resource failures, corpus "
-            << report.corpus_replayed << " replayed / " << report.corpus_still_failing
-            << " still failing; " << (report.failed() ? "FAILED" : "all properties hold") << "\n";
-  std::cout << "  resources: " << describe_resources(report.resources) << "\n";
+  result_out() << "fuzz: " << report.cases << " cases in " << report.elapsed_s << " s, seed "
+               << c.run.seed << ", " << report.failures.size() << " failure signatures (" << news
+               << " new), " << report.resource_failures.size() << " resource failures, corpus "
+               << report.corpus_replayed << " replayed / " << report.corpus_still_failing
+               << " still failing; " << (report.failed() ? "FAILED" : "all properties hold")
+               << "\n";
+  result_out() << "  resources: " << describe_resources(report.resources) << "\n";
   for (const auto& [p, st] : report.stats)
-    std::cout << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases
-              << " cases, " << st.passed << " passed, " << st.discarded << " discarded, "
-              << st.failed << " failed\n";
+    result_out() << "  " << static_cast<int>(p) << " " << fuzz::to_string(p) << ": " << st.cases
+                 << " cases, " << st.passed << " passed, " << st.discarded << " discarded, "
+                 << st.failed << " failed\n";
   set_exit_code(report.failed() || report.interrupted ? kExitFailures : kExitOk);
 }
 

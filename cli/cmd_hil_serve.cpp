@@ -10,6 +10,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/mission_flags.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
@@ -56,16 +57,17 @@ void run(HilCliOptions& o) {
   if (!at) throw InputError("--listen", why + " (got '" + o.listen + "')");
 
   auto acceptor = std::make_shared<wire::TcpAcceptor>(at->host, at->port);
+  // Always printed, even with --quiet: scripts read the port from it.
   std::cout << "hil-serve: listening on "
             << wire::host_port_text(acceptor->host(), acceptor->port()) << std::endl;
   std::unique_ptr<wire::WireClient> vehicle =
       wire::accept_tcp_estimator(acceptor, eo, o.accept_timeout_s, o.reconnect_timeout_s);
   vehicle->configure(make_lbl_config(scenario));
   const std::string label = "hil:" + vehicle->describe();
-  std::cout << "hil-serve: vehicle connected: " << vehicle->describe() << std::endl;
+  result_out() << "hil-serve: vehicle connected: " << vehicle->describe() << std::endl;
 
   if (vehicle_steers) {
-    std::cout << "hil-serve: closed loop, the vehicle software steers" << std::endl;
+    result_out() << "hil-serve: closed loop, the vehicle software steers" << std::endl;
   }
   sim::MissionControl control;
   const InterruptibleRun interruptible(o.run);
@@ -76,12 +78,12 @@ void run(HilCliOptions& o) {
   vehicle.reset();  // says BYE to a vehicle still connected
 
   const sim::MissionStats s = sim::mission_stats(result.pings);
-  std::cout << "hil-serve: " << s.pings << " pings, " << s.fixes << " fixes (fix rate "
-            << s.fix_rate << "), error RMS " << s.error_rms_m << " m; outputs in " << o.output_dir
-            << std::endl;
+  result_out() << "hil-serve: " << s.pings << " pings, " << s.fixes << " fixes (fix rate "
+               << s.fix_rate << "), error RMS " << s.error_rms_m << " m; outputs in "
+               << o.output_dir << std::endl;
   if (!result.complete) {
-    std::cerr << "lblcheck hil-serve: mission stopped early: " << result.stop_reason << " (the "
-              << s.pings << " pings so far are in " << o.output_dir << "/pings.csv)\n";
+    log_warning() << "lblcheck hil-serve: mission stopped early: " << result.stop_reason << " (the "
+                  << s.pings << " pings so far are in " << o.output_dir << "/pings.csv)\n";
   }
   set_exit_code(!result.complete || s.fixes < s.pings ? kExitFailures : kExitOk);
 }

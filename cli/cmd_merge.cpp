@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/log_output.h"
 #include "core/exit_codes.h"
 #include "scale/fuzz_shard.h"
 #include "scale/shard_spec.h"
@@ -25,9 +26,9 @@ struct MergeCliOptions {
 
 void print_issues(const std::vector<scale::ShardIssue>& issues, const char* what) {
   for (const scale::ShardIssue& i : issues) {
-    std::cerr << "  " << what << ": phase " << i.phase << " shard " << i.shard << ": " << i.what;
-    for (const auto& f : i.files) std::cerr << "\n    " << f.string();
-    std::cerr << "\n";
+    LogLine line;
+    line << what << ": phase " << i.phase << " shard " << i.shard << ": " << i.what;
+    for (const auto& f : i.files) line << "\n    " << f.string();
   }
 }
 
@@ -37,25 +38,25 @@ void run_sweep_merge(const MergeCliOptions& o, const std::vector<std::filesystem
   print_issues(m.damaged, "not a committed shard (ignored)");
   print_issues(m.nondeterministic, "NONDETERMINISM");
   if (m.identical_copies > 0)
-    std::cout << "merge: " << m.identical_copies
-              << " shard(s) computed more than once with the same bytes: each accepted once\n";
+    result_out() << "merge: " << m.identical_copies
+                 << " shard(s) computed more than once with the same bytes: each accepted once\n";
   const std::string dir = m.run_dirs.front().string();
   switch (m.state) {
     case scale::SweepMerge::State::kIncomplete:
-      std::cerr << "lblcheck merge: phase " << m.phase << " is incomplete: " << m.missing.size()
-                << " of " << m.manifest.shards
-                << " shards have no committed file (--array=" << scale::array_list(m.missing)
-                << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
-                << " SCRIPT, or lblcheck sweep ... --shard K/" << m.manifest.shards << " --phase "
-                << m.phase << " -o " << dir
-                << "), then merge again; or merge what is there with --partial\n";
+      log_warning() << "lblcheck merge: phase " << m.phase << " is incomplete: " << m.missing.size()
+                    << " of " << m.manifest.shards
+                    << " shards have no committed file (--array=" << scale::array_list(m.missing)
+                    << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
+                    << " SCRIPT, or lblcheck sweep ... --shard K/" << m.manifest.shards
+                    << " --phase " << m.phase << " -o " << dir
+                    << "), then merge again; or merge what is there with --partial\n";
       set_exit_code(kExitBadInput);
       return;
     case scale::SweepMerge::State::kNextPhase:
-      std::cout << "merge: phase " << m.phase << " merged; phase " << m.phase + 1 << " planned ("
-                << m.next_tasks << " cells to refine): run the " << m.manifest.shards
-                << " shards again (the same commands compute the latest planned phase), then "
-                   "merge again\n";
+      result_out() << "merge: phase " << m.phase << " merged; phase " << m.phase + 1 << " planned ("
+                   << m.next_tasks << " cells to refine): run the " << m.manifest.shards
+                   << " shards again (the same commands compute the latest planned phase), then "
+                      "merge again\n";
       set_exit_code(m.nondeterministic.empty() ? kExitOk : kExitFailures);
       return;
     case scale::SweepMerge::State::kPartial:
@@ -64,14 +65,14 @@ void run_sweep_merge(const MergeCliOptions& o, const std::vector<std::filesystem
   }
   const sweep::SweepReportInputs in{m.manifest.scenario, m.manifest.options, m.manifest.estimator,
                                     m.result, m.regions};
-  std::cout << "merge: " << m.result.cells.size() << " cells from " << m.manifest.shards
-            << " shards, " << m.result.levels_run << " phases, " << m.regions.size() << " regions, "
-            << m.result.elapsed_s << " s\n";
+  result_out() << "merge: " << m.result.cells.size() << " cells from " << m.manifest.shards
+               << " shards, " << m.result.levels_run << " phases, " << m.regions.size()
+               << " regions, " << m.result.elapsed_s << " s\n";
   if (m.state == scale::SweepMerge::State::kPartial)
-    std::cout << "  PARTIAL: phase " << m.phase
-              << " lacks shards --array=" << scale::array_list(m.missing)
-              << " (summary.json `partial`)\n";
-  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+    result_out() << "  PARTIAL: phase " << m.phase
+                 << " lacks shards --array=" << scale::array_list(m.missing)
+                 << " (summary.json `partial`)\n";
+  result_out() << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
   const bool failed = sweep::sweep_failed(in) || !m.nondeterministic.empty() ||
                       m.state == scale::SweepMerge::State::kPartial;
   set_exit_code(failed ? kExitFailures : kExitOk);
@@ -82,23 +83,25 @@ void run_fuzz_merge(const MergeCliOptions& o, const std::vector<std::filesystem:
   print_issues(m.nondeterministic, "NONDETERMINISM");
   print_issues(m.damaged, "not a committed shard (ignored)");
   if (m.state == scale::SweepMerge::State::kIncomplete) {
-    std::cerr << "lblcheck merge: the fuzz campaign is incomplete: " << m.missing.size() << " of "
-              << m.shards
-              << " shards have no committed folder (--array=" << scale::array_list(m.missing)
-              << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
-              << " SCRIPT, or lblcheck fuzz ... --shard K/" << m.shards
-              << "), then merge again; or merge what is there with --partial\n";
+    log_warning() << "lblcheck merge: the fuzz campaign is incomplete: " << m.missing.size()
+                  << " of " << m.shards
+                  << " shards have no committed folder (--array=" << scale::array_list(m.missing)
+                  << "). Run them again (sbatch --array=" << scale::array_list(m.missing)
+                  << " SCRIPT, or lblcheck fuzz ... --shard K/" << m.shards
+                  << "), then merge again; or merge what is there with --partial\n";
     set_exit_code(kExitBadInput);
     return;
   }
-  std::cout << "merge: fuzz campaign of " << m.shards << " shards, " << m.report.cases << " cases, "
-            << m.report.failures.size() << " failure signatures (" << m.new_signatures << " new), "
-            << m.report.resource_failures.size() << " resource failures\n";
+  result_out() << "merge: fuzz campaign of " << m.shards << " shards, " << m.report.cases
+               << " cases, " << m.report.failures.size() << " failure signatures ("
+               << m.new_signatures << " new), " << m.report.resource_failures.size()
+               << " resource failures\n";
   for (const auto& f : m.report.failures)
-    std::cout << "  " << (f.known ? "KNOWN " : "NEW ") << f.signature << ": " << f.command << "\n";
+    result_out() << "  " << (f.known ? "KNOWN " : "NEW ") << f.signature << ": " << f.command
+                 << "\n";
   if (m.state == scale::SweepMerge::State::kPartial)
-    std::cout << "  PARTIAL: shards --array=" << scale::array_list(m.missing) << " missing\n";
-  std::cout << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
+    result_out() << "  PARTIAL: shards --array=" << scale::array_list(m.missing) << " missing\n";
+  result_out() << "report: " << (std::filesystem::path(o.out) / "index.html").string() << "\n";
   const bool failed = m.report.failed() || !m.nondeterministic.empty() ||
                       m.state == scale::SweepMerge::State::kPartial;
   set_exit_code(failed ? kExitFailures : kExitOk);

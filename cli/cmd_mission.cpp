@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/mission_flags.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
@@ -50,19 +51,20 @@ void run(MissionCliOptions& o) {
       sim::fly_mission_to_dir(scenario, mission, estimator.spec, estimator.options, dir, control);
   export_mission(o.flags, result, dir);
   const sim::MissionStats s = sim::mission_stats(result.pings);
-  std::cout << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate " << s.fix_rate
-            << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m << " m, max "
-            << s.error_max_m << " m\n";
+  result_out() << "mission: " << s.pings << " pings, " << s.fixes << " fixes (fix rate "
+               << s.fix_rate << "), error mean " << s.error_mean_m << " m, RMS " << s.error_rms_m
+               << " m, max " << s.error_max_m << " m\n";
   for (const sim::MissingInterval& m : sim::missing_intervals(result.pings)) {
-    std::cout << "  no fix t " << m.t_start_s << ".." << m.t_end_s << " s (" << m.pings
-              << " pings) from (" << m.start_end_m.x() << ", " << m.start_end_m.y() << ") to ("
-              << m.end_end_m.x() << ", " << m.end_end_m.y() << ")\n";
+    result_out() << "  no fix t " << m.t_start_s << ".." << m.t_end_s << " s (" << m.pings
+                 << " pings) from (" << m.start_end_m.x() << ", " << m.start_end_m.y() << ") to ("
+                 << m.end_end_m.x() << ", " << m.end_end_m.y() << ")\n";
   }
-  std::cout << "outputs: " << (dir / "pings.csv").string() << ", "
-            << (dir / "summary.json").string() << ", " << (dir / "trajectory.png").string() << "\n";
+  result_out() << "outputs: " << (dir / "pings.csv").string() << ", "
+               << (dir / "summary.json").string() << ", " << (dir / "trajectory.png").string()
+               << "\n";
   if (!result.complete) {
-    std::cerr << "lblcheck mission: stopped early: " << result.stop_reason << " (pings so far in "
-              << (dir / "pings.csv").string() << ")\n";
+    log_warning() << "lblcheck mission: stopped early: " << result.stop_reason
+                  << " (pings so far in " << (dir / "pings.csv").string() << ")\n";
   }
   set_exit_code(!result.complete || s.fixes < s.pings ? kExitFailures : kExitOk);
 }

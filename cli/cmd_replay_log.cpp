@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "cli/tolerance_options.h"
@@ -34,9 +35,9 @@ void print_stats(const std::string& label, const std::optional<HorizontalErrorSt
   if (!e || e->count == 0) {
     return;
   }
-  std::cout << "  " << label << ": median " << e->median_m << " m, p95 " << e->p95_m << " m, CEP50 "
-            << e->cep50_m << " m, CEP95 " << e->cep95_m << " m, 2DRMS " << e->drms2_m << " m ("
-            << e->count << " fixes)\n";
+  result_out() << "  " << label << ": median " << e->median_m << " m, p95 " << e->p95_m
+               << " m, CEP50 " << e->cep50_m << " m, CEP95 " << e->cep95_m << " m, 2DRMS "
+               << e->drms2_m << " m (" << e->count << " fixes)\n";
 }
 
 void run(ReplayLogCliOptions& o) {
@@ -49,22 +50,23 @@ void run(ReplayLogCliOptions& o) {
   const std::filesystem::path dir = o.output_dir;
   logs::write_log_report(log, scenario, result, o.replay, dir);
   const logs::LogStats s = logs::log_stats(log, result);
-  std::cout << "replay-log: " << s.pings << " pings, " << s.estimator_fixes
-            << " estimator fixes (fix rate " << s.fix_rate << "), " << s.oracle_fixes
-            << " oracle fixes, " << s.outlier_pings << " with an outlier rejected by the oracle\n";
+  result_out() << "replay-log: " << s.pings << " pings, " << s.estimator_fixes
+               << " estimator fixes (fix rate " << s.fix_rate << "), " << s.oracle_fixes
+               << " oracle fixes, " << s.outlier_pings
+               << " with an outlier rejected by the oracle\n";
   print_stats("estimator minus oracle", s.estimator_minus_oracle);
   print_stats("estimator vs truth", s.estimator_vs_truth);
   print_stats("oracle vs truth", s.oracle_vs_truth);
   if (result.create_failure) {
-    std::cout << "replay-log: the estimator could not be created: " << *result.create_failure
-              << "\n";
+    result_out() << "replay-log: the estimator could not be created: " << *result.create_failure
+                 << "\n";
   }
-  std::cout << "replay-log: " << s.estimator_failures
-            << " pings fail for the estimator where the oracle fixes; report in " << dir.string()
-            << " (results.csv, summary.json, trajectory.png, error.png, junit.xml)\n";
+  result_out() << "replay-log: " << s.estimator_failures
+               << " pings fail for the estimator where the oracle fixes; report in " << dir.string()
+               << " (results.csv, summary.json, trajectory.png, error.png, junit.xml)\n";
   if (!result.complete) {
-    std::cerr << "lblcheck replay-log: stopped early after " << s.pings << " of "
-              << log.pings.size() << " pings\n";
+    log_warning() << "lblcheck replay-log: stopped early after " << s.pings << " of "
+                  << log.pings.size() << " pings\n";
   }
   const bool failed = result.create_failure || s.estimator_failures > 0 || !result.complete;
   set_exit_code(failed ? kExitFailures : kExitOk);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/log_output.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "scale/batch_engine.h"
@@ -47,24 +48,24 @@ void run(SlurmCliOptions& o, CLI::App& cmd, const std::string& kind) {
   if (o.engine != "slurm") throw InputError("--engine", "expected slurm or parallel");
   if (o.dry_run) {
     const scale::SlurmScripts s = scale::slurm_scripts(job, "TOKEN");
-    std::cout << "# " << (job.dir / "slurm/shard.sbatch").string() << "\n"
-              << s.shard << "\n# " << (job.dir / "slurm/merge.sbatch").string() << "\n"
-              << s.merge;
+    result_out() << "# " << (job.dir / "slurm/shard.sbatch").string() << "\n"
+                 << s.shard << "\n# " << (job.dir / "slurm/merge.sbatch").string() << "\n"
+                 << s.merge;
     set_exit_code(kExitOk);
     return;
   }
   const scale::SlurmSubmission sub = scale::submit_slurm(job);
-  std::cout << "submitted: job array " << sub.array_job_id << " (" << job.shards
-            << " shards), merge job " << sub.merge_job_id << " (afterany:" << sub.array_job_id
-            << ")\n  scripts: " << sub.shard_script.string() << ", " << sub.merge_script.string()
-            << "\n  report: " << (job.dir / "report").string() << std::endl;
+  result_out() << "submitted: job array " << sub.array_job_id << " (" << job.shards
+               << " shards), merge job " << sub.merge_job_id << " (afterany:" << sub.array_job_id
+               << ")\n  scripts: " << sub.shard_script.string() << ", " << sub.merge_script.string()
+               << "\n  report: " << (job.dir / "report").string() << std::endl;
   if (!o.wait) {
     set_exit_code(kExitOk);
     return;
   }
   const int rc = scale::wait_for_slurm(job);
-  std::cout << "slurm: the run's jobs have ended; last merge exit " << rc << " (see "
-            << (job.dir / "report/merge.json").string() << ")\n";
+  result_out() << "slurm: the run's jobs have ended; last merge exit " << rc << " (see "
+               << (job.dir / "report/merge.json").string() << ")\n";
   set_exit_code(rc);
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/resource_options.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
@@ -66,27 +67,27 @@ void run_shard(SweepCliOptions& o, const Scenario& scenario, const EstimatorUnde
   const scale::ShardSweepResult r =
       scale::run_sweep_shard(m, factory, shard, o.phase, o.output_dir, control);
   if (!r.complete) {
-    std::cerr << "lblcheck sweep: shard " << shard.name() << " of phase " << r.phase
-              << " stopped after " << r.cells << " cells; nothing committed: run it again\n";
+    log_warning() << "lblcheck sweep: shard " << shard.name() << " of phase " << r.phase
+                  << " stopped after " << r.cells << " cells; nothing committed: run it again\n";
     set_exit_code(kExitFailures);
     return;
   }
-  std::cout << "sweep shard " << shard.name() << ", phase " << r.phase << ": " << r.cells
-            << " cells in " << r.elapsed_s << " s; ";
+  result_out() << "sweep shard " << shard.name() << ", phase " << r.phase << ": " << r.cells
+               << " cells in " << r.elapsed_s << " s; ";
   switch (r.commit.outcome) {
     case scale::CommitOutcome::kCommitted:
-      std::cout << "committed " << r.commit.path.string();
+      result_out() << "committed " << r.commit.path.string();
       break;
     case scale::CommitOutcome::kIdentical:
-      std::cout << "already committed with the same bytes: accepted once ("
-                << r.commit.path.string() << ")";
+      result_out() << "already committed with the same bytes: accepted once ("
+                   << r.commit.path.string() << ")";
       break;
     case scale::CommitOutcome::kDiffers:
-      std::cout << "NONDETERMINISM: a committed copy holds other results; this one kept as "
-                << r.commit.path.string();
+      result_out() << "NONDETERMINISM: a committed copy holds other results; this one kept as "
+                   << r.commit.path.string();
       break;
   }
-  std::cout << "\n  then: lblcheck merge -o OUT " << o.output_dir << "\n";
+  result_out() << "\n  then: lblcheck merge -o OUT " << o.output_dir << "\n";
   set_exit_code(r.commit.outcome == scale::CommitOutcome::kDiffers ? kExitFailures : kExitOk);
 }
 
@@ -118,9 +119,9 @@ void run(SweepCliOptions& o) {
     return;
   }
   if (o.sweep.resume && !std::filesystem::exists(dir / "cells.partial"))
-    std::cerr << "lblcheck sweep: --resume: no " << (dir / "cells.partial").string()
-              << " to resume from; starting afresh\n";
-  sweep::ProgressBar bar(stderr);
+    log_warning() << "lblcheck sweep: --resume: no " << (dir / "cells.partial").string()
+                  << " to resume from; starting afresh\n";
+  sweep::ProgressBar bar(verbosity() == Verbosity::kQuiet ? nullptr : stderr);
   sweep::SweepControl control;
   const InterruptibleRun interruptible(o.run);
   control.stop = o.run.stop;
@@ -137,9 +138,10 @@ void run(SweepCliOptions& o) {
   }
   bar.finish();
   if (!result.complete) {
-    std::cerr << "lblcheck sweep: stopped after " << result.cells.size() << " cells (saved in "
-              << (dir / "cells.partial").string()
-              << "); run the same command again with --resume to finish without recomputing them\n";
+    log_warning()
+        << "lblcheck sweep: stopped after " << result.cells.size() << " cells (saved in "
+        << (dir / "cells.partial").string()
+        << "); run the same command again with --resume to finish without recomputing them\n";
     set_exit_code(kExitFailures);
     return;
   }
@@ -150,23 +152,23 @@ void run(SweepCliOptions& o) {
 
   size_t failing = 0;
   for (const auto& c : result.cells) failing += c.failing();
-  std::cout << "sweep: " << result.cells.size() << " cells (" << result.resumed_cells
-            << " resumed), " << failing << " failing, " << regions.size() << " regions, "
-            << result.elapsed_s << " s\n";
+  result_out() << "sweep: " << result.cells.size() << " cells (" << result.resumed_cells
+               << " resumed), " << failing << " failing, " << regions.size() << " regions, "
+               << result.elapsed_s << " s\n";
   for (const auto& r : regions) {
     const auto& w = result.cells[r.worst_cell];
-    std::cout << "  " << r.name() << " " << to_string(r.attribution) << ": bbox_m [" << r.bbox_m[0]
-              << ", " << r.bbox_m[1] << ", " << r.bbox_m[2] << ", " << r.bbox_m[3] << "], area "
-              << r.area_m2 << " m2, worst " << to_string(w.verdict) << " at (" << w.x_m << ", "
-              << w.y_m << "), reproducer " << (dir / "reproducers" / (r.name() + ".yaml")).string()
-              << "\n";
+    result_out() << "  " << r.name() << " " << to_string(r.attribution) << ": bbox_m ["
+                 << r.bbox_m[0] << ", " << r.bbox_m[1] << ", " << r.bbox_m[2] << ", " << r.bbox_m[3]
+                 << "], area " << r.area_m2 << " m2, worst " << to_string(w.verdict) << " at ("
+                 << w.x_m << ", " << w.y_m << "), reproducer "
+                 << (dir / "reproducers" / (r.name() + ".yaml")).string() << "\n";
   }
   if (result.create_failure)
-    std::cout << "  estimator not created: " << result.create_failure->reason << "\n";
-  std::cout << "  resources: " << describe_resources(result.resources) << "\n";
+    result_out() << "  estimator not created: " << result.create_failure->reason << "\n";
+  result_out() << "  resources: " << describe_resources(result.resources) << "\n";
   for (const ResourceFailure& f : sweep::resource_failures(inputs))
-    std::cout << "  FAIL " << f.signature << ": " << f.detail << "\n";
-  std::cout << "report: " << (dir / "index.html").string() << "\n";
+    result_out() << "  FAIL " << f.signature << ": " << f.detail << "\n";
+  result_out() << "report: " << (dir / "index.html").string() << "\n";
   set_exit_code(sweep::sweep_failed(inputs) ? kExitFailures : kExitOk);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/command_registry.h"
+#include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/exit_codes.h"
@@ -33,13 +34,14 @@ void run_table(TableCommandOptions& options) {
   write_reply_table(table, options.output);
   std::size_t direct = 0, later = 0, none = 0;
   for (const BeaconReply& e : table.entries) (e.is_direct() ? direct : e.replied ? later : none)++;
-  std::cout << "wrote " << options.output << ": " << table.grid.nx << " x " << table.grid.ny
-            << " nodes (spacing " << reports::format_significant(table.spacing_m) << " m) x "
-            << table.beacons.size() << " beacons, model " << table.model;
+  result_out() << "wrote " << options.output << ": " << table.grid.nx << " x " << table.grid.ny
+               << " nodes (spacing " << reports::format_significant(table.spacing_m) << " m) x "
+               << table.beacons.size() << " beacons, model " << table.model;
   if (std::isfinite(table.trigger_level))
-    std::cout << " at trigger level " << reports::format_significant(table.trigger_level) << " V";
-  std::cout << "\n  entries: " << direct << " direct, " << later << " later arrival, " << none
-            << " none\n";
+    result_out() << " at trigger level " << reports::format_significant(table.trigger_level)
+                 << " V";
+  result_out() << "\n  entries: " << direct << " direct, " << later << " later arrival, " << none
+               << " none\n";
   set_exit_code(kExitOk);
 }
 

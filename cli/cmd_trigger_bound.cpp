@@ -90,7 +90,8 @@ void setup_trigger_bound_command(CLI::App& app) {
       "Upper bound on the trigger level, A = R Q / r_max (volts; the paper: 0.0067 for "
       "r_max = 150 m). With --scenario, also the bound for that scenario's largest "
       "beacon-to-grid-point range, and how its trigger levels compare.");
-  command->add_option("--r-max-m,--r-max", options->r_max_m, "Largest beacon-receiver range, metres (> 0)");
+  command->add_option("--r-max-m,--r-max", options->r_max_m,
+                      "Largest beacon-receiver range, metres (> 0)");
   add_scenario_option(*command, options->scenario, ScenarioDefault::kOptional,
                       "its Q R is used and its largest beacon-to-grid-point range (metres) is "
                       "reported");

@@ -11,6 +11,7 @@
 
 #include "acoustics/signal.h"
 #include "cli/command_registry.h"
+#include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
@@ -86,22 +87,22 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
                c.max_range_error_m, c.mean_range_error_m});
     csv.commit();
   }
-  std::cout << "trigger study, scenario " << scenario.name << ", model " << options.study.model
-            << ", " << result.grid.nx << " x " << result.grid.ny << " nodes\n"
-            << "bound: R Q / r_max = " << fmt(result.level_bound)
-            << " V for r_max = " << fmt(result.r_max_m)
-            << " m (largest beacon-to-area distance); the paper's " << fmt(paper_bound, 2)
-            << " V is for its rounded r_max = 150 m\n";
+  result_out() << "trigger study, scenario " << scenario.name << ", model " << options.study.model
+               << ", " << result.grid.nx << " x " << result.grid.ny << " nodes\n"
+               << "bound: R Q / r_max = " << fmt(result.level_bound)
+               << " V for r_max = " << fmt(result.r_max_m)
+               << " m (largest beacon-to-area distance); the paper's " << fmt(paper_bound, 2)
+               << " V is for its rounded r_max = 150 m\n";
   for (const TriggerStudyCell& c : result.cells) {
     const std::string png =
         "range_error_" + file_part(fmt(c.level)) + "_" + file_part(c.beacon_id) + ".png";
     render_map(result, c, scenario.beacons, dir / png);
-    std::cout << "  level " << fmt(c.level) << " V ("
-              << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "
-              << c.beacon_id << ": direct " << fmt(100 * c.direct_fraction, 3) << "%, later "
-              << fmt(100 * c.later_fraction, 3) << "%, none " << fmt(100 * c.none_fraction, 3)
-              << "%; range error max " << fmt(c.max_range_error_m) << " m, mean "
-              << fmt(c.mean_range_error_m) << " m  -> " << png << "\n";
+    result_out() << "  level " << fmt(c.level) << " V ("
+                 << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "
+                 << c.beacon_id << ": direct " << fmt(100 * c.direct_fraction, 3) << "%, later "
+                 << fmt(100 * c.later_fraction, 3) << "%, none " << fmt(100 * c.none_fraction, 3)
+                 << "%; range error max " << fmt(c.max_range_error_m) << " m, mean "
+                 << fmt(c.mean_range_error_m) << " m  -> " << png << "\n";
   }
   set_exit_code(kExitOk);
 }

@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/help_format.h"
+#include "cli/log_output.h"
 #include "cli/option_errors.h"
 #include "cli/parse_guards.h"
 #include "core/errors.h"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });
   for (const auto& entry : registry) entry.setup(app);
+  cli::add_verbosity_flags(app);
   cli::harden_number_options(app);
   if (const auto why = cli::unknown_subcommand(app, argc, argv)) {
     std::cerr << "lblcheck: error: " << *why << "\n";

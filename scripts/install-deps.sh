@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config ccache
   libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libfccp-dev libgeographiclib-dev libplplot-dev plplot-driver-cairo libseccomp-dev
+  libfccp-dev libgeographiclib-dev libplplot-dev plplot-driver-cairo libseccomp-dev libspdlog-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev zlib1g-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then

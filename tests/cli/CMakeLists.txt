@@ -9,3 +9,8 @@ lblcheck_add_test(NAME test_cli_options SOURCES test_estimator_options.cpp
 lblcheck_add_test(NAME test_cli_help SOURCES test_help.cpp)
 target_include_directories(test_cli_help PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_cli_help lblcheck)
+
+# --quiet / --verbose and the log lines' form, from the built executable.
+lblcheck_add_test(NAME test_cli_verbosity SOURCES test_verbosity.cpp)
+target_include_directories(test_cli_verbosity PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_cli_verbosity lblcheck)
