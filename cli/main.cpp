@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cli/figure_format_option.h"
 #include "cli/help_format.h"
 #include "cli/log_output.h"
 #include "cli/option_errors.h"
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
             [](const auto& a, const auto& b) { return a.key < b.key; });
   for (const auto& entry : registry) entry.setup(app);
   cli::add_verbosity_flags(app);
+  cli::add_svg_flag(app);
   cli::harden_number_options(app);
   if (const auto why = cli::unknown_subcommand(app, argc, argv)) {
     std::cerr << "lblcheck: error: " << *why << "\n";

@@ -3,14 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "reports/internal/axis_ticks.h"
 #include "reports/internal/heatmap_grid.h"
-#include "reports/palette.h"
-#include "reports/plot.h"
 #include "reports/internal/plot_layout.h"
 #include "reports/internal/plot_series.h"
 #include "reports/internal/plot_session.h"
 #include "reports/internal/plot_text.h"
+#include "reports/palette.h"
+#include "reports/plot.h"
 
 namespace lblcheck::reports {
 namespace {
@@ -97,6 +99,34 @@ void draw_image(const ColourGrid& grid, const Heatmap& map) {
             cell_corner, &mapping);
 }
 
+// Log bars spanning under a decade would get one "10^k" label or none: their
+// ticks are then spread evenly in log space and labelled with the values.
+struct LogLabels {
+  double step = 0.0;  // between ticks, in log10 units; 0 = PLplot's decades
+};
+
+LogLabels sub_decade_labels(const ColourGrid& grid, const Heatmap& map) {
+  const double span = grid.range.hi - grid.range.lo;
+  if (!map.log_scale || !(span < 1.0)) return {};
+  for (const double step : {0.02, 0.05, 0.1, 0.2, 0.25, 0.5})
+    if (span / step <= 6.0) return {step};
+  return {0.5};
+}
+
+// Two significant digits, in a compact exponent form ("6.3e-3") outside
+// 0.01 .. 10^4, so the label fits the panel beside the bar.
+void log_value_label(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer /*data*/) {
+  const double v = std::pow(10.0, value);
+  const auto size = static_cast<std::size_t>(length);
+  if (v >= 0.01 && v < 1e4) {
+    std::snprintf(label, size, "%.2g", v);
+    return;
+  }
+  const int exponent = static_cast<int>(std::floor(std::log10(v)));
+  const double mantissa = v / std::pow(10.0, exponent);
+  std::snprintf(label, size, "%.1fe%d", mantissa, exponent);
+}
+
 // In the side panel: the bar at the top, its numbers and label to its right.
 // Returns the height it took, in panel-normalised units.
 double draw_colour_bar(const ColourGrid& grid, const Heatmap& map, int panel_px,
@@ -107,27 +137,68 @@ double draw_colour_bar(const ColourGrid& grid, const Heatmap& map, int panel_px,
   const std::string label = plot_text(map.colourbar_label);
   const char* labels[] = {label.c_str()};
   const PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
-  // 'v' upright numbers, 'm' right of the bar, 'l' powers of ten.
-  const char* axis_opts[] = {map.log_scale ? "bcvmtl" : "bcvmt"};
-  const PLFLT ticks[] = {0.0};
+  // 'v' upright numbers, 'm' right of the bar, 'l' powers of ten, 'o' ours.
+  const LogLabels log_labels = sub_decade_labels(grid, map);
+  const char* axis_opts[] = {log_labels.step > 0 ? "bcvmto" : map.log_scale ? "bcvmtl" : "bcvmt"};
+  const PLFLT ticks[] = {log_labels.step};
   const PLINT sub_ticks[] = {0};
   const PLFLT range[] = {grid.range.lo, grid.range.hi};
   const PLFLT* values[] = {range};
   const PLINT n_values[] = {2};
   PLFLT width = 0, height = 0;
   plschr(0.0, 0.9);
+  // plcolorbar draws its ticks, numbers and label in the current pen colour,
+  // which the overlays left at theirs.
+  plcol0(cmap0::kInk);
+  if (log_labels.step > 0) plslabelfunc(log_value_label, nullptr);
   plcolorbar(&width, &height, opt, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE, 0.02,
              0.03, static_cast<double>(kColourBarPx) / panel_px, leave_room_below ? 0.6 : 0.9,
              cmap0::kBackground, cmap0::kInk, 1, 0.0, 1.0, 0, 0.0, 1, label_opts, labels, 1,
              axis_opts, ticks, sub_ticks, n_values, values);
+  plslabelfunc(nullptr, nullptr);
   plschr(0.0, 1.0);
   return 0.03 + height;
 }
 
+// True when the map has values and every one is at or below its floor.
+bool all_at_floor(const Heatmap& map) {
+  if (!map.floor || map.palette == Palette::kCategorical) return false;
+  bool any = false;
+  for (const double v : map.values) {
+    if (std::isnan(v)) continue;
+    if (v > *map.floor) return false;
+    any = true;
+  }
+  return any;
+}
+
+// In place of the colour bar, top left of the side panel.
+void draw_floor_note(const Heatmap& map) {
+  const std::string value = tick_label(*map.floor, *map.floor);
+  const std::string lines[] = {"every value is", "at or below", "the floor,", value};
+  plcol0(cmap0::kInk);
+  plschr(0.0, kNoteScale);
+  double y = 0.95;
+  for (const std::string& line : lines) {
+    plptex(0.04, y, 1.0, 0.0, 0.0, plot_text(line).c_str());
+    y -= 0.035;
+  }
+  plschr(0.0, 1.0);
+}
+
 }  // namespace
 
-void render_heatmap(const Heatmap& map, const std::filesystem::path& png_path) {
-  const std::string what = "heatmap '" + map.title + "' (" + png_path.string() + ")";
+void render_heatmap(const Heatmap& input, const std::filesystem::path& png_path) {
+  const std::string what = "heatmap '" + input.title + "' (" + png_path.string() + ")";
+  // A map flat at its floor is drawn in the ramp's lowest colour.
+  const bool flat_at_floor = all_at_floor(input);
+  Heatmap flat;
+  if (flat_at_floor) {
+    flat = input;
+    flat.v_min = *input.floor;
+    flat.v_max = input.log_scale ? *input.floor * 10.0 : *input.floor + 1.0;
+  }
+  const Heatmap& map = flat_at_floor ? flat : input;
   check_page_size(map.width_px, map.height_px, what);
   for (const auto& s : map.overlays) check_series(s, what);
 
@@ -158,38 +229,44 @@ void render_heatmap(const Heatmap& map, const std::filesystem::path& png_path) {
   viewport_pixels(map, panel_px, cols, rows);
   const ColourGrid grid = heatmap_colour_grid(map, cols, rows, what);
 
-  PlotSession session(png_path, map.width_px, map.height_px);
-  set_colour_map(map);
-  set_viewport(map.width_px, map.height_px, margins(map, panel_px), map_aspect(map));
-  plwind(map.x0, map.x1, map.y0, map.y1);
-  draw_image(grid, map);
-  draw_frame(
-      {map.title, map.x_label, map.y_label, {map.x0, map.x1}, {map.y0, map.y1}, true, false});
+  for (const FigureFormat format : figure_formats()) {
+    PlotSession session(figure_path(png_path, format), map.width_px, map.height_px, format);
+    set_colour_map(map);
+    set_viewport(map.width_px, map.height_px, margins(map, panel_px), map_aspect(map));
+    plwind(map.x0, map.x1, map.y0, map.y1);
+    draw_image(grid, map);
+    draw_frame(
+        {map.title, map.x_label, map.y_label, {map.x0, map.x1}, {map.y0, map.y1}, true, false});
 
-  // Overlays on top of the frame, in a slightly larger viewport.
-  const ViewState map_view = widen_viewport(map.width_px, map.height_px, kOverlayPadPx);
-  const WorldPerPixel scale = world_per_pixel(map.width_px, map.height_px);
-  for (std::size_t i = 0; i < map.overlays.size(); ++i)
-    draw_series(map.overlays[i], series_cmap0(colours[i]), scale, /*halo=*/true);
-  restore_viewport(map_view);
+    // Overlays on top of the frame, in a slightly larger viewport.
+    const ViewState map_view = widen_viewport(map.width_px, map.height_px, kOverlayPadPx);
+    const WorldPerPixel scale = world_per_pixel(map.width_px, map.height_px);
+    for (std::size_t i = 0; i < map.overlays.size(); ++i)
+      draw_series(map.overlays[i], series_cmap0(colours[i]), scale, /*halo=*/true);
+    restore_viewport(map_view);
 
-  set_side_panel(map.width_px, kPanelGapPx, panel_px);
-  double used_from_top = 0.0;
-  if (categorical) {
-    used_from_top = draw_legend(legend, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
-                                0.0, 0.0, map.width_px, legend_scale);
-  } else {
-    used_from_top = draw_colour_bar(grid, map, panel_px, !overlay_legend.empty() || grid.any_blank);
-    draw_legend(overlay_legend, PL_POSITION_BOTTOM | PL_POSITION_LEFT | PL_POSITION_INSIDE, 0.0,
-                0.0, map.width_px, legend_scale);
+    set_side_panel(map.width_px, kPanelGapPx, panel_px);
+    double used_from_top = 0.0;
+    if (categorical) {
+      used_from_top = draw_legend(legend, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
+                                  0.0, 0.0, map.width_px, legend_scale);
+    } else if (flat_at_floor) {
+      draw_floor_note(map);
+      used_from_top = 0.2;
+    } else {
+      used_from_top =
+          draw_colour_bar(grid, map, panel_px, !overlay_legend.empty() || grid.any_blank);
+      draw_legend(overlay_legend, PL_POSITION_BOTTOM | PL_POSITION_LEFT | PL_POSITION_INSIDE, 0.0,
+                  0.0, map.width_px, legend_scale);
+    }
+    if (grid.any_blank) {
+      plcol0(cmap0::kInk);
+      plschr(0.0, kNoteScale);
+      plptex(0.02, std::max(1.0 - used_from_top - 0.04, 0.05), 1.0, 0.0, 0.0, kBlankNote);
+      plschr(0.0, 1.0);
+    }
+    session.finish();
   }
-  if (grid.any_blank) {
-    plcol0(cmap0::kInk);
-    plschr(0.0, kNoteScale);
-    plptex(0.02, std::max(1.0 - used_from_top - 0.04, 0.05), 1.0, 0.0, 0.0, kBlankNote);
-    plschr(0.0, 1.0);
-  }
-  session.finish();
 }
 
 }  // namespace lblcheck::reports

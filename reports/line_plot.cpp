@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "reports/internal/axis_range.h"
-#include "reports/plot.h"
 #include "reports/internal/plot_layout.h"
 #include "reports/internal/plot_series.h"
 #include "reports/internal/plot_session.h"
 #include "reports/internal/plot_text.h"
+#include "reports/plot.h"
 
 namespace lblcheck::reports {
 namespace {
@@ -78,34 +78,36 @@ void render_line_plot(const LinePlot& plot, const std::filesystem::path& png_pat
   const double legend_scale = legend_scale_to_fit(legend, max_panel_px);
   const int panel_px = legend.empty() ? 0 : legend_width_px(legend, legend_scale) + kPanelGapPx + 6;
 
-  PlotSession session(png_path, plot.width_px, plot.height_px);
-  // The last x tick label is centred on the right edge: room for its half.
-  const int right_px = std::max(kRightPx, right_margin_px(xr));
-  const Margins margins{left_margin_px(yr),
-                        plot.equal_aspect ? std::max(right_px, panel_px) : right_px, kTopPx,
-                        kBottomPx};
-  set_viewport(plot.width_px, plot.height_px, margins,
-               plot.equal_aspect ? yr.span() / xr.span() : 0.0);
-  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
-  const Frame frame{plot.title, plot.x_label, plot.y_label, xr, yr, false, true};
-  draw_grid(frame);
+  for (const FigureFormat format : figure_formats()) {
+    PlotSession session(figure_path(png_path, format), plot.width_px, plot.height_px, format);
+    // The last x tick label is centred on the right edge: room for its half.
+    const int right_px = std::max(kRightPx, right_margin_px(xr));
+    const Margins margins{left_margin_px(yr),
+                          plot.equal_aspect ? std::max(right_px, panel_px) : right_px, kTopPx,
+                          kBottomPx};
+    set_viewport(plot.width_px, plot.height_px, margins,
+                 plot.equal_aspect ? yr.span() / xr.span() : 0.0);
+    plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+    const Frame frame{plot.title, plot.x_label, plot.y_label, xr, yr, false, true};
+    draw_grid(frame);
 
-  const WorldPerPixel px = world_per_pixel(plot.width_px, plot.height_px);
-  for (const auto& h : plot.hlines) draw_hline(h, xr, yr, px);
-  for (const auto& v : plot.vlines) draw_vline(v, xr, yr, px);
-  for (std::size_t i = 0; i < plot.series.size(); ++i)
-    draw_series(plot.series[i], series_cmap0(colours[i]), px, /*halo=*/false);
-  draw_frame(frame);
-  if (plot.equal_aspect) {
-    // Maps leave room beside them: the legend goes there, off the data.
-    set_side_panel(plot.width_px, kPanelGapPx, panel_px - kPanelGapPx);
-    draw_legend(legend, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE, 0.0, 0.0,
-                plot.width_px, legend_scale);
-  } else {
-    draw_legend(legend, PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.012, 0.02,
-                plot.width_px, legend_scale);
+    const WorldPerPixel px = world_per_pixel(plot.width_px, plot.height_px);
+    for (const auto& h : plot.hlines) draw_hline(h, xr, yr, px);
+    for (const auto& v : plot.vlines) draw_vline(v, xr, yr, px);
+    for (std::size_t i = 0; i < plot.series.size(); ++i)
+      draw_series(plot.series[i], series_cmap0(colours[i]), px, /*halo=*/false);
+    draw_frame(frame);
+    if (plot.equal_aspect) {
+      // Maps leave room beside them: the legend goes there, off the data.
+      set_side_panel(plot.width_px, kPanelGapPx, panel_px - kPanelGapPx);
+      draw_legend(legend, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE, 0.0, 0.0,
+                  plot.width_px, legend_scale);
+    } else {
+      draw_legend(legend, PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.012, 0.02,
+                  plot.width_px, legend_scale);
+    }
+    session.finish();
   }
-  session.finish();
 }
 
 }  // namespace lblcheck::reports

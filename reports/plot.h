@@ -49,6 +49,11 @@ struct Heatmap {
   int nx = 0, ny = 0;
   std::vector<double> values;
   std::optional<double> v_min, v_max;
+  // The smallest value the map distinguishes (values were raised to it, e.g.
+  // errors of 1e-10 m shown as 1e-6 m). When every value is at or below it,
+  // the map is one colour and the colour bar would show one tick, so a note
+  // says so instead.
+  std::optional<double> floor;
   bool log_scale = false;
   Palette palette = Palette::kSequential;
   // kCategorical: value k (integer) is drawn in colour k and labelled category_labels[k];
@@ -62,7 +67,10 @@ struct Heatmap {
 // Both throw InputError for unusable input (mismatched x/y sizes, an empty
 // or mis-sized grid, bad limits, a folder that cannot be written) and leave
 // png_path untouched; safe to call from any thread (calls are serialised).
+// With set_svg_beside_png(true), each also writes FILE.svg beside FILE.png
+// (vector figures for papers; off by default: it doubles the drawing time).
 void render_line_plot(const LinePlot& plot, const std::filesystem::path& png_path);
 void render_heatmap(const Heatmap& map, const std::filesystem::path& png_path);
+void set_svg_beside_png(bool on);
 
 }  // namespace lblcheck::reports

@@ -3,6 +3,7 @@
 #include <plplot/plplot.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstring>
@@ -29,10 +30,12 @@ std::mutex& plplot_mutex() {
   return m;
 }
 
+std::atomic<bool> g_svg_beside_png{false};
+
 // Without the cairo driver, plinit would prompt on stdin for a device:
 // check first and fail with a clear message instead.
-bool pngcairo_available() {
-  static const bool available = [] {
+bool device_available(const char* device) {
+  {
     // plgDevs takes the capacity in n and returns the count.
     constexpr int kCapacity = 256;
     std::array<const char*, kCapacity> menu{}, devs{};
@@ -42,11 +45,32 @@ bool pngcairo_available() {
     plgDevs(&menu_ptr, &devs_ptr, &n);
     for (int i = 0; i < n && i < kCapacity; ++i)
       if (devs[static_cast<std::size_t>(i)] &&
-          std::strcmp(devs[static_cast<std::size_t>(i)], "pngcairo") == 0)
+          std::strcmp(devs[static_cast<std::size_t>(i)], device) == 0)
         return true;
     return false;
-  }();
+  }
+}
+
+bool pngcairo_available() {
+  static const bool available = device_available("pngcairo");
   return available;
+}
+
+bool svgcairo_available() {
+  static const bool available = device_available("svgcairo");
+  return available;
+}
+
+// An SVG written whole ends with its closing tag.
+bool svg_file_complete(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 16) return false;
+  in.seekg(std::max<std::streamoff>(0, size - 64));
+  std::string tail(static_cast<std::size_t>(size - in.tellg()), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  return tail.find("</svg>") != std::string::npos;
 }
 
 std::filesystem::path temp_path_for(const std::filesystem::path& target) {
@@ -81,6 +105,21 @@ void set_palette() {
 
 }  // namespace
 
+void set_svg_beside_png(bool on) {
+  g_svg_beside_png = on;
+}
+
+std::vector<FigureFormat> figure_formats() {
+  if (g_svg_beside_png) return {FigureFormat::kPng, FigureFormat::kSvg};
+  return {FigureFormat::kPng};
+}
+
+std::filesystem::path figure_path(const std::filesystem::path& png_path, FigureFormat format) {
+  if (format == FigureFormat::kPng) return png_path;
+  std::filesystem::path svg = png_path;
+  return svg.replace_extension(".svg");
+}
+
 int series_cmap0(int palette_index) {
   return cmap0::kSeriesBase + (palette_index < 0 ? 0 : palette_index % kSeriesColourCount);
 }
@@ -89,14 +128,18 @@ int category_cmap0(std::size_t category) {
   return cmap0::kCategoryBase + static_cast<int>(category % cmap0::kCategoryCount);
 }
 
-PlotSession::PlotSession(const std::filesystem::path& png_path, int width_px, int height_px)
+PlotSession::PlotSession(const std::filesystem::path& png_path, int width_px, int height_px,
+                         FigureFormat format)
     : lock_(plplot_mutex()),
       target_(png_path),
       temp_(temp_path_for(png_path)),
       width_px_(width_px),
-      height_px_(height_px) {
-  if (!pngcairo_available())
-    throw SetupError("PLplot's cairo driver (device pngcairo) is not installed");
+      height_px_(height_px),
+      format_(format) {
+  const bool svg = format == FigureFormat::kSvg;
+  if (!(svg ? svgcairo_available() : pngcairo_available()))
+    throw SetupError(std::string("PLplot's cairo driver (device ") +
+                     (svg ? "svgcairo" : "pngcairo") + ") is not installed");
   // PLplot retries an unopenable output file and then exits the process;
   // find out here instead.
   {
@@ -112,7 +155,7 @@ PlotSession::PlotSession(const std::filesystem::path& png_path, int width_px, in
   open_ = true;
   // Errors become a code and a message instead of text on stderr.
   plsError(&error_code_, error_message_);
-  plsdev("pngcairo");
+  plsdev(svg ? "svgcairo" : "pngcairo");
   plsfnam(temp_.c_str());
   plspage(0.0, 0.0, width_px, height_px, 0, 0);
   set_palette();
@@ -140,7 +183,14 @@ void PlotSession::finish() {
     throw std::runtime_error("PLplot failed rendering " + target_.string() + ": " + message);
   }
   // Cairo's write errors do not reach PLplot's error code: a full disk shows
-  // as a PNG without its end.
+  // as a file without its end.
+  if (format_ == FigureFormat::kSvg) {
+    if (!svg_file_complete(temp_))
+      throw InputError(target_.string(),
+                       "the figure could not be written whole (disk full?); free space and rerun");
+    move_into_place();
+    return;
+  }
   if (!png_file_complete(temp_))
     throw InputError(target_.string(),
                      "the figure could not be written whole (disk full?); free space and rerun");
@@ -149,6 +199,10 @@ void PlotSession::finish() {
       size->height_px != static_cast<std::uint32_t>(height_px_))
     throw std::runtime_error("PLplot did not produce the expected " + std::to_string(width_px_) +
                              "x" + std::to_string(height_px_) + " PNG for " + target_.string());
+  move_into_place();
+}
+
+void PlotSession::move_into_place() {
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
   if (ec) throw InputError(target_.string(), "cannot move figure into place: " + ec.message());

@@ -8,9 +8,9 @@
 #include "core/atomic_file.h"
 #include "reports/html_page.h"
 #include "reports/plot.h"
+#include "sweep/internal/reproducer.h"
 #include "sweep/leaf_index.h"
 #include "sweep/report.h"
-#include "sweep/internal/reproducer.h"
 
 namespace lblcheck::sweep {
 
@@ -88,10 +88,12 @@ reports::Heatmap heatmap(const SweepReportInputs& in, const Raster& raster,
   return h;
 }
 
+// Exact-time errors of a correct solver are ~1e-10 m: shown at the floor of
+// the log scale rather than off it.
+constexpr double kErrorFloorM = 1e-6;
+
 double floored_error(double err_m) {
-  // Exact-time errors of a correct solver are ~1e-10 m: show them at the
-  // floor of the log scale rather than off it.
-  return std::isfinite(err_m) ? std::max(err_m, 1e-6) : kNaN;
+  return std::isfinite(err_m) ? std::max(err_m, kErrorFloorM) : kNaN;
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -128,6 +130,7 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
         heatmap(in, raster, marks, "Estimator horizontal error", "error (m, log)",
                 [](const CellResult& c) { return floored_error(c.err_m); });
     est.log_scale = true;
+    est.floor = kErrorFloorM;
     reports::render_heatmap(est, figures / "estimator_error.png");
   }
   {
@@ -135,6 +138,7 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
         heatmap(in, raster, marks, "Oracle horizontal error", "error (m, log)",
                 [](const CellResult& c) { return floored_error(c.oracle_err_m); });
     oracle.log_scale = true;
+    oracle.floor = kErrorFloorM;
     reports::render_heatmap(oracle, figures / "oracle_error.png");
   }
   reports::render_heatmap(heatmap(in, raster, marks, "Oracle HDOP", "HDOP",

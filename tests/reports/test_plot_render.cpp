@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 #include <thread>
 
 #include "core/errors.h"
@@ -30,6 +32,33 @@ void expect_png(const fs::path& p, int w, int h) {
 std::size_t files_in(const fs::path& dir) {
   return static_cast<std::size_t>(
       std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(RenderSvg, EachFigureGetsAnSvgBesideItsPngOnlyWhenAsked) {
+  const auto dir = test::fresh_dir("svg");
+  render_heatmap(test::error_map(8), dir / "off.png");
+  render_line_plot(test::signal_plot(), dir / "off_line.png");
+  EXPECT_FALSE(fs::exists(dir / "off.svg"));
+  EXPECT_FALSE(fs::exists(dir / "off_line.svg"));
+  set_svg_beside_png(true);
+  render_heatmap(test::error_map(8), dir / "map.png");
+  render_line_plot(test::signal_plot(), dir / "line.png");
+  set_svg_beside_png(false);
+  expect_png(dir / "map.png", 900, 800);
+  for (const char* name : {"map.svg", "line.svg"}) {
+    const std::string svg = read_text(dir / name);
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << name << " is whole";
+  }
+  // The heatmap's cells are an embedded image, the signal's lines vector paths.
+  EXPECT_NE(read_text(dir / "line.svg").find("<path"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
 TEST(RenderLinePlot, WritesPngOfRequestedSize) {
