@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "reports/csv_writer.h"
+#include "reports/error_cdf.h"
 #include "reports/error_stats_json.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
@@ -237,6 +238,26 @@ void write_error_plot(const PingLog& log, const LogReplayResult& r,
   reports::render_line_plot(plot, path);
 }
 
+// The estimator's errors against the truth when the log has it, else
+// against the oracle: the distribution CEP claims are read from.
+void write_error_cdf(const PingLog& log, const LogReplayResult& r,
+                     const std::filesystem::path& path) {
+  const LogStats s = log_stats(log, r);
+  const bool truth = s.estimator_vs_truth.has_value();
+  std::vector<double> errors_m;
+  for (const ReplayedLogPing& p : r.pings) {
+    const auto e = estimate_m(p.estimate);
+    const auto& t = log.pings[p.log_index].truth_end_m;
+    const auto reference = truth ? t : oracle_m(p.oracle);
+    if (e && reference) errors_m.push_back((*e - *reference).head<2>().norm());
+  }
+  reports::render_line_plot(
+      reports::error_cdf_plot(
+          errors_m, truth ? *s.estimator_vs_truth : s.estimator_minus_oracle,
+          truth ? "replay-log: estimator - truth" : "replay-log: estimator - oracle"),
+      path);
+}
+
 void write_junit_file(const PingLog& log, const LogReplayResult& r,
                       const std::filesystem::path& path) {
   reports::JunitSuite suite;
@@ -417,6 +438,7 @@ void write_log_report(const PingLog& log, const Scenario& scenario, const LogRep
   reports::write_json(dir / "summary.json", log_summary_json(log, scenario, r, options));
   write_trajectory(log, scenario, r, dir / "trajectory.png");
   write_error_plot(log, r, dir / "error.png");
+  write_error_cdf(log, r, dir / "error_cdf.png");
   write_junit_file(log, r, dir / "junit.xml");
 }
 

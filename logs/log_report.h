@@ -1,7 +1,7 @@
 // The replay-log report folder (docs/log-format.md): results.csv (one row
 // per ping), summary.json (fix rate, oracle residuals per beacon, estimator
 // minus oracle, error against the truth, outlier pings, gaps),
-// trajectory.png, error.png and junit.xml, each written atomically.
+// trajectory.png, error.png, error_cdf.png and junit.xml, each written atomically.
 #pragma once
 
 #include <filesystem>

@@ -5,6 +5,7 @@ add_library(lblcheck_reports STATIC
     base64.cpp
     csv_format.cpp
     csv_writer.cpp
+    error_cdf.cpp
     error_stats_json.cpp
     heatmap.cpp
     heatmap_grid.cpp

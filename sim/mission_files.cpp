@@ -4,8 +4,8 @@
 #include "core/errors.h"
 #include "reports/json_io.h"
 #include "scenarios/lbl_config.h"
-#include "sim/mission_report.h"
 #include "sim/internal/wire_autopilot.h"
+#include "sim/mission_report.h"
 
 namespace lblcheck::sim {
 MissionResult fly_mission_to_dir(const Scenario& scenario, const MissionOptions& options,
@@ -52,8 +52,9 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
   MissionResult result = run_mission(scenario, options, client, inner);
   reports::write_json(dir / "summary.json",
                       mission_summary_json(scenario, options, estimator_label, result));
-  write_trajectory_png(scenario, result, trajectory_title(options, estimator_label),
-                       dir / "trajectory.png");
+  const std::string title = trajectory_title(options, estimator_label);
+  write_trajectory_png(scenario, result, title, dir / "trajectory.png");
+  write_error_pngs(result, title, dir);
   return result;
 }
 

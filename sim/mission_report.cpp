@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reports/error_cdf.h"
 #include "reports/error_stats_json.h"
 #include "reports/palette.h"
 #include "reports/plot.h"
@@ -204,6 +205,12 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
   plot.equal_aspect = true;
   plot.width_px = 900;
   plot.height_px = 850;
+  reports::Series planned{
+      "planned path", {}, {}, reports::SeriesStyle::kLine, reports::colour::kGrey};
+  for (const Vec3& w : result.waypoints_end_m) {
+    planned.x.push_back(w.x());
+    planned.y.push_back(w.y());
+  }
   reports::Series path{"true path", {}, {}, reports::SeriesStyle::kLine, reports::colour::kBlue};
   for (const Vec3& p : result.true_path_end_m) {
     path.x.push_back(p.x());
@@ -227,14 +234,49 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
     beacons.y.push_back(b.pos_end_m.y());
   }
   // Fixed colours, the paper's (Figures 8 to 10 and 12: blue true path,
-  // black fixes, red beacons) and green crosses for missing fixes: a series
+  // black fixes, red beacons), green crosses for missing fixes and the planned
+  // path in grey, under the true one: a series
   // left out (no missing fix) must not shift the others' colours.
-  for (reports::Series* s : {&path, &fixes, &missing, &beacons}) {
+  for (reports::Series* s : {&planned, &path, &fixes, &missing, &beacons}) {
     if (!s->x.empty()) {
       plot.series.push_back(*s);
     }
   }
   render_line_plot(plot, png_path);
+}
+
+
+void write_error_pngs(const MissionResult& result, const std::string& title,
+                      const std::filesystem::path& dir) {
+  reports::LinePlot over_time;
+  over_time.title = title + ": horizontal error";
+  over_time.x_label = "t (s)";
+  over_time.y_label = "horizontal error (m)";
+  reports::Series errors{
+      "fix - truth", {}, {}, reports::SeriesStyle::kPoints, reports::colour::kBlack};
+  reports::Series missing{
+      "no fix", {}, {}, reports::SeriesStyle::kCrosses, reports::colour::kGreen};
+  std::vector<double> errors_m;
+  for (const PingRow& p : result.pings) {
+    if (p.fix.has_position()) {
+      errors_m.push_back((*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm());
+      errors.x.push_back(p.t_s);
+      errors.y.push_back(errors_m.back());
+    } else {
+      missing.x.push_back(p.t_s);
+      missing.y.push_back(0.0);
+    }
+  }
+  for (reports::Series* s : {&errors, &missing})
+    if (!s->x.empty()) over_time.series.push_back(*s);
+  if (over_time.series.empty())
+    over_time.series.push_back(
+        {"no pings", {0.0}, {0.0}, reports::SeriesStyle::kPoints, reports::colour::kGrey});
+  over_time.y_min = 0.0;
+  reports::render_line_plot(over_time, dir / "error.png");
+  reports::render_line_plot(reports::error_cdf_plot(errors_m, mission_stats(result.pings).errors,
+                                                    title + ": error distribution"),
+                            dir / "error_cdf.png");
 }
 
 }  // namespace lblcheck::sim

@@ -1,7 +1,8 @@
 // The mission's outputs: pings.csv streamed as the mission runs (so a crash
 // or disconnect keeps the pings so far), and at the end summary.json (fix
-// rate, error statistics, where fixes were missing) and trajectory.png (the
-// paper's Figures 8 to 10 and 12: true path, fixes, beacons, missing fixes).
+// rate, error statistics, where fixes were missing), trajectory.png (the
+// paper's Figures 8 to 10 and 12: true path, fixes, beacons, missing fixes),
+// error.png and error_cdf.png.
 #pragma once
 #include <filesystem>
 #include <memory>
@@ -73,8 +74,15 @@ nlohmann::json mission_summary_json(const Scenario& scenario, const MissionOptio
 // table's folder are in pings.csv's comment line and summary.json.
 std::string trajectory_title(const MissionOptions& options, const std::string& estimator_label);
 
-// Trajectory figure; `title` goes on top. Throws InputError if it cannot be written.
+// Trajectory figure: the planned path (the waypoints), the true path, the
+// fixes, where fixes were missing and the beacons; `title` goes on top.
+// Throws InputError if it cannot be written.
 void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
                           const std::string& title, const std::filesystem::path& png_path);
+
+// The fixes' horizontal error over the mission (error.png; missing fixes as
+// crosses at zero) and its cumulative distribution (error_cdf.png).
+void write_error_pngs(const MissionResult& result, const std::string& title,
+                      const std::filesystem::path& dir);
 
 }  // namespace lblcheck::sim

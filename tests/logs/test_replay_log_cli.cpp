@@ -25,7 +25,7 @@ nlohmann::json summary_of(const fs::path& dir) {
 
 void expect_report(const fs::path& dir) {
   for (const char* file :
-       {"results.csv", "summary.json", "trajectory.png", "error.png", "junit.xml"}) {
+       {"results.csv", "summary.json", "trajectory.png", "error.png", "error_cdf.png", "junit.xml"}) {
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
   std::ifstream csv(dir / "results.csv");

@@ -48,7 +48,8 @@ TEST(MissionCli, PaperLikeWritesOutputsAndExitsOneForTheCentralHole) {
   EXPECT_LT(s["fixes"].get<int>(), s["pings"].get<int>());
   ASSERT_EQ(s["missing_fix_intervals"].size(), 1u);
   EXPECT_NEAR(s["missing_fix_intervals"][0]["start_x_m"].get<double>(), 50.0, 1.0);
-  EXPECT_GT(fs::file_size(d / "trajectory.png"), 1000u);
+  for (const char* figure : {"trajectory.png", "error.png", "error_cdf.png"})
+    EXPECT_GT(fs::file_size(d / figure), 1000u) << figure;
 }
 
 TEST(MissionCli, ReferenceExitsZero) {

@@ -55,5 +55,12 @@ TEST(TrajectoryColours, BeaconsAreRedWithAndWithoutMissingFixes) {
   EXPECT_GT(pixels_of(with_holes, green), 0) << "the missing fixes' crosses";
 }
 
+TEST(TrajectoryColours, ThePlannedPathIsDrawnInGreyUnderTheTruePath) {
+  const reports::Rgb grey = reports::series_colour(reports::colour::kGrey);
+  // The lanes' ends (the waypoints at y = 10 and 90 m) are straight grey
+  // segments the vehicle's turns leave visible: hundreds of pixels.
+  EXPECT_GT(pixels_of(figure_of("builtin:reference", "colours_planned"), grey), 300);
+}
+
 }  // namespace
 }  // namespace lblcheck::sim
