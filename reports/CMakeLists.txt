@@ -20,6 +20,7 @@ add_library(lblcheck_reports STATIC
     plot_series.cpp
     plot_session.cpp
     plot_text.cpp
+    ref_label_layout.cpp
     png_info.cpp
     tum_trajectory.cpp
     utf8.cpp)

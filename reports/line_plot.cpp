@@ -9,6 +9,7 @@
 #include "reports/internal/plot_series.h"
 #include "reports/internal/plot_session.h"
 #include "reports/internal/plot_text.h"
+#include "reports/internal/ref_label_layout.h"
 #include "reports/plot.h"
 
 namespace lblcheck::reports {
@@ -20,29 +21,46 @@ constexpr double kRefLabelScale = 0.8;
 // gap keeps the label clear of its line.
 constexpr double kRefLabelOffsetPx = 0.5 * kRefLabelScale * kCharPx + 3.0;
 
-void draw_hline(const RefLine& line, AxisRange xr, AxisRange yr, WorldPerPixel px) {
-  if (!std::isfinite(line.value) || line.value < yr.lo || line.value > yr.hi) return;
+bool visible(double value, AxisRange range) {
+  return std::isfinite(value) && value >= range.lo && value <= range.hi;
+}
+
+void draw_hline(const RefLine& line, AxisRange xr, AxisRange yr) {
+  if (!visible(line.value, yr)) return;
   plcol0(cmap0::kRefLine);
   pllsty(2);
   plwidth(1.3);
   pljoin(xr.lo, line.value, xr.hi, line.value);
   pllsty(1);
+}
+
+void draw_vline(const RefLine& line, AxisRange xr, AxisRange yr) {
+  if (!visible(line.value, xr)) return;
+  plcol0(cmap0::kRefLine);
+  pllsty(3);
+  plwidth(1.3);
+  pljoin(line.value, yr.lo, line.value, yr.hi);
+  pllsty(1);
+}
+
+// Labels go on after the data, so a signal's bursts do not hide them.
+void label_hline(const RefLine& line, AxisRange xr, AxisRange yr, WorldPerPixel px) {
+  if (!visible(line.value, yr)) return;
+  plcol0(cmap0::kRefLine);
   plschr(0.0, kRefLabelScale);
   plptex(xr.hi - 6 * px.x, line.value + kRefLabelOffsetPx * px.y, 1.0, 0.0, 1.0,
          plot_text(line.label).c_str());
   plschr(0.0, 1.0);
 }
 
-void draw_vline(const RefLine& line, AxisRange xr, AxisRange yr, WorldPerPixel px) {
-  if (!std::isfinite(line.value) || line.value < xr.lo || line.value > xr.hi) return;
+// Reads upwards, ending just below the top edge (or the label above it),
+// left of the line.
+void label_vline(const RefLine& line, AxisRange xr, AxisRange yr, WorldPerPixel px,
+                 double drop_px) {
+  if (!visible(line.value, xr)) return;
   plcol0(cmap0::kRefLine);
-  pllsty(3);
-  plwidth(1.3);
-  pljoin(line.value, yr.lo, line.value, yr.hi);
-  pllsty(1);
   plschr(0.0, kRefLabelScale);
-  // Reads upwards, ending just below the top edge, left of the line.
-  plptex(line.value - kRefLabelOffsetPx * px.x, yr.hi - 6 * px.y, 0.0, 1.0, 1.0,
+  plptex(line.value - kRefLabelOffsetPx * px.x, yr.hi - (6 + drop_px) * px.y, 0.0, 1.0, 1.0,
          plot_text(line.label).c_str());
   plschr(0.0, 1.0);
 }
@@ -92,10 +110,18 @@ void render_line_plot(const LinePlot& plot, const std::filesystem::path& png_pat
     draw_grid(frame);
 
     const WorldPerPixel px = world_per_pixel(plot.width_px, plot.height_px);
-    for (const auto& h : plot.hlines) draw_hline(h, xr, yr, px);
-    for (const auto& v : plot.vlines) draw_vline(v, xr, yr, px);
+    for (const auto& h : plot.hlines) draw_hline(h, xr, yr);
+    for (const auto& v : plot.vlines) draw_vline(v, xr, yr);
     for (std::size_t i = 0; i < plot.series.size(); ++i)
       draw_series(plot.series[i], series_cmap0(colours[i]), px, /*halo=*/false);
+    std::vector<RefLabel> labels;
+    for (const auto& v : plot.vlines)
+      labels.push_back({(v.value - xr.lo) / px.x, text_width_px(v.label, kRefLabelScale)});
+    const std::vector<double> drops =
+        ref_label_drops_px(labels, kRefLabelScale * kCharPx + 2.0, 0.5 * kCharPx);
+    for (const auto& h : plot.hlines) label_hline(h, xr, yr, px);
+    for (std::size_t i = 0; i < plot.vlines.size(); ++i)
+      label_vline(plot.vlines[i], xr, yr, px, drops[i]);
     draw_frame(frame);
     if (plot.equal_aspect) {
       // Maps leave room beside them: the legend goes there, off the data.

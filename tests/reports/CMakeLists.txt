@@ -1,6 +1,7 @@
 set(REPORTS_TEST_SOURCES
     figure_fixtures.cpp
     test_axis.cpp test_csv.cpp test_error_cdf.cpp test_heatmap_grid.cpp test_html_page.cpp
+    test_ref_label_layout.cpp
     test_json_io.cpp
     test_junit.cpp test_plot_render.cpp test_text.cpp)
 # libxml2, a conforming XML parser (pugixml accepts undefined entities and
