@@ -5,6 +5,7 @@ add_library(lblcheck_reports STATIC
     base64.cpp
     csv_format.cpp
     csv_writer.cpp
+    error_cdf.cpp
     error_stats_json.cpp
     heatmap.cpp
     heatmap_grid.cpp
@@ -19,6 +20,7 @@ add_library(lblcheck_reports STATIC
     plot_series.cpp
     plot_session.cpp
     plot_text.cpp
+    ref_label_layout.cpp
     png_info.cpp
     provenance.cpp
     tum_trajectory.cpp

@@ -63,8 +63,9 @@ MissionResult fly_mission_with_client(const Scenario& scenario, const MissionOpt
   nlohmann::json summary = mission_summary_json(scenario, options, estimator_label, result);
   summary[reports::kProvenanceKey] = reports::provenance_json(provenance);
   reports::write_json(dir / "summary.json", summary);
-  write_trajectory_png(scenario, result, trajectory_title(options, estimator_label),
-                       dir / "trajectory.png");
+  const std::string title = trajectory_title(options, estimator_label);
+  write_trajectory_png(scenario, result, title, dir / "trajectory.png");
+  write_error_pngs(result, title, dir);
   return result;
 }
 
