@@ -6,7 +6,9 @@ namespace lblcheck {
 
 uint64_t fnv1a64(std::string_view text) {
   uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  for (unsigned char c : text) {
+    h = (h ^ c) * 0x100000001b3ull;
+  }
   return h;
 }
 

@@ -23,13 +23,19 @@ long long now_s() {
 }  // namespace
 
 std::string shell_quote(const std::string& word) {
-  if (word.empty()) return "''";
+  if (word.empty()) {
+    return "''";
+  }
   const bool plain = word.find_first_not_of(
                          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
                          "@%+=:,./_-") == std::string::npos;
-  if (plain) return word;
+  if (plain) {
+    return word;
+  }
   std::string out = "'";
-  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : word) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
   return out + "'";
 }
 
@@ -45,7 +51,9 @@ std::string iso8601_utc(long long unix_seconds) {
 void record_invocation(int argc, const char* const* argv) {
   std::string line;
   for (int i = 0; i < argc; ++i) {
-    if (i > 0) line += ' ';
+    if (i > 0) {
+      line += ' ';
+    }
     line += shell_quote(argv[i] != nullptr ? argv[i] : "");
   }
   const std::lock_guard lock(invocation_mutex());
@@ -55,7 +63,9 @@ void record_invocation(int argc, const char* const* argv) {
 
 const Invocation& invocation() {
   const std::lock_guard lock(invocation_mutex());
-  if (stored().started_utc.empty()) stored().started_utc = iso8601_utc(now_s());
+  if (stored().started_utc.empty()) {
+    stored().started_utc = iso8601_utc(now_s());
+  }
   return stored();
 }
 

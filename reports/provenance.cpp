@@ -27,14 +27,17 @@ std::vector<std::pair<std::string, std::string>> fields(const Provenance& p) {
 
 nlohmann::json provenance_json(const Provenance& p) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [key, value] : fields(p)) j[key] = value;
+  for (const auto& [key, value] : fields(p)) {
+    j[key] = value;
+  }
   return j;
 }
 
 void add_provenance_properties(std::vector<JunitSuite>& suites, const Provenance& p) {
   const auto props = fields(p);
-  for (JunitSuite& s : suites)
+  for (JunitSuite& s : suites) {
     s.properties.insert(s.properties.begin(), props.begin(), props.end());
+  }
 }
 
 std::filesystem::path csv_sidecar_path(const std::filesystem::path& csv_path) {
@@ -46,7 +49,9 @@ std::filesystem::path csv_sidecar_path(const std::filesystem::path& csv_path) {
 void write_csv_sidecar(const std::filesystem::path& csv_path, const Provenance& p,
                        const nlohmann::json& metadata) {
   nlohmann::json j = {{kProvenanceKey, provenance_json(p)}, {"file", csv_path.filename().string()}};
-  for (const auto& [key, value] : metadata.items()) j[key] = value;
+  for (const auto& [key, value] : metadata.items()) {
+    j[key] = value;
+  }
   write_json(csv_sidecar_path(csv_path), j);
 }
 
