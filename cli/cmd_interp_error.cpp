@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/exit_codes.h"
 #include "replies/interp_error.h"
+#include "replies/paper_figures.h"
 #include "replies/reply_table_csv.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
@@ -32,24 +33,6 @@ struct InterpErrorOptions {
 
 std::string fmt(double v) {
   return reports::format_significant(v, 4);
-}
-
-// A beacon id as a file-name part.
-std::string file_part(const std::string& id) {
-  std::string out;
-  for (char c : id) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
-  return out;
-}
-
-reports::Series beacon_marks(const std::vector<Beacon>& beacons) {
-  reports::Series marks;
-  marks.label = "beacons";
-  marks.style = reports::SeriesStyle::kCircles;
-  for (const Beacon& b : beacons) {
-    marks.x.push_back(b.pos_end_m.x());
-    marks.y.push_back(b.pos_end_m.y());
-  }
-  return marks;
 }
 
 void run_interp_error(const InterpErrorOptions& options) {
@@ -75,31 +58,11 @@ void run_interp_error(const InterpErrorOptions& options) {
         }
     csv.commit();
   }
-  const double half_x = 0.5 * (fine.x1_m - fine.x0_m) / (fine.nx - 1);
-  const double half_y = 0.5 * (fine.y1_m - fine.y0_m) / (fine.ny - 1);
   std::cout << "interpolation error of " << options.table << " (" << table.model << ", spacing "
             << fmt(table.spacing_m) << " m) on a " << fine.nx << " x " << fine.ny << " grid:\n";
   for (const InterpErrorMap& map : result.beacons) {
-    reports::Heatmap heat;
-    heat.title = "Bilinear interpolation error, beacon " + map.beacon.id;
-    heat.colourbar_label = "interpolated - exact range (m)";
-    heat.x0 = fine.x0_m - half_x;
-    heat.x1 = fine.x1_m + half_x;
-    heat.y0 = fine.y0_m - half_y;
-    heat.y1 = fine.y1_m + half_y;
-    heat.nx = fine.nx;
-    heat.ny = fine.ny;
-    heat.values.reserve(map.error_s.size());
-    for (double e : map.error_s) heat.values.push_back(e * c);
-    heat.overlays.push_back(beacon_marks(table.beacons));
-    if (table.model == "exact" && map.max_abs_error_s > 0.0) {
-      // Exact tables err upwards only (r is convex); a log scale shows the 1/r fall-off.
-      heat.log_scale = true;
-      heat.v_max = map.max_abs_error_s * c;
-      heat.v_min = *heat.v_max * 1e-4;
-    }
-    const std::string png = "interp_error_" + file_part(map.beacon.id) + ".png";
-    reports::render_heatmap(heat, dir / png);
+    const std::string png = "interp_error_" + file_name_part(map.beacon.id) + ".png";
+    reports::render_heatmap(interp_error_map(result, map, table), dir / png);
     std::cout << "  " << map.beacon.id << ": max |error| " << fmt(map.max_abs_error_s * c) << " m ("
               << fmt(map.max_abs_error_s) << " s) at (" << fmt(map.max_x_m) << ", "
               << fmt(map.max_y_m) << ") m, " << fmt(map.max_distance_to_beacon_m)

@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "replies/paper_figures.h"
 #include "reports/csv_format.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
@@ -28,29 +29,6 @@ struct SignalOptions {
   std::string output_dir;
   double t_start_s = NAN, t_end_s = NAN;  // NaN: around the arrivals
 };
-
-// Arrivals at the same instant (the pairs at mid-water) share one marker,
-// labelled with their bounce count and whether they cancel.
-std::vector<reports::RefLine> arrival_markers(const Arrivals& arrivals) {
-  std::vector<reports::RefLine> lines;
-  for (size_t i = 0; i < arrivals.size();) {
-    size_t j = i;
-    double sum = 0.0, largest = 0.0;
-    for (; j < arrivals.size() && arrivals[j].time_s - arrivals[i].time_s < 1e-9; ++j) {
-      sum += arrivals[j].amplitude;
-      largest = std::max(largest, std::abs(arrivals[j].amplitude));
-    }
-    const int n = arrivals[i].bounces();
-    // Short labels ("3b cancels"): they are drawn along the lines, side by side.
-    std::string label = n == 0 ? "direct" : std::to_string(n) + "b";
-    if (j - i > 1) {
-      label += std::abs(sum) <= 1e-12 * largest ? " cancels" : " pair";
-    }
-    lines.push_back({arrivals[i].time_s, label});
-    i = j;
-  }
-  return lines;
-}
 
 void write_signal(const SignalOptions& options) {
   const ImagePath path = trace_image_path(options.path);
@@ -82,21 +60,8 @@ void write_signal(const SignalOptions& options) {
     csv.commit();
   }
 
-  reports::LinePlot plot;
-  const double range_m = (path.receiver_end_m - path.source_end_m).norm();
-  plot.title = "Received signal, image method (" + scenario.name + "), source-receiver " +
-               reports::format_significant(range_m, 4) + " m";
-  plot.x_label = "time after emission (s)";
-  plot.y_label = "received voltage V (Q R = " +
-                 reports::format_significant(tone.source_level * tone.receiver_sensitivity, 4) +
-                 ")";
-  reports::Series v{"V(t)", {}, signal.voltage, reports::SeriesStyle::kLine, -1};
-  v.x.resize(signal.voltage.size());
-  for (size_t k = 0; k < v.x.size(); ++k) {
-    v.x[k] = signal.t0_s + static_cast<double>(k) * signal.dt_s;
-  }
-  plot.series.push_back(std::move(v));
-  plot.vlines = arrival_markers(arrivals);
+  reports::LinePlot plot =
+      signal_plot(scenario, path.source_end_m, path.receiver_end_m, arrivals, signal);
   plot.x_min = t0_s;
   plot.x_max = t1_s;
 
@@ -105,9 +70,6 @@ void write_signal(const SignalOptions& options) {
   const CsvField header[] = {"trigger_level", "reply_time_s", "label"};
   std::string summary = reports::csv_line(header);
   for (double level : scenario.trigger_levels) {
-    const std::string text = reports::format_significant(level, 4);
-    plot.hlines.push_back({level, "trigger +" + text});
-    plot.hlines.push_back({-level, "trigger -" + text});
     const TriggerResult reply = detect_trigger(arrivals, tone, level);
     const CsvField row[] = {level, reply.time_s, reply.label()};
     summary += reports::csv_line(row);

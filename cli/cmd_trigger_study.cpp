@@ -16,6 +16,7 @@
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
+#include "replies/paper_figures.h"
 #include "replies/trigger_study.h"
 #include "reports/csv_writer.h"
 #include "reports/number_format.h"
@@ -32,38 +33,6 @@ struct TriggerStudyCommandOptions {
 
 std::string fmt(double v, int digits = 4) {
   return reports::format_significant(v, digits);
-}
-
-std::string file_part(const std::string& text) {
-  std::string out;
-  for (char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
-  return out;
-}
-
-void render_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
-                const std::vector<Beacon>& beacons, const std::filesystem::path& png) {
-  const TableGrid& g = result.grid;
-  reports::Heatmap heat;
-  heat.title = "Range error, beacon " + cell.beacon_id + ", trigger " + fmt(cell.level) + " V";
-  heat.colourbar_label = "reply range - true range (m); blank = no reply";
-  const double hx = 0.5 * g.dx_m(), hy = 0.5 * g.dy_m();
-  heat.x0 = g.x0_m - hx;
-  heat.x1 = g.x1_m + hx;
-  heat.y0 = g.y0_m - hy;
-  heat.y1 = g.y1_m + hy;
-  heat.nx = g.nx;
-  heat.ny = g.ny;
-  heat.values = cell.range_error_m;
-  heat.v_min = 0.0;
-  reports::Series marks;
-  marks.label = "beacons";
-  marks.style = reports::SeriesStyle::kCircles;
-  for (const Beacon& b : beacons) {
-    marks.x.push_back(b.pos_end_m.x());
-    marks.y.push_back(b.pos_end_m.y());
-  }
-  heat.overlays.push_back(marks);
-  reports::render_heatmap(heat, png);
 }
 
 void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
@@ -95,8 +64,8 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
                << " V is for its rounded r_max = 150 m\n";
   for (const TriggerStudyCell& c : result.cells) {
     const std::string png =
-        "range_error_" + file_part(fmt(c.level)) + "_" + file_part(c.beacon_id) + ".png";
-    render_map(result, c, scenario.beacons, dir / png);
+        "range_error_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
+    reports::render_heatmap(trigger_range_error_map(result, c, scenario.beacons), dir / png);
     result_out() << "  level " << fmt(c.level) << " V ("
                  << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "
                  << c.beacon_id << ": direct " << fmt(100 * c.direct_fraction, 3) << "%, later "

@@ -6,6 +6,7 @@ add_library(lblcheck_demo STATIC
     sweep_section.cpp
     mission_section.cpp
     models_section.cpp
+    signal_section.cpp
     tables_section.cpp)
 target_link_libraries(lblcheck_demo
     PUBLIC lblcheck_core lblcheck_scenarios lblcheck_reports lblcheck_sim

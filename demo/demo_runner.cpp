@@ -26,6 +26,7 @@ DemoResult run_demo(const DemoOptions& o, const DemoProgress& progress) {
       "This page reproduces the paper (An assessment of AUV navigation performance using long "
       "baseline acoustic modeling and simulation) with the estimator under test " +
       o.estimator.spec + ". Each section says what the paper found and what lblcheck found.");
+  page.contents();
   const SectionContext c{scenario, o, dir, progress, page};
   const bool defect = sweep_section(c);
 
@@ -35,6 +36,7 @@ DemoResult run_demo(const DemoOptions& o, const DemoProgress& progress) {
                   "interpolation error at all, yet fixes are still missing where the central "
                   "lane crosses the hole, as in the paper's Figure 12.");
   std::vector<std::string> left_out;
+  signal_section(c);
   try {
     models_section(c);
   } catch (const InputError& e) {

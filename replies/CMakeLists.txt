@@ -16,6 +16,7 @@ add_library(lblcheck_replies STATIC
     bilinear.cpp
     interp_error.cpp
     trigger_study.cpp
+    paper_figures.cpp
     model_comparison.cpp
     model_std_report.cpp)
 target_link_libraries(lblcheck_replies

@@ -38,7 +38,18 @@ HtmlPage::HtmlPage(std::string_view title) : title_(title) {
 HtmlPage& HtmlPage::heading(std::string_view text, int level) {
   std::string tag = "h";
   tag += std::to_string(std::clamp(level, 2, 6));
-  body_ += "<" + tag + ">" + escape_markup(text) + "</" + tag + ">\n";
+  std::string id;
+  if (contents_ && tag == "h2") {
+    sections_.emplace_back(text);
+    id = " id=\"section-" + std::to_string(sections_.size()) + "\"";
+  }
+  body_ += "<" + tag + id + ">" + escape_markup(text) + "</" + tag + ">\n";
+  return *this;
+}
+
+HtmlPage& HtmlPage::contents() {
+  contents_ = true;
+  contents_at_ = body_.size();
   return *this;
 }
 
@@ -112,7 +123,20 @@ std::string HtmlPage::html() const {
   out += "<title>" + escape_markup(title_) + "</title>\n<style>\n";
   out += kStyle;
   out += "</style>\n</head>\n<body>\n";
-  out += body_;
+  if (!contents_ || sections_.empty()) {
+    out += body_;
+  } else {
+    out.append(body_, 0, contents_at_);
+    // Styled in place: pages without contents keep their bytes.
+    out +=
+        "<nav class=\"contents\" style=\"background:#f6f8fa;border:1px solid #ddd;"
+        "padding:.2em 1em;display:inline-block\">\n<p><strong>Contents</strong></p>\n<ol>\n";
+    for (std::size_t i = 0; i < sections_.size(); ++i)
+      out += "<li><a href=\"#section-" + std::to_string(i + 1) + "\">" +
+             escape_markup(sections_[i]) + "</a></li>\n";
+    out += "</ol>\n</nav>\n";
+    out.append(body_, contents_at_);
+  }
   out += "</body>\n</html>\n";
   return out;
 }

@@ -4,6 +4,7 @@
 // All text is escaped; callers never pass markup.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,6 +18,9 @@ class HtmlPage {
   explicit HtmlPage(std::string_view title);
 
   HtmlPage& heading(std::string_view text, int level = 2);  // level clamped to 2..6
+  // A table of contents here: a link to every level-2 heading added after
+  // this call (each gets an id), filled in when the page is written.
+  HtmlPage& contents();
   HtmlPage& paragraph(std::string_view text);
   // Rows shorter than the header are padded with empty cells.
   HtmlPage& table(const std::vector<std::string>& header,
@@ -37,6 +41,9 @@ class HtmlPage {
  private:
   std::string title_;
   std::string body_;
+  bool contents_ = false;
+  std::size_t contents_at_ = 0;  // where in body_ the contents go
+  std::vector<std::string> sections_;
 };
 
 }  // namespace lblcheck::reports

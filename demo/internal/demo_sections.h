@@ -31,10 +31,13 @@ Vec3 layout_centre_m(const Scenario& scenario);
 bool sweep_section(const SectionContext& c);
 void mission_section(const SectionContext& c, const std::string& times, const std::string& name,
                      const std::string& what, sim::LoopMode loop = sim::LoopMode::kOpen);
+// The received signal 43.4 m from a beacon (the paper's Figure 4) into DIR/signal/.
+void signal_section(const SectionContext& c);
 // The model comparison (the paper's Figure 6) into DIR/models/.
 void models_section(const SectionContext& c);
-// The trigger study, then a table and a mission per trigger level, and the
-// worst table flown again in closed loop.
+// The trigger study (its range-error maps into DIR/trigger_study/), the
+// interpolation error (Figure 11, DIR/interp_error/), then a table and a
+// mission per trigger level, and the worst table flown again in closed loop.
 void tables_section(const SectionContext& c);
 
 }  // namespace lblcheck::demo

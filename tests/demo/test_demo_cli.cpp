@@ -103,6 +103,33 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   EXPECT_NE(html.find("The largest std_rel"), std::string::npos);
   EXPECT_NE(html.find("is " + fmt3(worst) + ", at receiver"), std::string::npos) << fmt3(worst);
   EXPECT_EQ(html.find("Not in this demo"), std::string::npos);  // every section ran
+
+  // A table of contents linking each section, the paper's Figures 4 and 11
+  // and the trigger study's maps embedded.
+  const size_t nav = html.find("<nav class=\"contents\"");
+  ASSERT_NE(nav, std::string::npos);
+  EXPECT_LT(nav, html.find("<h2"));
+  for (const char* section : {"The received signal (Figure 4)", "Interpolation error (Figure 11)",
+                              "Trigger study", "HIL missions"})
+    EXPECT_NE(html.find(std::string("\">") + section + "</a></li>"), std::string::npos) << section;
+  EXPECT_TRUE(is_png(d / "signal" / "signal.png"));
+  for (const char* beacon : {"B1", "B2", "B3", "B4"}) {
+    EXPECT_TRUE(is_png(d / "interp_error" / ("interp_error_" + std::string(beacon) + ".png")));
+    for (const char* level : {"0_005", "0_01", "0_013"})
+      EXPECT_TRUE(is_png(d / "trigger_study" /
+                         ("range_error_" + std::string(level) + "_" + beacon + ".png")));
+  }
+  EXPECT_NE(html.find("Trigger 0.013 V, beacon B4: reply range minus true range"),
+            std::string::npos);
+  // Figure 4's direct arrival, 43.4 m at 1535 m/s: the reply at 0.005 V
+  // comes on the burst's first cycles, within two 12 kHz carrier periods.
+  const std::string at = "0.005 V: ";
+  const size_t reply = html.find(at, html.find("The received signal (Figure 4)</h2>"));
+  ASSERT_NE(reply, std::string::npos);
+  const double reply_s = std::stod(html.substr(reply + at.size(), 12));
+  EXPECT_GE(reply_s, 43.4 / 1535.0);
+  EXPECT_LT(reply_s, 43.4 / 1535.0 + 2.0 / 12000.0);
+  EXPECT_NE(html.find("s (direct)", reply), std::string::npos);
 }
 
 }  // namespace

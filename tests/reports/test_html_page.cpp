@@ -41,6 +41,27 @@ std::string base64_decode(std::string_view in) {
   return out;
 }
 
+TEST(HtmlPage, ContentsLinkEverySectionAfterThemAndOnlyWhenAsked) {
+  HtmlPage plain("p");
+  plain.heading("A");
+  EXPECT_EQ(plain.html().find("<nav"), std::string::npos);
+  EXPECT_NE(plain.html().find("<h2>A</h2>"), std::string::npos) << "no ids without contents";
+
+  HtmlPage page("p");
+  page.paragraph("intro");
+  page.contents();
+  page.heading("Sweep & regions").heading("detail", 3).heading("Missions");
+  const std::string html = page.html();
+  const size_t nav = html.find("<nav"), intro = html.find("intro"), first = html.find("<h2");
+  ASSERT_NE(nav, std::string::npos);
+  EXPECT_LT(intro, nav);
+  EXPECT_LT(nav, first) << "the contents sit where contents() was called";
+  EXPECT_NE(html.find("<a href=\"#section-1\">Sweep &amp; regions</a>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<h2 id=\"section-1\">Sweep &amp; regions</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"#section-2\">Missions</a>"), std::string::npos);
+  EXPECT_EQ(html.find("#section-3"), std::string::npos) << "level-3 headings are not listed";
+}
+
 TEST(HtmlPage, EscapesAllText) {
   HtmlPage page("Sweep <paper> & \"friends\"");
   page.heading("Regions <1>")
