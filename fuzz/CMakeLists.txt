@@ -6,8 +6,10 @@
 add_library(lblcheck_fuzz STATIC
     reproducer.cpp
     fuzz_runner.cpp
-    fuzz_report.cpp)
+    fuzz_report.cpp
+    fuzz_figures.cpp)
 target_link_libraries(lblcheck_fuzz
     PUBLIC lblcheck_conformance lblcheck_core lblcheck_transport lblcheck_oracle lblcheck_scenarios
-    PRIVATE lblcheck_reports lblcheck_resource_report nlohmann_json::nlohmann_json
+           lblcheck_reports
+    PRIVATE lblcheck_resource_report nlohmann_json::nlohmann_json
             lblcheck_warnings)

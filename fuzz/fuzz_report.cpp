@@ -6,10 +6,12 @@
 #include "transport/resource_report.h"
 
 #include "core/atomic_file.h"
+#include "fuzz/fuzz_figures.h"
 #include "fuzz/fuzz_runner.h"
 #include "reports/html_page.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
+#include "reports/plot.h"
 
 namespace lblcheck::fuzz {
 
@@ -112,6 +114,16 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
     page.table({"the estimator", "cases"}, limit_rows);
   }
   page.heading("Properties");
+  ensure_directory(dir / "figures");
+  reports::render_line_plot(failures_per_property_plot(o, report),
+                            dir / "figures" / "properties.png");
+  page.figure(dir / "figures" / "properties.png",
+              "Failing cases (red stems) and distinct failure signatures (circles) per property.");
+  reports::render_line_plot(signatures_over_cases_plot(report),
+                            dir / "figures" / "signatures_over_cases.png");
+  page.figure(dir / "figures" / "signatures_over_cases.png",
+              "Distinct failure signatures found against cases run (corpus replays left out): "
+              "still climbing at the end, a longer run would likely find more.");
   page.table({"property", "cases", "passed", "discarded (precondition)", "failed"}, prop_rows);
   page.heading("Failures (one per signature)");
   if (fail_rows.empty())

@@ -14,7 +14,8 @@ foreach(pair IN ITEMS "scenario_yaml;lblcheck_scenarios" "reply_table_csv;lblche
 endforeach()
 
 # The property suite and the fuzz runner against the planted-defect estimators.
-lblcheck_add_test(NAME test_fuzz_genome SOURCES test_fuzz_genome.cpp LIBS lblcheck_fuzz)
+lblcheck_add_test(NAME test_fuzz_genome SOURCES test_fuzz_genome.cpp test_fuzz_figures.cpp
+                  LIBS lblcheck_fuzz)
 lblcheck_add_test(NAME test_fuzz_runner SOURCES test_fuzz_runner.cpp
                   LIBS lblcheck_fuzz lblcheck_test_plugins)
 add_dependencies(test_fuzz_runner lblcheck lblcheck-plugin-host)
