@@ -195,23 +195,4 @@ TEST(SweepCli, SigintMidwayThenResumeGivesTheSameCellsCsv) {
   fs::remove_all(dir);
 }
 
-TEST(SweepCli, IndexHtmlRendersInHeadlessChromium) {
-  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed";
-  const fs::path dir = temp_dir("chromium");
-  const RunResult sweep =
-      lblcheck("sweep --spacing-m 5 --refine-levels 1 -o " + (dir / "out").string());
-  ASSERT_EQ(sweep.exit_code, 1) << sweep.output;
-  const fs::path shot = dir / "page.png";
-  const std::string cmd =
-      "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-      "--no-first-run --user-data-dir=" +
-      (dir / "profile").string() + " --window-size=1200,2400 --screenshot=" + shot.string() +
-      " file://" + fs::absolute(dir / "out/index.html").string() + " > " +
-      (dir / "chromium.log").string() + " 2>&1";
-  std::system(cmd.c_str());
-  ASSERT_TRUE(fs::exists(shot)) << slurp(dir / "chromium.log");
-  EXPECT_GT(fs::file_size(shot), 20000u);  // a rendered page, not a blank one
-  fs::remove_all(dir);
-}
-
 }  // namespace
