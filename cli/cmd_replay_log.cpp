@@ -29,6 +29,7 @@ struct ReplayLogCliOptions {
   uint64_t seed = 1;
   logs::LogReplayOptions replay;
   std::string output_dir;
+  std::string export_format;  // "" or "tum"
 };
 
 void print_stats(const std::string& label, const std::optional<HorizontalErrorStats>& e) {
@@ -49,6 +50,7 @@ void run(ReplayLogCliOptions& o) {
       logs::replay_log(log, scenario, estimator, o.replay, o.run.stop);
   const std::filesystem::path dir = o.output_dir;
   logs::write_log_report(log, scenario, result, o.replay, dir);
+  if (o.export_format == "tum") logs::write_log_tum(log, result, dir);
   const logs::LogStats s = logs::log_stats(log, result);
   result_out() << "replay-log: " << s.pings << " pings, " << s.estimator_fixes
                << " estimator fixes (fix rate " << s.fix_rate << "), " << s.oracle_fixes
@@ -94,6 +96,11 @@ void setup_replay_log(CLI::App& app) {
       ->capture_default_str();
   add_tolerance_options(*cmd, o->replay.tolerance);
   cmd->add_option("-o,--output", o->output_dir, "report folder")->required();
+  cmd->add_option("--export", o->export_format,
+                  "tum: also write DIR/estimate.tum, DIR/oracle.tum and (with a truth) "
+                  "DIR/truth.tum, the trajectories in the TUM format evo reads (evo_ape tum "
+                  "DIR/truth.tum DIR/estimate.tum)")
+      ->check(CLI::IsMember({"tum"}));
   cmd->callback([o] { run(*o); });
 }
 

@@ -31,4 +31,10 @@ nlohmann::json log_summary_json(const PingLog& log, const Scenario& scenario,
 void write_log_report(const PingLog& log, const Scenario& scenario, const LogReplayResult& result,
                       const LogReplayOptions& options, const std::filesystem::path& dir);
 
+// The trajectories in the TUM format evo reads: DIR/estimate.tum (each
+// estimator fix), DIR/oracle.tum (each usable oracle fix) and, when the log
+// has a truth, DIR/truth.tum; e.g. `evo_ape tum DIR/truth.tum DIR/estimate.tum`.
+void write_log_tum(const PingLog& log, const LogReplayResult& result,
+                   const std::filesystem::path& dir);
+
 }  // namespace lblcheck::logs

@@ -24,8 +24,8 @@ nlohmann::json summary_of(const fs::path& dir) {
 }
 
 void expect_report(const fs::path& dir) {
-  for (const char* file :
-       {"results.csv", "summary.json", "trajectory.png", "error.png", "error_cdf.png", "junit.xml"}) {
+  for (const char* file : {"results.csv", "summary.json", "trajectory.png", "error.png",
+                           "error_cdf.png", "junit.xml"}) {
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
   std::ifstream csv(dir / "results.csv");
@@ -53,6 +53,34 @@ TEST(ReplayLogCli, NoisyMissionSampleWithDropouts) {
   int missing = 0;
   for (const auto& b : s["beacons"]) missing += b["replies_missing"].get<int>();
   EXPECT_GT(missing, 30);
+}
+
+size_t line_count(const fs::path& file) {
+  std::ifstream in(file);
+  size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n;
+}
+
+TEST(ReplayLogCli, ExportTumWritesEstimateOracleAndTruthForEvo) {
+  const fs::path dir = lblcheck::test_support::fresh_scratch_dir("replay_log_tum");
+  const RunResult r = run_cli("replay-log " + kSamples + "mission_noisy.csv --scenario paper " +
+                              "--estimator builtin:reference --export tum -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = summary_of(dir);
+  EXPECT_EQ(line_count(dir / "estimate.tum"), s["estimator_fixes"].get<size_t>());
+  EXPECT_EQ(line_count(dir / "oracle.tum"), s["oracle_fixes"].get<size_t>());
+  EXPECT_EQ(line_count(dir / "truth.tum"), s["pings"].get<size_t>()) << "every ping has a truth";
+  std::ifstream in(dir / "estimate.tum");
+  double t = 0, x = 0, y = 0, z = 0, qx = 1, qy = 1, qz = 1, qw = 0;
+  in >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
+  EXPECT_EQ(qw, 1.0) << "identity orientation";
+  EXPECT_GE(x, -50.0);
+  EXPECT_LE(x, 150.0);
+  const RunResult bad = run_cli(
+      "replay-log " + kSamples + "mission_noisy.csv --export kitti -o " + (dir / "bad").string(),
+      true);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
 TEST(ReplayLogCli, HandMadeSampleWithOutliersGapAndLatLon) {
