@@ -5,15 +5,64 @@
 
 namespace lblcheck::scenario_reader {
 
-Waveguide read_water(YamlReader& reader, const LocatedNode& at) {
-  const auto fields = reader.mapping(at, {"depth_m", "sound_speed_mps", "sound_speed_profile"});
+namespace {
+
+// The latitude the cast's range check assumes before the origin is known:
+// the pressure at a depth changes by under 0.3 % between the equator and 45.
+constexpr double kCheckLatitudeDeg = 45.0;
+
+SoundSpeedEquation read_equation(YamlReader& reader, const YamlReader::Fields& fields) {
+  const LocatedNode* at = YamlReader::find(fields, "sound_speed_equation");
+  if (at == nullptr) return SoundSpeedEquation::kUnesco;
+  const std::string name = reader.text(*at);
+  if (name == "unesco") return SoundSpeedEquation::kUnesco;
+  if (name == "mackenzie") return SoundSpeedEquation::kMackenzie;
+  reader.fail(*at, "unknown sound_speed_equation '" + name +
+                       "'; use unesco (Chen-Millero, Wong-Zhu ITS-90) or mackenzie");
+}
+
+void read_ctd(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
+  const auto samples = reader.sequence(at);
+  if (samples.empty())
+    reader.fail(at, "a CTD cast needs at least one sample {depth_m, temperature_c, salinity_psu}");
+  for (const auto& node : samples) {
+    const auto entry = reader.mapping(node, {"depth_m", "temperature_c", "salinity_psu"});
+    CtdSample x;
+    x.depth_m = reader.number(reader.require(entry, node, "depth_m", "depth_m: 0"));
+    x.temperature_c =
+        reader.number(reader.require(entry, node, "temperature_c", "temperature_c: 12"));
+    x.salinity_psu = reader.number(reader.require(entry, node, "salinity_psu", "salinity_psu: 35"));
+    if (!cast.samples.empty() && !(x.depth_m > cast.samples.back().depth_m))
+      reader.fail(node, "CTD depths must increase strictly from one sample to the next");
+    if (const auto why = ctd_sample_problem(x, cast.equation, kCheckLatitudeDeg))
+      reader.fail(node, *why);
+    cast.samples.push_back(x);
+  }
+}
+
+}  // namespace
+
+Waveguide read_water(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
+  const auto fields = reader.mapping(
+      at, {"depth_m", "sound_speed_mps", "sound_speed_profile", "ctd", "sound_speed_equation"});
   Waveguide water;
   water.depth_m = reader.number(reader.require(fields, at, "depth_m", "depth_m: 20"));
   const LocatedNode* constant = YamlReader::find(fields, "sound_speed_mps");
   const LocatedNode* profile = YamlReader::find(fields, "sound_speed_profile");
-  if (constant != nullptr && profile != nullptr) {
-    reader.fail(*profile,
-                "give either sound_speed_mps (constant) or sound_speed_profile, not both");
+  const LocatedNode* ctd = YamlReader::find(fields, "ctd");
+  const int given = (constant != nullptr) + (profile != nullptr) + (ctd != nullptr);
+  if (given > 1) {
+    reader.fail(ctd != nullptr ? *ctd : *profile,
+                "give one of sound_speed_mps (constant), sound_speed_profile or ctd, not several");
+  }
+  const LocatedNode* equation = YamlReader::find(fields, "sound_speed_equation");
+  if (equation != nullptr && ctd == nullptr)
+    reader.fail(*equation, "sound_speed_equation applies to a ctd cast; give 'ctd' too");
+  if (ctd != nullptr) {
+    cast.equation = read_equation(reader, fields);
+    read_ctd(reader, *ctd, cast);
+    // The profile is made from the cast once the site's latitude is known.
+    return water;
   }
   if (constant != nullptr) {
     water.sound_speed.depth_m = {0.0};
@@ -24,8 +73,9 @@ Waveguide read_water(YamlReader& reader, const LocatedNode& at) {
     LocatedNode missing = at;
     missing.path = at.path + ".sound_speed_mps";
     reader.fail(missing,
-                "missing the sound speed in 'water'; add 'sound_speed_mps: 1535' or a "
-                "'sound_speed_profile' list of {depth_m, speed_mps}");
+                "missing the sound speed in 'water'; add 'sound_speed_mps: 1535', a "
+                "'sound_speed_profile' list of {depth_m, speed_mps} or a 'ctd' cast of "
+                "{depth_m, temperature_c, salinity_psu}");
   }
   const auto samples = reader.sequence(*profile);
   if (samples.size() < 2) {

@@ -20,12 +20,19 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root) {
                             "max_bounces", "grt", "mission", "estimator", "pings"});
   Scenario s;
   reader.optional_text(fields, "name", s.name);
+  CtdCast cast;
   s.water = read_water(
-      reader, reader.require(fields, root, "water", "water: {depth_m: 20, sound_speed_mps: 1535}"));
+      reader, reader.require(fields, root, "water", "water: {depth_m: 20, sound_speed_mps: 1535}"),
+      cast);
   reader.optional_number(fields, "surface_reflection", s.water.surface_reflection);
   reader.optional_number(fields, "bottom_reflection", s.water.bottom_reflection);
   if (const LocatedNode* at = YamlReader::find(fields, "origin")) {
     s.origin = read_origin(reader, *at);
+  }
+  if (!cast.samples.empty()) {
+    // Pressure at depth depends on the latitude: the origin's, else 45 deg.
+    s.water.sound_speed = profile_from_ctd(cast.samples, cast.equation,
+                                           s.origin ? s.origin->lat_deg : 45.0, s.water.depth_m);
   }
   BeaconList beacons = read_beacons(
       reader,

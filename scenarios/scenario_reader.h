@@ -4,14 +4,24 @@
 // in code get them too. Internal to scenarios/.
 #pragma once
 
+#include "core/seawater_sound_speed.h"
 #include "scenarios/scenario.h"
 #include "scenarios/yaml_reader.h"
 
 namespace lblcheck::scenario_reader {
 
-// water: {depth_m, sound_speed_mps | sound_speed_profile}, plus the top-level
-// surface_reflection and bottom_reflection, read by the caller.
-Waveguide read_water(YamlReader& reader, const LocatedNode& at);
+// A CTD cast given instead of a profile; its speeds need the site's latitude
+// (the pressure at depth), known once the origin is read.
+struct CtdCast {
+  std::vector<CtdSample> samples;  // empty: no cast
+  SoundSpeedEquation equation = SoundSpeedEquation::kUnesco;
+};
+
+// water: {depth_m, sound_speed_mps | sound_speed_profile | ctd (with an
+// optional sound_speed_equation: unesco | mackenzie)}, plus the top-level
+// surface_reflection and bottom_reflection, read by the caller. A cast goes
+// to `cast`, checked sample by sample against the equation's range.
+Waveguide read_water(YamlReader& reader, const LocatedNode& at, CtdCast& cast);
 // origin: {lat_deg, lon_deg}
 std::optional<LatLon> read_origin(YamlReader& reader, const LocatedNode& at);
 // `lat_key` and `lon_key` of a mapping, both or neither (nullopt).

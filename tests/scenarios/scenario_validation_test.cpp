@@ -2,6 +2,8 @@
 // the line and column, and the field path, and saying how to fix it.
 #include <gtest/gtest.h>
 
+#include "core/seawater_sound_speed.h"
+
 #include <string>
 
 #include "core/errors.h"
@@ -84,6 +86,24 @@ const BadCase kBadCases[] = {
      with_water("water: {depth_m: 20, sound_speed_profile: [{depth_m: 0, speed_mps: 1500}, "
                 "{depth_m: 20, speed: 1490}]}"),
      "water.sound_speed_profile[1].speed", "speed:", "did you mean 'speed_mps'"},
+    {"CtdAndConstantSpeedBoth",
+     with_water("water: {depth_m: 20, sound_speed_mps: 1535, ctd: [{depth_m: 0, temperature_c: "
+                "12, salinity_psu: 35}]}"),
+     "water.ctd", "ctd:", "not several"},
+    {"CtdSampleOutsideTheEquation",
+     with_water("water:\n  depth_m: 20\n  sound_speed_equation: mackenzie\n  ctd:\n"
+                "    - {depth_m: 0, temperature_c: 12, salinity_psu: 35}\n"
+                "    - {depth_m: 10, temperature_c: 12, salinity_psu: 5}"),
+     "water.ctd[1]", "salinity_psu: 5", "salinity_psu 5 psu is outside 25 .. 40"},
+    {"CtdDepthsNotIncreasing",
+     with_water("water:\n  depth_m: 20\n  ctd:\n"
+                "    - {depth_m: 5, temperature_c: 12, salinity_psu: 35}\n"
+                "    - {depth_m: 5, temperature_c: 11, salinity_psu: 35}"),
+     "water.ctd[1]", "temperature_c: 11", "increase strictly"},
+    {"UnknownSoundSpeedEquation",
+     with_water("water: {depth_m: 20, sound_speed_equation: delgrosso, ctd: [{depth_m: 0, "
+                "temperature_c: 12, salinity_psu: 35}]}"),
+     "water.sound_speed_equation", "delgrosso", "use unesco"},
     {"UnknownKeyInSignal", with_extra("signal: {freq_hz: 12000}\n"), "signal.freq_hz", "freq_hz",
      "Allowed keys: frequency_hz"},
     {"UnknownKeyInGrid", with_extra("receiver_grid: {nz: 3}\n"), "receiver_grid.nz", "nz",
@@ -177,7 +197,7 @@ const BadCase kBadCases[] = {
      "water.sound_speed_mps", "-1500", "greater than 0"},
     {"BothSpeedAndProfile",
      with_water("water: {depth_m: 20, sound_speed_mps: 1500, sound_speed_profile: []}"),
-     "water.sound_speed_profile", "sound_speed_profile", "not both"},
+     "water.sound_speed_profile", "sound_speed_profile", "not several"},
     {"ProfileSpeedZero",
      with_water("water: {depth_m: 20, sound_speed_profile: [{depth_m: 0, speed_mps: 1500}, "
                 "{depth_m: 20, speed_mps: 0}]}"),
@@ -327,6 +347,31 @@ TEST(ScenarioValidation, OmittedSectionsTakeTheDocumentedDefaults) {
   EXPECT_EQ(s.grt.fan, "uniform");
   EXPECT_FALSE(s.mission.has_value());
   EXPECT_TRUE(s.pings.empty());
+}
+
+TEST(ScenarioValidation, ACtdCastBecomesTheProfileAtTheOriginsLatitude) {
+  const std::string water =
+      "water:\n  depth_m: 20\n  ctd:\n    - {depth_m: 1, temperature_c: 16, salinity_psu: 36}\n"
+      "    - {depth_m: 15, temperature_c: 11, salinity_psu: 36.5}\n";
+  const std::string beacons = "beacons: [{id: B1, x_m: 0, y_m: 0, z_m: 10}]\n";
+  const Scenario s = parse_scenario(water + beacons, "ctd.yaml");
+  const SoundSpeedProfile& p = s.water.sound_speed;
+  ASSERT_EQ(p.depth_m, (std::vector<double>{0.0, 1.0, 15.0, 20.0}));
+  EXPECT_DOUBLE_EQ(p.speed_mps[1],
+                   unesco_sound_speed_mps(36.0, 16.0, pressure_dbar_at_depth(1.0, 45.0) / 10));
+  EXPECT_NEAR(p.speed_mps[2], 1496.0, 2.0) << "11 degC, 36.5 psu near the surface";
+  // With an origin, its latitude sets the pressure at depth.
+  const Scenario at_equator =
+      parse_scenario(water + "origin: {lat_deg: 0, lon_deg: 10}\n" + beacons, "ctd_equator.yaml");
+  EXPECT_DOUBLE_EQ(at_equator.water.sound_speed.speed_mps[2],
+                   unesco_sound_speed_mps(36.5, 11.0, pressure_dbar_at_depth(15.0, 0.0) / 10));
+  const Scenario mackenzie = parse_scenario(
+      "water:\n  depth_m: 20\n  sound_speed_equation: mackenzie\n  ctd:\n"
+      "    - {depth_m: 0, temperature_c: 16, salinity_psu: 36}\n" +
+          beacons,
+      "ctd_mackenzie.yaml");
+  EXPECT_DOUBLE_EQ(mackenzie.water.sound_speed.speed_mps[0],
+                   mackenzie_sound_speed_mps(16.0, 36.0, 0.0));
 }
 
 TEST(ScenarioValidation, ProfileAndEstimatorOptionsAreRead) {
