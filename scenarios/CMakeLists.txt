@@ -23,6 +23,7 @@ add_library(lblcheck_scenarios STATIC
     scenario_parse.cpp
     scenario_validate.cpp
     scenario_writer.cpp
+    bellhop_env.cpp
     yaml_document.cpp
     yaml_numbers.cpp
     yaml_reader.cpp

@@ -9,6 +9,7 @@ lblcheck_add_test(NAME scenarios_test
             scenario_garbage_test.cpp
             yaml_numbers_test.cpp
             geo_frame_test.cpp
+            bellhop_env_test.cpp
     LIBS lblcheck_scenarios lblcheck_geographiclib)
 
 # End-to-end tests of `lblcheck scenario ...` through the built binary.
