@@ -1,4 +1,5 @@
 #include "acoustics/internal/grt_geometry.h"
+#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -6,15 +7,7 @@
 #include "core/errors.h"
 
 namespace lblcheck {
-namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 double trace_range_m(double max_range_m, double depth_m, int max_bounces, double q_max_rad) {
   const double longest_m = std::hypot(max_range_m, (max_bounces + 2.0) * depth_m);
@@ -37,8 +30,8 @@ void require_in_water(const LayeredWater& water, const Vec3& p, const std::strin
   if (!p.allFinite()) throw InputError(where, field, "position must be finite (no NaN or inf)");
   if (p.z() < 0.0 || p.z() > water.depth_m)
     throw InputError(where, field,
-                     "depth z = " + num(p.z()) + " m is outside the water column [0, " +
-                         num(water.depth_m) + "] m");
+                     "depth z = " + format_g9(p.z()) + " m is outside the water column [0, " +
+                         format_g9(water.depth_m) + "] m");
 }
 
 ReceiverView view_receiver(const LayeredWater& water, const Vec3& source_end_m,
@@ -56,8 +49,8 @@ ReceiverView view_receiver(const LayeredWater& water, const Vec3& source_end_m,
   v.z_m = receiver_end_m.z();
   if (v.range_m > max_range_m)
     throw InputError(where, "receiver_end_m",
-                     "receiver at " + num(v.range_m) + " m range lies beyond the " +
-                         num(max_range_m) + " m the rays were traced to");
+                     "receiver at " + format_g9(v.range_m) + " m range lies beyond the " +
+                         format_g9(max_range_m) + " m the rays were traced to");
   v.images = receiver_images(water.depth_m, v.z_m, max_bounces);
   return v;
 }

@@ -1,4 +1,5 @@
 #include "acoustics/grt_options.h"
+#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,12 +9,6 @@
 
 namespace lblcheck {
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 // Below this the fans reach tens of millions of rays; above it the Gaussian
 // (1/e half-width 1/sqrt(a)) is no longer resolved by the fan.
@@ -40,30 +35,30 @@ double implied_ray_spacing_rad(double c_weight, double a_per_rad2) {
 
 std::string GrtOptions::problem() const {
   if (!std::isfinite(c_weight) || c_weight <= 0.0)
-    return "c: the weight constant C must be finite and > 0, got " + num(c_weight);
+    return "c: the weight constant C must be finite and > 0, got " + format_g9(c_weight);
   if (!std::isfinite(a_per_rad2) || a_per_rad2 <= 0.0)
-    return "a: the weight exponent a must be finite and > 0 (rad^-2), got " + num(a_per_rad2);
+    return "a: the weight exponent a must be finite and > 0 (rad^-2), got " + format_g9(a_per_rad2);
   if (!std::isfinite(ray_spacing_deg) || ray_spacing_deg < 0.0)
     return "ray_spacing_deg: must be 0 (derived from C and a) or a spacing in degrees, got " +
-           num(ray_spacing_deg);
+           format_g9(ray_spacing_deg);
   const double spacing_deg = spacing_rad() * 180.0 / std::numbers::pi;
   if (spacing_deg < kMinSpacingDeg || spacing_deg > kMaxSpacingDeg)
-    return "ray_spacing_deg: the ray spacing must lie in [" + num(kMinSpacingDeg) + ", " +
-           num(kMaxSpacingDeg) + "] degrees, got " + num(spacing_deg) +
+    return "ray_spacing_deg: the ray spacing must lie in [" + format_g9(kMinSpacingDeg) + ", " +
+           format_g9(kMaxSpacingDeg) + "] degrees, got " + format_g9(spacing_deg) +
            (ray_spacing_deg == 0.0 ? " (derived from C and a)" : "");
   if (!std::isfinite(min_weight) || min_weight <= 0.0 || min_weight >= c_weight)
-    return "min_weight: must be finite, > 0 and below C, got " + num(min_weight);
+    return "min_weight: must be finite, > 0 and below C, got " + format_g9(min_weight);
   if (!std::isfinite(min_amplitude_fraction) || min_amplitude_fraction < 0.0 ||
       min_amplitude_fraction >= 1.0)
     return "min_amplitude_fraction: must be finite and in [0, 1), got " +
-           num(min_amplitude_fraction);
+           format_g9(min_amplitude_fraction);
   if (max_bounces < 0 || max_bounces > kMaxBounces)
     return "max_bounces: must be in [0, " + std::to_string(kMaxBounces) + "], got " +
            std::to_string(max_bounces);
   if (!std::isfinite(coalesce_tolerance_s) || coalesce_tolerance_s < 0.0 ||
       coalesce_tolerance_s > 1e-5)
     return "coalesce_tolerance_s: must be finite and in [0, 1e-5] s, got " +
-           num(coalesce_tolerance_s);
+           format_g9(coalesce_tolerance_s);
   return {};
 }
 

@@ -1,4 +1,5 @@
 #include "acoustics/ray_profile.h"
+#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -11,20 +12,14 @@ namespace {
 
 constexpr const char* kProfile = "sound-speed profile";
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 void check_waveguide(const Waveguide& water) {
   if (!std::isfinite(water.depth_m) || water.depth_m <= 0.0)
     throw InputError("waveguide", "depth_m",
-                     "water depth must be finite and > 0, got " + num(water.depth_m));
+                     "water depth must be finite and > 0, got " + format_g9(water.depth_m));
   const auto check_r = [](double r, const char* field) {
     if (!std::isfinite(r) || std::abs(r) > 1.0)
       throw InputError("waveguide", field,
-                       "reflection coefficient must be finite and in [-1, 1], got " + num(r));
+                       "reflection coefficient must be finite and in [-1, 1], got " + format_g9(r));
   };
   check_r(water.surface_reflection, "surface_reflection");
   check_r(water.bottom_reflection, "bottom_reflection");
@@ -40,20 +35,20 @@ void check_samples(const SoundSpeedProfile& p, double depth_m) {
     const std::string at = "[" + std::to_string(i) + "]";
     if (!std::isfinite(p.speed_mps[i]) || p.speed_mps[i] <= 0.0)
       throw InputError(kProfile, "speed_mps" + at,
-                       "sound speed must be finite and > 0, got " + num(p.speed_mps[i]));
+                       "sound speed must be finite and > 0, got " + format_g9(p.speed_mps[i]));
     if (!std::isfinite(p.depth_m[i]))
       throw InputError(kProfile, "depth_m" + at, "depth must be finite");
     if (i > 0 && !(p.depth_m[i] > p.depth_m[i - 1]))
       throw InputError(kProfile, "depth_m" + at,
-                       "depths must be strictly increasing (" + num(p.depth_m[i - 1]) + " then " +
-                           num(p.depth_m[i]) + ")");
+                       "depths must be strictly increasing (" + format_g9(p.depth_m[i - 1]) +
+                           " then " + format_g9(p.depth_m[i]) + ")");
   }
   if (p.is_constant()) return;
   if (p.depth_m.front() > 0.0 || p.depth_m.back() < depth_m)
     throw InputError(kProfile, "depth_m",
-                     "the profile covers [" + num(p.depth_m.front()) + ", " +
-                         num(p.depth_m.back()) + "] m but must cover the water column [0, " +
-                         num(depth_m) + "] m");
+                     "the profile covers [" + format_g9(p.depth_m.front()) + ", " +
+                         format_g9(p.depth_m.back()) + "] m but must cover the water column [0, " +
+                         format_g9(depth_m) + "] m");
 }
 
 }  // namespace

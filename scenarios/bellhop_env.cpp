@@ -1,4 +1,5 @@
 #include "scenarios/bellhop_env.h"
+#include "core/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +11,6 @@
 namespace lblcheck {
 namespace {
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 // Bellhop's boundary letters for lblcheck's two reflection coefficients.
 char boundary_option(double reflection, const char* field, const std::string& scenario_source) {
   if (reflection == -1.0) return 'V';  // vacuum above / below: pressure release
@@ -23,7 +18,7 @@ char boundary_option(double reflection, const char* field, const std::string& sc
   throw InputError(scenario_source, field,
                    "Bellhop's export takes a pressure-release (-1) or rigid (+1) boundary, "
                    "not " +
-                       number(reflection) + "; a reflection-coefficient file is not written");
+                       format_g9(reflection) + "; a reflection-coefficient file is not written");
 }
 
 }  // namespace
@@ -53,37 +48,37 @@ BellhopEnvironment bellhop_environment(const Scenario& s, const std::string& bea
   const SoundSpeedProfile& ssp = s.water.sound_speed;
   std::string t;
   t += "'lblcheck " + s.name + ", source " + beacon->id + "' ! Title\n";
-  t += number(s.signal.frequency_hz) + " ! Frequency (Hz)\n";
+  t += format_g9(s.signal.frequency_hz) + " ! Frequency (Hz)\n";
   t += "1 ! NMedia\n";
   // C: C-linear sound speed between samples (as lblcheck interpolates);
   // W: attenuation in dB per wavelength (none is given).
   t += std::string("'C") + top + "W' ! Top option: SSP interpolation, surface, attenuation units\n";
-  t += "0 0.0 " + number(s.water.depth_m) + " ! NMesh sigma depth (m)\n";
+  t += "0 0.0 " + format_g9(s.water.depth_m) + " ! NMesh sigma depth (m)\n";
   if (ssp.is_constant()) {
-    t += "  0 " + number(ssp.speed_mps[0]) + " / ! z (m) c (m/s)\n";
-    t += "  " + number(s.water.depth_m) + " " + number(ssp.speed_mps[0]) + " /\n";
+    t += "  0 " + format_g9(ssp.speed_mps[0]) + " / ! z (m) c (m/s)\n";
+    t += "  " + format_g9(s.water.depth_m) + " " + format_g9(ssp.speed_mps[0]) + " /\n";
   } else {
     // Bellhop's profile ends at the bottom: samples below it are cut, and
     // the speed at the bottom closes the list.
     double last_m = -1.0;
     for (std::size_t i = 0; i < ssp.depth_m.size() && ssp.depth_m[i] <= s.water.depth_m; ++i) {
-      t += "  " + number(ssp.depth_m[i]) + " " + number(ssp.speed_mps[i]) + " /\n";
+      t += "  " + format_g9(ssp.depth_m[i]) + " " + format_g9(ssp.speed_mps[i]) + " /\n";
       last_m = ssp.depth_m[i];
     }
     if (last_m < s.water.depth_m)
-      t += "  " + number(s.water.depth_m) + " " + number(ssp.at(s.water.depth_m)) + " /\n";
+      t += "  " + format_g9(s.water.depth_m) + " " + format_g9(ssp.at(s.water.depth_m)) + " /\n";
   }
   t += std::string("'") + bottom + "' 0.0 ! Bottom option, sigma\n";
-  t += "1 ! NSz\n  " + number(beacon->pos_end_m.z()) + " / ! Sz (m)\n";
-  t += "1 ! NRz\n  " + number(s.grid.depth_m) + " / ! Rz (m)\n";
+  t += "1 ! NSz\n  " + format_g9(beacon->pos_end_m.z()) + " / ! Sz (m)\n";
+  t += "1 ! NRz\n  " + format_g9(s.grid.depth_m) + " / ! Rz (m)\n";
   t += std::to_string(env.ranges_km.size()) + " ! NRr\n ";
-  for (const double r : env.ranges_km) t += " " + number(r);
+  for (const double r : env.ranges_km) t += " " + format_g9(r);
   t += " / ! Rr (km)\n";
   t += "'A' ! Run type: arrivals, ASCII (the .arr file)\n";
   t += "0 ! NBeams (0: Bellhop chooses)\n";
   t += "-89 89 / ! launch angles (degrees)\n";
   const double box_r_km = 1.1 * env.ranges_km.back() + 0.001;
-  t += "0.0 " + number(s.water.depth_m + 1.0) + " " + number(box_r_km) +
+  t += "0.0 " + format_g9(s.water.depth_m + 1.0) + " " + format_g9(box_r_km) +
        " ! step (m, 0: automatic), box depth (m), box range (km)\n";
   env.env_text = std::move(t);
   return env;

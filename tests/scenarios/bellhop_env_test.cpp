@@ -54,7 +54,7 @@ TEST(BellhopEnv, AProfileIsCutAtTheBottom) {
   const auto lines = lines_of(bellhop_environment(s, "B1").env_text);
   EXPECT_EQ(lines[5], "  0 1530 /");
   EXPECT_EQ(lines[6], "  12 1500 /");
-  EXPECT_EQ(lines[7], "  20 1497.142857 /") << "interpolated at the 20 m bottom";
+  EXPECT_EQ(lines[7], "  20 1497.14286 /") << "interpolated at the 20 m bottom";
   EXPECT_EQ(lines[8], "'R' 0.0");
 }
 
