@@ -1,10 +1,10 @@
 #include "acoustics/internal/grt_geometry.h"
-#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace lblcheck {
 namespace {}  // namespace

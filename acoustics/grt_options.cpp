@@ -1,11 +1,11 @@
 #include "acoustics/grt_options.h"
-#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace lblcheck {
 namespace {

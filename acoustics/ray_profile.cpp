@@ -1,11 +1,11 @@
 #include "acoustics/ray_profile.h"
-#include "core/number_text.h"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace lblcheck {
 namespace {

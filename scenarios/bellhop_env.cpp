@@ -1,5 +1,4 @@
 #include "scenarios/bellhop_env.h"
-#include "core/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 
 namespace lblcheck {
 namespace {
