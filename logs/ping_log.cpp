@@ -3,14 +3,6 @@
 // rest silently), then every row goes through the fccp CSV reader and each
 // field is checked, so that a bad file is an InputError naming its line and
 // column, never a crash.
-// fccp's error types copy names with strncpy into fixed buffers (truncation
-// is intended there); GCC flags that where it inlines them into this file.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#pragma GCC diagnostic ignored "-Wrestrict"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -22,6 +14,7 @@
 
 #include "core/config_limits.h"
 #include "core/errors.h"
+#include "core/fccp_csv.h"
 #include "logs/ping_log.h"
 
 namespace lblcheck::logs {

@@ -24,9 +24,10 @@ add_library(lblcheck_scenarios STATIC
     scenario_validate.cpp
     scenario_writer.cpp
     bellhop_env.cpp
+    ctd_file.cpp
     yaml_document.cpp
     yaml_numbers.cpp
     yaml_reader.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_paper.cpp)
 target_link_libraries(lblcheck_scenarios PUBLIC lblcheck_core yaml-cpp lblcheck_warnings
-    PRIVATE lblcheck_geographiclib)
+    PRIVATE lblcheck_geographiclib lblcheck_fccp)

@@ -43,21 +43,32 @@ void read_ctd(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
 }  // namespace
 
 Waveguide read_water(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
-  const auto fields = reader.mapping(
-      at, {"depth_m", "sound_speed_mps", "sound_speed_profile", "ctd", "sound_speed_equation"});
+  const auto fields = reader.mapping(at, {"depth_m", "sound_speed_mps", "sound_speed_profile",
+                                          "ctd", "ctd_file", "sound_speed_equation"});
   Waveguide water;
   water.depth_m = reader.number(reader.require(fields, at, "depth_m", "depth_m: 20"));
   const LocatedNode* constant = YamlReader::find(fields, "sound_speed_mps");
   const LocatedNode* profile = YamlReader::find(fields, "sound_speed_profile");
   const LocatedNode* ctd = YamlReader::find(fields, "ctd");
-  const int given = (constant != nullptr) + (profile != nullptr) + (ctd != nullptr);
+  const LocatedNode* ctd_file = YamlReader::find(fields, "ctd_file");
+  const int given =
+      (constant != nullptr) + (profile != nullptr) + (ctd != nullptr) + (ctd_file != nullptr);
   if (given > 1) {
-    reader.fail(ctd != nullptr ? *ctd : *profile,
-                "give one of sound_speed_mps (constant), sound_speed_profile or ctd, not several");
+    reader.fail(ctd_file != nullptr ? *ctd_file
+                : ctd != nullptr    ? *ctd
+                                    : *profile,
+                "give one of sound_speed_mps (constant), sound_speed_profile, ctd or ctd_file, "
+                "not several");
   }
   const LocatedNode* equation = YamlReader::find(fields, "sound_speed_equation");
-  if (equation != nullptr && ctd == nullptr)
+  if (equation != nullptr && ctd == nullptr && ctd_file == nullptr)
     reader.fail(*equation, "sound_speed_equation applies to a ctd cast; give 'ctd' too");
+  if (ctd_file != nullptr) {
+    cast.equation = read_equation(reader, fields);
+    cast.file = reader.text(*ctd_file);
+    if (cast.file.empty()) reader.fail(*ctd_file, "ctd_file needs the name of a CSV file");
+    return water;
+  }
   if (ctd != nullptr) {
     cast.equation = read_equation(reader, fields);
     read_ctd(reader, *ctd, cast);

@@ -3,7 +3,10 @@
 // (scenario_validate.h) with the field positions recorded while reading.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "core/errors.h"
+#include "scenarios/ctd_file.h"
 #include "scenarios/scenario.h"
 #include "scenarios/scenario_reader.h"
 #include "scenarios/scenario_validate.h"
@@ -12,7 +15,8 @@
 namespace lblcheck {
 namespace {
 
-Scenario read_document(YamlReader& reader, const LocatedNode& root) {
+Scenario read_document(YamlReader& reader, const LocatedNode& root,
+                       const std::string& source_name) {
   using namespace scenario_reader;
   const auto fields =
       reader.mapping(root, {"name", "water", "surface_reflection", "bottom_reflection", "origin",
@@ -28,6 +32,13 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root) {
   reader.optional_number(fields, "bottom_reflection", s.water.bottom_reflection);
   if (const LocatedNode* at = YamlReader::find(fields, "origin")) {
     s.origin = read_origin(reader, *at);
+  }
+  if (!cast.file.empty()) {
+    // Relative to the scenario file's folder (the working folder for text
+    // that came from no file).
+    std::filesystem::path file = cast.file;
+    if (file.is_relative()) file = std::filesystem::path(source_name).parent_path() / file;
+    cast.samples = read_ctd_file(file, cast.equation);
   }
   if (!cast.samples.empty()) {
     // Pressure at depth depends on the latitude: the origin's, else 45 deg.
@@ -85,7 +96,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   const YAML::Mark mark = document.Mark();
   Scenario scenario;
   try {
-    scenario = read_document(reader, LocatedNode{document, "", mark.line, mark.column});
+    scenario =
+        read_document(reader, LocatedNode{document, "", mark.line, mark.column}, source_name);
   } catch (const YAML::Exception& e) {
     // yaml-cpp's own refusals while walking the tree (an alias it cannot
     // resolve, say) are still the input's fault.

@@ -13,12 +13,13 @@ namespace lblcheck::scenario_reader {
 // A CTD cast given instead of a profile; its speeds need the site's latitude
 // (the pressure at depth), known once the origin is read.
 struct CtdCast {
-  std::vector<CtdSample> samples;  // empty: no cast
+  std::vector<CtdSample> samples;  // empty: no cast (or one still in `file`)
   SoundSpeedEquation equation = SoundSpeedEquation::kUnesco;
+  std::string file;  // ctd_file, as written (relative to the scenario file's folder)
 };
 
-// water: {depth_m, sound_speed_mps | sound_speed_profile | ctd (with an
-// optional sound_speed_equation: unesco | mackenzie)}, plus the top-level
+// water: {depth_m, sound_speed_mps | sound_speed_profile | ctd | ctd_file
+// (with an optional sound_speed_equation: unesco | mackenzie)}, plus the top-level
 // surface_reflection and bottom_reflection, read by the caller. A cast goes
 // to `cast`, checked sample by sample against the equation's range.
 Waveguide read_water(YamlReader& reader, const LocatedNode& at, CtdCast& cast);

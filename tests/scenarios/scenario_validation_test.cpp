@@ -1,6 +1,9 @@
 // Every way a scenario file can be wrong gives an InputError naming the file,
 // the line and column, and the field path, and saying how to fix it.
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
 
 #include "core/seawater_sound_speed.h"
 
@@ -372,6 +375,50 @@ TEST(ScenarioValidation, ACtdCastBecomesTheProfileAtTheOriginsLatitude) {
       "ctd_mackenzie.yaml");
   EXPECT_DOUBLE_EQ(mackenzie.water.sound_speed.speed_mps[0],
                    mackenzie_sound_speed_mps(16.0, 36.0, 0.0));
+}
+
+TEST(ScenarioValidation, ACtdFileNextToTheScenarioIsReadAsTheInlineCastIs) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("lblcheck_ctd_file_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "cast.csv");
+    csv << "# CTD cast, harbour\ndepth_m,temperature_c,salinity_psu,oxygen\n1,16,36,7.1\n"
+           "15,11,36.5,6.9\n";
+  }
+  const std::string beacons = "beacons: [{id: B1, x_m: 0, y_m: 0, z_m: 10}]\n";
+  const Scenario from_file = parse_scenario("water: {depth_m: 20, ctd_file: cast.csv}\n" + beacons,
+                                            (dir / "site.yaml").string());
+  const Scenario inline_cast = parse_scenario(
+      "water:\n  depth_m: 20\n  ctd:\n    - {depth_m: 1, temperature_c: 16, salinity_psu: 36}\n"
+      "    - {depth_m: 15, temperature_c: 11, salinity_psu: 36.5}\n" +
+          beacons,
+      "inline.yaml");
+  EXPECT_EQ(from_file.water.sound_speed.depth_m, inline_cast.water.sound_speed.depth_m);
+  EXPECT_EQ(from_file.water.sound_speed.speed_mps, inline_cast.water.sound_speed.speed_mps);
+  {
+    std::ofstream csv(dir / "bad.csv");
+    csv << "depth_m,temperature_c,salinity_psu\n1,16,36\n2,nan,36\n";
+  }
+  try {
+    parse_scenario("water: {depth_m: 20, ctd_file: bad.csv}\n" + beacons,
+                   (dir / "site.yaml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), (dir / "bad.csv").string() + ":3") << e.what();
+    EXPECT_EQ(e.field(), "temperature_c");
+  }
+  {
+    std::ofstream csv(dir / "no_salinity.csv");
+    csv << "depth_m,temperature_c\n1,16\n";
+  }
+  EXPECT_THROW(parse_scenario("water: {depth_m: 20, ctd_file: no_salinity.csv}\n" + beacons,
+                              (dir / "site.yaml").string()),
+               InputError);
+  EXPECT_THROW(parse_scenario("water: {depth_m: 20, ctd_file: missing.csv}\n" + beacons,
+                              (dir / "site.yaml").string()),
+               InputError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioValidation, ProfileAndEstimatorOptionsAreRead) {
