@@ -6,7 +6,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$here/out/demo}
 "$here/scripts/install-deps.sh"
-"$here/scripts/build.sh" "$here/build" -DCMAKE_BUILD_TYPE=Release -DLBLCHECK_BUILD_TESTS=OFF
+# Neither tests nor benchmarks: the demo needs the lblcheck executable only.
+"$here/scripts/build.sh" "$here/build" -DCMAKE_BUILD_TYPE=Release -DLBLCHECK_BUILD_TESTS=OFF \
+  -DLBLCHECK_BUILD_BENCH=OFF
 set +e
 "$here/build/cli/lblcheck" demo -o "$out"
 rc=$?
