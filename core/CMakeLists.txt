@@ -8,8 +8,9 @@ add_custom_target(lblcheck_build_version
             -DOUT=${LBLCHECK_BUILD_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/BuildVersion.cmake
     COMMENT "lblcheck build version"
     VERBATIM)
-add_library(lblcheck_core STATIC atomic_file.cpp error_stats.cpp invocation.cpp parse_values.cpp
-                                 run_control.cpp fnv1a.cpp ${LBLCHECK_BUILD_VERSION_CPP})
+add_library(lblcheck_core STATIC atomic_file.cpp error_stats.cpp fnv1a.cpp invocation.cpp
+                                 parse_values.cpp run_control.cpp seawater_sound_speed.cpp
+                                 ${LBLCHECK_BUILD_VERSION_CPP})
 add_dependencies(lblcheck_core lblcheck_build_version)
 target_include_directories(lblcheck_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lblcheck_core PUBLIC Eigen3::Eigen lblcheck_warnings)
