@@ -1,19 +1,12 @@
 // cells.csv is read with the fccp CSV reader (by column name, so columns
 // added later change nothing here); summary.json with nlohmann-json.
-// fccp's error types copy names with strncpy into fixed buffers (truncation
-// is intended there); GCC flags that where it inlines them into this file.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#pragma GCC diagnostic ignored "-Wrestrict"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include "diff/report_folder.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/fccp_csv.h"
 #include "reports/json_io.h"
 #include "reports/provenance.h"
 #include "sweep/verdict.h"

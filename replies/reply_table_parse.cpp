@@ -2,14 +2,6 @@
 // table of the old form, from the leading comment block, by hand), the rows
 // with the fccp CSV reader, every field checked so that a bad file is an
 // InputError naming its line and column, never a crash.
-// fccp's error types copy names with strncpy into fixed buffers (truncation
-// is intended there); GCC flags that where it inlines them into this file.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#pragma GCC diagnostic ignored "-Wrestrict"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -20,6 +12,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/fccp_csv.h"
 #include "replies/reply_table_csv.h"
 #include "reports/json_io.h"
 #include "reports/number_format.h"
