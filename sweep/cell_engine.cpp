@@ -1,6 +1,7 @@
 #include "sweep/cell_engine.h"
 
 #include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -28,16 +29,10 @@ struct CellContext {
   const CreateFailure* create_failure = nullptr;  // set: no estimator to call
 };
 
-CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const CellTask& task) {
-  const Vec3 pos(task.x_m, task.y_m, ctx.depth_m);
-  const CellPing cp = make_cell_ping(*ctx.source, ctx.ping, pos);
-  FixOutcome est;
-  if (ctx.create_failure != nullptr) {
-    est = create_failure_outcome(*ctx.create_failure);
-  } else {
-    client.reset();  // every cell is a fresh start: no history leaks between cells
-    est = client.fix(cp.ping);
-  }
+// The cell's verdict from the estimator's outcome for its ping.
+CellResult judge_cell(const CellContext& ctx, const CellTask& task, const CellPing& cp,
+                      const FixOutcome& est) {
+  const Vec3 pos = cp.truth_end_m;
   const OracleFix oracle = solve_fix(ctx.config, cp.ping, ctx.oracle);
   Judgement j =
       judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance, cp.ping.prior_pos_end_m);
@@ -56,6 +51,19 @@ CellResult evaluate_cell(const CellContext& ctx, EstimatorClient& client, const 
   c.hdop = oracle.usable ? oracle.hdop : std::numeric_limits<double>::quiet_NaN();
   return c;
 }
+
+// A cell whose fix was set aside (EstimatorClient::fix_or_set_aside): judged
+// once its outcome is decided, which the full fix deadline does, not when it
+// is looked at.
+struct LateCell {
+  size_t index = 0;
+  CellPing ping;
+  std::unique_ptr<LateFix> late;
+};
+
+// Set-aside fixes one worker may have in flight; each holds a sleeping
+// estimator process for at most the fix deadline.
+constexpr size_t kMaxLateCellsPerWorker = 32;
 
 enum SlotState : uint8_t { kPending = 0, kDone = 1, kDiscarded = 2 };
 
@@ -78,29 +86,67 @@ class LevelRunner {
     std::exception_ptr failure;
     std::mutex failure_mutex;
     auto stop_requested = [&] { return halt.load() || (control_.stop && control_.stop->load()); };
+    auto finish = [&](size_t i, const CellPing& cp, const FixOutcome& est) {
+      out[i] = judge_cell(ctx_, tasks[i], cp, est);
+      // A stop (the terminal's Ctrl-C) cuts short the wait for an
+      // out-of-process estimator: that TIMEOUT (or a crash it caused) is
+      // ours, not the estimator's, so it is not kept.
+      const bool suspect =
+          (out[i].verdict == Verdict::kCrash || out[i].verdict == Verdict::kTimeout) &&
+          control_.stop && control_.stop->load();
+      state[i].store(suspect ? kDiscarded : kDone, std::memory_order_release);
+    };
     auto worker = [&](EstimatorClient& client) {
-      while (!stop_requested()) {
-        const size_t i = next.fetch_add(1);
-        if (i >= n) break;
-        if (budget_ && claimed_.fetch_add(1) >= *budget_) {
-          halt = true;
-          break;
+      std::deque<LateCell> late_cells;
+      // Decided late fixes are judged; one whose process computes is waited
+      // for (it must not compete for a core with the cells that go on), and
+      // so is the oldest when this worker holds too many.
+      auto settle = [&](bool all) {
+        for (auto it = late_cells.begin(); it != late_cells.end();) {
+          std::optional<FixOutcome> est = it->late->poll();
+          if (!est && (all || it->late->computing())) est = it->late->wait();
+          if (!est) {
+            ++it;
+            continue;
+          }
+          finish(it->index, it->ping, *est);
+          it = late_cells.erase(it);
         }
-        try {
-          out[i] = evaluate_cell(ctx_, client, tasks[i]);
-        } catch (...) {
-          std::lock_guard lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          halt = true;
-          break;
+        if (late_cells.size() >= kMaxLateCellsPerWorker) {
+          LateCell& oldest = late_cells.front();
+          finish(oldest.index, oldest.ping, oldest.late->wait());
+          late_cells.pop_front();
         }
-        // A stop (the terminal's Ctrl-C) cuts short the wait for an
-        // out-of-process estimator: that TIMEOUT (or a crash it caused) is
-        // ours, not the estimator's, so it is not kept.
-        const bool suspect =
-            (out[i].verdict == Verdict::kCrash || out[i].verdict == Verdict::kTimeout) &&
-            control_.stop && control_.stop->load();
-        state[i].store(suspect ? kDiscarded : kDone, std::memory_order_release);
+      };
+      try {
+        while (!stop_requested()) {
+          const size_t i = next.fetch_add(1);
+          if (i >= n) break;
+          if (budget_ && claimed_.fetch_add(1) >= *budget_) {
+            halt = true;
+            break;
+          }
+          if (!late_cells.empty()) settle(false);
+          const CellTask& task = tasks[i];
+          CellPing cp =
+              make_cell_ping(*ctx_.source, ctx_.ping, Vec3(task.x_m, task.y_m, ctx_.depth_m));
+          if (ctx_.create_failure != nullptr) {
+            finish(i, cp, create_failure_outcome(*ctx_.create_failure));
+            continue;
+          }
+          client.reset();  // every cell is a fresh start: no history leaks between cells
+          FixAttempt attempt = client.fix_or_set_aside(cp.ping);
+          if (attempt.late) {
+            late_cells.push_back({i, std::move(cp), std::move(attempt.late)});
+          } else {
+            finish(i, cp, attempt.outcome);
+          }
+        }
+        settle(true);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        halt = true;
       }
     };
     std::vector<std::thread> threads;

@@ -8,7 +8,8 @@ add_library(lblcheck_transport STATIC
     inprocess_client.cpp
     open_estimator.cpp
     # what a fix costs: latency and resident memory (fuzz and sweep meter with them)
-    metered_client.cpp resident_memory.cpp resource_meter.cpp
+    metered_client.cpp process_tree.cpp resident_memory.cpp resource_meter.cpp
+    latency_window.cpp  # what the adaptive deadline of a late fix is taken from
     option_blame.cpp  # a refused create(): the options or the estimator
     sandbox_limits.cpp  # what the isolated plugin host's sandbox allows
     # out-of-process transports:

@@ -101,6 +101,34 @@ struct EstimatorCapabilities {
   std::string describe() const;  // "stateless, covariance, ..." or "none declared"
 };
 
+// A fix that was set aside while the estimator was still working on it
+// (EstimatorClient::fix_or_set_aside): its process goes on alone while the
+// caller does other work. The outcome is judged exactly as a blocking fix()
+// judges it, the answer or TIMEOUT when none came within the full
+// fix_timeout_s counted from when the ping was sent; it never depends on
+// when the caller asks. Not thread-safe; the destructor ends the process.
+class LateFix {
+ public:
+  virtual ~LateFix() = default;
+  // The outcome once it is decided (the answer was read, or the full
+  // deadline passed); nullopt before. Never blocks.
+  virtual std::optional<FixOutcome> poll() = 0;
+  // Waits until the outcome is decided.
+  virtual FixOutcome wait() = 0;
+  // Whether the estimator's process used more than a quarter of a core
+  // since it was set aside or last asked: computing, not sleeping. A caller
+  // that runs work of its own beside computing late fixes would slow them
+  // down toward their deadline, so it waits for them instead.
+  virtual bool computing() = 0;
+};
+
+// What fix_or_set_aside() gives: the outcome, or (`late` set) a fix still
+// being worked on, whose outcome comes from `late`.
+struct FixAttempt {
+  FixOutcome outcome;
+  std::unique_ptr<LateFix> late;
+};
+
 struct EstimatorOptions {
   std::map<std::string, std::string> options;  // key=value, passed to create()
   uint64_t seed = 1;
@@ -128,6 +156,12 @@ class EstimatorClient {
     }
     return out;
   }
+  // One fix, which a transport may set aside (return as `late`) when it is
+  // later than the estimator's usual latency allows and its process sleeps
+  // rather than computes; the transport then starts a fresh estimator for
+  // the next request (docs/reliability.md, "Hangs"). For callers that have
+  // other work to do meanwhile; fix() always waits for the outcome.
+  virtual FixAttempt fix_or_set_aside(const Ping& ping) { return {fix(ping), nullptr}; }
   virtual std::string describe() const = 0;  // spec and estimator name/version
   // What the estimator declared (valid after the first configure()).
   virtual EstimatorCapabilities capabilities() const { return {}; }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace lblcheck {
 namespace {
@@ -46,6 +47,49 @@ std::vector<FixOutcome> MeteredClient::fix_batch(std::span<const Ping> pings) {
   const double share_s = out.empty() ? 0.0 : seconds_since(t0) / static_cast<double>(out.size());
   for (const FixOutcome& f : out) record(f, share_s);
   return out;
+}
+
+class MeteredClient::Late final : public LateFix {
+ public:
+  Late(std::unique_ptr<LateFix> inner, MeteredClient& meter)
+      : inner_(std::move(inner)), meter_(meter) {}
+  std::optional<FixOutcome> poll() override {
+    std::optional<FixOutcome> out = inner_->poll();
+    if (out) record_once(*out);
+    return out;
+  }
+  FixOutcome wait() override {
+    FixOutcome out = inner_->wait();
+    record_once(out);
+    return out;
+  }
+  bool computing() override { return inner_->computing(); }
+
+ private:
+  void record_once(const FixOutcome& outcome) {
+    if (recorded_) return;
+    recorded_ = true;
+    // Its process was replaced when it was set aside: no restart to count.
+    const bool timed = !process_replaced(outcome.kind) && std::isfinite(outcome.latency_s);
+    meter_.meter_.record_fix(timed ? outcome.latency_s : std::numeric_limits<double>::quiet_NaN());
+  }
+
+  std::unique_ptr<LateFix> inner_;
+  MeteredClient& meter_;
+  bool recorded_ = false;
+};
+
+FixAttempt MeteredClient::fix_or_set_aside(const Ping& ping) {
+  const auto t0 = Clock::now();
+  FixAttempt attempt = inner_->fix_or_set_aside(ping);
+  if (!attempt.late) {
+    record(attempt.outcome, seconds_since(t0));
+    return attempt;
+  }
+  // The late fix's process was left to it; the next request starts another.
+  meter_.process_restarted();
+  attempt.late = std::make_unique<Late>(std::move(attempt.late), *this);
+  return attempt;
 }
 
 void MeteredClient::record(const FixOutcome& outcome, double fallback_latency_s) {

@@ -20,6 +20,9 @@ class MeteredClient final : public EstimatorClient {
   void reset() override { inner_->reset(); }
   FixOutcome fix(const Ping& ping) override;
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
+  // A set-aside fix is recorded once its outcome is known: use it on the
+  // thread that uses this client, while this client lives.
+  FixAttempt fix_or_set_aside(const Ping& ping) override;
   std::string describe() const override { return inner_->describe(); }
   EstimatorCapabilities capabilities() const override { return inner_->capabilities(); }
   std::optional<int64_t> resident_bytes() const override { return inner_->resident_bytes(); }
@@ -33,6 +36,7 @@ class MeteredClient final : public EstimatorClient {
   EstimatorClient& inner() { return *inner_; }
 
  private:
+  class Late;
   void record(const FixOutcome& outcome, double fallback_latency_s);
   void sample();
 

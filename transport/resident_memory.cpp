@@ -1,5 +1,7 @@
 #include "transport/internal/resident_memory.h"
 
+#include "transport/internal/process_tree.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -34,34 +36,8 @@ std::optional<int64_t> resident_bytes_of(pid_t pid) {
 std::optional<int64_t> resident_bytes_of_tree(pid_t pid) {
   std::optional<int64_t> total = resident_bytes_of(pid);
   if (!total) return std::nullopt;
-  // Depth-limited: an estimator's tree is a shell and its command, seldom more.
-  std::vector<pid_t> todo = {pid};
-  for (int depth = 0; depth < 4 && !todo.empty(); ++depth) {
-    std::vector<pid_t> next;
-    for (const pid_t parent : todo) {
-      const std::string path =
-          "/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) + "/children";
-      const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-      if (fd < 0) continue;
-      char text[256];
-      const ssize_t n = ::read(fd, text, sizeof text);
-      ::close(fd);
-      const char* p = text;
-      const char* end = text + (n > 0 ? n : 0);
-      while (p < end) {
-        pid_t child = 0;
-        const auto r = std::from_chars(p, end, child);
-        if (r.ec != std::errc()) break;
-        if (const std::optional<int64_t> bytes = resident_bytes_of(child)) {
-          *total += *bytes;
-          next.push_back(child);
-        }
-        p = r.ptr;
-        while (p < end && *p == ' ') ++p;
-      }
-    }
-    todo = std::move(next);
-  }
+  const std::vector<pid_t> tree = process_tree(pid);
+  for (size_t i = 1; i < tree.size(); ++i) *total += resident_bytes_of(tree[i]).value_or(0);
   return total;
 }
 

@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 #include "core/errors.h"
 #include "lblcheck/estimator_abi.h"
 #include "transport/abi_convert.h"
+#include "transport/internal/process_tree.h"
 #include "transport/internal/resident_memory.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
@@ -21,6 +25,10 @@
 
 namespace lblcheck::wire {
 namespace {
+
+// A late fix whose process used more of a core than this while it was
+// waited for is computing, not sleeping (docs/reliability.md, "Hangs").
+constexpr double kComputingShare = 0.05;
 
 FixOutcome failure(FixKind kind, std::string reason) {
   FixOutcome out;
@@ -86,6 +94,36 @@ FixOutcome judge_by_contract(const FixOutcome& received) {
   return judged;
 }
 
+FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync) {
+  std::string reason;
+  switch (message_type(payload)) {
+    case MessageType::kFix: {
+      FixReply reply;
+      if (!decode_fix(payload, &reply, &reason)) {
+        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
+      }
+      if (reply.id != expected_id) {
+        *lost_sync = true;
+        return link_failure(LinkStatus::kGarbled,
+                            "protocol error: FIX for ping id " + std::to_string(reply.id) +
+                                " where id " + std::to_string(expected_id) + " was expected");
+      }
+      return judge_by_contract(reply.outcome);
+    }
+    case MessageType::kError: {
+      ErrorReply error;
+      if (!decode_error(payload, &error, &reason)) {
+        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
+      }
+      const FixKind kind = error.code == "input" ? FixKind::kInvalidInput : FixKind::kError;
+      return failure(kind, "estimator sent ERROR " + error.code + ": " + error.text);
+    }
+    default:
+      return link_failure(LinkStatus::kGarbled,
+                          "protocol error: expected FIX, got " + quote_for_reason(payload));
+  }
+}
+
 }  // namespace
 
 struct WireClient::Reply {
@@ -126,10 +164,11 @@ Clock::time_point WireClient::fix_deadline() const {
                             std::chrono::duration<double>(settings_.options.fix_timeout_s));
 }
 
-WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
+WireClient::Reply WireClient::read_reply(WireChannel& channel, WireLink& link,
+                                         Clock::time_point deadline) {
   Reply reply;
   std::string_view line;
-  switch (channel_->next_line(deadline, &line)) {
+  switch (channel.next_line(deadline, &line)) {
     case ChannelEvent::kLine:
       if (unseal_line(line, &reply.payload, &reply.reason)) {
         reply.status = Reply::Status::kMessage;
@@ -142,12 +181,12 @@ WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
       reply.status = Reply::Status::kTimeout;
       return reply;
     case ChannelEvent::kClosed:
-      reply.reason = link_->closed_reason();
-      reply.kind = link_->ended_by_sandbox() ? FixKind::kSandboxViolation : FixKind::kCrash;
+      reply.reason = link.closed_reason();
+      reply.kind = link.ended_by_sandbox() ? FixKind::kSandboxViolation : FixKind::kCrash;
       return reply;
     case ChannelEvent::kTruncated:
-      reply.reason = "protocol error: truncated message " + quote_for_reason(channel_->partial()) +
-                     ", then " + link_->closed_reason();
+      reply.reason = "protocol error: truncated message " + quote_for_reason(channel.partial()) +
+                     ", then " + link.closed_reason();
       return reply;
     case ChannelEvent::kTooLong:
       reply.reason =
@@ -155,6 +194,10 @@ WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
       return reply;
   }
   return reply;
+}
+
+WireClient::Reply WireClient::await_reply(Clock::time_point deadline) {
+  return read_reply(*channel_, *link_, deadline);
 }
 
 void WireClient::connect_session() {
@@ -412,35 +455,30 @@ void WireClient::drop_session() {
   link_.reset();
 }
 
-FixOutcome WireClient::interpret_fix(std::string_view payload, uint64_t expected_id,
-                                     bool* lost_sync) {
-  std::string reason;
-  switch (message_type(payload)) {
-    case MessageType::kFix: {
-      FixReply reply;
-      if (!decode_fix(payload, &reply, &reason)) {
-        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
-      }
-      if (reply.id != expected_id) {
-        *lost_sync = true;
-        return link_failure(LinkStatus::kGarbled,
-                            "protocol error: FIX for ping id " + std::to_string(reply.id) +
-                                " where id " + std::to_string(expected_id) + " was expected");
-      }
-      return judge_by_contract(reply.outcome);
-    }
-    case MessageType::kError: {
-      ErrorReply error;
-      if (!decode_error(payload, &error, &reason)) {
-        return link_failure(LinkStatus::kGarbled, "protocol error: " + reason);
-      }
-      const FixKind kind = error.code == "input" ? FixKind::kInvalidInput : FixKind::kError;
-      return failure(kind, "estimator sent ERROR " + error.code + ": " + error.text);
-    }
-    default:
-      return link_failure(LinkStatus::kGarbled,
-                          "protocol error: expected FIX, got " + quote_for_reason(payload));
+FixOutcome WireClient::outcome_of(const Reply& reply, uint64_t expected_id,
+                                  const std::string& timeout_reason, bool* lost_sync) {
+  switch (reply.status) {
+    case Reply::Status::kMessage:
+      return interpret_fix(reply.payload, expected_id, lost_sync);
+    case Reply::Status::kCorrupt:
+      return link_failure(LinkStatus::kGarbled, reply.reason);
+    case Reply::Status::kTimeout:
+      *lost_sync = true;
+      return failure(FixKind::kTimeout, timeout_reason);
+    case Reply::Status::kBroken:
+      // Closed: the peer is gone (CRASH, or killed by its sandbox);
+      // truncated or overlong: garbled.
+      *lost_sync = true;
+      return reply.kind == FixKind::kCrash || reply.kind == FixKind::kSandboxViolation
+                 ? failure(reply.kind, reply.reason)
+                 : link_failure(LinkStatus::kGarbled, reply.reason);
   }
+  return failure(FixKind::kError, "unknown reply");
+}
+
+std::string WireClient::fix_timeout_reason() const {
+  return "no answer within " + seconds_text(settings_.options.fix_timeout_s) + " (stopped; " +
+         settings_.restart_verb + " on the next fix)";
 }
 
 FixOutcome WireClient::fix(const Ping& ping) {
@@ -512,34 +550,14 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     }
     const Reply reply = await_reply(deadline);
     bool lost_sync = false;
-    switch (reply.status) {
-      case Reply::Status::kMessage:
-        result = interpret_fix(reply.payload, ids.front(), &lost_sync);
-        break;
-      case Reply::Status::kCorrupt:
-        result = link_failure(LinkStatus::kGarbled, reply.reason);
-        break;
-      case Reply::Status::kTimeout:
-        result = failure(FixKind::kTimeout,
-                         "no answer within " + seconds_text(settings_.options.fix_timeout_s) +
-                             " (stopped; " + settings_.restart_verb + " on the next fix)");
-        lost_sync = true;
-        break;
-      case Reply::Status::kBroken:
-        // Closed: the peer is gone (CRASH, or killed by its sandbox);
-        // truncated or overlong: garbled.
-        result = reply.kind == FixKind::kCrash || reply.kind == FixKind::kSandboxViolation
-                     ? failure(reply.kind, reply.reason)
-                     : link_failure(LinkStatus::kGarbled, reply.reason);
-        lost_sync = true;
-        break;
-    }
+    result = outcome_of(reply, ids.front(), fix_timeout_reason(), &lost_sync);
     // Timed only when an answer came: a crash or a timeout is a verdict.
     const Clock::time_point answered_at = Clock::now();
     if (reply.status == Reply::Status::kMessage || reply.status == Reply::Status::kCorrupt) {
       result.latency_s =
           std::chrono::duration<double>(answered_at - std::max(sent_at.front(), previous_answer))
               .count();
+      if (reply.status == Reply::Status::kMessage) latencies_->add(result.latency_s);
     }
     previous_answer = answered_at;
     ++answered;
@@ -555,6 +573,123 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     }
   }
   return results;
+}
+
+// A set-aside fix: a thread waits for its answer until the full deadline,
+// exactly as fix() would, so that when the answer came is known to the
+// poll()'s resolution and never depends on when the caller asks.
+class WireClient::Late final : public LateFix {
+ public:
+  Late(std::unique_ptr<WireLink> link, std::unique_ptr<WireChannel> channel, uint64_t id,
+       Clock::time_point sent_at, Clock::time_point deadline, std::string timeout_reason,
+       std::shared_ptr<LatencyWindow> latencies, pid_t pid, double cpu_s)
+      : pid_(pid), cpu_s_(cpu_s), cpu_sampled_at_(Clock::now()) {
+    waiter_ = std::thread([this, link = std::move(link), channel = std::move(channel), id, sent_at,
+                           deadline, timeout_reason = std::move(timeout_reason),
+                           latencies = std::move(latencies)]() mutable {
+      const Reply reply = read_reply(*channel, *link, deadline);
+      bool lost_sync = false;
+      FixOutcome outcome = outcome_of(reply, id, timeout_reason, &lost_sync);
+      if (reply.status == Reply::Status::kMessage || reply.status == Reply::Status::kCorrupt) {
+        outcome.latency_s = std::chrono::duration<double>(Clock::now() - sent_at).count();
+        if (reply.status == Reply::Status::kMessage) latencies->add(outcome.latency_s);
+      }
+      {
+        std::lock_guard lock(mutex_);
+        decided_ = std::move(outcome);
+      }
+      decided_cv_.notify_all();
+      // The process had this one request: it is ended whatever it answered.
+      channel.reset();
+      link.reset();
+    });
+  }
+  ~Late() override { waiter_.join(); }
+  Late(const Late&) = delete;
+  Late& operator=(const Late&) = delete;
+
+  std::optional<FixOutcome> poll() override {
+    std::lock_guard lock(mutex_);
+    return decided_;
+  }
+  FixOutcome wait() override {
+    std::unique_lock lock(mutex_);
+    decided_cv_.wait(lock, [this] { return decided_.has_value(); });
+    return *decided_;
+  }
+  bool computing() override {
+    if (poll()) return false;
+    const Clock::time_point now = Clock::now();
+    const double since_s = std::chrono::duration<double>(now - cpu_sampled_at_).count();
+    if (since_s < kCpuSampleEvery_s) return computing_;
+    const std::optional<double> cpu_s = cpu_seconds_of_tree(pid_);
+    if (!cpu_s || poll()) return false;  // ended meanwhile
+    computing_ = *cpu_s - cpu_s_ > kComputingShare * since_s;
+    cpu_s_ = *cpu_s;
+    cpu_sampled_at_ = now;
+    return computing_;
+  }
+
+ private:
+  static constexpr double kCpuSampleEvery_s = 0.005;
+
+  std::mutex mutex_;
+  std::condition_variable decided_cv_;
+  std::optional<FixOutcome> decided_;
+  pid_t pid_;
+  double cpu_s_;
+  Clock::time_point cpu_sampled_at_;
+  bool computing_ = false;
+  std::thread waiter_;  // last: started once the members it uses exist
+};
+
+FixAttempt WireClient::fix_or_set_aside(const Ping& ping) {
+  const double cap_s = settings_.options.fix_timeout_s;
+  const double soon_s = latencies_->deadline_s(cap_s);
+  const pid_t pid = link_ ? link_->process_id() : -1;
+  lblcheck_ping packed{};
+  if (!config_ || !channel_ || reset_failure_ || pid <= 0 || !(soon_s < cap_s) ||
+      to_abi_ping(ping, static_cast<uint32_t>(config_->beacons.size()), packed)) {
+    return {fix(ping), nullptr};
+  }
+  const std::optional<double> cpu_before_s = cpu_seconds_of_tree(pid);
+  if (!cpu_before_s) return {fix(ping), nullptr};
+  PingRequest request;
+  request.id = next_id_++;
+  request.ping = ping;
+  encode_ping(request, &payload_);
+  channel_->send(payload_);
+  const Clock::time_point sent_at = Clock::now();
+  auto after = [&](double seconds) {
+    return sent_at +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  };
+  Reply reply = await_reply(after(soon_s));
+  if (reply.status == Reply::Status::kTimeout) {
+    // Late. A sleeping process (a hang in a wait, a page fault, a descheduled
+    // moment) is set aside and judged by the full deadline on its own; one
+    // that computes is waited for here, as without an adaptive deadline, so
+    // that no set-aside process competes for a core with the work that goes on.
+    const std::optional<double> cpu_late_s = cpu_seconds_of_tree(pid);
+    const double waited_s = std::chrono::duration<double>(Clock::now() - sent_at).count();
+    if (cpu_late_s && *cpu_late_s - *cpu_before_s <= kComputingShare * waited_s) {
+      auto late =
+          std::make_unique<Late>(std::move(link_), std::move(channel_), request.id, sent_at,
+                                 after(cap_s), fix_timeout_reason(), latencies_, pid, *cpu_late_s);
+      drop_session();
+      return {FixOutcome{}, std::move(late)};
+    }
+    reply = await_reply(after(cap_s));
+  }
+  bool lost_sync = false;
+  FixAttempt attempt;
+  attempt.outcome = outcome_of(reply, request.id, fix_timeout_reason(), &lost_sync);
+  if (reply.status == Reply::Status::kMessage || reply.status == Reply::Status::kCorrupt) {
+    attempt.outcome.latency_s = std::chrono::duration<double>(Clock::now() - sent_at).count();
+    if (reply.status == Reply::Status::kMessage) latencies_->add(attempt.outcome.latency_s);
+  }
+  if (lost_sync) drop_session();
+  return attempt;
 }
 
 void WireClient::plan_session() {

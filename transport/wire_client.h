@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "transport/estimator_client.h"
+#include "transport/latency_window.h"
 #include "transport/vehicle_helm.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_messages.h"
@@ -78,6 +79,14 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   FixOutcome fix(const Ping& ping) override;
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
+  // The adaptive deadline (docs/reliability.md, "Hangs"): once enough fixes
+  // were answered, a fix with no answer by 20 x their p99 (at least 20 ms)
+  // whose process is sleeping, not computing, is set aside with its process
+  // and decided by the full fix_timeout_s; the next request starts a fresh
+  // process. Child processes only (isolated host, exec:): a tcp:// peer may
+  // serve one connection at a time, and its CPU cannot be read, so it is
+  // always waited for.
+  FixAttempt fix_or_set_aside(const Ping& ping) override;
   std::string describe() const override;
   // What the peer's READY declared (version 2); none declared from a version-1 peer.
   EstimatorCapabilities capabilities() const override { return capabilities_; }
@@ -100,10 +109,19 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
 
   // The peer's HELLO: software and version (for reports).
   const std::string& peer_software() const { return peer_software_; }
+  // The latencies of answered fixes the adaptive deadline is taken from.
+  const LatencyWindow& latencies() const { return *latencies_; }
 
  private:
   struct Reply;
+  class Late;
+  static Reply read_reply(WireChannel& channel, WireLink& link, Clock::time_point deadline);
   Reply await_reply(Clock::time_point deadline);
+  // The FixOutcome of one ping's reply; *lost_sync when the stream is no
+  // longer usable (the estimator is then restarted).
+  static FixOutcome outcome_of(const Reply& reply, uint64_t expected_id,
+                               const std::string& timeout_reason, bool* lost_sync);
+  std::string fix_timeout_reason() const;
   void connect_session();  // throws SetupError
   // One handshake offering `version`; false when the peer refused it with
   // ERROR version (the link is then dropped), *refusal holding its text.
@@ -116,7 +134,6 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
                          const std::function<std::string(const ErrorReply&)>& refused);
   bool restart(std::string* why);
   void drop_session();
-  FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync);
   Clock::time_point setup_deadline() const;
   Clock::time_point fix_deadline() const;
 
@@ -135,6 +152,7 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   uint64_t links_opened_ = 0;
   uint64_t next_id_ = 1;
   std::string payload_;
+  std::shared_ptr<LatencyWindow> latencies_ = std::make_shared<LatencyWindow>();
 };
 
 }  // namespace lblcheck::wire

@@ -19,3 +19,10 @@ lblcheck_add_test(NAME test_sweep_resources SOURCES test_sweep_resources.cpp
                   LIBS lblcheck_sweep lblcheck_test_plugins)
 target_include_directories(test_sweep_resources PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_sweep_resources lblcheck lblcheck-plugin-host)
+
+# The adaptive fix deadline: a hang region found as with the full deadline,
+# a slow but correct plugin never TIMEOUT, the full deadline still the cap.
+lblcheck_add_test(NAME test_sweep_late_fixes SOURCES test_sweep_late_fixes.cpp
+                  LIBS lblcheck_sweep lblcheck_test_plugins)
+target_include_directories(test_sweep_late_fixes PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_sweep_late_fixes lblcheck-plugin-host)

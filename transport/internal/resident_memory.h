@@ -14,10 +14,7 @@ namespace lblcheck {
 // no /proc).
 std::optional<int64_t> resident_bytes_of(pid_t pid);
 
-// Resident memory of `pid` and its descendants (the children each process's
-// main thread started, from /proc/PID/task/PID/children), summed. For
-// `exec:COMMAND`, whose child is /bin/sh -c COMMAND: the shell need not exec
-// its command (dash does not), so the estimator is the shell's child.
+// Resident memory of `pid` and its descendants (process_tree.h), summed;
 // nullopt when `pid` itself cannot be read.
 std::optional<int64_t> resident_bytes_of_tree(pid_t pid);
 

@@ -14,8 +14,9 @@ set(LBLCHECK_DEFECT_PLUGINS
 set(LBLCHECK_HOSTILE_PLUGINS crash_in_reset hang_in_reset fork_and_linger fork_then_crash
     print_at_load sandbox_escape)
 # reference_plugin is the well-behaved control (builtin:reference as a plugin);
-# careful_lm a second one, written independently of it (tests/estimators/careful/).
-set(LBLCHECK_CONTROL_PLUGINS reference_plugin careful_lm)
+# careful_lm a second one, written independently of it (tests/estimators/careful/);
+# slow_with_pauses correct but slow, with rare 10x and 100x stalls (the adaptive deadline).
+set(LBLCHECK_CONTROL_PLUGINS reference_plugin careful_lm slow_with_pauses)
 # Plugins whose source is not <name>.cpp in this folder.
 set(LBLCHECK_PLUGIN_SOURCE_careful_lm ${CMAKE_CURRENT_SOURCE_DIR}/../careful/levenberg_marquardt.cpp)
 set(LBLCHECK_ABI_PLUGINS
