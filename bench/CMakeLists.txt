@@ -13,6 +13,11 @@ lblcheck_add_bench(bench_sweep bench_sweep.cpp lblcheck_sweep lblcheck_transport
 lblcheck_add_bench(bench_image_method bench_image_method.cpp lblcheck_acoustics)
 lblcheck_add_bench(bench_inprocess bench_inprocess.cpp lblcheck_transport lblcheck_estimators)
 lblcheck_add_bench(bench_transports bench_transports.cpp lblcheck_transport)
+# What a crash costs (a planted plugin that crashes in create()), when the tests are built.
+if(TARGET lblcheck_test_plugins)
+  target_link_libraries(bench_transports PRIVATE lblcheck_test_plugins)
+  target_compile_definitions(bench_transports PRIVATE LBLCHECK_BENCH_TEST_PLUGINS=1)
+endif()
 lblcheck_add_bench(bench_grt bench_grt.cpp lblcheck_replies)
 lblcheck_add_bench(bench_table bench_table.cpp lblcheck_replies)
 lblcheck_add_bench(bench_properties bench_properties.cpp lblcheck_fuzz lblcheck_transport)

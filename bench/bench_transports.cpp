@@ -17,6 +17,11 @@
 #include "transport/process_client.h"
 #include "transport/wire_channel.h"
 
+#ifdef LBLCHECK_BENCH_TEST_PLUGINS
+#include "core/errors.h"
+#include "lblcheck_test_plugins.h"
+#endif
+
 namespace lblcheck {
 namespace {
 
@@ -133,6 +138,28 @@ void BM_Exec_OneByOne(benchmark::State& s) {
 void BM_Tcp_OneByOne(benchmark::State& s) {
   run_one_by_one(s, "tcp");
 }
+
+#ifdef LBLCHECK_BENCH_TEST_PLUGINS
+// What a crash costs: the planted crash_in_create_5plus segfaults in create()
+// for 5 beacons; every configure() then starts a fresh plugin host (process
+// start, handshake, CONFIG), sees it die and reaps it.
+void BM_Isolated_CrashInCreate(benchmark::State& state) {
+  LblConfig config = square_config();
+  config.beacons.push_back(Beacon{"B5", Vec3(50.0, -20.0, 10.0)});
+  auto client = open_isolated_plugin(test_plugins::kCrashInCreate5plus, {});
+  size_t crashed = 0;
+  for (auto _ : state) {
+    try {
+      client->configure(config);
+    } catch (const EstimatorSetupFailure& e) {
+      crashed += e.kind() == EstimatorSetupFailure::Kind::kCrashed ? 1 : 0;
+    }
+  }
+  if (crashed != static_cast<size_t>(state.iterations())) state.SkipWithError("no crash");
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Isolated_CrashInCreate)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
 // Wall-clock rates (UseRealTime): the work happens in two processes, so the
 // harness thread's CPU time alone would overstate them.

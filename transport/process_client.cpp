@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "transport/internal/spawn_thread.h"
 #include "transport/out_of_process.h"
 #include "transport/sandbox_limits.h"
-#include "transport/internal/spawn_thread.h"
 
 extern char** environ;
 
@@ -292,6 +292,7 @@ std::unique_ptr<EstimatorClient> open_isolated_plugin(const std::string& path,
       {find_plugin_host(), "--sandbox", format_sandbox_spec(limits), "--", path}, "plugin host",
       false);
   settings.options = options;
+  settings.start_spare = true;
   return std::make_unique<wire::WireClient>(std::move(settings));
 }
 
@@ -301,6 +302,7 @@ std::unique_ptr<EstimatorClient> open_exec_estimator(const std::string& command,
   settings.spec = "exec:" + command;
   settings.open_link = wire::process_opener({"/bin/sh", "-c", command}, "command", true);
   settings.options = options;
+  settings.start_spare = true;
   return std::make_unique<wire::WireClient>(std::move(settings));
 }
 

@@ -1,5 +1,6 @@
 #include "transport/wire_client.h"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -145,6 +146,9 @@ WireClient::WireClient(WireClientSettings settings)
 }
 
 WireClient::~WireClient() {
+  if (spare_) {
+    spare_->close_gracefully();  // never spoken to: its end of input ends it
+  }
   if (!channel_) {
     return;
   }
@@ -229,7 +233,7 @@ void WireClient::connect_session() {
 
 bool WireClient::shake_hands(uint32_t version, std::string* refusal) {
   drop_session();
-  link_ = settings_.open_link();
+  link_ = next_link();
   ++links_opened_;
   channel_ = std::make_unique<WireChannel>(link_->read_fd(), link_->write_fd(), link_->is_socket());
   channel_->watch_exit(link_->exit_fd());
@@ -448,6 +452,24 @@ bool WireClient::restart(std::string* why) {
     drop_session();
     return false;
   }
+}
+
+std::unique_ptr<WireLink> WireClient::next_link() {
+  if (spare_ && spare_->exit_fd() >= 0) {
+    // A spare that ended while it waited (killed from outside) is not used:
+    // a fresh process would not have met its fate.
+    pollfd ended{spare_->exit_fd(), POLLIN, 0};
+    if (::poll(&ended, 1, 0) != 0) spare_.reset();
+  }
+  std::unique_ptr<WireLink> link = spare_ ? std::move(spare_) : settings_.open_link();
+  if (settings_.start_spare && links_opened_ > 0) {
+    try {
+      spare_ = settings_.open_link();
+    } catch (const SetupError&) {
+      spare_.reset();  // the next restart opens its own and says why it cannot
+    }
+  }
+  return link;
 }
 
 void WireClient::drop_session() {

@@ -57,6 +57,12 @@ struct WireClientSettings {
   double setup_timeout_s = 10.0;         // deadline for HELLO, CONFIG and RESET replies
   size_t pipeline_depth = 64;            // PINGs in flight during fix_batch
   std::string restart_verb = "restart";  // "reconnect" for tcp:// peers
+  // A child process that may be started ahead of need: once the estimator
+  // was restarted (a crash, a hang, a set-aside fix), the next one is
+  // started while the current one works, so that a restart costs a
+  // handshake, not a process start. Not for tcp:// (a peer may take one
+  // connection at a time).
+  bool start_spare = false;
   // The newest protocol version offered in HELLO. A peer that answers with
   // an older one it is spoken to in that one; one that refuses the offer
   // with ERROR version is opened again and offered version 1.
@@ -95,8 +101,8 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
 
   // The protocol version of the current session (0 before the first).
   uint32_t protocol_version() const { return session_version_; }
-  // How many links were opened so far (process starts, connections): a
-  // restart opens one, a refused CONFIG does not.
+  // How many links were used so far (process starts, connections): a
+  // restart uses one, a refused CONFIG does not; a spare counts once used.
   uint64_t links_opened() const { return links_opened_; }
   // The peer's process id when it is a child process, else -1.
   pid_t peer_process_id() const { return link_ ? link_->process_id() : -1; }
@@ -134,12 +140,16 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
                          const std::function<std::string(const ErrorReply&)>& refused);
   bool restart(std::string* why);
   void drop_session();
+  // The spare link when there is one, else a new one; then, after a
+  // restart, starts the next spare.
+  std::unique_ptr<WireLink> next_link();
   Clock::time_point setup_deadline() const;
   Clock::time_point fix_deadline() const;
 
   WireClientSettings settings_;
   std::unique_ptr<WireLink> link_;
   std::unique_ptr<WireChannel> channel_;
+  std::unique_ptr<WireLink> spare_;
   std::optional<LblConfig> config_;
   std::optional<FixOutcome> reset_failure_;  // what reset() ended in, for the next fix
   std::optional<PlanHeader> plan_;
