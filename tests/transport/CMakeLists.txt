@@ -29,6 +29,11 @@ lblcheck_add_test(NAME test_wire
             test_host_port.cpp
     LIBS lblcheck_transport lblcheck_estimators lblcheck_conformance)
 
+# The adaptive fix deadline: the latency window, set-aside fixes.
+lblcheck_add_test(NAME test_late_fixes SOURCES test_late_fixes.cpp
+    LIBS lblcheck_transport_test_support lblcheck_test_plugins)
+target_include_directories(test_late_fixes PRIVATE ${PROJECT_SOURCE_DIR})
+
 lblcheck_add_test(NAME test_out_of_process
     SOURCES test_transport_equivalence.cpp test_isolation.cpp test_transport_setup_errors.cpp
             test_tcp_faults.cpp test_vehicle_client.cpp test_flags_and_capabilities.cpp
