@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/estimator_options.h"
+#include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
 #include "cli/tolerance_options.h"
@@ -28,15 +29,16 @@ struct ReplayLogCliOptions {
   uint64_t seed = 1;
   logs::LogReplayOptions replay;
   std::string output_dir;
+  std::string export_format;  // "" or "tum"
 };
 
 void print_stats(const std::string& label, const std::optional<HorizontalErrorStats>& e) {
   if (!e || e->count == 0) {
     return;
   }
-  std::cout << "  " << label << ": median " << e->median_m << " m, p95 " << e->p95_m << " m, CEP50 "
-            << e->cep50_m << " m, CEP95 " << e->cep95_m << " m, 2DRMS " << e->drms2_m << " m ("
-            << e->count << " fixes)\n";
+  result_out() << "  " << label << ": median " << e->median_m << " m, p95 " << e->p95_m
+               << " m, CEP50 " << e->cep50_m << " m, CEP95 " << e->cep95_m << " m, 2DRMS "
+               << e->drms2_m << " m (" << e->count << " fixes)\n";
 }
 
 void run(ReplayLogCliOptions& o) {
@@ -48,23 +50,25 @@ void run(ReplayLogCliOptions& o) {
       logs::replay_log(log, scenario, estimator, o.replay, o.run.stop);
   const std::filesystem::path dir = o.output_dir;
   logs::write_log_report(log, scenario, result, o.replay, dir);
+  if (o.export_format == "tum") logs::write_log_tum(log, result, dir);
   const logs::LogStats s = logs::log_stats(log, result);
-  std::cout << "replay-log: " << s.pings << " pings, " << s.estimator_fixes
-            << " estimator fixes (fix rate " << s.fix_rate << "), " << s.oracle_fixes
-            << " oracle fixes, " << s.outlier_pings << " with an outlier rejected by the oracle\n";
+  result_out() << "replay-log: " << s.pings << " pings, " << s.estimator_fixes
+               << " estimator fixes (fix rate " << s.fix_rate << "), " << s.oracle_fixes
+               << " oracle fixes, " << s.outlier_pings
+               << " with an outlier rejected by the oracle\n";
   print_stats("estimator minus oracle", s.estimator_minus_oracle);
   print_stats("estimator vs truth", s.estimator_vs_truth);
   print_stats("oracle vs truth", s.oracle_vs_truth);
   if (result.create_failure) {
-    std::cout << "replay-log: the estimator could not be created: " << *result.create_failure
-              << "\n";
+    result_out() << "replay-log: the estimator could not be created: " << *result.create_failure
+                 << "\n";
   }
-  std::cout << "replay-log: " << s.estimator_failures
-            << " pings fail for the estimator where the oracle fixes; report in " << dir.string()
-            << " (results.csv, summary.json, trajectory.png, error.png, junit.xml)\n";
+  result_out() << "replay-log: " << s.estimator_failures
+               << " pings fail for the estimator where the oracle fixes; report in " << dir.string()
+               << " (results.csv, summary.json, trajectory.png, error.png, junit.xml)\n";
   if (!result.complete) {
-    std::cerr << "lblcheck replay-log: stopped early after " << s.pings << " of "
-              << log.pings.size() << " pings\n";
+    log_warning() << "lblcheck replay-log: stopped early after " << s.pings << " of "
+                  << log.pings.size() << " pings\n";
   }
   const bool failed = result.create_failure || s.estimator_failures > 0 || !result.complete;
   set_exit_code(failed ? kExitFailures : kExitOk);
@@ -92,6 +96,11 @@ void setup_replay_log(CLI::App& app) {
       ->capture_default_str();
   add_tolerance_options(*cmd, o->replay.tolerance);
   cmd->add_option("-o,--output", o->output_dir, "report folder")->required();
+  cmd->add_option("--export", o->export_format,
+                  "tum: also write DIR/estimate.tum, DIR/oracle.tum and (with a truth) "
+                  "DIR/truth.tum, the trajectories in the TUM format evo reads (evo_ape tum "
+                  "DIR/truth.tum DIR/estimate.tum)")
+      ->check(CLI::IsMember({"tum"}));
   cmd->callback([o] { run(*o); });
 }
 
