@@ -597,9 +597,9 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
   return results;
 }
 
-// A set-aside fix: a thread waits for its answer until the full deadline,
-// exactly as fix() would, so that when the answer came is known to the
-// poll()'s resolution and never depends on when the caller asks.
+// A set-aside fix: a thread of its own waits for the answer until the full
+// deadline, exactly as fix() would, so that an answer is taken or refused by
+// when it arrived, never by when the caller happens to ask.
 class WireClient::Late final : public LateFix {
  public:
   Late(std::unique_ptr<WireLink> link, std::unique_ptr<WireChannel> channel, uint64_t id,
