@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "transport/estimator_client.h"
+#include "transport/latency_window.h"
 #include "transport/vehicle_helm.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_messages.h"
@@ -56,6 +57,12 @@ struct WireClientSettings {
   double setup_timeout_s = 10.0;         // deadline for HELLO, CONFIG and RESET replies
   size_t pipeline_depth = 64;            // PINGs in flight during fix_batch
   std::string restart_verb = "restart";  // "reconnect" for tcp:// peers
+  // A child process that may be started ahead of need: once the estimator
+  // was restarted (a crash, a hang, a set-aside fix), the next one is
+  // started while the current one works, so that a restart costs a
+  // handshake, not a process start. Not for tcp:// (a peer may take one
+  // connection at a time).
+  bool start_spare = false;
   // The newest protocol version offered in HELLO. A peer that answers with
   // an older one it is spoken to in that one; one that refuses the offer
   // with ERROR version is opened again and offered version 1.
@@ -78,6 +85,14 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   FixOutcome fix(const Ping& ping) override;
   // Sends up to pipeline_depth pings before reading their fixes (ids match).
   std::vector<FixOutcome> fix_batch(std::span<const Ping> pings) override;
+  // The adaptive deadline (docs/reliability.md, "Hangs"): once enough fixes
+  // were answered, a fix with no answer by 20 x their p99 (at least 20 ms)
+  // whose process is sleeping, not computing, is set aside with its process
+  // and decided by the full fix_timeout_s; the next request starts a fresh
+  // process. Child processes only (isolated host, exec:): a tcp:// peer may
+  // serve one connection at a time, and its CPU cannot be read, so it is
+  // always waited for.
+  FixAttempt fix_or_set_aside(const Ping& ping) override;
   std::string describe() const override;
   EstimatorIdentity identity() const override;
   // What the peer's READY declared (version 2); none declared from a version-1 peer.
@@ -87,8 +102,8 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
 
   // The protocol version of the current session (0 before the first).
   uint32_t protocol_version() const { return session_version_; }
-  // How many links were opened so far (process starts, connections): a
-  // restart opens one, a refused CONFIG does not.
+  // How many links were used so far (process starts, connections): a
+  // restart uses one, a refused CONFIG does not; a spare counts once used.
   uint64_t links_opened() const { return links_opened_; }
   // The peer's process id when it is a child process, else -1.
   pid_t peer_process_id() const { return link_ ? link_->process_id() : -1; }
@@ -101,10 +116,19 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
 
   // The peer's HELLO: software and version (for reports).
   const std::string& peer_software() const { return peer_software_; }
+  // The latencies of answered fixes the adaptive deadline is taken from.
+  const LatencyWindow& latencies() const { return *latencies_; }
 
  private:
   struct Reply;
+  class Late;
+  static Reply read_reply(WireChannel& channel, WireLink& link, Clock::time_point deadline);
   Reply await_reply(Clock::time_point deadline);
+  // The FixOutcome of one ping's reply; *lost_sync when the stream is no
+  // longer usable (the estimator is then restarted).
+  static FixOutcome outcome_of(const Reply& reply, uint64_t expected_id,
+                               const std::string& timeout_reason, bool* lost_sync);
+  std::string fix_timeout_reason() const;
   void connect_session();  // throws SetupError
   // One handshake offering `version`; false when the peer refused it with
   // ERROR version (the link is then dropped), *refusal holding its text.
@@ -117,13 +141,16 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
                          const std::function<std::string(const ErrorReply&)>& refused);
   bool restart(std::string* why);
   void drop_session();
-  FixOutcome interpret_fix(std::string_view payload, uint64_t expected_id, bool* lost_sync);
+  // The spare link when there is one, else a new one; then, after a
+  // restart, starts the next spare.
+  std::unique_ptr<WireLink> next_link();
   Clock::time_point setup_deadline() const;
   Clock::time_point fix_deadline() const;
 
   WireClientSettings settings_;
   std::unique_ptr<WireLink> link_;
   std::unique_ptr<WireChannel> channel_;
+  std::unique_ptr<WireLink> spare_;
   std::optional<LblConfig> config_;
   std::optional<FixOutcome> reset_failure_;  // what reset() ended in, for the next fix
   std::optional<PlanHeader> plan_;
@@ -137,6 +164,7 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   uint64_t links_opened_ = 0;
   uint64_t next_id_ = 1;
   std::string payload_;
+  std::shared_ptr<LatencyWindow> latencies_ = std::make_shared<LatencyWindow>();
 };
 
 }  // namespace lblcheck::wire
