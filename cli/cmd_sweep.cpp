@@ -37,6 +37,7 @@ struct SweepCliOptions {
   RunControl run;
   std::string area;
   std::string prior_offset;  // DX,DY[,DZ] (m)
+  std::string velocity;      // VX,VY (m/s)
   bool no_depth = false;
   uint64_t stop_after_cells = 0;  // test hook, 0 = off
   std::string output_dir;
@@ -100,6 +101,13 @@ void run(SweepCliOptions& o) {
   o.sweep.give_depth = !o.no_depth;
   if (!o.prior_offset.empty()) {
     o.sweep.prior_offset_m = parse_offset_m(o.prior_offset, "--prior-offset-m");
+  }
+  if (!o.velocity.empty()) {
+    const std::vector<double> v = parse_double_list(o.velocity, "--velocity-mps", false);
+    if (v.size() != 2)
+      throw InputError("--velocity-mps",
+                       "expected VX,VY in m/s (east, north), got '" + o.velocity + "'");
+    o.sweep.velocity_end_mps = Vec3(v[0], v[1], 0.0);
   }
   if (o.stop_after_cells > 0) o.sweep.stop_after_cells = o.stop_after_cells;
   o.sweep.threads = o.run.threads;
@@ -205,6 +213,13 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--prior-offset-m", o->prior_offset,
                   "give every ping a dead-reckoning prior at the truth plus DX,DY[,DZ] (m); where "
                   "two roots fit, the one nearer the prior is then the right one");
+  cmd->add_option("--velocity-mps", o->velocity,
+                  "the vehicle moves at VX,VY (m/s east, north; heading where it moves) while "
+                  "each cell's replies are timed: out leg from the transducer at t0, back leg to "
+                  "where it is when the reply arrives; the truth is the reference point at t0 "
+                  "and the oracle is told the velocity (the estimator is not), so the error "
+                  "maps show the error of an estimator that ignores the motion (default 0,0: "
+                  "a vehicle at rest)");
   cmd->add_option("--ping-time-s", o->sweep.ping_time_s,
                   "time of every ping (s; e.g. 1e8 for three years of uptime)")
       ->capture_default_str();

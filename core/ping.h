@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/vehicle_motion.h"
 
 namespace lblcheck {
 
@@ -26,6 +27,12 @@ struct Ping {
   std::vector<double> twtt_s;           // round-trip time per beacon (config order); NaN = no reply
   std::optional<double> depth_m;        // depth-sensor reading: solve in 2-D at this depth
   std::optional<Vec3> prior_pos_end_m;  // dead-reckoning prior, for estimators that want one
+  // How the vehicle moved while the replies were timed (core/vehicle_motion.h),
+  // when the harness modelled it: positions then mean the reference point at
+  // the interrogation (t_s). The oracle solves with it; estimators are not
+  // told it (the plugin ABI carries no velocity), so one that ignores motion
+  // shows the error motion makes.
+  std::optional<VehicleMotion> motion;
 
   static bool is_reply(double twtt_s) { return std::isfinite(twtt_s); }
 };

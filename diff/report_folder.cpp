@@ -135,7 +135,7 @@ SweepFolder read_sweep_folder(const fs::path& dir) {
   f.fingerprint = s.value("fingerprint", std::string());
   f.complete = s.value("complete", true) && !s.value("partial", false);
   for (const char* key : {"scenario", "times", "trigger_level", "noise_sigma_s", "depth_m",
-                          "depth_given", "seed", "tolerance"})
+                          "depth_given", "seed", "tolerance", "velocity_mps"})
     if (s.contains(key)) f.experiment[key] = s[key];
   f.grid = grid_from_summary(s, file);
   f.cells = read_cells(dir / "cells.csv", f.grid);

@@ -4,6 +4,7 @@
 # Ceres appears only in internal/ headers, so it is linked privately.
 add_library(lblcheck_oracle STATIC
     multilateration.cpp
+    multilateration_motion.cpp
     multilateration_options.cpp
     multilateration_input.cpp
     multilateration_linear.cpp

@@ -131,7 +131,8 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
 
 }  // namespace
 
-OracleFix solve_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options) {
+OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
+                                 const OracleOptions& options) {
   OracleFix fix;
   mlat::CentredProblem problem;
   if (auto why = mlat::prepare_problem(config, ping, options, problem)) {

@@ -9,6 +9,13 @@ namespace lblcheck {
 
 double least_squares_cost_m2(const LblConfig& config, const Ping& ping, const Vec3& pos_end_m) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  if (ping.motion && !ping.motion->is_static()) {
+    // The moving model's residuals: the static ones of the transducer with
+    // the motion's share at pos_end_m taken off (multilateration_motion.cpp).
+    if (!pos_end_m.allFinite()) return kNan;
+    return least_squares_cost_m2(config, mlat::static_equivalent_ping(config, ping, pos_end_m),
+                                 transducer_pos_end_m(pos_end_m, *ping.motion));
+  }
   mlat::CentredProblem problem;
   if (mlat::prepare_problem(config, ping, OracleOptions{}, problem) || !pos_end_m.allFinite())
     return kNan;

@@ -27,14 +27,16 @@ class GrtReplySource final : public ReplySource {
     }
   }
 
+  size_t beacon_count() const override { return models_.size(); }
   std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const override {
     std::vector<BeaconReply> out(models_.size());
-    for (size_t b = 0; b < models_.size(); ++b) {
-      out[b] = touches_beacon(vehicle_end_m, beacons_[b])
-                   ? immediate_reply()
-                   : reply_from_trigger(models_[b]->trigger(vehicle_end_m, tone_, level_));
-    }
+    for (size_t b = 0; b < models_.size(); ++b) out[b] = reply(b, vehicle_end_m);
     return out;
+  }
+  BeaconReply reply(size_t b, const Vec3& vehicle_end_m) const override {
+    return touches_beacon(vehicle_end_m, beacons_[b])
+               ? immediate_reply()
+               : reply_from_trigger(models_[b]->trigger(vehicle_end_m, tone_, level_));
   }
   std::string describe() const override { return "grt (trigger " + std::to_string(level_) + ")"; }
 

@@ -6,6 +6,7 @@
 // bilinear interpolation); replies/reply_source_factory.h chooses one by name.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct BeaconReply {
   bool is_direct() const { return replied && bounces == 0; }
 };
 
+// Straight lines at one sound speed: what `exact` times.
+struct StraightLineWater {
+  std::vector<Vec3> beacons_end_m;  // scenario order
+  double sound_speed_mps = 0.0;
+};
+
 class ReplySource {
  public:
   virtual ~ReplySource() = default;
@@ -32,6 +39,17 @@ class ReplySource {
   // Must be safe to call from several threads at once (sweeps share one source).
   // Throws InputError for a position the source cannot model (outside the water).
   virtual std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const = 0;
+  virtual size_t beacon_count() const = 0;
+  // One beacon's reply (index in scenario order; the caller keeps it in
+  // range): what a moving vehicle needs, each leg at its own position.
+  // The default asks for every beacon; sources override it to do one.
+  virtual BeaconReply reply(size_t beacon, const Vec3& vehicle_end_m) const {
+    return replies(vehicle_end_m)[beacon];
+  }
+  // Set when the source is straight lines in isovelocity water (one_way_s =
+  // distance / speed), so a moving vehicle's back leg has a closed form;
+  // null for every acoustic model.
+  virtual const StraightLineWater* straight_lines() const { return nullptr; }
   // e.g. "exact", "image (trigger 0.005)", for reports.
   virtual std::string describe() const = 0;
 };

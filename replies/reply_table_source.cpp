@@ -13,12 +13,16 @@ class TableReplySource final : public ReplySource {
   explicit TableReplySource(ReplyTable table, std::string name)
       : table_(std::move(table)), name_(std::move(name)) {}
 
+  size_t beacon_count() const override { return table_.beacons.size(); }
   std::vector<BeaconReply> replies(const Vec3& vehicle_end_m) const override {
     std::vector<BeaconReply> out(table_.beacons.size());
-    if (!(std::abs(vehicle_end_m.z() - table_.grid.depth_m) <= kTableDepthToleranceM)) return out;
-    for (std::size_t b = 0; b < out.size(); ++b)
-      out[b] = interpolate_reply(table_, b, vehicle_end_m.x(), vehicle_end_m.y());
+    for (std::size_t b = 0; b < out.size(); ++b) out[b] = reply(b, vehicle_end_m);
     return out;
+  }
+  // Off the table's depth: no reply (the table knows nothing there).
+  BeaconReply reply(size_t b, const Vec3& vehicle_end_m) const override {
+    if (!(std::abs(vehicle_end_m.z() - table_.grid.depth_m) <= kTableDepthToleranceM)) return {};
+    return interpolate_reply(table_, b, vehicle_end_m.x(), vehicle_end_m.y());
   }
   std::string describe() const override {
     return "table " + name_ + " (" + table_.model + ", spacing " +

@@ -35,6 +35,7 @@ nlohmann::json options_json(const sweep::SweepOptions& o) {
           {"seed", o.seed},
           {"prior_offset_m", prior},
           {"ping_time_s", o.ping_time_s},
+          {"velocity_mps", {o.velocity_end_mps.x(), o.velocity_end_mps.y()}},
           {"fix_deadline_ms", o.resources.fix_deadline_ms},
           {"leak_threshold_bytes_per_fix", o.resources.leak_threshold_bytes_per_fix},
           {"leak_min_fixes", o.resources.leak_min_fixes},
@@ -58,6 +59,10 @@ sweep::SweepOptions options_from(const nlohmann::json& j) {
     o.prior_offset_m = Vec3(p[0], p[1], p[2]);
   }
   o.ping_time_s = j.at("ping_time_s").get<double>();
+  if (j.contains("velocity_mps")) {  // manifests from before it existed: at rest
+    const auto v = j.at("velocity_mps").get<std::array<double, 2>>();
+    o.velocity_end_mps = Vec3(v[0], v[1], 0.0);
+  }
   o.resources.fix_deadline_ms = j.at("fix_deadline_ms").get<double>();
   o.resources.leak_threshold_bytes_per_fix = j.at("leak_threshold_bytes_per_fix").get<double>();
   o.resources.leak_min_fixes = j.at("leak_min_fixes").get<int64_t>();

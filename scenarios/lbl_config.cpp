@@ -43,6 +43,7 @@ Ping to_ping(const PingRecord& record) {
   ping.twtt_s = record.twtt_s;
   ping.depth_m = record.depth_m;
   ping.prior_pos_end_m = record.prior_pos_end_m;
+  if (record.velocity_end_mps) ping.motion = motion_along(*record.velocity_end_mps);
   return ping;
 }
 

@@ -43,7 +43,7 @@ MissionSpec read_mission(YamlReader& reader, const LocatedNode& at, bool has_ori
   const auto fields = reader.mapping(
       at, {"x0_m", "y0_m", "x1_m", "y1_m", "lat0_deg", "lon0_deg", "lat1_deg", "lon1_deg",
            "lane_spacing_m", "speed_mps", "depth_m", "ping_interval_s", "max_turn_rate_dps",
-           "max_speed_mps", "current_east_mps", "current_north_mps"});
+           "max_speed_mps", "current_east_mps", "current_north_mps", "lever_arm_m"});
   MissionSpec mission;
   read_corner(reader, fields, at, 0, has_origin, mission.x0_m, mission.y0_m,
               mission.corner0_lat_lon);
@@ -57,6 +57,9 @@ MissionSpec read_mission(YamlReader& reader, const LocatedNode& at, bool has_ori
   reader.optional_number(fields, "max_speed_mps", mission.max_speed_mps);
   reader.optional_number(fields, "current_east_mps", mission.current_east_mps);
   reader.optional_number(fields, "current_north_mps", mission.current_north_mps);
+  if (const LocatedNode* arm = YamlReader::find(fields, "lever_arm_m")) {
+    mission.lever_arm_frd_m = reader.vec3(*arm);
+  }
   return mission;
 }
 
@@ -89,8 +92,8 @@ EstimatorSpec read_estimator(YamlReader& reader, const LocatedNode& at) {
 std::vector<PingRecord> read_pings(YamlReader& reader, const LocatedNode& at) {
   std::vector<PingRecord> pings;
   for (const auto& element : reader.sequence(at)) {
-    const auto fields =
-        reader.mapping(element, {"t_s", "twtt_s", "depth_m", "prior_m", "true_m", "note"});
+    const auto fields = reader.mapping(
+        element, {"t_s", "twtt_s", "depth_m", "prior_m", "true_m", "velocity_mps", "note"});
     PingRecord ping;
     reader.optional_number(fields, "t_s", ping.t_s);
     const LocatedNode& twtt = reader.require(fields, element, "twtt_s", "twtt_s: [0.1, null]");
@@ -105,6 +108,9 @@ std::vector<PingRecord> read_pings(YamlReader& reader, const LocatedNode& at) {
     }
     if (const LocatedNode* truth = YamlReader::find(fields, "true_m")) {
       ping.true_pos_end_m = reader.vec3(*truth);
+    }
+    if (const LocatedNode* velocity = YamlReader::find(fields, "velocity_mps")) {
+      ping.velocity_end_mps = reader.vec3(*velocity);
     }
     reader.optional_text(fields, "note", ping.note);
     pings.push_back(std::move(ping));

@@ -52,6 +52,10 @@ struct MissionSpec {
   // between fixes, as at sea.
   double current_east_mps = 0.0;
   double current_north_mps = 0.0;
+  // Where the LBL transducer sits from the vehicle's reference point (the
+  // point whose position is the truth and the fix): forward, starboard, down
+  // in the body frame (m), turned by the heading (core/vehicle_motion.h).
+  Vec3 lever_arm_frd_m = Vec3::Zero();
   // The area's corners (x0_m, y0_m) and (x1_m, y1_m) as surveyed, when the
   // file gives them in latitude and longitude: x/y above are their place in
   // the local frame, and the area is the local rectangle between them.
@@ -66,7 +70,10 @@ struct PingRecord {
   std::optional<double> depth_m;        // depth-sensor reading, when the estimator gets one
   std::optional<Vec3> prior_pos_end_m;  // dead-reckoning prior, when given
   std::optional<Vec3> true_pos_end_m;   // where the vehicle really was
-  std::string note;                     // why this ping is here (verdict, signature)
+  // The vehicle's velocity (END, m/s) while the replies were timed, heading
+  // where it moves: the oracle solves with it (core/vehicle_motion.h).
+  std::optional<Vec3> velocity_end_mps;
+  std::string note;  // why this ping is here (verdict, signature)
 };
 
 // Estimator named in the scenario, with its key=value options.

@@ -6,6 +6,7 @@
 
 #include "core/config_limits.h"
 #include "core/errors.h"
+#include "core/vehicle_motion.h"
 #include "scenarios/mission_lanes.h"
 #include "scenarios/yaml_numbers.h"
 
@@ -260,6 +261,11 @@ void check_mission(const Checker& check, const Scenario& s) {
   check.positive(m.max_turn_rate_dps, "mission.max_turn_rate_dps", "deg/s");
   check.finite(m.current_east_mps, "mission.current_east_mps");
   check.finite(m.current_north_mps, "mission.current_north_mps");
+  check.require(m.lever_arm_frd_m.allFinite() && m.lever_arm_frd_m.norm() <= kMaxLeverArmM,
+                "mission.lever_arm_m",
+                "the lever arm must be three finite numbers [forward_m, starboard_m, down_m], at "
+                "most " +
+                    num(kMaxLeverArmM) + " m long");
   const double current_mps = std::hypot(m.current_east_mps, m.current_north_mps);
   check.require(!(current_mps >= m.speed_mps), "mission.current_east_mps",
                 "a current of " + num(current_mps) + " m/s is not slower than the survey speed " +
@@ -288,6 +294,13 @@ void check_pings(const Checker& check, const Scenario& s) {
         check.require(pos->allFinite(), indexed("pings", i, field),
                       "the position must be three finite numbers [x_m, y_m, z_m]");
       }
+    }
+    if (p.velocity_end_mps) {
+      check.require(
+          p.velocity_end_mps->allFinite() && p.velocity_end_mps->norm() <= kMaxVehicleSpeedMps,
+          indexed("pings", i, "velocity_mps"),
+          "the velocity must be three finite numbers [east, north, down] in m/s, at most " +
+              std::to_string(static_cast<int>(kMaxVehicleSpeedMps)) + " m/s");
     }
   }
 }

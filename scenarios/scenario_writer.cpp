@@ -155,6 +155,10 @@ void emit_mission(YAML::Emitter& out, const MissionSpec& m) {
   out << YAML::Key << "max_speed_mps" << YAML::Value << Num{m.max_speed_mps};
   out << YAML::Key << "current_east_mps" << YAML::Value << Num{m.current_east_mps};
   out << YAML::Key << "current_north_mps" << YAML::Value << Num{m.current_north_mps};
+  if (!m.lever_arm_frd_m.isZero(0.0)) {  // a scenario without one reads back as it was
+    out << YAML::Key << "lever_arm_m" << YAML::Value;
+    emit_vec3(out, m.lever_arm_frd_m);
+  }
   out << YAML::EndMap;
 }
 
@@ -192,6 +196,10 @@ void emit_pings(YAML::Emitter& out, const std::vector<PingRecord>& pings) {
     if (p.true_pos_end_m) {
       out << YAML::Key << "true_m" << YAML::Value;
       emit_vec3(out, *p.true_pos_end_m);
+    }
+    if (p.velocity_end_mps) {
+      out << YAML::Key << "velocity_mps" << YAML::Value;
+      emit_vec3(out, *p.velocity_end_mps);
     }
     if (!p.note.empty()) {
       out << YAML::Key << "note" << YAML::Value << Text{p.note};

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/ping.h"
+#include "replies/moving_replies.h"
 #include "replies/reply_source_factory.h"
 #include "scenarios/lbl_config.h"
 #include "sim/internal/lawnmower.h"
@@ -55,14 +56,18 @@ LoopMode parse_loop_mode(const std::string& text) {
 
 namespace {
 
-std::vector<double> round_trips_s(const ReplySource& source, const Vec3& pos_end_m,
-                                  double turnaround_s) {
-  std::vector<double> out;
-  for (const BeaconReply& r : source.replies(pos_end_m)) {
-    out.push_back(r.replied ? round_trip_s(r.one_way_s, turnaround_s)
-                            : std::numeric_limits<double>::quiet_NaN());
-  }
-  return out;
+// How the vehicle moves while this ping's replies are timed: its velocity
+// over the ground (through the water along the heading, plus the current)
+// and heading, held over the round trip (a fraction of a second).
+VehicleMotion ping_motion(const VehicleState& vehicle, const Vec3& current_mps,
+                          const Vec3& lever_arm_frd_m) {
+  const double h_rad = vehicle.heading_deg * std::numbers::pi / 180.0;
+  VehicleMotion m;
+  m.velocity_end_mps =
+      Vec3(std::sin(h_rad), std::cos(h_rad), 0.0) * vehicle.speed_mps + current_mps;
+  m.heading_deg = vehicle.heading_deg;
+  m.lever_arm_frd_m = lever_arm_frd_m;
+  return m;
 }
 
 // "12.3" rather than std::to_string's "12.300000", for stop reasons.
@@ -152,7 +157,13 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
       row.t_s = t_s;
       row.wall_s = pacer.wall_elapsed_s();
       row.true_pos_end_m = vehicle.pos_end_m;
-      row.twtt_s = round_trips_s(*source, vehicle.pos_end_m, scenario.turnaround_s);
+      // The truth is the reference point at the interrogation; the replies
+      // are timed as the vehicle moves on.
+      row.twtt_s =
+          moving_twtt_s(moving_replies(*source, vehicle.pos_end_m,
+                                       ping_motion(vehicle, current_mps, spec.lever_arm_frd_m),
+                                       scenario.turnaround_s),
+                        scenario.turnaround_s);
       Ping ping;
       ping.t_s = t_s;
       ping.twtt_s = row.twtt_s;

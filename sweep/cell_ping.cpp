@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/splitmix64.h"
+#include "replies/moving_replies.h"
 
 namespace lblcheck::sweep {
 
@@ -21,15 +22,60 @@ double seeded_normal(uint64_t seed, uint64_t stream) {
   return std::sqrt(-2.0 * std::log(unit_open(a))) * std::cos(2.0 * std::numbers::pi * unit_open(b));
 }
 
+namespace {
+
+// The position's bit pattern names the noise stream: same place, same noise.
+uint64_t cell_stream_of(const Vec3& vehicle_end_m) {
+  return splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.x())) ^
+         std::rotl(splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.y())), 17);
+}
+
+double noise_s(const PingSettings& settings, uint64_t stream) {
+  return settings.noise_sigma_s > 0.0
+             ? settings.noise_sigma_s * seeded_normal(settings.seed, stream)
+             : 0.0;
+}
+
+void add_sensors(const PingSettings& settings, const Vec3& vehicle_end_m, CellPing& out) {
+  if (settings.give_depth) out.ping.depth_m = vehicle_end_m.z();
+  if (settings.prior_offset_m) out.ping.prior_pos_end_m = vehicle_end_m + *settings.prior_offset_m;
+  out.ping.t_s = settings.t_s;
+}
+
+CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& settings,
+                               const Vec3& vehicle_end_m) {
+  CellPing out;
+  out.truth_end_m = vehicle_end_m;
+  const std::vector<MovingReply> replies =
+      moving_replies(source, vehicle_end_m, *settings.motion, settings.turnaround_s);
+  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
+  out.ping.twtt_s.resize(replies.size());
+  out.direct.resize(replies.size());
+  out.labels.resize(replies.size());
+  for (size_t b = 0; b < replies.size(); ++b) {
+    out.direct[b] = replies[b].is_direct();
+    out.labels[b] = replies[b].label();
+    out.ping.twtt_s[b] =
+        replies[b].replied
+            ? replies[b].legs.twtt_s(settings.turnaround_s, noise_s(settings, cell_stream + b))
+            : std::numeric_limits<double>::quiet_NaN();
+  }
+  add_sensors(settings, vehicle_end_m, out);
+  out.ping.motion = settings.motion;
+  return out;
+}
+
+}  // namespace
+
 CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
                         const Vec3& vehicle_end_m) {
+  if (settings.motion && !settings.motion->is_static()) {
+    return make_moving_cell_ping(source, settings, vehicle_end_m);
+  }
   CellPing out;
   out.truth_end_m = vehicle_end_m;
   const std::vector<BeaconReply> replies = source.replies(vehicle_end_m);
-  // The position's bit pattern names the noise stream: same place, same noise.
-  const uint64_t cell_stream =
-      splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.x())) ^
-      std::rotl(splitmix64_hash(std::bit_cast<uint64_t>(vehicle_end_m.y())), 17);
+  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
   out.ping.twtt_s.resize(replies.size());
   out.direct.resize(replies.size());
   out.labels.resize(replies.size());
@@ -46,9 +92,7 @@ CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
     }
     out.ping.twtt_s[b] = round_trip_s(one_way_s, settings.turnaround_s);
   }
-  if (settings.give_depth) out.ping.depth_m = vehicle_end_m.z();
-  if (settings.prior_offset_m) out.ping.prior_pos_end_m = vehicle_end_m + *settings.prior_offset_m;
-  out.ping.t_s = settings.t_s;
+  add_sensors(settings, vehicle_end_m, out);
   return out;
 }
 

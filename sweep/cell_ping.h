@@ -1,7 +1,9 @@
 // The ping a sweep sends for one vehicle position: reply times from the
 // source, Gaussian timing noise seeded by the position itself (so a cell's
 // ping never depends on thread count, order, or refinement history), the
-// round trip 2 x one-way + turnaround, and the depth-sensor reading.
+// round trip 2 x one-way + turnaround (a moving vehicle: out leg +
+// turnaround + back leg, the same noise on each leg), and the depth-sensor
+// reading.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +25,11 @@ struct PingSettings {
   // A dead-reckoning prior at the truth plus this offset (END, m); none when unset.
   std::optional<Vec3> prior_offset_m;
   double t_s = 0.0;  // the ping's time (long uptimes: where time counters wrap)
+  // The vehicle's motion over the ping (unset or at rest: the static
+  // timing). The replies are the moving vehicle's; the truth is the
+  // reference point at the interrogation; the ping carries the motion so the
+  // oracle solves with it (estimators are not told).
+  std::optional<VehicleMotion> motion;
 };
 
 struct CellPing {

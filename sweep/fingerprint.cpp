@@ -35,6 +35,9 @@ std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& opti
     for (int i = 0; i < 3; ++i) id += "\nprior=" + format_double((*options.prior_offset_m)[i]);
   }
   if (options.ping_time_s != 0.0) id += "\nt=" + format_double(options.ping_time_s);
+  if (!options.velocity_end_mps.isZero(0.0)) {
+    for (int i = 0; i < 3; ++i) id += "\nvelocity=" + format_double(options.velocity_end_mps[i]);
+  }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(id)));
   return hex;

@@ -8,9 +8,9 @@
 #include "core/atomic_file.h"
 #include "reports/html_page.h"
 #include "reports/plot.h"
+#include "sweep/internal/reproducer.h"
 #include "sweep/leaf_index.h"
 #include "sweep/report.h"
-#include "sweep/internal/reproducer.h"
 
 namespace lblcheck::sweep {
 
@@ -152,7 +152,13 @@ void write_html_report(const std::filesystem::path& dir, const SweepReportInputs
       "; timing noise sigma " + fmt(in.options.tolerance.noise_sigma_s) + " s (seed " +
       std::to_string(in.options.seed) + "); base cells " + std::to_string(r.grid.nx) + " x " +
       std::to_string(r.grid.ny) + " of " + fmt(r.grid.dx_m) + " x " + fmt(r.grid.dy_m) +
-      " m, refined up to " + std::to_string(r.grid.max_level) + " levels (3 x 3 splits).");
+      " m, refined up to " + std::to_string(r.grid.max_level) + " levels (3 x 3 splits)." +
+      (in.options.velocity_end_mps.isZero(0.0)
+           ? std::string()
+           : " The vehicle moves at (" + fmt(in.options.velocity_end_mps.x()) + ", " +
+                 fmt(in.options.velocity_end_mps.y()) +
+                 ") m/s east, north while the replies are timed; the truth is its reference "
+                 "point when the interrogation leaves, and the oracle solves with the motion."));
   page.paragraph(std::to_string(r.cells.size()) + " cells, " + std::to_string(failing) +
                  " failing, " + std::to_string(in.regions.size()) + " regions." +
                  (r.complete ? "" : " The sweep is INCOMPLETE: rerun with --resume."));

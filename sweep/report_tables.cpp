@@ -111,7 +111,7 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
   if (r.create_failure)
     create_failure = {{"verdict", to_string(r.create_failure->verdict)},
                       {"reason", r.create_failure->reason}};
-  return {
+  nlohmann::json out = {
       {"cells", r.cells.size()},
       {"failing_cells", failing},
       {"regions", regions},
@@ -139,6 +139,12 @@ nlohmann::json summary_json(const SweepReportInputs& in) {
       {"resource_failure_found", !resource_failures(in).empty()},
       {"resources", resources_json(in)},
   };
+  // Only when moving, so that a sweep at rest writes what it always did.
+  if (!in.options.velocity_end_mps.isZero(0.0)) {
+    const Vec3& v = in.options.velocity_end_mps;
+    out["velocity_mps"] = {v.x(), v.y()};
+  }
+  return out;
 }
 
 nlohmann::json write_regions_and_reproducers(const std::filesystem::path& dir,

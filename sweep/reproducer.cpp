@@ -17,6 +17,7 @@ PingRecord recorded_ping(const Scenario& scenario, const SweepOptions& options,
   rec.depth_m = cp.ping.depth_m;
   rec.prior_pos_end_m = cp.ping.prior_pos_end_m;
   rec.true_pos_end_m = cp.truth_end_m;
+  if (cp.ping.motion) rec.velocity_end_mps = cp.ping.motion->velocity_end_mps;
   std::string arrivals;
   for (const std::string& label : cp.labels) arrivals += (arrivals.empty() ? "" : ",") + label;
   rec.note = note + "; arrivals " + arrivals;

@@ -21,6 +21,9 @@ std::string SweepOptions::validate() const {
   if (stop_after_cells && *stop_after_cells == 0) return "stop_after_cells: must be > 0";
   if (prior_offset_m && !prior_offset_m->allFinite()) return "prior_offset_m: must be finite";
   if (!std::isfinite(ping_time_s) || ping_time_s < 0.0) return "ping_time_s: must be >= 0";
+  if (!velocity_end_mps.allFinite() || velocity_end_mps.norm() > kMaxVehicleSpeedMps)
+    return "velocity_end_mps: must be finite, at most " +
+           std::to_string(static_cast<int>(kMaxVehicleSpeedMps)) + " m/s";
   if (const std::string bad = resources.validate(); !bad.empty()) return bad;
   return tolerance.validate();
 }
@@ -57,6 +60,8 @@ PingSettings ping_settings_for(const Scenario& scenario, const SweepOptions& opt
   settings.turnaround_s = scenario.turnaround_s;
   settings.prior_offset_m = options.prior_offset_m;
   settings.t_s = options.ping_time_s;
+  if (!options.velocity_end_mps.isZero(0.0))
+    settings.motion = motion_along(options.velocity_end_mps);
   return settings;
 }
 

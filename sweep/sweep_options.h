@@ -31,6 +31,10 @@ struct SweepOptions {
   // plus this offset (unset: no prior), and the pings' time.
   std::optional<Vec3> prior_offset_m;
   double ping_time_s = 0.0;
+  // The vehicle's velocity (END, m/s; z 0) while each cell's replies are
+  // timed, heading where it moves; zero: the static timing. The truth is the
+  // reference point at the interrogation.
+  Vec3 velocity_end_mps = Vec3::Zero();
   bool resume = false;
   // DEADLINE_MISS and LEAK: judged from timing, so they never change a cell
   // and are left out of the fingerprint.

@@ -96,6 +96,8 @@ Case build_case(const Genome& g) {
   for (const Vec3& p : pos) deepest_beacon_m = std::max(deepest_beacon_m, p.z());
   c.water_depth_m = std::max({20.0, deepest_beacon_m + 5.0, vz + 5.0});
   c.t0_s = ping_time_s(g);
+  const double speed_mps = g[kVehicleSpeedMps], h = g[kHeadingRad];
+  c.velocity_end_mps = Vec3(speed_mps * std::cos(h), speed_mps * std::sin(h), 0.0);
   return c;
 }
 
@@ -113,6 +115,17 @@ Ping exact_ping(const Case& c) {
   p.t_s = c.t0_s;
   p.twtt_s = exact_twtt_s(c.config, c.truth_end_m);
   p.depth_m = c.truth_end_m.z();
+  return p;
+}
+
+Ping moving_exact_ping(const Case& c) {
+  Ping p = exact_ping(c);
+  const VehicleMotion motion = motion_along(c.velocity_end_mps);
+  for (size_t b = 0; b < c.config.beacons.size(); ++b) {
+    p.twtt_s[b] = straight_line_legs(c.config.beacons[b].pos_end_m, c.truth_end_m, motion,
+                                     c.config.sound_speed_mps, c.config.turnaround_s)
+                      .twtt_s(c.config.turnaround_s);
+  }
   return p;
 }
 

@@ -45,6 +45,7 @@ constexpr GeneSpec kGenes[kGeneCount] = {
     {"streak_kind", 0, 2, 0, true, 0.0},
     {"streak_start", 5, 12, 5, true, 0.3},
     {"streak_length", 1, 10, 3, true, 0.3},
+    {"vehicle_speed_mps", 0, 3, 0, false, 0.7},
 };
 
 }  // namespace

@@ -16,7 +16,9 @@ constexpr const char* kNames[kPropertyCount] = {
 
 constexpr const char* kDescriptions[kPropertyCount] = {
     "exact replies at known depth: a fix within 1 cm of the truth, z the depth reading, no "
-    "false OUTLIER or AMBIGUOUS flag; in ambiguous geometry the other root only when flagged",
+    "false OUTLIER or AMBIGUOUS flag; in ambiguous geometry the other root only when flagged; "
+    "when the vehicle moves (up to 3 m/s, not told), within 1 cm of the truth at the "
+    "interrogation or of the static least-squares answer",
     "the beacons (and their replies) permuted: the same fix",
     "the scene translated by up to 10,000 km and rotated: the fix moves with it",
     "replies removed: 3 or more still fix, fewer give NO_FIX (never a made-up position)",

@@ -35,7 +35,35 @@ PropertyResult expect_exact(EstimatorClient& client, const Case& c, const LblCon
 PropertyResult check_exact(EstimatorClient& client, const Genome& g,
                            const PropertyTolerances& tol) {
   const Case c = build_case(g);
-  return expect_exact(client, c, c.config, exact_ping(c), c.truth_end_m, tol, "exact replies");
+  if (c.velocity_end_mps.isZero(0.0)) {
+    return expect_exact(client, c, c.config, exact_ping(c), c.truth_end_m, tol, "exact replies");
+  }
+  // A moving vehicle: the replies are not the ranges of one place, and the
+  // estimator is not told the velocity. Two answers are right: the place at
+  // the interrogation (an estimator that models the motion) and the static
+  // least-squares answer to these replies, the oracle's at rest (one that
+  // ignores it, as the ABI lets it). Judged against the truth alone, every
+  // correct estimator would fail by the error the motion explains.
+  const Ping ping = moving_exact_ping(c);
+  const FixOutcome f = fix_fresh(client, c.config, ping);
+  const double tol_m = fix_tolerance_m(c, tol);
+  const OracleFix at_rest = solve_fix(c.config, ping);
+  if (usable_fix(f)) {
+    if (auto bad = check_fix_contract(client, c.config, ping, c.truth_end_m, f)) return *bad;
+    // Flags are not judged here: replies that fit no one place may fairly
+    // be called OUTLIER, and the misfit may make a second root look as good.
+    if (position_error_m(f, c.truth_end_m) <= tol_m) return pass();
+    if (at_rest.usable && position_error_m(f, at_rest.pos_end_m) <= tol_m) return pass();
+  }
+  // A decline is fair where the misfit shows: the replies' residual RMS at
+  // the static answer above 3 range sigmas (the oracle's, as for a root).
+  if (declined(f) && at_rest.usable && at_rest.replies_used > 0 &&
+      std::sqrt(at_rest.cost_m2 / at_rest.replies_used) > 3.0 * at_rest.range_sigma_m) {
+    return pass();
+  }
+  const bool apparent = at_rest.usable && at_rest.geometry == GeometryClass::kWellPosed;
+  return judge_exact_fix(client, c, c.config, ping, apparent ? at_rest.pos_end_m : c.truth_end_m,
+                         f, tol, {"replies of a moving vehicle", false});
 }
 
 PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,

@@ -146,4 +146,16 @@ Selection select_solution(const CentredProblem& problem, const BeaconGeometry& g
 GeometryClass classify(const BeaconGeometry& geometry, int dims, const Selection& selection,
                        const Dop& dop, const OracleOptions& options);
 
+// solve_fix for a ping without motion (ping.motion ignored): the whole
+// solve. solve_fix (multilateration_motion.cpp) wraps it for a moving vehicle.
+OracleFix solve_static_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options);
+
+// The static ping whose ranges a moving vehicle's replies give at the
+// reference point ref_end_m: each reply's round trip less what the motion
+// added to it there (ping.motion set; the turnaround and sound speed of
+// config), the depth and prior moved to the transducer. At the reference
+// point the static range residuals of this ping at the transducer are the
+// moving model's residuals, c/2 times the round-trip time error.
+Ping static_equivalent_ping(const LblConfig& config, const Ping& ping, const Vec3& ref_end_m);
+
 }  // namespace lblcheck::mlat

@@ -1,1 +1,2 @@
-lblcheck_add_test(NAME test_core SOURCES test_atomic_file.cpp test_error_stats.cpp test_parse_values.cpp LIBS lblcheck_core)
+lblcheck_add_test(NAME test_core SOURCES test_atomic_file.cpp test_error_stats.cpp test_parse_values.cpp
+    test_vehicle_motion.cpp LIBS lblcheck_core)

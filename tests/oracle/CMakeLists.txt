@@ -3,7 +3,7 @@
 lblcheck_add_test(NAME test_multilateration
     SOURCES test_multilateration_exact.cpp test_multilateration_invariance.cpp
             test_multilateration_noise.cpp test_multilateration_geometry.cpp
-            test_multilateration_input.cpp
+            test_multilateration_input.cpp test_multilateration_motion.cpp
     LIBS lblcheck_oracle)
 lblcheck_add_test(NAME test_multilateration_cli
     SOURCES test_multilateration_cli.cpp

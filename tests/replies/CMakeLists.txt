@@ -11,3 +11,5 @@ lblcheck_add_test(NAME test_trigger_study
 lblcheck_add_test(NAME test_compare_models_cli SOURCES test_compare_models_cli.cpp
                   LIBS lblcheck_core)
 add_dependencies(test_compare_models_cli lblcheck)
+# A moving vehicle's round trips: iterated back leg against the closed form.
+lblcheck_add_test(NAME test_moving_replies SOURCES test_moving_replies.cpp LIBS lblcheck_replies)

@@ -21,6 +21,9 @@ struct Case {
   double water_depth_m = 20;  // deep enough for every beacon and the vehicle
   Vec3 box_lo_m = Vec3::Zero(), box_hi_m = Vec3::Zero();  // the beacons' bounding box
   double t0_s = 0.0;  // time of the case's ping (the first of a sequence)
+  // The vehicle's velocity while property 1's replies are timed (END, m/s;
+  // zero: at rest). truth_end_m is then its place at the interrogation.
+  Vec3 velocity_end_mps = Vec3::Zero();
 };
 
 // Ping time of a case: 0, or 10^gene s (long uptimes, where time counters wrap).
@@ -33,6 +36,10 @@ std::vector<double> exact_twtt_s(const LblConfig& config, const Vec3& truth_end_
 
 // A ping at known depth with the exact replies, at the case's time.
 Ping exact_ping(const Case& c);
+// The same, timed while the vehicle moves at c.velocity_end_mps (straight
+// lines, core/vehicle_motion.h); the ping does not carry the motion, as the
+// estimator is not told it.
+Ping moving_exact_ping(const Case& c);
 // Exact reply times for a vehicle at pos_end_m; the depth is included when asked.
 Ping exact_ping(const LblConfig& config, const Vec3& pos_end_m, bool with_depth = true);
 

@@ -49,6 +49,7 @@ enum Gene : int {
   kStreakKind,          // 0 every reply lost, 1 two replies only, 2 one reply late
   kStreakStart,         // first ping of the streak in a sequence (after some owed fixes)
   kStreakLength,        // pings in the streak
+  kVehicleSpeedMps,     // 0..3: the vehicle moves (along kHeadingRad) while property 1 times it
   kGeneCount
 };
 
