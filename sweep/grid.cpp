@@ -33,7 +33,7 @@ SweepGrid SweepGrid::make(double x0_m, double y0_m, double x1_m, double y1_m, do
   }
   if (max_level < 0 || max_level > kMaxLevel) {
     throw InputError::option("refine_levels",
-                             "refinement levels must be 0.." + std::to_string(kMaxLevel));
+                     "refinement levels must be 0.." + std::to_string(kMaxLevel));
   }
   const double nx_real = std::max(1.0, std::round((x1_m - x0_m) / spacing_m));
   const double ny_real = std::max(1.0, std::round((y1_m - y0_m) / spacing_m));

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <optional>
 
-#include "core/errors.h"
 #include "core/option_problem.h"
+#include "core/errors.h"
 #include "sweep/cell_engine.h"
 #include "sweep/fingerprint.h"
-#include "sweep/internal/partial_log.h"
 #include "sweep/leaf_index.h"
+#include "sweep/internal/partial_log.h"
 #include "sweep/refinement.h"
 
 namespace lblcheck::sweep {

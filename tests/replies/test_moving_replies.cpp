@@ -72,8 +72,10 @@ TEST(MovingReplies, AtRestTheSourcesTimesUnchanged) {
 
 TEST(MovingReplies, ImageBackLegMovesAsTheRangeDoes) {
   // Where the direct path triggers, the image method's one-way time is the
-  // direct path's plus a fixed detection delay, so the back leg of a moving
-  // vehicle differs from the at-rest time by what the closed form says.
+  // direct path's plus a detection delay of a fraction of a millisecond that
+  // varies slowly with range, so the back leg of a moving vehicle differs
+  // from its at-rest time by what the closed form says, to within the share
+  // that delay has (the reply leaves that much later: under 1 %).
   const auto image = make_reply_source("image", paper(), 0.005);
   const auto exact = make_reply_source("exact", paper(), 0.005);
   const Vec3 p(40, 45, 10);
@@ -84,8 +86,9 @@ TEST(MovingReplies, ImageBackLegMovesAsTheRangeDoes) {
   const auto ex_rest = exact->replies(p);
   for (size_t b = 0; b < img.size(); ++b) {
     ASSERT_TRUE(img[b].is_direct());
-    EXPECT_NEAR(img[b].legs.back_s - img_rest[b].one_way_s,
-                ex[b].legs.back_s - ex_rest[b].one_way_s, 2e-8);
+    const double closed_s = ex[b].legs.back_s - ex_rest[b].one_way_s;
+    EXPECT_GT(std::abs(closed_s), 5e-5);  // 3 m/s over ~0.05 s: tens of microseconds
+    EXPECT_NEAR(img[b].legs.back_s - img_rest[b].one_way_s, closed_s, 0.01 * std::abs(closed_s));
   }
 }
 
