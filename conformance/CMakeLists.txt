@@ -51,7 +51,8 @@ include(GNUInstallDirs)
 install(TARGETS lblcheck_conformance_shared EXPORT lblcheckTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/lblcheck/conformance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lblcheck)
-foreach(header IN ITEMS core/geometry.h core/ping.h core/errors.h transport/estimator_client.h)
+foreach(header IN ITEMS core/geometry.h core/vehicle_motion.h core/ping.h core/errors.h
+                        transport/estimator_client.h)
   get_filename_component(header_dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${header}
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lblcheck/harness/${header_dir})

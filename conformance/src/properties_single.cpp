@@ -54,6 +54,10 @@ PropertyResult check_exact(EstimatorClient& client, const Genome& g,
     // be called OUTLIER, and the misfit may make a second root look as good.
     if (position_error_m(f, c.truth_end_m) <= tol_m) return pass();
     if (at_rest.usable && position_error_m(f, at_rest.pos_end_m) <= tol_m) return pass();
+    // A fix flagged OUTLIER has set a reply aside; the motion's misfit can
+    // look like one (near a beacon a few centimetres of it make the rest
+    // disagree by a metre), and the estimator says so: as property 8 allows.
+    if ((f.flags & kFlagOutlier) != 0) return pass();
   }
   // A decline is fair where the misfit shows: the replies' residual RMS at
   // the static answer above 3 range sigmas (the oracle's, as for a root).
@@ -62,8 +66,8 @@ PropertyResult check_exact(EstimatorClient& client, const Genome& g,
     return pass();
   }
   const bool apparent = at_rest.usable && at_rest.geometry == GeometryClass::kWellPosed;
-  return judge_exact_fix(client, c, c.config, ping, apparent ? at_rest.pos_end_m : c.truth_end_m,
-                         f, tol, {"replies of a moving vehicle", false});
+  return judge_exact_fix(client, c, c.config, ping, apparent ? at_rest.pos_end_m : c.truth_end_m, f,
+                         tol, {"replies of a moving vehicle", false});
 }
 
 PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,

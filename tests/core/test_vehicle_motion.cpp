@@ -36,8 +36,7 @@ TEST(VehicleMotion, StraightLineTimeMatchesTheDefinitionOfTheArrival) {
       m.velocity_end_mps = v;
       const Vec3 p0(30.0, 40.0, 10.0);
       const RoundTripLegs legs = straight_line_legs(beacon, p0, m, kC, turnaround_s);
-      EXPECT_NEAR(legs.twtt_s(turnaround_s), bisected_arrival_s(beacon, p0, v, turnaround_s),
-                  1e-14)
+      EXPECT_NEAR(legs.twtt_s(turnaround_s), bisected_arrival_s(beacon, p0, v, turnaround_s), 1e-14)
           << v.transpose();
       // The reply closes the distance to where the vehicle is at arrival.
       const Vec3 at_rx = p0 + v * legs.twtt_s(turnaround_s);

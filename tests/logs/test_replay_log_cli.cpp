@@ -92,7 +92,9 @@ TEST(ReplayLogCli, AMissionsPingsCsvReplaysAsALog) {
   EXPECT_EQ(s["pings"], flown["pings"]);
   EXPECT_EQ(s["estimator_fixes"], flown["fixes"]);  // the same pings give the same fixes
   EXPECT_GT(s["estimator_failures"].get<int>(), 0);
-  EXPECT_LT(s["p95_m"].get<double>(), 1e-6);
+  // The mission's replies are a moving vehicle's and the log gives the
+  // oracle no velocity: the error the motion makes (~7 cm), no more.
+  EXPECT_LT(s["p95_m"].get<double>(), 0.12);
 }
 
 TEST(ReplayLogCli, CatchesAHardCodedSoundSpeed) {

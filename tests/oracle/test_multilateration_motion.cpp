@@ -38,7 +38,8 @@ TEST(OracleMotion, RecoversTheReferencePointOfAMovingVehicle) {
         const Ping ping = moving_ping(c, truth, motion_along(v));
         const OracleFix fix = solve_fix(c, ping);
         ASSERT_TRUE(fix.usable) << fix.message;
-        EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-7) << truth.transpose() << " v " << v.transpose();
+        EXPECT_LT((fix.pos_end_m - truth).norm(), 1e-7)
+            << truth.transpose() << " v " << v.transpose();
         for (double r : fix.residuals_m) EXPECT_LT(std::abs(r), 1e-7);
         EXPECT_LT(least_squares_cost_m2(c, ping, truth), 1e-14);
         // The same replies solved at rest are off by the motion's error.

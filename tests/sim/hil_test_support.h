@@ -4,11 +4,16 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace lblcheck::test_support {
 
@@ -34,6 +39,22 @@ inline HilServer start_hil_server(const std::string& args, const std::filesystem
     }
   }
   return s;
+}
+
+// Distance (m) from (x, y) to the path through `path` (straight segments):
+// how far a closed-loop vehicle strayed from the open-loop one, whatever the
+// time lag along the track.
+inline double distance_to_path_m(double x, double y,
+                                 const std::vector<std::pair<double, double>>& path) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const double ax = path[i].first, ay = path[i].second;
+    const double dx = path[i + 1].first - ax, dy = path[i + 1].second - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(x - ax - t * dx, y - ay - t * dy));
+  }
+  return best;
 }
 
 // Waits for the server to end; returns its exit code (-1 if killed).

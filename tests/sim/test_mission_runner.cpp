@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "hil_test_support.h"
 #include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
 #include "sim/mission_report.h"
@@ -22,14 +23,21 @@ MissionResult fly(const std::string& estimator, const MissionOptions& options,
   return run_mission(scenario, options, *client);
 }
 
-TEST(MissionRunner, ExactTimesAndReferenceFixEveryPingWithinOneCentimetre) {
+TEST(MissionRunner, ExactTimesAndReferenceFixEveryPingWithinTheMotionsError) {
   const MissionResult r = fly("builtin:reference", MissionOptions{});
   EXPECT_TRUE(r.complete);
   ASSERT_GT(r.pings.size(), 250u);  // ~533 s at a ping every 2 s
+  double largest_m = 0.0;
   for (const PingRow& p : r.pings) {
     ASSERT_TRUE(p.fix.has_position()) << "t=" << p.t_s << " " << to_string(p.fix.kind);
-    EXPECT_LT((*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm(), 0.01) << "t=" << p.t_s;
+    // The replies are a moving vehicle's (1.5 m/s) and the reference
+    // estimator ignores the motion: it lands about half-way along the
+    // ~0.15 m the vehicle covers in a round trip (docs/timing.md).
+    const double err_m = (*p.fix.pos_end_m - p.true_pos_end_m).head<2>().norm();
+    EXPECT_LT(err_m, 0.12) << "t=" << p.t_s;
+    largest_m = std::max(largest_m, err_m);
   }
+  EXPECT_GT(largest_m, 0.03) << "the motion shows";
   const MissionStats s = mission_stats(r.pings);
   EXPECT_EQ(s.fixes, s.pings);
   EXPECT_TRUE(missing_intervals(r.pings).empty());
@@ -57,9 +65,19 @@ TEST(MissionRunner, ClosedLoopWithReferenceStaysOnPlanAndMatchesOpenLoop) {
   const MissionResult c = fly("builtin:reference", closed);
   const MissionResult o = fly("builtin:reference", MissionOptions{});
   EXPECT_TRUE(c.complete);
-  ASSERT_EQ(c.pings.size(), o.pings.size());
-  for (std::size_t i = 0; i < c.pings.size(); ++i) {
-    EXPECT_LT((c.pings[i].true_pos_end_m - o.pings[i].true_pos_end_m).norm(), 0.05);
+  // The fixes lag the moving vehicle by ~7 cm (the motion the reference
+  // estimator ignores), so the closed loop may finish a ping or two apart,
+  // and in the turns that lag steers it off the open-loop path by up to
+  // about twice as much.
+  ASSERT_NEAR(static_cast<double>(c.pings.size()), static_cast<double>(o.pings.size()), 3.0);
+  std::vector<std::pair<double, double>> open_path;
+  for (const PingRow& p : o.pings)
+    open_path.emplace_back(p.true_pos_end_m.x(), p.true_pos_end_m.y());
+  for (const PingRow& p : c.pings) {
+    EXPECT_LT(
+        test_support::distance_to_path_m(p.true_pos_end_m.x(), p.true_pos_end_m.y(), open_path),
+        0.2)
+        << "t=" << p.t_s;
   }
 }
 
