@@ -5,11 +5,15 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cli/figure_format_option.h"
 #include "cli/help_format.h"
+#include "cli/log_output.h"
 #include "cli/option_errors.h"
 #include "cli/parse_guards.h"
+#include "core/build_version.h"
 #include "core/errors.h"
 #include "core/exit_codes.h"
+#include "core/invocation.h"
 
 namespace lblcheck::cli {
 
@@ -38,6 +42,7 @@ int exit_code() {
 
 int main(int argc, char** argv) {
   using namespace lblcheck;
+  record_invocation(argc, argv);
   CLI::App app{
       "lblcheck: verification and bug-hunting harness for LBL (long baseline acoustic) position "
       "estimators.\nFrame: x east, y north, z depth down, metres; times in seconds.\n"
@@ -47,11 +52,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.formatter(std::make_shared<cli::SummaryFormatter>());
   app.footer("lblcheck SUBCOMMAND --help explains a subcommand and its options.");
-  app.set_version_flag("--version", std::string("lblcheck ") + LBLCHECK_VERSION);
+  app.set_version_flag("--version", std::string("lblcheck ") + build_version());
   auto& registry = cli::command_registry();
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });
   for (const auto& entry : registry) entry.setup(app);
+  cli::add_verbosity_flags(app);
+  cli::add_svg_flag(app);
   cli::harden_number_options(app);
   if (const auto why = cli::unknown_subcommand(app, argc, argv)) {
     std::cerr << "lblcheck: error: " << *why << "\n";

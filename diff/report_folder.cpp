@@ -1,20 +1,14 @@
 // cells.csv is read with the fccp CSV reader (by column name, so columns
 // added later change nothing here); summary.json with nlohmann-json.
-// fccp's error types copy names with strncpy into fixed buffers (truncation
-// is intended there); GCC flags that where it inlines them into this file.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#pragma GCC diagnostic ignored "-Wrestrict"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include "diff/report_folder.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/fccp_csv.h"
 #include "reports/json_io.h"
+#include "reports/provenance.h"
 #include "sweep/verdict.h"
 
 namespace lblcheck::diff {
@@ -137,9 +131,16 @@ SweepFolder read_sweep_folder(const fs::path& dir) {
   for (const char* key : {"scenario", "times", "trigger_level", "noise_sigma_s", "depth_m",
                           "depth_given", "seed", "tolerance", "velocity_mps"})
     if (s.contains(key)) f.experiment[key] = s[key];
+  f.provenance = s.value(reports::kProvenanceKey, json());
   f.grid = grid_from_summary(s, file);
   f.cells = read_cells(dir / "cells.csv", f.grid);
   return f;
+}
+
+std::string provenance_field(const json& provenance, const char* key) {
+  if (!provenance.is_object() || !provenance.contains(key) || !provenance[key].is_string())
+    return {};
+  return provenance[key].get<std::string>();
 }
 
 FuzzFolder read_fuzz_folder(const fs::path& dir) {
@@ -150,6 +151,7 @@ FuzzFolder read_fuzz_folder(const fs::path& dir) {
   f.estimator = get<std::string>(s, "estimator", file);
   f.cases = get<long long>(s, "cases", file);
   f.interrupted = s.value("interrupted", false);
+  f.provenance = s.value(reports::kProvenanceKey, json());
   const json& failures = field(s, "failures", file);
   if (!failures.is_array()) throw InputError(file.string(), "failures", "expected a list");
   for (const json& j : failures) {

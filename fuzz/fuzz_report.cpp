@@ -6,17 +6,25 @@
 #include "transport/resource_report.h"
 
 #include "core/atomic_file.h"
+#include "fuzz/fuzz_figures.h"
 #include "fuzz/fuzz_runner.h"
 #include "reports/html_page.h"
 #include "reports/json_io.h"
 #include "reports/junit.h"
+#include "reports/plot.h"
+#include "reports/provenance.h"
 
 namespace lblcheck::fuzz {
 
 void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
                        const std::filesystem::path& dir) {
   ensure_directory(dir);
+  // The cases are generated from the seed, not read from a scenario: no
+  // scenario fingerprint.
+  const reports::Provenance provenance = reports::this_run_provenance(
+      "", report.estimator_identity.name, report.estimator_identity.version);
   nlohmann::json summary;
+  summary[reports::kProvenanceKey] = reports::provenance_json(provenance);
   summary["estimator"] = o.estimator_spec;
   summary["seed"] = o.seed;
   summary["time_budget_s"] = o.time_budget_s;
@@ -95,6 +103,7 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
   summary["resource_failures"] = resource_failures_json(report.resource_failures);
   suites.push_back(resources_junit_suite(report.resources, report.resource_failures));
   reports::write_json(dir / "summary.json", summary);
+  reports::add_provenance_properties(suites, provenance);
   reports::write_junit(dir / "junit.xml", suites);
 
   reports::HtmlPage page("lblcheck fuzz: " + o.estimator_spec);
@@ -112,6 +121,16 @@ void write_fuzz_report(const FuzzOptions& o, const FuzzReport& report,
     page.table({"the estimator", "cases"}, limit_rows);
   }
   page.heading("Properties");
+  ensure_directory(dir / "figures");
+  reports::render_line_plot(failures_per_property_plot(o, report),
+                            dir / "figures" / "properties.png");
+  page.figure(dir / "figures" / "properties.png",
+              "Failing cases (red stems) and distinct failure signatures (circles) per property.");
+  reports::render_line_plot(signatures_over_cases_plot(report),
+                            dir / "figures" / "signatures_over_cases.png");
+  page.figure(dir / "figures" / "signatures_over_cases.png",
+              "Distinct failure signatures found against cases run (corpus replays left out): "
+              "still climbing at the end, a longer run would likely find more.");
   page.table({"property", "cases", "passed", "discarded (precondition)", "failed"}, prop_rows);
   page.heading("Failures (one per signature)");
   if (fail_rows.empty())

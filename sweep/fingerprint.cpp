@@ -1,19 +1,9 @@
 #include "sweep/fingerprint.h"
 
-#include <cstdint>
-#include <cstdio>
-
+#include "core/fnv1a.h"
 #include "sweep/cell_result.h"
 
 namespace lblcheck::sweep {
-
-namespace {
-uint64_t fnv1a64(const std::string& text) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-}  // namespace
 
 std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& options,
                               const std::string& estimator_identity) {
@@ -38,9 +28,7 @@ std::string sweep_fingerprint(const Scenario& scenario, const SweepOptions& opti
   if (!options.velocity_end_mps.isZero(0.0)) {
     for (int i = 0; i < 3; ++i) id += "\nvelocity=" + format_double(options.velocity_end_mps[i]);
   }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(id)));
-  return hex;
+  return fnv1a64_hex(id);
 }
 
 }  // namespace lblcheck::sweep

@@ -26,11 +26,11 @@ fs::path fresh_dir(const std::string& name) {
   return lblcheck::test_support::fresh_scratch_dir("mission_" + name);
 }
 
+// The header is the first line (no comment lines before it).
 std::string first_data_line(const fs::path& csv, std::string* header) {
   std::ifstream in(csv);
   std::string line;
-  while (std::getline(in, line) && line.rfind("#", 0) == 0) {
-  }
+  std::getline(in, line);
   *header = line;
   std::getline(in, line);
   return line;
@@ -48,7 +48,8 @@ TEST(MissionCli, PaperLikeWritesOutputsAndExitsOneForTheCentralHole) {
   EXPECT_LT(s["fixes"].get<int>(), s["pings"].get<int>());
   ASSERT_EQ(s["missing_fix_intervals"].size(), 1u);
   EXPECT_NEAR(s["missing_fix_intervals"][0]["start_x_m"].get<double>(), 50.0, 1.0);
-  EXPECT_GT(fs::file_size(d / "trajectory.png"), 1000u);
+  for (const char* figure : {"trajectory.png", "error.png", "error_cdf.png"})
+    EXPECT_GT(fs::file_size(d / figure), 1000u) << figure;
 }
 
 TEST(MissionCli, ReferenceExitsZero) {
