@@ -18,8 +18,9 @@ if(GIT_FOUND AND EXISTS "${SOURCE_DIR}/.git")
 endif()
 if(describe STREQUAL "")
   set(text "${VERSION}")
-elseif(describe MATCHES "^v?[0-9]")
-  # A release tag: the tag already names the version.
+elseif(describe MATCHES "^v?[0-9]+\\.[0-9]+")
+  # A release tag (v1.2, 1.2.3-4-gabc): the tag already names the version. A
+  # bare commit hash may start with a digit too, so the dot is required.
   set(text "${describe}")
 else()
   # No tag yet: the project version, plus the commit as semver build metadata.

@@ -13,7 +13,9 @@ if(EXISTS ${SOURCE_DIR}/.git)
   execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SOURCE_DIR} -DVERSION=9.8.7
                           -DOUT=${WORK}/git.cpp -P ${SCRIPT} RESULT_VARIABLE rc)
   file(READ ${WORK}/git.cpp text)
-  if(NOT rc EQUAL 0 OR NOT text MATCHES "return \"(9\\.8\\.7\\+g[0-9a-f]+|v?[0-9][^\"]*)(-dirty)?\";")
+  # A tag has a dot (v1.2); a bare commit hash, even one starting with a
+  # digit, must come after the project version.
+  if(NOT rc EQUAL 0 OR NOT text MATCHES "return \"(9\\.8\\.7\\+g[0-9a-f]+|v?[0-9]+\\.[0-9]+[^\"]*)(-dirty)?\";")
     message(FATAL_ERROR "a git checkout must give VERSION+gCOMMIT or its tag, got:\n${text}")
   endif()
   # Unchanged text: the file is not rewritten (nothing recompiles).
