@@ -42,13 +42,10 @@ void add_sensors(const PingSettings& settings, const Vec3& vehicle_end_m, CellPi
   out.ping.t_s = settings.t_s;
 }
 
-CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& settings,
-                               const Vec3& vehicle_end_m) {
-  CellPing out;
-  out.truth_end_m = vehicle_end_m;
-  const std::vector<MovingReply> replies =
-      moving_replies(source, vehicle_end_m, *settings.motion, settings.turnaround_s);
-  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
+// Each beacon's reply labels and round trip, the same for a vehicle at rest
+// and one moving: `round_trip_s(b)` gives the time of beacon b's reply.
+template <typename Reply, typename RoundTrip>
+void fill_replies(const std::vector<Reply>& replies, RoundTrip round_trip_s, CellPing& out) {
   out.ping.twtt_s.resize(replies.size());
   out.direct.resize(replies.size());
   out.labels.resize(replies.size());
@@ -56,10 +53,23 @@ CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& se
     out.direct[b] = replies[b].is_direct();
     out.labels[b] = replies[b].label();
     out.ping.twtt_s[b] =
-        replies[b].replied
-            ? replies[b].legs.twtt_s(settings.turnaround_s, noise_s(settings, cell_stream + b))
-            : std::numeric_limits<double>::quiet_NaN();
+        replies[b].replied ? round_trip_s(b) : std::numeric_limits<double>::quiet_NaN();
   }
+}
+
+CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& settings,
+                               const Vec3& vehicle_end_m) {
+  CellPing out;
+  out.truth_end_m = vehicle_end_m;
+  const std::vector<MovingReply> replies =
+      moving_replies(source, vehicle_end_m, *settings.motion, settings.turnaround_s);
+  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
+  fill_replies(
+      replies,
+      [&](size_t b) {
+        return replies[b].legs.twtt_s(settings.turnaround_s, noise_s(settings, cell_stream + b));
+      },
+      out);
   add_sensors(settings, vehicle_end_m, out);
   out.ping.motion = settings.motion;
   return out;
@@ -76,22 +86,13 @@ CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
   out.truth_end_m = vehicle_end_m;
   const std::vector<BeaconReply> replies = source.replies(vehicle_end_m);
   const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
-  out.ping.twtt_s.resize(replies.size());
-  out.direct.resize(replies.size());
-  out.labels.resize(replies.size());
-  for (size_t b = 0; b < replies.size(); ++b) {
-    out.direct[b] = replies[b].is_direct();
-    out.labels[b] = replies[b].label();
-    if (!replies[b].replied) {
-      out.ping.twtt_s[b] = std::numeric_limits<double>::quiet_NaN();
-      continue;
-    }
-    double one_way_s = replies[b].one_way_s;
-    if (settings.noise_sigma_s > 0.0) {
-      one_way_s += settings.noise_sigma_s * seeded_normal(settings.seed, cell_stream + b);
-    }
-    out.ping.twtt_s[b] = round_trip_s(one_way_s, settings.turnaround_s);
-  }
+  fill_replies(
+      replies,
+      [&](size_t b) {
+        return round_trip_s(replies[b].one_way_s + noise_s(settings, cell_stream + b),
+                            settings.turnaround_s);
+      },
+      out);
   add_sensors(settings, vehicle_end_m, out);
   return out;
 }
