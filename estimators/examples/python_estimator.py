@@ -88,19 +88,33 @@ class Estimator:
             used.append((b, 0.5 * (t - self.turnaround_s) * self.sound_speed_mps))
         if len(used) < 3:
             return "NO_FIX", None, 0, "%d replies: 3 are needed" % len(used), 0
+        fit = self.solve(depth_m, used)
+        if fit is None:
+            return "NO_FIX", None, 0, "the replying beacons are in a line, or no convergence", 0
+        x, y, rms_m = fit
+        # Three or more ranges for two unknowns: a residual far above the noise means the
+        # replies disagree (a late reply, a bounce). With a reply to spare, the one whose
+        # removal leaves replies that agree is set aside (flagged OUTLIER); else no fix.
+        gate_m = 5.0 * self.range_sigma_m + 0.05
+        if rms_m <= gate_m:
+            return "OK", (x, y, depth_m), 0, "rms %.3g m" % rms_m, sum(1 << b for b, _ in used)
+        if len(used) >= 4:
+            for k in range(len(used)):
+                kept = used[:k] + used[k + 1:]
+                fit = self.solve(depth_m, kept)
+                if fit is not None and fit[2] <= gate_m:
+                    return ("OK", (fit[0], fit[1], depth_m), FLAG_OUTLIER,
+                            "reply %d set aside, rms %.3g m" % (used[k][0] + 1, fit[2]),
+                            sum(1 << b for b, _ in kept))
+        return "NO_FIX", None, 0, "the replies disagree (rms %.3g m)" % rms_m, 0
+
+    def solve(self, depth_m, used):
+        """(x, y, rms) of the replies in `used`, or None."""
         start = self.linear_start(depth_m, used)
         if start is None:
-            return "NO_FIX", None, 0, "the replying beacons are in a line", 0
+            return None
         x, y, rms_m = self.gauss_newton(start, depth_m, used)
-        mask = sum(1 << b for b, _ in used)
-        if not (math.isfinite(x) and math.isfinite(y)):
-            return "NO_FIX", None, 0, "did not converge", mask
-        flags = 0
-        # Three or more ranges for two unknowns: a residual far above the noise means the
-        # replies disagree (a late reply, a bounce), and the fix is not to be trusted.
-        if rms_m > 5.0 * self.range_sigma_m + 0.05:
-            flags |= FLAG_OUTLIER
-        return "OK", (x, y, depth_m), flags, "rms %.3g m" % rms_m, mask
+        return (x, y, rms_m) if math.isfinite(x) and math.isfinite(y) else None
 
     def linear_start(self, z, used):
         # Horizontal ranges at the known depth, each circle differenced with the first.
