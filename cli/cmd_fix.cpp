@@ -51,7 +51,7 @@ std::vector<double> parse_twtt(const FixArgs& args, const LblConfig& config) {
     throw InputError("--twtt-s", why.str());
   }
   for (size_t i = 0; i < twtt.size(); ++i) {
-    if (!std::isnan(twtt[i]) && twtt[i] < config.turnaround_s) {
+    if (!std::isnan(twtt[i]) && twtt[i] < turnaround_of(config, i)) {
       std::ostringstream why;
       why << "time " << i + 1 << " (" << twtt[i] << " s) is "
           << (twtt[i] < 0.0 ? "negative" : "shorter than the turnaround delay") << "";
@@ -120,6 +120,7 @@ nlohmann::json to_json(const OracleFix& fix, const LblConfig& config,
   out["loss"] = to_string(options.loss);
   out["sound_speed_mps"] = config.sound_speed_mps;
   out["turnaround_s"] = config.turnaround_s;
+  if (!turnarounds_agree(config)) out["beacon_turnaround_s"] = beacon_turnarounds_s(config);
   return out;
 }
 

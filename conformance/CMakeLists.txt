@@ -49,7 +49,7 @@ include(GNUInstallDirs)
 install(TARGETS lblcheck_conformance_shared EXPORT lblcheckTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/lblcheck/conformance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lblcheck)
-foreach(header IN ITEMS core/geometry.h core/vehicle_motion.h core/ping.h core/errors.h
+foreach(header IN ITEMS core/geometry.h core/vehicle_motion.h core/ping.h core/errors.h core/clock_model.h
                         transport/estimator_client.h)
   get_filename_component(header_dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${header}

@@ -16,10 +16,17 @@ namespace lblcheck {
 struct LblConfig {
   std::vector<Beacon> beacons;
   double sound_speed_mps = 1535.0;
-  double turnaround_s = 0.0;  // transponder turn-around delay inside each round trip
+  // The transponders' turnaround delay inside each round trip: the
+  // scenario-wide value, for every beacon that has none of its own
+  // (Beacon::turnaround_s).
+  double turnaround_s = 0.0;
   // One-way timing noise the harness puts on the replies, told to the
   // estimator (range sigma = sound_speed_mps * it); 0: not stated.
   double timing_sigma_s = 0.0;
+  // The replies were timed one way, by synchronised clocks: each twtt_s is
+  // then 2 x the measured one-way time + the beacon's turnaround delay (its
+  // transmit slot), the round trip a two-way estimator ranges right from.
+  bool one_way = false;
 };
 
 struct Ping {
@@ -36,6 +43,22 @@ struct Ping {
 
   static bool is_reply(double twtt_s) { return std::isfinite(twtt_s); }
 };
+
+// Beacon b's turnaround delay: its own, else the configuration's.
+inline double turnaround_of(const LblConfig& config, size_t b) {
+  return config.beacons[b].turnaround_s.value_or(config.turnaround_s);
+}
+// Every beacon's turnaround delay, in beacon order.
+std::vector<double> beacon_turnarounds_s(const LblConfig& config);
+// True when every beacon's delay is the configuration's: a reader of
+// turnaround_s alone (an older plugin) then sees the whole truth.
+bool turnarounds_agree(const LblConfig& config);
+// The first beacon whose own delay is negative or not finite, if any.
+std::optional<size_t> first_bad_turnaround(const LblConfig& config);
+// The ping as an estimator that knows only the configuration's single
+// turnaround must see it to range right: each reply moved by the difference
+// between its beacon's delay and that one.
+Ping with_common_turnaround(const LblConfig& config, const Ping& ping);
 
 // Round-trip time for a one-way travel time (the paper's reciprocity assumption).
 inline double round_trip_s(double one_way_s, double turnaround_s) {

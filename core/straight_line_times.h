@@ -20,10 +20,10 @@ inline std::vector<double> straight_line_one_way_s(const LblConfig& config, cons
   return out;
 }
 
-// Round-trip time (s) to each beacon, the turnaround included.
+// Round-trip time (s) to each beacon, its turnaround included.
 inline std::vector<double> straight_line_twtt_s(const LblConfig& config, const Vec3& pos_end_m) {
   std::vector<double> out = straight_line_one_way_s(config, pos_end_m);
-  for (double& t_s : out) t_s = round_trip_s(t_s, config.turnaround_s);
+  for (size_t b = 0; b < out.size(); ++b) out[b] = round_trip_s(out[b], turnaround_of(config, b));
   return out;
 }
 

@@ -24,8 +24,11 @@ std::string read_beacons(const lblcheck_config& config, BeaconArray& out) {
     return format("turnaround %g s is not a non-negative finite number", config.turnaround_s);
   out.count = static_cast<int>(config.num_beacons);
   out.sound_speed_mps = config.sound_speed_mps;
-  out.turnaround_s = config.turnaround_s;
   for (int i = 0; i < out.count; ++i) {
+    out.turnaround_s[i] = config.beacon_turnaround_s[i];
+    if (!std::isfinite(out.turnaround_s[i]) || out.turnaround_s[i] < 0.0)
+      return format("beacon %.0f: turnaround %g s is not a non-negative finite number", i + 1.0,
+                    out.turnaround_s[i]);
     const lblcheck_beacon& b = config.beacons[i];
     if (!std::isfinite(b.x_m) || !std::isfinite(b.y_m) || !std::isfinite(b.z_m))
       return "beacon " + std::to_string(i + 1) + " has a non-finite coordinate";
@@ -52,11 +55,11 @@ lblcheck_status read_ranges(const BeaconArray& beacons, const lblcheck_ping& pin
   for (int i = 0; i < beacons.count; ++i) {
     const double twtt_s = ping.twtt_s[i];
     if (std::isnan(twtt_s)) continue;  // no reply
-    const double range_m = 0.5 * (twtt_s - beacons.turnaround_s) * beacons.sound_speed_mps;
+    const double range_m = 0.5 * (twtt_s - beacons.turnaround_s[i]) * beacons.sound_speed_mps;
     // !(range > 0) also catches -inf; a range over the limit catches +inf.
     if (!(range_m > 0.0)) {
       reason = format("beacon %.0f: reply time %g s is not after the turnaround %g s", i + 1.0,
-                      twtt_s, beacons.turnaround_s);
+                      twtt_s, beacons.turnaround_s[i]);
       return LBLCHECK_INVALID_INPUT;
     }
     if (!(range_m <= max_range_m)) {

@@ -18,7 +18,7 @@ struct BeaconArray {
   // Index of an earlier beacon at the same place (within kCoincidentM), else -1.
   std::array<int, LBLCHECK_MAX_BEACONS> coincides_with{};
   double sound_speed_mps = 0.0;
-  double turnaround_s = 0.0;
+  std::array<double, LBLCHECK_MAX_BEACONS> turnaround_s{};  // per beacon
 };
 
 // Beacons closer than this are the same place: their ranges cannot be told apart.

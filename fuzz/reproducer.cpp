@@ -19,6 +19,8 @@ std::string reproducer_text(const ReproducerHeader& header, const PropertyResult
   s.source = "lblcheck fuzz";
   s.beacons = result.config.beacons;
   s.turnaround_s = result.config.turnaround_s;
+  // The reply times are recorded below; the clocks that made them need not be.
+  s.ranging.one_way = result.config.one_way;
   s.water.sound_speed.depth_m = {0.0};
   s.water.sound_speed.speed_mps = {result.config.sound_speed_mps};
   double deepest = 20.0;

@@ -29,9 +29,9 @@ std::string check_twtt(const LblConfig& config, const Ping& ping) {
       why << "twtt_s[" << i << "] is infinite (use NaN for no reply)";
     } else if (t < 0.0) {
       why << "twtt_s[" << i << "] = " << t << " s is negative";
-    } else if (t < config.turnaround_s) {
+    } else if (i < config.beacons.size() && t < turnaround_of(config, i)) {
       why << "twtt_s[" << i << "] = " << t << " s is shorter than the turnaround "
-          << config.turnaround_s << " s (negative range)";
+          << turnaround_of(config, i) << " s (negative range)";
     } else {
       continue;
     }
@@ -47,6 +47,9 @@ std::string check_config(const LblConfig& config, const Ping& ping) {
     why << "sound_speed_mps = " << config.sound_speed_mps << " must be finite and > 0";
   } else if (!(std::isfinite(config.turnaround_s) && config.turnaround_s >= 0.0)) {
     why << "turnaround_s = " << config.turnaround_s << " must be finite and >= 0";
+  } else if (const auto bad = first_bad_turnaround(config)) {
+    why << "beacons[" << *bad << "].turnaround_s = " << turnaround_of(config, *bad)
+        << " must be finite and >= 0";
   } else if (ping.depth_m && !std::isfinite(*ping.depth_m)) {
     why << "depth_m = " << *ping.depth_m << " is not finite";
   } else if (ping.prior_pos_end_m && !finite(*ping.prior_pos_end_m)) {
@@ -78,7 +81,7 @@ std::optional<std::string> prepare_problem(const LblConfig& config, const Ping& 
     out.beacon_index.push_back(static_cast<int>(i));
     out.beacons_c_m.push_back(config.beacons[i].pos_end_m);
     out.ranges_m.push_back(
-        range_from_twtt_m(ping.twtt_s[i], config.sound_speed_mps, config.turnaround_s));
+        range_from_twtt_m(ping.twtt_s[i], config.sound_speed_mps, turnaround_of(config, i)));
   }
   if (!out.beacons_c_m.empty()) {
     Vec3 sum = Vec3::Zero();

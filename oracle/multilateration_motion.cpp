@@ -57,10 +57,11 @@ Ping mlat::static_equivalent_ping(const LblConfig& config, const Ping& ping,
   if (!m.moving()) return out;
   for (size_t b = 0; b < out.twtt_s.size() && b < config.beacons.size(); ++b) {
     if (!Ping::is_reply(out.twtt_s[b])) continue;
+    const double turnaround_s = turnaround_of(config, b);
     const RoundTripLegs legs = straight_line_legs(config.beacons[b].pos_end_m, ref_end_m, m,
-                                                  config.sound_speed_mps, config.turnaround_s);
+                                                  config.sound_speed_mps, turnaround_s);
     const double motion_share_s =
-        legs.twtt_s(config.turnaround_s) - round_trip_s(legs.out_s, config.turnaround_s);
+        legs.twtt_s(turnaround_s) - round_trip_s(legs.out_s, turnaround_s);
     out.twtt_s[b] -= motion_share_s;
   }
   return out;

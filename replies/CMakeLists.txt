@@ -6,7 +6,7 @@
 add_library(lblcheck_replies STATIC
     reply_source.cpp
     reply_source_factory.cpp
-    moving_replies.cpp
+    moving_replies.cpp one_way_replies.cpp
     analytic_reply_sources.cpp
     grt_reply_source.cpp
     grt_scenario_options.cpp

@@ -7,6 +7,11 @@
 namespace lblcheck {
 namespace {
 
+// Beacon b's delay from a list of one per beacon, or of one for all.
+double turnaround_at(const std::vector<double>& turnaround_s, size_t b) {
+  return turnaround_s.size() == 1 ? turnaround_s.front() : turnaround_s.at(b);
+}
+
 MovingReply closed_form(const StraightLineWater& water, size_t b, const Vec3& ref_t0_end_m,
                         const VehicleMotion& motion, double turnaround_s) {
   MovingReply r;
@@ -53,34 +58,34 @@ MovingReply iterated(const ReplySource& source, size_t b, const Vec3& ref_t0_end
   r.legs.moved = true;
   // The transducer's place when the beacon replies; u later it is `start + v u`.
   const Vec3 start_m = t0_end_m + motion.velocity_end_mps * (out.one_way_s + turnaround_s);
-  double u_s = out.one_way_s;  // the back leg of a vehicle at rest: a close first guess
-  double previous_s = u_s;
-  BeaconReply back;
-  bool settled = false;
-  for (int k = 0; k < solve.max_iterations; ++k) {
-    ++r.iterations;
-    back = source.reply(b, start_m + motion.velocity_end_mps * u_s);
-    if (!back.replied) return r;
-    previous_s = u_s;
-    u_s = back.one_way_s;
-    if (std::abs(u_s - previous_s) <= solve.tolerance_s) {
-      settled = true;
-      break;
-    }
-  }
-  if (!settled) {
-    back = bracket_jump(source, b, start_m, motion.velocity_end_mps, std::min(u_s, previous_s),
-                        std::max(u_s, previous_s), solve, r.iterations);
-    if (!back.replied) return r;
-    u_s = back.one_way_s;
-  }
-  r.legs.back_s = u_s;
+  const BeaconReply back = arrival_while_moving(source, b, start_m, motion.velocity_end_mps,
+                                                out.one_way_s, solve, r.iterations);
+  if (!back.replied) return r;
+  r.legs.back_s = back.one_way_s;
   r.bounces = std::max(out.bounces, back.bounces);
   r.replied = true;
   return r;
 }
 
 }  // namespace
+
+BeaconReply arrival_while_moving(const ReplySource& source, size_t b, const Vec3& start_m,
+                                 const Vec3& velocity_end_mps, double first_guess_s,
+                                 const BackLegSolve& solve, int& iterations) {
+  double u_s = first_guess_s;
+  double previous_s = u_s;
+  BeaconReply arrival;
+  for (int k = 0; k < solve.max_iterations; ++k) {
+    ++iterations;
+    arrival = source.reply(b, start_m + velocity_end_mps * u_s);
+    if (!arrival.replied) return arrival;
+    previous_s = u_s;
+    u_s = arrival.one_way_s;
+    if (std::abs(u_s - previous_s) <= solve.tolerance_s) return arrival;
+  }
+  return bracket_jump(source, b, start_m, velocity_end_mps, std::min(u_s, previous_s),
+                      std::max(u_s, previous_s), solve, iterations);
+}
 
 std::string MovingReply::label() const {
   BeaconReply as_one;
@@ -90,7 +95,8 @@ std::string MovingReply::label() const {
 }
 
 std::vector<MovingReply> moving_replies(const ReplySource& source, const Vec3& ref_t0_end_m,
-                                        const VehicleMotion& motion, double turnaround_s,
+                                        const VehicleMotion& motion,
+                                        const std::vector<double>& turnaround_s,
                                         const BackLegSolve& solve) {
   std::vector<MovingReply> out;
   if (!motion.moving()) {
@@ -108,18 +114,20 @@ std::vector<MovingReply> moving_replies(const ReplySource& source, const Vec3& r
   const size_t n = source.beacon_count();
   out.reserve(n);
   for (size_t b = 0; b < n; ++b) {
-    out.push_back(lines ? closed_form(*lines, b, ref_t0_end_m, motion, turnaround_s)
-                        : iterated(source, b, ref_t0_end_m, motion, turnaround_s, solve));
+    const double delay_s = turnaround_at(turnaround_s, b);
+    out.push_back(lines ? closed_form(*lines, b, ref_t0_end_m, motion, delay_s)
+                        : iterated(source, b, ref_t0_end_m, motion, delay_s, solve));
   }
   return out;
 }
 
-std::vector<double> moving_twtt_s(const std::vector<MovingReply>& replies, double turnaround_s) {
+std::vector<double> moving_twtt_s(const std::vector<MovingReply>& replies,
+                                  const std::vector<double>& turnaround_s) {
   std::vector<double> out;
   out.reserve(replies.size());
-  for (const MovingReply& r : replies) {
-    out.push_back(r.replied ? r.legs.twtt_s(turnaround_s)
-                            : std::numeric_limits<double>::quiet_NaN());
+  for (size_t b = 0; b < replies.size(); ++b) {
+    out.push_back(replies[b].replied ? replies[b].legs.twtt_s(turnaround_at(turnaround_s, b))
+                                     : std::numeric_limits<double>::quiet_NaN());
   }
   return out;
 }

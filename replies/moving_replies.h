@@ -30,6 +30,15 @@ struct BackLegSolve {
   double tolerance_s = 1e-13;  // |u_k+1 - u_k| that counts as converged
 };
 
+// A signal leaving beacon b when the transducer is at start_m, the
+// transducer moving at velocity_end_mps: its arrival (one_way_s the travel
+// time u, the fixed point of u = T(start + v u), bracketed where the
+// triggering arrival changes), starting from first_guess_s. Counts the
+// source evaluations in `iterations`.
+BeaconReply arrival_while_moving(const ReplySource& source, size_t b, const Vec3& start_m,
+                                 const Vec3& velocity_end_mps, double first_guess_s,
+                                 const BackLegSolve& solve, int& iterations);
+
 // Every beacon's round trip for a reference point at ref_t0_end_m when the
 // interrogation leaves. A static motion gives the source's one-way times at
 // the transducer unchanged (legs.moved false). Where the triggering arrival
@@ -37,11 +46,23 @@ struct BackLegSolve {
 // the iteration cannot settle; the back leg is then the time at which the
 // arrival changes, bracketed to the tolerance, with the later arrival's
 // reflection count. Throws what the source throws (a position outside the water).
+// `turnaround_s` holds each beacon's turnaround delay, or one for all.
 std::vector<MovingReply> moving_replies(const ReplySource& source, const Vec3& ref_t0_end_m,
-                                        const VehicleMotion& motion, double turnaround_s,
+                                        const VehicleMotion& motion,
+                                        const std::vector<double>& turnaround_s,
                                         const BackLegSolve& solve = {});
+inline std::vector<MovingReply> moving_replies(const ReplySource& source, const Vec3& ref_t0_end_m,
+                                               const VehicleMotion& motion, double turnaround_s,
+                                               const BackLegSolve& solve = {}) {
+  return moving_replies(source, ref_t0_end_m, motion, std::vector<double>{turnaround_s}, solve);
+}
 
-// The round trips (s), NaN where a beacon did not reply.
-std::vector<double> moving_twtt_s(const std::vector<MovingReply>& replies, double turnaround_s);
+// The round trips (s), NaN where a beacon did not reply; `turnaround_s` as above.
+std::vector<double> moving_twtt_s(const std::vector<MovingReply>& replies,
+                                  const std::vector<double>& turnaround_s);
+inline std::vector<double> moving_twtt_s(const std::vector<MovingReply>& replies,
+                                         double turnaround_s) {
+  return moving_twtt_s(replies, std::vector<double>{turnaround_s});
+}
 
 }  // namespace lblcheck

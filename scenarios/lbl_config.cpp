@@ -34,6 +34,7 @@ LblConfig make_lbl_config(const Scenario& scenario) {
   config.beacons = scenario.beacons;
   config.sound_speed_mps = nominal_sound_speed_mps(scenario.water);
   config.turnaround_s = scenario.turnaround_s;
+  config.one_way = scenario.ranging.one_way;
   return config;
 }
 

@@ -133,7 +133,8 @@ std::optional<LatLon> read_origin(YamlReader& reader, const LocatedNode& at) {
 BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_origin) {
   BeaconList list;
   for (const auto& element : reader.sequence(at)) {
-    const auto fields = reader.mapping(element, {"id", "x_m", "y_m", "lat_deg", "lon_deg", "z_m"});
+    const auto fields = reader.mapping(element, {"id", "x_m", "y_m", "lat_deg", "lon_deg", "z_m",
+                                                 "turnaround_s", "reply_channel", "clock"});
     Beacon beacon;
     beacon.id = reader.text(reader.require(fields, element, "id", "id: B1"));
     const LocatedNode* x = YamlReader::find(fields, "x_m");
@@ -155,6 +156,12 @@ BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_orig
       beacon.pos_end_m.y() = reader.number(reader.require(fields, element, "y_m", "y_m: 0"));
     }
     beacon.pos_end_m.z() = reader.number(reader.require(fields, element, "z_m", "z_m: 10"));
+    if (const LocatedNode* turnaround = YamlReader::find(fields, "turnaround_s")) {
+      beacon.turnaround_s = reader.number(*turnaround);
+    }
+    reader.optional_integer(fields, "reply_channel", beacon.reply_channel);
+    const LocatedNode* clock = YamlReader::find(fields, "clock");
+    list.clocks.push_back(clock != nullptr ? read_clock(reader, *clock) : ClockError{});
     list.beacons.push_back(std::move(beacon));
     list.lat_lon.push_back(surveyed);
   }
@@ -162,7 +169,38 @@ BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_orig
                    [](const std::optional<LatLon>& p) { return p.has_value(); })) {
     list.lat_lon.clear();  // all local: nothing surveyed to remember
   }
+  if (std::all_of(list.clocks.begin(), list.clocks.end(),
+                  [](const ClockError& c) { return c.perfect() && c.synchronised_at_s == 0.0; })) {
+    list.clocks.clear();  // no beacon's clock is off: nothing to remember
+  }
   return list;
+}
+
+ClockError read_clock(YamlReader& reader, const LocatedNode& at) {
+  const auto fields = reader.mapping(at, {"offset_s", "drift_ppm", "synchronised_at_s"});
+  ClockError clock;
+  reader.optional_number(fields, "offset_s", clock.offset_s);
+  reader.optional_number(fields, "drift_ppm", clock.drift_ppm);
+  reader.optional_number(fields, "synchronised_at_s", clock.synchronised_at_s);
+  return clock;
+}
+
+RangingSpec read_ranging(YamlReader& reader, const LocatedNode& at) {
+  const auto fields = reader.mapping(at, {"mode", "vehicle_clock"});
+  RangingSpec ranging;
+  if (const LocatedNode* mode = YamlReader::find(fields, "mode")) {
+    const std::string text = reader.text(*mode);
+    if (text != "two_way" && text != "one_way") {
+      reader.fail(*mode, "mode '" + text +
+                             "' is not one of two_way (interrogation and reply, the default) or "
+                             "one_way (beacons transmit on synchronised clocks)");
+    }
+    ranging.one_way = text == "one_way";
+  }
+  if (const LocatedNode* clock = YamlReader::find(fields, "vehicle_clock")) {
+    ranging.vehicle_clock = read_clock(reader, *clock);
+  }
+  return ranging;
 }
 
 ToneBurst read_signal(YamlReader& reader, const LocatedNode& at) {

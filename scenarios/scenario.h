@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock_model.h"
 #include "core/geometry.h"
 #include "core/waveguide.h"
 #include "scenarios/geo_frame.h"
@@ -36,6 +37,19 @@ struct GrtParams {
   double ray_spacing_deg = 0.0;  // 0 = derived from C and a (see acoustics/grt_options.h)
   std::string fan = "uniform";   // "uniform" (declination-azimuth grid) or "equal-solid-angle"
   double min_amplitude_fraction = 1e-6;
+};
+
+// How reply times are taken. Two-way (the paper's): the vehicle interrogates,
+// each beacon waits its turnaround and replies. One-way, with synchronised
+// clocks: each beacon transmits on its own clock at the ping time plus its
+// delay (its slot; `turnaround_s` names it in files), and the vehicle times
+// the arrival by its clock. Estimators are given one-way times as the round
+// trip they equal, 2 x measured one-way + the beacon's delay (core/ping.h),
+// and told that the ranging is one-way.
+struct RangingSpec {
+  bool one_way = false;
+  ClockError vehicle_clock;
+  std::vector<ClockError> beacon_clocks;  // empty, or one per beacon
 };
 
 // Lawnmower mission for the HIL simulation (sim/).
@@ -95,6 +109,7 @@ struct Scenario {
   // are its place in the origin's local frame.
   std::vector<std::optional<LatLon>> beacons_lat_lon;
   double turnaround_s = 0.0;
+  RangingSpec ranging;
   ToneBurst signal;
   ReceiverGrid grid;
   std::vector<double> trigger_levels{0.005, 0.01, 0.013};

@@ -21,7 +21,7 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root,
   const auto fields =
       reader.mapping(root, {"name", "water", "surface_reflection", "bottom_reflection", "origin",
                             "beacons", "turnaround_s", "signal", "receiver_grid", "trigger_levels",
-                            "max_bounces", "grt", "mission", "estimator", "pings"});
+                            "max_bounces", "grt", "mission", "estimator", "pings", "ranging"});
   Scenario s;
   reader.optional_text(fields, "name", s.name);
   CtdCast cast;
@@ -52,6 +52,10 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root,
   s.beacons = std::move(beacons.beacons);
   s.beacons_lat_lon = std::move(beacons.lat_lon);
   reader.optional_number(fields, "turnaround_s", s.turnaround_s);
+  if (const LocatedNode* at = YamlReader::find(fields, "ranging")) {
+    s.ranging = read_ranging(reader, *at);
+  }
+  s.ranging.beacon_clocks = std::move(beacons.clocks);
   if (const LocatedNode* at = YamlReader::find(fields, "signal")) {
     s.signal = read_signal(reader, *at);
   }

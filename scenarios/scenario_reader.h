@@ -32,7 +32,12 @@ std::optional<LatLon> read_lat_lon(YamlReader& reader, const YamlReader::Fields&
 struct BeaconList {
   std::vector<Beacon> beacons;                 // x, y of surveyed beacons still unset
   std::vector<std::optional<LatLon>> lat_lon;  // Scenario::beacons_lat_lon
+  std::vector<ClockError> clocks;              // RangingSpec::beacon_clocks
 };
+// `{offset_s, drift_ppm, synchronised_at_s}`, each optional.
+ClockError read_clock(YamlReader& reader, const LocatedNode& at);
+// `{mode: two_way | one_way, vehicle_clock: {...}}`; the beacons' clocks are theirs.
+RangingSpec read_ranging(YamlReader& reader, const LocatedNode& at);
 // Each beacon in x_m/y_m or lat_deg/lon_deg (the latter only `has_origin`).
 BeaconList read_beacons(YamlReader& reader, const LocatedNode& at, bool has_origin);
 ToneBurst read_signal(YamlReader& reader, const LocatedNode& at);

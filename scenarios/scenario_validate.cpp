@@ -1,5 +1,6 @@
 #include "scenarios/scenario_validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -171,8 +172,35 @@ void check_beacons(const Checker& check, const Scenario& s) {
     check.finite(b.pos_end_m.y(), indexed("beacons", i, "y_m"));
     check.in_water(b.pos_end_m.z(), s.water.depth_m, indexed("beacons", i, "z_m"),
                    "beacon '" + b.id + "'");
+    if (b.turnaround_s) {
+      check.non_negative(*b.turnaround_s, indexed("beacons", i, "turnaround_s"), "s");
+    }
+    check.require(
+        b.reply_channel >= 0, indexed("beacons", i, "reply_channel"),
+        "channels are numbered from 1 (0: not stated), got " + std::to_string(b.reply_channel));
   }
   check.non_negative(s.turnaround_s, "turnaround_s", "s");
+}
+
+void check_ranging(const Checker& check, const Scenario& s) {
+  const RangingSpec& r = s.ranging;
+  check.require(r.beacon_clocks.empty() || r.beacon_clocks.size() == s.beacons.size(), "beacons",
+                "beacon_clocks must be empty or hold one clock per beacon");
+  // The first clock that errs, where the ranging is two-way: clocks then do
+  // not enter the reply times, and a file that gives them means one-way.
+  std::string erring_clock;
+  if (!r.vehicle_clock.perfect()) erring_clock = "ranging.vehicle_clock";
+  for (size_t i = 0; i < r.beacon_clocks.size() && erring_clock.empty(); ++i)
+    if (!r.beacon_clocks[i].perfect()) erring_clock = indexed("beacons", i, "clock");
+  check.require(r.one_way || erring_clock.empty(), erring_clock,
+                "a clock error is given but the ranging is two-way, where clocks do not enter "
+                "the reply times; add 'ranging: {mode: one_way}' or remove the clock error");
+  const std::string vehicle = r.vehicle_clock.problem();
+  check.require(vehicle.empty(), "ranging.vehicle_clock", vehicle);
+  for (size_t i = 0; i < r.beacon_clocks.size(); ++i) {
+    const std::string problem = r.beacon_clocks[i].problem();
+    check.require(problem.empty(), indexed("beacons", i, "clock"), problem);
+  }
 }
 
 void check_signal(const Checker& check, const ToneBurst& t) {
@@ -312,6 +340,7 @@ void validate_scenario(const Scenario& scenario, const FieldLocations& locations
   check_water(check, scenario);
   check_geo(check, scenario);
   check_beacons(check, scenario);
+  check_ranging(check, scenario);
   check_signal(check, scenario.signal);
   check_model(check, scenario);
   check_mission(check, scenario);

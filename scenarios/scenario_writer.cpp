@@ -66,6 +66,24 @@ std::string other_frame_comment(const Scenario& s, size_t i) {
   return text;
 }
 
+void emit_clock(YAML::Emitter& out, const ClockError& clock) {
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "offset_s" << YAML::Value
+      << Num{clock.offset_s} << YAML::Key << "drift_ppm" << YAML::Value << Num{clock.drift_ppm};
+  if (clock.synchronised_at_s != 0.0) {
+    out << YAML::Key << "synchronised_at_s" << YAML::Value << Num{clock.synchronised_at_s};
+  }
+  out << YAML::EndMap;
+}
+
+void emit_ranging(YAML::Emitter& out, const RangingSpec& r) {
+  const std::string mode = r.one_way ? "one_way" : "two_way";
+  out << YAML::Key << "ranging" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << Text{mode};
+  out << YAML::Key << "vehicle_clock" << YAML::Value;
+  emit_clock(out, r.vehicle_clock);
+  out << YAML::EndMap;
+}
+
 void emit_beacons(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "beacons" << YAML::Value << YAML::BeginSeq;
   for (size_t i = 0; i < s.beacons.size(); ++i) {
@@ -78,7 +96,18 @@ void emit_beacons(YAML::Emitter& out, const Scenario& s) {
       out << YAML::Key << "x_m" << YAML::Value << Num{b.pos_end_m.x()} << YAML::Key << "y_m"
           << YAML::Value << Num{b.pos_end_m.y()};
     }
-    out << YAML::Key << "z_m" << YAML::Value << Num{b.pos_end_m.z()} << YAML::EndMap;
+    out << YAML::Key << "z_m" << YAML::Value << Num{b.pos_end_m.z()};
+    if (b.turnaround_s) {
+      out << YAML::Key << "turnaround_s" << YAML::Value << Num{*b.turnaround_s};
+    }
+    if (b.reply_channel != 0) {
+      out << YAML::Key << "reply_channel" << YAML::Value << b.reply_channel;
+    }
+    if (i < s.ranging.beacon_clocks.size()) {
+      out << YAML::Key << "clock" << YAML::Value;
+      emit_clock(out, s.ranging.beacon_clocks[i]);
+    }
+    out << YAML::EndMap;
     if (s.origin) {
       out << YAML::Comment(other_frame_comment(s, i));
     }
@@ -223,6 +252,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   }
   emit_beacons(out, s);
   out << YAML::Key << "turnaround_s" << YAML::Value << Num{s.turnaround_s};
+  // Only when it is not the default, so that two-way scenarios (and their
+  // fingerprints) read as they always did.
+  if (s.ranging.one_way || !s.ranging.vehicle_clock.perfect()) emit_ranging(out, s.ranging);
   emit_signal(out, s.signal);
   emit_model(out, s);
   if (s.mission) {

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/ping.h"
 #include "replies/moving_replies.h"
+#include "replies/one_way_replies.h"
 #include "replies/reply_source_factory.h"
 #include "scenarios/lbl_config.h"
 #include "sim/internal/lawnmower.h"
@@ -122,6 +123,8 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
   const double limit_s =
       options.max_duration_s > 0.0 ? options.max_duration_s : 3.0 * planned_s + 60.0;
   const Vec3 current_mps(spec.current_east_mps, spec.current_north_mps, 0.0);
+  const std::vector<double> turnarounds_s = beacon_turnarounds_s(make_lbl_config(scenario));
+  const OneWayClocks clocks{scenario.ranging.vehicle_clock, scenario.ranging.beacon_clocks};
 
   VehicleState vehicle;
   vehicle.pos_end_m = result.waypoints_end_m.front();
@@ -159,11 +162,12 @@ MissionResult run_mission(const Scenario& scenario, const MissionOptions& option
       row.true_pos_end_m = vehicle.pos_end_m;
       // The truth is the reference point at the interrogation; the replies
       // are timed as the vehicle moves on.
-      row.twtt_s =
-          moving_twtt_s(moving_replies(*source, vehicle.pos_end_m,
-                                       ping_motion(vehicle, current_mps, spec.lever_arm_frd_m),
-                                       scenario.turnaround_s),
-                        scenario.turnaround_s);
+      const VehicleMotion motion = ping_motion(vehicle, current_mps, spec.lever_arm_frd_m);
+      row.twtt_s = moving_twtt_s(
+          scenario.ranging.one_way
+              ? one_way_replies(*source, vehicle.pos_end_m, motion, t_s, turnarounds_s, clocks)
+              : moving_replies(*source, vehicle.pos_end_m, motion, turnarounds_s),
+          turnarounds_s);
       Ping ping;
       ping.t_s = t_s;
       ping.twtt_s = row.twtt_s;

@@ -67,7 +67,8 @@ CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& se
   fill_replies(
       replies,
       [&](size_t b) {
-        return replies[b].legs.twtt_s(settings.turnaround_s, noise_s(settings, cell_stream + b));
+        return replies[b].legs.twtt_s(settings.turnaround_for(b),
+                                      noise_s(settings, cell_stream + b));
       },
       out);
   add_sensors(settings, vehicle_end_m, out);
@@ -75,10 +76,30 @@ CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& se
   return out;
 }
 
+CellPing make_one_way_cell_ping(const ReplySource& source, const PingSettings& settings,
+                                const Vec3& vehicle_end_m) {
+  CellPing out;
+  out.truth_end_m = vehicle_end_m;
+  const std::vector<MovingReply> replies =
+      one_way_replies(source, vehicle_end_m, settings.motion.value_or(VehicleMotion{}),
+                      settings.t_s, settings.turnaround_s, *settings.one_way);
+  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
+  fill_replies(
+      replies,
+      [&](size_t b) {
+        return replies[b].legs.twtt_s(settings.turnaround_for(b),
+                                      noise_s(settings, cell_stream + b));
+      },
+      out);
+  add_sensors(settings, vehicle_end_m, out);
+  return out;
+}
+
 }  // namespace
 
 CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
                         const Vec3& vehicle_end_m) {
+  if (settings.one_way) return make_one_way_cell_ping(source, settings, vehicle_end_m);
   if (settings.motion && !settings.motion->is_static()) {
     return make_moving_cell_ping(source, settings, vehicle_end_m);
   }
@@ -90,7 +111,7 @@ CellPing make_cell_ping(const ReplySource& source, const PingSettings& settings,
       replies,
       [&](size_t b) {
         return round_trip_s(replies[b].one_way_s + noise_s(settings, cell_stream + b),
-                            settings.turnaround_s);
+                            settings.turnaround_for(b));
       },
       out);
   add_sensors(settings, vehicle_end_m, out);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/ping.h"
+#include "replies/one_way_replies.h"
 #include "replies/reply_source.h"
 #include "scenarios/scenario.h"
 
@@ -21,7 +22,11 @@ struct PingSettings {
   double noise_sigma_s = 0.0;  // one-way timing noise (seconds, 1 sigma)
   uint64_t seed = 1;
   bool give_depth = true;  // the estimator has a depth sensor
-  double turnaround_s = 0.0;
+  // Each beacon's turnaround delay (beacon_turnarounds_s), or one for all.
+  std::vector<double> turnaround_s{0.0};
+  double turnaround_for(size_t b) const {
+    return turnaround_s.size() == 1 ? turnaround_s.front() : turnaround_s.at(b);
+  }
   // A dead-reckoning prior at the truth plus this offset (END, m); none when unset.
   std::optional<Vec3> prior_offset_m;
   double t_s = 0.0;  // the ping's time (long uptimes: where time counters wrap)
@@ -30,6 +35,10 @@ struct PingSettings {
   // reference point at the interrogation; the ping carries the motion so the
   // oracle solves with it (estimators are not told).
   std::optional<VehicleMotion> motion;
+  // One-way ranging (synchronised clocks): the replies are the one-way times
+  // these clocks measure, given as 2 x one-way + the beacon's delay. The
+  // ping then carries no motion: the oracle's motion model is two-way.
+  std::optional<OneWayClocks> one_way;
 };
 
 struct CellPing {

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "core/run_control.h"
+#include "scenarios/lbl_config.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck::sweep {
@@ -57,11 +58,13 @@ PingSettings ping_settings_for(const Scenario& scenario, const SweepOptions& opt
   settings.noise_sigma_s = options.tolerance.noise_sigma_s;
   settings.seed = options.seed;
   settings.give_depth = options.give_depth;
-  settings.turnaround_s = scenario.turnaround_s;
+  settings.turnaround_s = beacon_turnarounds_s(make_lbl_config(scenario));
   settings.prior_offset_m = options.prior_offset_m;
   settings.t_s = options.ping_time_s;
   if (!options.velocity_end_mps.isZero(0.0))
     settings.motion = motion_along(options.velocity_end_mps);
+  if (scenario.ranging.one_way)
+    settings.one_way = OneWayClocks{scenario.ranging.vehicle_clock, scenario.ranging.beacon_clocks};
   return settings;
 }
 

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <optional>
 
-#include "core/option_problem.h"
 #include "core/errors.h"
+#include "core/option_problem.h"
 #include "sweep/cell_engine.h"
 #include "sweep/fingerprint.h"
-#include "sweep/leaf_index.h"
 #include "sweep/internal/partial_log.h"
+#include "sweep/leaf_index.h"
 #include "sweep/refinement.h"
 
 namespace lblcheck::sweep {
@@ -22,6 +22,11 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options,
                       const std::filesystem::path& partial_path, const SweepControl& control) {
   require_no_problem(options.validate());
   if (scenario.beacons.empty()) throw InputError(scenario.source, "beacons", "no beacons to sweep");
+  if (scenario.ranging.one_way && !options.velocity_end_mps.isZero(0.0))
+    throw InputError("--velocity-mps",
+                     "a moving vehicle with one-way ranging (" + scenario.source +
+                         ": ranging.mode one_way) is not swept: the oracle's motion model is "
+                         "two-way; sweep at rest, or run `lblcheck mission`");
   const Clock::time_point start = Clock::now();
   const auto area = sweep_area(scenario, options);
 

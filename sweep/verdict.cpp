@@ -178,7 +178,17 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
     // best possible answer; departing from it is still the estimator's fault.
     const bool agrees = j.verdict == Verdict::kWrongFix &&
                         horizontal_m(*estimate.pos_end_m, oracle.pos_end_m) <= j.tolerance_m;
-    j.attribution = agrees ? Attribution::kSignal : Attribution::kEstimatorDefect;
+    // Where the replies visibly fit no one place (the oracle's residual RMS
+    // above 3 range sigmas: clocks that disagree, a triggering bounce),
+    // declining them or setting some aside (OUTLIER) is what a careful
+    // estimator does: the cell still fails, as the replies' fault.
+    const bool misfit_shows =
+        oracle.replies_used > 0 &&
+        std::sqrt(oracle.cost_m2 / oracle.replies_used) > 3.0 * oracle.range_sigma_m;
+    const bool careful =
+        misfit_shows && (estimate.kind == FixKind::kNoFix ||
+                         (estimate.kind == FixKind::kOk && (estimate.flags & kFlagOutlier) != 0));
+    j.attribution = agrees || careful ? Attribution::kSignal : Attribution::kEstimatorDefect;
   }
   return j;
 }

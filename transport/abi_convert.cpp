@@ -41,10 +41,7 @@ FixOutcome violation(const std::string& what, const std::string& estimator_reaso
   return out;
 }
 
-// A field of a struct written by the other side is there only when the
-// struct_size it declared covers the whole field.
-#define LBLCHECK_COVERS(size, Struct, field) \
-  ((size) >= offsetof(Struct, field) + sizeof(Struct::field))
+#define LBLCHECK_COVERS LBLCHECK_STRUCT_COVERS
 
 // A covariance must be what a covariance can be: symmetric (to 1e-9 of its
 // largest entry, for rounding) and positive semi-definite (no eigenvalue
@@ -134,11 +131,14 @@ lblcheck_config to_abi_config(const LblConfig& config, const EstimatorOptions& o
   for (size_t i = 0; i < config.beacons.size(); ++i) {
     const Vec3& p = config.beacons[i].pos_end_m;
     out.beacons[i] = lblcheck_beacon{p.x(), p.y(), p.z()};
+    out.beacon_turnaround_s[i] = turnaround_of(config, i);
+    out.beacon_reply_channel[i] = config.beacons[i].reply_channel;
   }
   out.sound_speed_mps = config.sound_speed_mps;
   out.turnaround_s = config.turnaround_s;
   out.seed = options.seed;
   out.timing_sigma_s = config.timing_sigma_s;
+  out.one_way_ranging = config.one_way ? 1 : 0;
   out.num_options = static_cast<uint32_t>(options.options.size());
   size_t o = 0;
   for (const auto& [key, value] : options.options) {
@@ -155,13 +155,20 @@ AbiConfigContents from_abi_config(const lblcheck_config& config) {
   const uint32_t n = std::min<uint32_t>(config.num_beacons, LBLCHECK_MAX_BEACONS);
   for (uint32_t i = 0; i < n; ++i) {
     const lblcheck_beacon& b = config.beacons[i];
-    out.config.beacons.push_back(Beacon{std::to_string(i + 1), Vec3(b.x_m, b.y_m, b.z_m)});
+    Beacon beacon{std::to_string(i + 1), Vec3(b.x_m, b.y_m, b.z_m)};
+    if (LBLCHECK_COVERS(config.struct_size, lblcheck_config, beacon_reply_channel)) {
+      beacon.turnaround_s = config.beacon_turnaround_s[i];
+      beacon.reply_channel = config.beacon_reply_channel[i];
+    }
+    out.config.beacons.push_back(std::move(beacon));
   }
   out.config.sound_speed_mps = config.sound_speed_mps;
   out.config.turnaround_s = config.turnaround_s;
   out.seed = config.seed;
   if (LBLCHECK_COVERS(config.struct_size, lblcheck_config, timing_sigma_s))
     out.config.timing_sigma_s = config.timing_sigma_s;
+  if (LBLCHECK_COVERS(config.struct_size, lblcheck_config, one_way_ranging))
+    out.config.one_way = config.one_way_ranging != 0;
   const uint32_t num_options = std::min<uint32_t>(config.num_options, LBLCHECK_MAX_OPTIONS);
   for (uint32_t o = 0; o < num_options; ++o)
     out.options[bounded(config.options[o].key, LBLCHECK_OPTION_LEN)] =

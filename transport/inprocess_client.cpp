@@ -110,6 +110,13 @@ void InProcessClient::configure(const LblConfig& config) {
                                     (error[0] ? error : "no reason given"));
   }
   num_beacons_ = packed.num_beacons;
+  // A plugin built before the config carried each beacon's delay reads
+  // turnaround_s alone: it is given reply times moved to that one.
+  common_turnaround_only_.reset();
+  const bool reads_beacon_turnarounds =
+      LBLCHECK_STRUCT_COVERS(api_->struct_size, lblcheck_estimator_api, config_size) &&
+      LBLCHECK_STRUCT_COVERS(api_->config_size, lblcheck_config, beacon_turnaround_s);
+  if (!reads_beacon_turnarounds && !turnarounds_agree(config)) common_turnaround_only_ = config;
 }
 
 void InProcessClient::reset() {
@@ -132,10 +139,14 @@ FixOutcome InProcessClient::fix_untimed(const Ping& ping) {
     out.reason = "lblcheck: fix() before configure()";
     return out;
   }
-  if (std::optional<std::string> refused = to_abi_ping(ping, num_beacons_, ping_)) {
+  const std::optional<std::string> refused =
+      common_turnaround_only_
+          ? to_abi_ping(with_common_turnaround(*common_turnaround_only_, ping), num_beacons_, ping_)
+          : to_abi_ping(ping, num_beacons_, ping_);
+  if (refused) {
     FixOutcome out;
     out.kind = FixKind::kInvalidInput;
-    out.reason = std::move(*refused);
+    out.reason = *refused;
     return out;
   }
   clear_abi_fix(fix_);

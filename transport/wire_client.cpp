@@ -307,12 +307,18 @@ void WireClient::configure_session() {
   header.num_beacons = static_cast<uint32_t>(config.beacons.size());
   header.num_options = static_cast<uint32_t>(settings_.options.options.size());
   header.timing_sigma_s = config.timing_sigma_s;
+  header.one_way = config.one_way;
   encode_config(header, &payload_, session_version_);
   channel_->send(payload_);
   for (uint32_t i = 0; i < header.num_beacons; ++i) {
-    encode_beacon({i, config.beacons[i]}, &payload_);
+    Beacon beacon = config.beacons[i];
+    beacon.turnaround_s = turnaround_of(config, i);
+    encode_beacon({i, beacon}, &payload_, session_version_);
     channel_->send(payload_);
   }
+  // A peer that cannot be told each beacon's delay is told the config's and
+  // given reply times moved to it (with_common_turnaround).
+  common_turnaround_only_ = session_version_ < 3 && !turnarounds_agree(config);
   for (const auto& [key, value] : settings_.options.options) {
     encode_option({key, value}, &payload_);
     channel_->send(payload_);
@@ -564,7 +570,7 @@ std::vector<FixOutcome> WireClient::fix_batch(std::span<const Ping> pings) {
     const bool refill = sent - answered <= settings_.pipeline_depth / 2;
     while (refill && sent < todo.size() && sent - answered < settings_.pipeline_depth) {
       request.id = next_id_++;
-      request.ping = pings[todo[sent]];
+      request.ping = as_sent(pings[todo[sent]]);
       encode_ping(request, &payload_);
       channel_->send(payload_);
       ids.push_back(request.id);
@@ -679,7 +685,7 @@ FixAttempt WireClient::fix_or_set_aside(const Ping& ping) {
   if (!cpu_before_s) return {fix(ping), nullptr};
   PingRequest request;
   request.id = next_id_++;
-  request.ping = ping;
+  request.ping = as_sent(ping);
   encode_ping(request, &payload_);
   channel_->send(payload_);
   const Clock::time_point sent_at = Clock::now();

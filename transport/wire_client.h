@@ -145,6 +145,11 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   // restart, starts the next spare.
   std::unique_ptr<WireLink> next_link();
   Clock::time_point setup_deadline() const;
+  // The ping as this session's peer must be sent it (wire protocol 3 or
+  // not: see common_turnaround_only_).
+  Ping as_sent(const Ping& ping) const {
+    return common_turnaround_only_ ? with_common_turnaround(*config_, ping) : ping;
+  }
   Clock::time_point fix_deadline() const;
 
   WireClientSettings settings_;
@@ -161,6 +166,7 @@ class WireClient final : public EstimatorClient, public VehicleHelm {
   EstimatorCapabilities capabilities_;
   uint32_t offer_version_ = kProtocolVersion;  // lowered to 1 once a peer refused 2
   uint32_t session_version_ = 0;
+  bool common_turnaround_only_ = false;  // the peer reads one turnaround for all beacons
   uint64_t links_opened_ = 0;
   uint64_t next_id_ = 1;
   std::string payload_;

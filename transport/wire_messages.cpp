@@ -1,5 +1,6 @@
 #include "transport/wire_messages.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "transport/internal/wire_text.h"
@@ -135,6 +136,10 @@ void encode_config(const ConfigHeader& config, std::string* payload, uint32_t ve
     out += ' ';
     append_number(out, config.timing_sigma_s);
   }
+  if (version >= 3) {
+    out += ' ';
+    append_uint(out, config.one_way ? 1 : 0);
+  }
 }
 
 bool decode_config(std::string_view payload, ConfigHeader* out, std::string* reason) {
@@ -146,13 +151,17 @@ bool decode_config(std::string_view payload, ConfigHeader* out, std::string* rea
   out->num_beacons = static_cast<uint32_t>(r.u64("num_beacons", kMaxBeacons));
   out->num_options = static_cast<uint32_t>(r.u64("num_options", kMaxOptions));
   out->timing_sigma_s = 0.0;
+  out->one_way = false;
   if (r.has_more()) {  // version 2
     out->timing_sigma_s = r.number("timing_sigma_s");
+  }
+  if (r.has_more()) {  // version 3
+    out->one_way = r.u64("one_way", 1) != 0;
   }
   return done(r, reason);
 }
 
-void encode_beacon(const BeaconLine& beacon, std::string* payload) {
+void encode_beacon(const BeaconLine& beacon, std::string* payload, uint32_t version) {
   std::string& out = *payload;
   out = "BEACON ";
   append_uint(out, beacon.index);
@@ -161,6 +170,12 @@ void encode_beacon(const BeaconLine& beacon, std::string* payload) {
   for (int axis = 0; axis < 3; ++axis) {
     out += ' ';
     append_number(out, beacon.beacon.pos_end_m[axis]);
+  }
+  if (version >= 3) {
+    out += ' ';
+    append_number(out, beacon.beacon.turnaround_s.value_or(0.0));
+    out += ' ';
+    append_uint(out, static_cast<uint64_t>(std::max(beacon.beacon.reply_channel, 0)));
   }
 }
 
@@ -172,6 +187,12 @@ bool decode_beacon(std::string_view payload, BeaconLine* out, std::string* reaso
   out->beacon.pos_end_m.x() = r.number("x_m");
   out->beacon.pos_end_m.y() = r.number("y_m");
   out->beacon.pos_end_m.z() = r.number("z_m");
+  out->beacon.turnaround_s.reset();
+  out->beacon.reply_channel = 0;
+  if (r.has_more()) {  // version 3
+    out->beacon.turnaround_s = r.number("turnaround_s");
+    out->beacon.reply_channel = static_cast<int>(r.u64("reply_channel", kMaxReplyChannel));
+  }
   return done(r, reason);
 }
 

@@ -18,12 +18,13 @@ namespace lblcheck::wire {
 // The newest protocol version spoken here, and the oldest still spoken (a
 // version-1 peer gets the version-1 messages: no timing sigma in CONFIG, no
 // capabilities in READY, no flags in FIX). docs/protocol.md, "Versions".
-inline constexpr uint32_t kProtocolVersion = 2;
+inline constexpr uint32_t kProtocolVersion = 3;
 inline constexpr uint32_t kOldestProtocolVersion = 1;
 // Longest message including "*XXXXXXXX\n"; a longer line is a protocol error.
 inline constexpr size_t kMaxLineBytes = 4096;
 inline constexpr uint32_t kMaxBeacons = LBLCHECK_MAX_BEACONS;
 inline constexpr uint32_t kMaxOptions = LBLCHECK_MAX_OPTIONS;
+inline constexpr uint32_t kMaxReplyChannel = 1u << 20;  // BEACON's reply_channel
 // Most waypoints a PLAN may announce (a lawnmower over 1 km at 1 m lanes has 2000).
 inline constexpr uint32_t kMaxWaypoints = 4096;
 
@@ -66,6 +67,7 @@ struct ConfigHeader {
   uint32_t num_beacons = 0;
   uint32_t num_options = 0;
   double timing_sigma_s = 0.0;  // version 2; 0 = not stated (and from a version-1 CONFIG)
+  bool one_way = false;         // version 3: one-way ranging (ABI one_way_ranging)
 };
 
 // READY: the estimator is configured. Version 2 adds what it declared, as the
@@ -134,13 +136,16 @@ struct ErrorReply {
 };
 
 // Encoders clear *payload and write the message into it, in the form of
-// protocol `version` where the versions differ (CONFIG, READY, FIX).
+// protocol `version` where the versions differ (CONFIG, BEACON, READY, FIX).
 // Decoders accept the forms of every version spoken (they differ only by
 // trailing fields), so they need no version.
 void encode_hello(const Hello& hello, std::string* payload);
 void encode_config(const ConfigHeader& config, std::string* payload,
                    uint32_t version = kProtocolVersion);
-void encode_beacon(const BeaconLine& beacon, std::string* payload);
+// Version 3 adds the beacon's turnaround delay (its own, else the config's:
+// pass the effective one) and reply channel.
+void encode_beacon(const BeaconLine& beacon, std::string* payload,
+                   uint32_t version = kProtocolVersion);
 void encode_option(const OptionLine& option, std::string* payload);
 // The version-1 form: a description only.
 void encode_ready(std::string_view description, std::string* payload);

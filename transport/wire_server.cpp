@@ -168,6 +168,7 @@ bool WireServer::Session::handle_payload(std::string_view payload) {
       group_config_.sound_speed_mps = group_header_.sound_speed_mps;
       group_config_.turnaround_s = group_header_.turnaround_s;
       group_config_.timing_sigma_s = group_header_.timing_sigma_s;
+      group_config_.one_way = group_header_.one_way;
       group_config_.beacons.assign(group_header_.num_beacons, Beacon{});
       group_options_ = EstimatorOptions{};
       group_options_.seed = group_header_.seed;

@@ -227,6 +227,16 @@ CheckResult check_turnaround(Subject& s) {
                             kExactToleranceM);
 }
 
+CheckResult check_beacon_turnarounds(Subject& s) {
+  // Four transponders, four delays (one of them the configuration's own).
+  LblConfig config = standard_config();
+  config.turnaround_s = 0.01;
+  const double own_s[4] = {0.01, 0.0, 0.025, 0.004};
+  for (size_t b = 0; b < config.beacons.size(); ++b) config.beacons[b].turnaround_s = own_s[b];
+  return expect_exact_fixes(s.client(), config, {Vec3(30, 65, 10), Vec3(85, 12, 6)},
+                            kExactToleranceM);
+}
+
 CheckResult check_unknown_option(Subject& s) {
   const std::string key = "lblcheck_conformance_no_such_option";
   EstimatorOptions options = s.options();
@@ -299,6 +309,21 @@ void add_whole_fix_checks(std::vector<Check>& checks) {
          };
          return run_picked(s, {{Property::kOutlier, "4 beacons, beacon 2 late", late(4, 1)},
                                {Property::kOutlier, "5 beacons, beacon 3 late", late(5, 2)}});
+       }});
+  checks.push_back(
+      {"replies that meet nowhere: the truth, least squares, or the answer to the replies kept",
+       [](Subject& s) {
+         return run_picked(
+             s, {{Property::kExact, "one-way, the vehicle clock 1 ms ahead, the beacons' off",
+                  with(kAt30_65,
+                       {{kOneWay, 1}, {kVehicleClockOffsetS, 1e-3}, {kBeaconClockOffsetS, 3e-4}})},
+                 {Property::kExact,
+                  "moving at 3 m/s 1 m from beacon 1",
+                  {{kVehicleKind, 2},
+                   {kVehicleU, 0.2},
+                   {kVehicleV, 0.2},
+                   {kVehicleSpeedMps, 3},
+                   {kHeadingRad, 0.5}}}});
        }});
   checks.push_back(
       {"no depth reading: a 3-D fix at the right root, or flagged AMBIGUOUS", [](Subject& s) {
@@ -376,6 +401,7 @@ std::vector<Check> make_conformance_checks() {
   checks.push_back({"translation by 500 km, 4000 km moves the fix with it", check_translation});
   checks.push_back({"the configured sound speed is used", check_sound_speed});
   checks.push_back({"the turnaround delay is honoured", check_turnaround});
+  checks.push_back({"each beacon's own turnaround delay is honoured", check_beacon_turnarounds});
   checks.push_back({"unknown option rejected", check_unknown_option});
   add_whole_fix_checks(checks);
   return checks;

@@ -92,13 +92,38 @@ Case build_case(const Genome& g) {
   c.scale_m = std::max((hi - lo).head<2>().norm(), 1.0);
   c.config.sound_speed_mps = g[kSoundSpeedMps];
   c.config.turnaround_s = g[kTurnaroundS];
+  // Transponders of different makes or settings: each its own delay, drawn
+  // from a stream of its own so that the layout of a seed does not depend on it.
+  if (const double spread_s = g[kTurnaroundSpreadS]; spread_s > 0.0) {
+    uint64_t delays = static_cast<uint64_t>(g[kLayoutSeed]) * 0x9E3779B97F4A7C15ull + 101;
+    for (Beacon& b : c.config.beacons) b.turnaround_s = g[kTurnaroundS] + spread_s * unit(delays);
+  }
   double deepest_beacon_m = bz;
   for (const Vec3& p : pos) deepest_beacon_m = std::max(deepest_beacon_m, p.z());
   c.water_depth_m = std::max({20.0, deepest_beacon_m + 5.0, vz + 5.0});
   c.t0_s = ping_time_s(g);
   const double speed_mps = g[kVehicleSpeedMps], h = g[kHeadingRad];
   c.velocity_end_mps = Vec3(speed_mps * std::cos(h), speed_mps * std::sin(h), 0.0);
+  c.beacon_clocks.assign(c.config.beacons.size(), ClockError{});
+  if (g[kOneWay] != 0.0) {
+    c.config.one_way = true;
+    const double synchronised_at_s = c.t0_s - g[kSinceSyncS];
+    c.vehicle_clock = {g[kVehicleClockOffsetS], g[kVehicleClockDriftPpm], synchronised_at_s};
+    uint64_t clocks = static_cast<uint64_t>(g[kLayoutSeed]) * 0xD1B54A32D192ED03ull + 7;
+    for (ClockError& b : c.beacon_clocks) {
+      const double u = 2.0 * unit(clocks) - 1.0, w = 2.0 * unit(clocks) - 1.0;
+      b = {g[kBeaconClockOffsetS] * u, g[kBeaconClockDriftPpm] * w, synchronised_at_s};
+    }
+  }
   return c;
+}
+
+bool Case::inexact() const {
+  if (!velocity_end_mps.isZero(0.0)) return true;
+  if (!config.one_way) return false;
+  return !vehicle_clock.perfect() ||
+         std::any_of(beacon_clocks.begin(), beacon_clocks.end(),
+                     [](const ClockError& clock) { return !clock.perfect(); });
 }
 
 double ping_time_s(const Genome& g) {
@@ -122,9 +147,29 @@ Ping moving_exact_ping(const Case& c) {
   Ping p = exact_ping(c);
   const VehicleMotion motion = motion_along(c.velocity_end_mps);
   for (size_t b = 0; b < c.config.beacons.size(); ++b) {
+    const double turnaround_s = turnaround_of(c.config, b);
     p.twtt_s[b] = straight_line_legs(c.config.beacons[b].pos_end_m, c.truth_end_m, motion,
-                                     c.config.sound_speed_mps, c.config.turnaround_s)
-                      .twtt_s(c.config.turnaround_s);
+                                     c.config.sound_speed_mps, turnaround_s)
+                      .twtt_s(turnaround_s);
+  }
+  return p;
+}
+
+Ping one_way_ping(const Case& c) {
+  Ping p = exact_ping(c);
+  const VehicleMotion motion = motion_along(c.velocity_end_mps);
+  for (size_t b = 0; b < c.config.beacons.size(); ++b) {
+    const double delay_s = turnaround_of(c.config, b);
+    const ClockError clock = b < c.beacon_clocks.size() ? c.beacon_clocks[b] : ClockError{};
+    const double sent_after_s = transmit_after_s(clock, c.t0_s, delay_s);
+    const Vec3 from_beacon_m =
+        c.truth_end_m + motion.velocity_end_mps * sent_after_s - c.config.beacons[b].pos_end_m;
+    const double travel_s = motion.moving() ? back_leg_s(from_beacon_m, motion.velocity_end_mps,
+                                                         c.config.sound_speed_mps)
+                                            : from_beacon_m.norm() / c.config.sound_speed_mps;
+    const double measured_s =
+        measured_one_way_s(c.vehicle_clock, c.t0_s, delay_s, sent_after_s, travel_s);
+    p.twtt_s[b] = round_trip_s(measured_s, delay_s);
   }
   return p;
 }

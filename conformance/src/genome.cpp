@@ -46,6 +46,13 @@ constexpr GeneSpec kGenes[kGeneCount] = {
     {"streak_start", 5, 12, 5, true, 0.3},
     {"streak_length", 1, 10, 3, true, 0.3},
     {"vehicle_speed_mps", 0, 3, 0, false, 0.7},
+    {"turnaround_spread_s", 0, 0.02, 0, false, 0.6},
+    {"one_way", 0, 1, 0, true, 0.7},
+    {"vehicle_clock_offset_s", -2e-3, 2e-3, 0, false, 0.5},
+    {"vehicle_clock_drift_ppm", -0.5, 0.5, 0, false, 0.5},
+    {"beacon_clock_offset_s", 0, 5e-4, 0, false, 0.5},
+    {"beacon_clock_drift_ppm", 0, 0.5, 0, false, 0.5},
+    {"since_sync_s", 0, 86400, 3600, false, 0.5},
 };
 
 }  // namespace

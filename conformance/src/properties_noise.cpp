@@ -40,8 +40,9 @@ PropertyResult check_noise(EstimatorClient& client, const Genome& g,
   oo.timing_sigma_s = g[kNoiseSigmaS];
   // Within a few sigma of a beacon the noise would make replies arrive before
   // they were sent, and the CRB does not hold there either.
-  for (const double twtt_s : exact.twtt_s) {
-    if ((twtt_s - c.config.turnaround_s) / 2.0 < kNoiseClearSigmas * oo.timing_sigma_s) {
+  for (size_t b = 0; b < exact.twtt_s.size(); ++b) {
+    const double one_way_s = (exact.twtt_s[b] - turnaround_of(c.config, b)) / 2.0;
+    if (one_way_s < kNoiseClearSigmas * oo.timing_sigma_s) {
       return discard();
     }
   }

@@ -30,21 +30,15 @@ PropertyResult expect_exact(EstimatorClient& client, const Case& c, const LblCon
   return judge_exact_fix(client, c, config, ping, truth, f, tol, {what, false});
 }
 
-}  // namespace
-
-PropertyResult check_exact(EstimatorClient& client, const Genome& g,
-                           const PropertyTolerances& tol) {
-  const Case c = build_case(g);
-  if (c.velocity_end_mps.isZero(0.0)) {
-    return expect_exact(client, c, c.config, exact_ping(c), c.truth_end_m, tol, "exact replies");
-  }
-  // A moving vehicle: the replies are not the ranges of one place, and the
-  // estimator is not told the velocity. Two answers are right: the place at
-  // the interrogation (an estimator that models the motion) and the static
-  // least-squares answer to these replies, the oracle's at rest (one that
-  // ignores it, as the ABI lets it). Judged against the truth alone, every
-  // correct estimator would fail by the error the motion explains.
-  const Ping ping = moving_exact_ping(c);
+// Replies that are not the ranges of one place: a moving vehicle (the
+// estimator is not told the velocity) or one-way times from clocks that
+// disagree (it is not told their errors). Two answers are right: the truth
+// (an estimator that models what makes them disagree) and the least-squares
+// answer to these replies, the oracle's at rest (one that takes them as
+// ranges, as the ABI lets it). Judged against the truth alone, every correct
+// estimator would fail by the error the motion or the clocks explain.
+PropertyResult judge_inexact(EstimatorClient& client, const Case& c, const Ping& ping,
+                             const PropertyTolerances& tol, const char* what) {
   const FixOutcome f = fix_fresh(client, c.config, ping);
   const double tol_m = fix_tolerance_m(c, tol);
   const OracleFix at_rest = solve_fix(c.config, ping);
@@ -56,8 +50,9 @@ PropertyResult check_exact(EstimatorClient& client, const Genome& g,
     if (at_rest.usable && position_error_m(f, at_rest.pos_end_m) <= tol_m) return pass();
     // A fix flagged OUTLIER has set a reply aside; the motion's misfit can
     // look like one (near a beacon a few centimetres of it make the rest
-    // disagree by a metre), and the estimator says so: as property 8 allows.
-    if ((f.flags & kFlagOutlier) != 0) return pass();
+    // disagree by a metre), and the estimator says so: as property 8
+    // allows, provided the fix is the answer to the replies it kept.
+    if (answers_a_reply_subset(c.config, ping, f, tol_m)) return pass();
   }
   // A decline is fair where the misfit shows: the replies' residual RMS at
   // the static answer above 3 range sigmas (the oracle's, as for a root).
@@ -66,8 +61,47 @@ PropertyResult check_exact(EstimatorClient& client, const Genome& g,
     return pass();
   }
   const bool apparent = at_rest.usable && at_rest.geometry == GeometryClass::kWellPosed;
-  return judge_exact_fix(client, c, c.config, ping, apparent ? at_rest.pos_end_m : c.truth_end_m, f,
-                         tol, {"replies of a moving vehicle", false});
+  Vec3 expected_end_m = apparent ? at_rest.pos_end_m : c.truth_end_m;
+  std::vector<Vec3> answers = leave_one_out_answers(c.config, ping);
+  // A fix flagged OUTLIER is judged against the answer to the replies it
+  // kept where one matches it across: what is wrong is then its depth.
+  if (usable_fix(f) && (f.flags & kFlagOutlier) != 0) {
+    for (const Vec3& kept : answers) {
+      if (horizontal_error_m(f, kept) <= tol_m) {
+        expected_end_m = kept;
+        break;
+      }
+    }
+  }
+  PropertyResult r =
+      judge_exact_fix(client, c, c.config, ping, expected_end_m, f, tol, {what, false});
+  // A wrong root is a reflection of one of the right answers, whichever.
+  if (r.shape == "off" && usable_fix(f)) {
+    answers.push_back(c.truth_end_m);
+    if (at_rest.usable) answers.push_back(at_rest.pos_end_m);
+    for (const Vec3& right : answers) {
+      if (shape_of_wrong_fix(c.config, right, *f.pos_end_m, tol_m) == "mirror") {
+        r.shape = "mirror";
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+PropertyResult check_exact(EstimatorClient& client, const Genome& g,
+                           const PropertyTolerances& tol) {
+  const Case c = build_case(g);
+  if (!c.inexact()) {
+    return expect_exact(client, c, c.config, exact_ping(c), c.truth_end_m, tol, "exact replies");
+  }
+  if (c.config.one_way) {
+    return judge_inexact(client, c, one_way_ping(c), tol,
+                         "one-way replies timed by clocks that disagree");
+  }
+  return judge_inexact(client, c, moving_exact_ping(c), tol, "replies of a moving vehicle");
 }
 
 PropertyResult check_beacon_order(EstimatorClient& client, const Genome& g,
@@ -264,7 +298,15 @@ PropertyResult check_outlier(EstimatorClient& client, const Genome& g,
   const double tol_m = fix_tolerance_m(c, tol);
   const double err_m = position_error_m(f, c.truth_end_m);
   if (err_m <= tol_m + 0.01 * range_error_m) return pass();  // robust
-  if ((f.flags & kFlagOutlier) != 0) return pass();          // flagged: the user is told
+  if ((f.flags & kFlagOutlier) != 0) {
+    // Flagged: the user is told, and the fix is what the replies kept give.
+    if (answers_a_reply_subset(c.config, ping, f, tol_m)) return pass();
+    return fail(c.config, ping, c.truth_end_m, f, "WRONG_FIX",
+                "one reply late by " + std::to_string(range_error_m) +
+                    " m of range: the fix, off by " + std::to_string(err_m) +
+                    " m, is flagged OUTLIER but is not the least-squares answer to any set of "
+                    "the replies it could have kept");
+  }
   // Silent and not robust. Where the geometry itself is weak (near-collinear
   // beacons, a vehicle on their line: mirror roots) no solver owes a fix.
   if (!oracle_well_posed(c.config, exact)) return discard();

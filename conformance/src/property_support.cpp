@@ -2,6 +2,7 @@
 #include "conformance/src/property_support.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -71,6 +72,11 @@ std::string wrong_fix_shape(const LblConfig& config, const Vec3& truth, const Ve
 
 }  // namespace
 
+std::string shape_of_wrong_fix(const LblConfig& config, const Vec3& truth_end_m,
+                               const Vec3& fix_end_m, double tol_m) {
+  return wrong_fix_shape(config, truth_end_m, fix_end_m, tol_m);
+}
+
 Vec3 reflect_across(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Eigen::Vector2d d = (b - a).head<2>();
   const double len2 = d.squaredNorm();
@@ -135,6 +141,68 @@ bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const V
   if (!(towards.norm() > 0.0)) return false;
   const Vec3 probe = *f.pos_end_m + 1e-3 * towards.normalized();
   return least_squares_cost_m2(config, ping, probe) >= fix_cost_m2 * (1.0 - 1e-9) - 1e-12;
+}
+
+namespace {
+
+OracleFix answer_to(const LblConfig& config, const Ping& ping, uint32_t kept) {
+  Ping subset = ping;
+  for (size_t b = 0; b < subset.twtt_s.size(); ++b)
+    if ((kept & (1u << b)) == 0) subset.twtt_s[b] = std::numeric_limits<double>::quiet_NaN();
+  return solve_fix(config, subset);
+}
+
+bool near(const FixOutcome& f, const OracleFix& o, double tol_m) {
+  return o.usable && position_error_m(f, o.pos_end_m) <= tol_m;
+}
+
+// Between the answer to all replies and the answer without one (within a
+// tenth of their distance): where an estimator that down-weights that reply
+// lands.
+bool between(const FixOutcome& f, const OracleFix& all, const OracleFix& without, double tol_m) {
+  if (!all.usable || !without.usable) return false;
+  const Vec3 a = all.pos_end_m, d = without.pos_end_m - a;
+  const double t = d.squaredNorm() > 0.0
+                       ? std::clamp((*f.pos_end_m - a).dot(d) / d.squaredNorm(), 0.0, 1.0)
+                       : 0.0;
+  return (*f.pos_end_m - (a + t * d)).norm() <= tol_m + 0.1 * d.norm();
+}
+
+}  // namespace
+
+std::vector<Vec3> leave_one_out_answers(const LblConfig& config, const Ping& ping) {
+  uint32_t replied = 0;
+  for (size_t b = 0; b < ping.twtt_s.size() && b < 32; ++b)
+    if (Ping::is_reply(ping.twtt_s[b])) replied |= 1u << b;
+  std::vector<Vec3> out;
+  if (std::popcount(replied) < 4) return out;
+  for (size_t b = 0; b < ping.twtt_s.size() && b < 32; ++b) {
+    if ((replied & (1u << b)) == 0) continue;
+    const OracleFix o = answer_to(config, ping, replied & ~(1u << b));
+    if (o.usable) out.push_back(o.pos_end_m);
+  }
+  return out;
+}
+
+bool answers_a_reply_subset(const LblConfig& config, const Ping& ping, const FixOutcome& f,
+                            double tol_m) {
+  if (!usable_fix(f) || (f.flags & kFlagOutlier) == 0) return false;
+  uint32_t replied = 0;
+  for (size_t b = 0; b < ping.twtt_s.size() && b < 32; ++b)
+    if (Ping::is_reply(ping.twtt_s[b])) replied |= 1u << b;
+  if (f.used_beacons != 0) return near(f, answer_to(config, ping, f.used_beacons & replied), tol_m);
+  const int n = std::popcount(replied);
+  const OracleFix all = answer_to(config, ping, replied);
+  for (size_t i = 0; i < ping.twtt_s.size(); ++i) {
+    if ((replied & (1u << i)) == 0 || n - 1 < 3) continue;
+    const OracleFix without = answer_to(config, ping, replied & ~(1u << i));
+    if (near(f, without, tol_m) || between(f, all, without, tol_m)) return true;
+    for (size_t j = i + 1; j < ping.twtt_s.size(); ++j) {
+      if ((replied & (1u << j)) == 0 || n - 2 < 3) continue;
+      if (near(f, answer_to(config, ping, replied & ~(1u << i) & ~(1u << j)), tol_m)) return true;
+    }
+  }
+  return false;
 }
 
 std::optional<Vec3> mirror_root(const OracleFix& oracle, const Vec3& truth_end_m, double tol_m) {

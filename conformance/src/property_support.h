@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lblcheck/conformance/cases.h"
 #include "lblcheck/conformance/fix_measures.h"
@@ -39,6 +40,25 @@ double fix_tolerance_m(const Case& c, const PropertyTolerances& tol);
 // geometry AMBIGUOUS: estimators judge the fit with their own noise.
 bool flagged_alternative_root(const LblConfig& config, const Ping& ping, const Vec3& truth_end_m,
                               const FixOutcome& f);
+
+// A fix flagged OUTLIER that is the least-squares answer (the oracle's, to
+// within tol_m) to the replies it says it used: the beacons of used_beacons
+// when it reports them, else some subset without one or two replies that
+// keeps three; or between the answer to all replies and the answer without
+// one of them (within a tenth of their distance: what down-weighting that
+// reply gives). What an estimator that set replies aside gives; anything
+// else flagged OUTLIER is a position the replies do not support.
+bool answers_a_reply_subset(const LblConfig& config, const Ping& ping, const FixOutcome& f,
+                            double tol_m);
+
+// The answers (the oracle's) to the replies without one of them, for every
+// reply, where four or more replied.
+std::vector<Vec3> leave_one_out_answers(const LblConfig& config, const Ping& ping);
+
+// "mirror" when fix_end_m is a reflection of truth_end_m across a line of
+// two beacons (or the beacons' mean depth), at least 3 tolerances from it; else "off".
+std::string shape_of_wrong_fix(const LblConfig& config, const Vec3& truth_end_m,
+                               const Vec3& fix_end_m, double tol_m);
 
 // The other root the replies allow: the oracle's mirror when it has one.
 // With exact replies the roots are the truth and this.

@@ -39,9 +39,14 @@ static lblcheck_estimator* example_create(const lblcheck_config* config, char* e
     self->problem.beacons[i].x_m = config->beacons[i].x_m;
     self->problem.beacons[i].y_m = config->beacons[i].y_m;
     self->problem.beacons[i].z_m = config->beacons[i].z_m;
+    /* Each transponder's own delay, from a host that states it; an older
+     * host's config ends before beacon_turnaround_s: one delay for all. */
+    self->problem.turnaround_s[i] =
+        LBLCHECK_STRUCT_COVERS(config->struct_size, lblcheck_config, beacon_turnaround_s)
+            ? config->beacon_turnaround_s[i]
+            : config->turnaround_s;
   }
   self->problem.sound_speed_mps = config->sound_speed_mps;
-  self->problem.turnaround_s = config->turnaround_s;
   for (i = 0; i < config->num_options; ++i) {
     if (strcmp(config->options[i].key, "max_residual_rms_m") == 0) {
       char* end = NULL;
@@ -119,7 +124,8 @@ static const lblcheck_estimator_api kExampleApi = {
     example_fix,
     example_destroy,
     EXAMPLE_CAPABILITIES,
-    SIMPLE_LBL_MAX_BEACONS};
+    SIMPLE_LBL_MAX_BEACONS,
+    sizeof(lblcheck_config)};
 /* clang-format on */
 
 LBLCHECK_EXPORT const lblcheck_estimator_api* lblcheck_estimator_entry(uint32_t host_abi_version) {

@@ -83,12 +83,12 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   }
   for (i = 0; i < problem->num_beacons; ++i) {
     used[i] = !isnan(twtt_s[i]);
-    if (used[i] && !(isfinite(twtt_s[i]) && twtt_s[i] > problem->turnaround_s)) {
+    if (used[i] && !(isfinite(twtt_s[i]) && twtt_s[i] > problem->turnaround_s[i])) {
       snprintf(reason, reason_len, "round-trip time %g s for beacon %d: not a reply", twtt_s[i],
                i + 1);
       return SIMPLE_LBL_BAD_INPUT;
     }
-    range_m[i] = 0.5 * (twtt_s[i] - problem->turnaround_s) * problem->sound_speed_mps;
+    range_m[i] = 0.5 * (twtt_s[i] - problem->turnaround_s[i]) * problem->sound_speed_mps;
     replies += used[i];
   }
   /* One reply more than the unknowns: with only as many, two circles

@@ -31,8 +31,8 @@ typedef struct simple_lbl_problem {
   int num_beacons;
   simple_lbl_point beacons[SIMPLE_LBL_MAX_BEACONS];
   double sound_speed_mps;
-  double turnaround_s;
-  double max_residual_rms_m; /* replies fitting worse are declined; 0: 0.5 m */
+  double turnaround_s[SIMPLE_LBL_MAX_BEACONS]; /* each transponder's own delay */
+  double max_residual_rms_m;                   /* replies fitting worse are declined; 0: 0.5 m */
 } simple_lbl_problem;
 
 /*

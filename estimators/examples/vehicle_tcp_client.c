@@ -374,10 +374,13 @@ static int handle_line(char* line) {
         !parse_count(tok[5], 32, &options)) {
       return send_error("syntax", "malformed CONFIG") == 0;
     }
-    if (!parse_number(tok[2], &g_problem.sound_speed_mps) ||
-        !parse_number(tok[3], &g_problem.turnaround_s)) {
+    double turnaround_s = 0.0;
+    int b;
+    if (!parse_number(tok[2], &g_problem.sound_speed_mps) || !parse_number(tok[3], &turnaround_s)) {
       return send_error("syntax", "malformed CONFIG numbers") == 0;
     }
+    /* Protocol 1 states one delay for all transponders. */
+    for (b = 0; b < SIMPLE_LBL_MAX_BEACONS; ++b) g_problem.turnaround_s[b] = turnaround_s;
     g_group_beacons = beacons;
     g_group_left = beacons + options;
     g_group_seen = 0;

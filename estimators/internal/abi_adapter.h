@@ -58,6 +58,9 @@ struct AbiAdapter {
       std::memset(&full, 0, sizeof(full));
       std::memcpy(&full, config, std::min<size_t>(config->struct_size, sizeof(full)));
       full.struct_size = sizeof(full);
+      // A host that cannot state each beacon's delay means the one delay for all.
+      if (!LBLCHECK_STRUCT_COVERS(config->struct_size, lblcheck_config, beacon_turnaround_s))
+        for (double& turnaround_s : full.beacon_turnaround_s) turnaround_s = full.turnaround_s;
       std::string reason;
       std::unique_ptr<T> instance = T::create(full, reason);
       if (!instance) {
@@ -126,7 +129,8 @@ struct AbiAdapter {
                                   &AbiAdapter::fix,
                                   &AbiAdapter::destroy,
                                   capabilities,
-                                  max_beacons};
+                                  max_beacons,
+                                  sizeof(lblcheck_config)};
   }
 
  private:

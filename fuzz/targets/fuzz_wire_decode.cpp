@@ -48,8 +48,11 @@ void decode_all(std::string_view payload) {
     round_trip<FixReply>(payload, decode_fix, [version](const FixReply& fix, std::string* out) {
       encode_fix(fix.id, fix.outcome, out, version);
     });
+    round_trip<BeaconLine>(payload, decode_beacon,
+                           [version](const BeaconLine& beacon, std::string* out) {
+                             encode_beacon(beacon, out, version);
+                           });
   }
-  round_trip<BeaconLine>(payload, decode_beacon, encode_beacon);
   round_trip<OptionLine>(payload, decode_option, encode_option);
   round_trip<PingRequest>(payload, decode_ping, encode_ping);
   round_trip<ErrorReply>(payload, decode_error, encode_error);

@@ -43,25 +43,34 @@ extern "C" {
  * it 0, which always means "nothing to say" (no flags, beacons not reported).
  */
 
+/* True when a struct of `size` bytes (the struct_size the other side declared)
+ * holds the whole of `field`: read an appended field only then. */
+#define LBLCHECK_STRUCT_COVERS(size, Struct, field) \
+  ((size) >= offsetof(Struct, field) + sizeof(((Struct*)0)->field))
+
 /* lblcheck_fix.flags: what the estimator says about its own fix. The harness
  * judges these bits, never the reason text (docs/estimators.md, "Flags"). */
-#define LBLCHECK_FLAG_OUTLIER (1u << 0)   /* a reply was judged an outlier and left out or
-                                             down-weighted; used_beacons says which were used */
-#define LBLCHECK_FLAG_AMBIGUOUS (1u << 1) /* another position fits the replies about as well
-                                             (mirror root): this fix is one of them */
-#define LBLCHECK_FLAG_DEGRADED (1u << 2)  /* a fix, of reduced quality (no redundancy left to
-                                             check it, weak geometry); shown, never an excuse */
+#define LBLCHECK_FLAG_OUTLIER                                \
+  (1u << 0) /* a reply was judged an outlier and left out or \
+               down-weighted; used_beacons says which were used */
+#define LBLCHECK_FLAG_AMBIGUOUS                                \
+  (1u << 1) /* another position fits the replies about as well \
+               (mirror root): this fix is one of them */
+#define LBLCHECK_FLAG_DEGRADED                                  \
+  (1u << 2) /* a fix, of reduced quality (no redundancy left to \
+               check it, weak geometry); shown, never an excuse */
 
 /* lblcheck_estimator_api.capabilities: what the estimator promises. A plugin
  * that declares nothing (0, or a table too short to hold the field) is judged
  * by the defaults: no promise beyond what every estimator owes. A declared
  * promise turns a decline into a failure, never a wrong fix into a pass. */
-#define LBLCHECK_CAP_STATELESS (1u << 0)      /* a fix depends on its ping alone (not on t_s,
-                                                 not on earlier pings) */
-#define LBLCHECK_CAP_USES_PRIOR (1u << 1)     /* reads ping.prior_*: picks the root nearer it */
-#define LBLCHECK_CAP_COVARIANCE (1u << 2)     /* every OK fix carries a covariance */
-#define LBLCHECK_CAP_NO_DEPTH (1u << 3)       /* solves in 3-D when the ping has no depth */
-#define LBLCHECK_CAP_FLAGS (1u << 4)          /* raises LBLCHECK_FLAG_* as documented */
+#define LBLCHECK_CAP_STATELESS                                                            \
+  (1u << 0)                               /* a fix depends on its ping alone (not on t_s, \
+                                             not on earlier pings) */
+#define LBLCHECK_CAP_USES_PRIOR (1u << 1) /* reads ping.prior_*: picks the root nearer it */
+#define LBLCHECK_CAP_COVARIANCE (1u << 2) /* every OK fix carries a covariance */
+#define LBLCHECK_CAP_NO_DEPTH (1u << 3)   /* solves in 3-D when the ping has no depth */
+#define LBLCHECK_CAP_FLAGS (1u << 4)      /* raises LBLCHECK_FLAG_* as documented */
 
 #if defined(_WIN32)
 #define LBLCHECK_EXPORT __declspec(dllexport)
@@ -97,16 +106,31 @@ typedef struct lblcheck_config {
   /* Appended: the one-way timing noise the harness puts on the replies (s);
    * range sigma = sound_speed_mps * timing_sigma_s. 0: not stated. */
   double timing_sigma_s;
+  /* Appended: the transponders, which may differ. beacon_turnaround_s[b] is
+   * the delay inside beacon b's round trips (s); turnaround_s above is then
+   * the scenario-wide value, and every beacon's when they all agree.
+   * beacon_reply_channel[b] is the channel (frequency slot) beacon b replies
+   * on, numbered from 1; 0: not stated. A plugin whose table declares an
+   * older config_size (or none) is given reply times moved to turnaround_s,
+   * so that it ranges right without knowing these (docs/estimators.md). */
+  double beacon_turnaround_s[LBLCHECK_MAX_BEACONS];
+  int32_t beacon_reply_channel[LBLCHECK_MAX_BEACONS];
+  /* Nonzero: the replies were timed one way, by synchronised clocks (each
+   * beacon transmits beacon_turnaround_s[b] after the ping time by its own
+   * clock; the vehicle times the arrival by its own). twtt_s[b] is then
+   * 2 x the measured one-way time + beacon_turnaround_s[b], so that the
+   * two-way range formula stays right; the clocks' errors are in it. */
+  int32_t one_way_ranging;
 } lblcheck_config;
 
 typedef struct lblcheck_ping {
   uint32_t struct_size;
-  uint32_t num_beacons; /* equals the config's */
-  double t_s;           /* ping time */
+  uint32_t num_beacons;                /* equals the config's */
+  double t_s;                          /* ping time */
   double twtt_s[LBLCHECK_MAX_BEACONS]; /* round-trip reply time per beacon; NaN = no reply */
-  int32_t has_depth;    /* nonzero: depth_m holds a depth-sensor reading */
+  int32_t has_depth;                   /* nonzero: depth_m holds a depth-sensor reading */
   double depth_m;
-  int32_t has_prior;    /* nonzero: prior_* holds a dead-reckoning position */
+  int32_t has_prior; /* nonzero: prior_* holds a dead-reckoning position */
   double prior_x_m, prior_y_m, prior_z_m;
 } lblcheck_ping;
 
@@ -116,7 +140,7 @@ typedef struct lblcheck_fix {
   int32_t valid;  /* nonzero: x/y/z hold a position */
   double x_m, y_m, z_m;
   int32_t has_covariance;
-  double covariance[9]; /* row-major 3x3, m^2 */
+  double covariance[9];             /* row-major 3x3, m^2 */
   char reason[LBLCHECK_REASON_LEN]; /* NUL-terminated, human-readable; never judged */
   /* Appended (0 from a plugin that does not know them). */
   uint32_t flags;        /* LBLCHECK_FLAG_* bits */
@@ -142,6 +166,10 @@ typedef struct lblcheck_estimator_api {
    * accepts (0: LBLCHECK_MAX_BEACONS). */
   uint32_t capabilities;
   uint32_t max_beacons;
+  /* Appended: sizeof(lblcheck_config) as the plugin was compiled, so the
+   * host knows which config fields it reads (0 or not covered: the config
+   * before beacon_turnaround_s). */
+  uint32_t config_size;
 } lblcheck_estimator_api;
 
 typedef const lblcheck_estimator_api* (*lblcheck_entry_fn)(uint32_t host_abi_version);

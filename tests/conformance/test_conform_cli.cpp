@@ -43,20 +43,20 @@ Certificate conform(const std::string& name, const std::string& args) {
 
 void expect_conforms(const Certificate& c) {
   EXPECT_EQ(c.run.exit_code, 0) << c.run.output;
-  EXPECT_NE(c.run.output.find("CONFORMS, all 41 checks passed"), std::string::npos) << c.run.output;
+  EXPECT_NE(c.run.output.find("CONFORMS, all 43 checks passed"), std::string::npos) << c.run.output;
   EXPECT_NE(c.junit.find("<testsuites"), std::string::npos);
   EXPECT_EQ(c.junit.find("<failure"), std::string::npos) << c.junit;
-  EXPECT_NE(c.html.find("CONFORMS: the estimator passed all 41 checks."), std::string::npos);
+  EXPECT_NE(c.html.find("CONFORMS: the estimator passed all 43 checks."), std::string::npos);
 }
 
 TEST(ConformCli, TheReferenceConformsWithOneVerdictPerCheck) {
   const Certificate c = conform("reference", "--estimator builtin:reference");
   expect_conforms(c);
-  // 29 battery checks and 12 properties, each a JUnit test case.
+  // 31 battery checks and 12 properties, each a JUnit test case.
   const std::regex testcase("<testcase ");
   EXPECT_EQ(std::distance(std::sregex_iterator(c.junit.begin(), c.junit.end(), testcase),
                           std::sregex_iterator()),
-            41);
+            43);
   EXPECT_NE(c.junit.find("name=\"exact fix near beacon 3\""), std::string::npos);
   EXPECT_NE(c.junit.find("name=\"sequence\""), std::string::npos);
 }

@@ -80,15 +80,35 @@ TEST(ConformanceDetectsDefects, HardcodedSoundSpeedPassesTheCentreAndFailsElsewh
   for (const std::string& name : conformance::conformance_check_names())
     if ((name.starts_with("exact fix") && name != "exact fix at the centre") ||
         name == "translation by 500 km, 4000 km moves the fix with it" ||
-        name == "the configured sound speed is used" || name == "the turnaround delay is honoured")
+        name == "the configured sound speed is used" ||
+        name == "the turnaround delay is honoured" ||
+        name == "each beacon's own turnaround delay is honoured")
       expected.push_back(name);
   // Every whole-fix check but the time one: wrong ranges are wrong at any time.
   for (const std::string& name : conformance::conformance_check_names())
     if (name.starts_with("the whole fix") || name.starts_with("one reply late") ||
         name.starts_with("no depth") || name.starts_with("a prior") ||
-        name.starts_with("noisy replies") || name.starts_with("fixes return"))
+        name.starts_with("replies that meet nowhere") || name.starts_with("noisy replies") ||
+        name.starts_with("fixes return"))
       expected.push_back(name);
   EXPECT_EQ(failed, expected);
+}
+
+TEST(ConformanceDetectsDefects, SingleTurnaroundFailsOnlyWhereTranspondersDiffer) {
+  EXPECT_EQ(failing_checks(test_plugins::kSingleTurnaround, in_process()),
+            (Names{"each beacon's own turnaround delay is honoured"}));
+  LBLCHECK_EXPECT_CHECK_PASSES("each beacon's own turnaround delay is honoured",
+                               "builtin:reference");
+  LBLCHECK_EXPECT_CHECK_PASSES("each beacon's own turnaround delay is honoured",
+                               test_plugins::kCarefulLm, in_process());
+}
+
+TEST(ConformanceDetectsDefects, GivingUpToAFlaggedStartPointFailsOnlyWhereRepliesMeetNowhere) {
+  // Every other check has replies that meet in one place (exact, noisy
+  // within their noise, or one outlier it sets aside correctly).
+  EXPECT_EQ(failing_checks(test_plugins::kGivesUpFlagged, in_process()),
+            (Names{"replies that meet nowhere: the truth, least squares, or the answer to the "
+                   "replies kept"}));
 }
 
 TEST(ConformanceDetectsDefects, CrashNearBeaconDiesNearBeacon1Only) {

@@ -12,6 +12,8 @@
 
 #include "core/errors.h"
 #include "fuzz/fuzz_runner.h"
+#include "lblcheck/conformance/cases.h"
+#include "lblcheck/conformance/properties.h"
 #include "lblcheck_test_plugins.h"
 #include "tests/support/scratch_dir.h"
 
@@ -106,6 +108,75 @@ TEST(FuzzVerdicts, FixesMustReturnAfterADropoutStreak) {
   const FailureRecord f =
       expect_found(test_plugins::kStickyGate, Property::kSequence, "NOT_RECOVERED", 120);
   EXPECT_GT(f.result.earlier_pings.size(), 3u);
+}
+
+TEST(FuzzVerdicts, OneDelayForAllTranspondersIsCaughtWhereTheyDiffer) {
+  // The loophole: every case of one delay for all (the turnaround gene
+  // alone, the battery's own turnaround check) passes it. Where they differ
+  // its ranges are wrong: a wrong fix, or (its outlier logic seeing ranges
+  // that fit nowhere) a decline owed no excuse, as the replies are exact.
+  const FuzzReport control = run_fuzz(
+      run_options(test_plugins::kReferencePlugin, Property::kExact, "one_delay_control", 200),
+      log_nothing);
+  EXPECT_TRUE(control.failures.empty());
+  const FuzzReport found =
+      run_fuzz(run_options(test_plugins::kSingleTurnaround, Property::kExact, "one_delay", 200),
+               log_nothing);
+  ASSERT_FALSE(found.failures.empty());
+  for (const FailureRecord& each : found.failures)
+    EXPECT_TRUE(each.result.finding == "WRONG_FIX" || each.result.finding == "NO_FIX")
+        << each.signature << ": " << each.result.detail;
+  const FailureRecord& f = found.failures.front();
+  // Shrinking cannot take the transponders' spread away: without it the
+  // defect is gone; the reproducer replays each beacon's delay.
+  EXPECT_GT(f.genome.at(conformance::kTurnaroundSpreadS), 0.0);
+  bool differ = false;
+  for (const Beacon& b : f.result.config.beacons)
+    differ = differ ||
+             b.turnaround_s.value_or(f.result.config.turnaround_s) != f.result.config.turnaround_s;
+  EXPECT_TRUE(differ) << "the shrunk case's beacons have their own delays";
+}
+
+TEST(FuzzVerdicts, AnOutlierFlagIsNoExcuseForAPositionTheRepliesDoNotGive) {
+  // The loophole: on replies that do not meet (a moving vehicle), a fix
+  // flagged OUTLIER passed wherever it was. It must now be the answer to the
+  // replies it kept; the centroid this plugin gives up to is not.
+  const FailureRecord f =
+      expect_found(test_plugins::kGivesUpFlagged, Property::kExact, "WRONG_FIX", 300);
+  EXPECT_TRUE(conformance::build_case(f.genome).inexact()) << "only inexact replies show it";
+}
+
+TEST(FuzzVerdicts, ClocksThatDisagreeShowTheSameDefectAtRest) {
+  // One-way ranging, the vehicle at rest: its clock 1 ms ahead, the beacons'
+  // up to 0.3 ms either way. The replies meet nowhere; the gave-up centroid
+  // is caught, the reference and careful_lm (least squares) are not.
+  conformance::Genome g = conformance::nominal_genome();
+  g[conformance::kOneWay] = 1;
+  g[conformance::kVehicleClockOffsetS] = 1e-3;
+  g[conformance::kBeaconClockOffsetS] = 3e-4;
+  g[conformance::kVehicleU] = 0.3;
+  g[conformance::kVehicleV] = 0.7;
+  ASSERT_TRUE(conformance::build_case(g).inexact());
+  EstimatorOptions in_process;
+  in_process.in_process = true;
+  const conformance::PropertyTolerances tol;
+  auto broken = open_estimator(test_plugins::kGivesUpFlagged, in_process);
+  const PropertyResult r = conformance::check_property(Property::kExact, *broken, g, tol);
+  EXPECT_EQ(r.status, CaseStatus::kFail) << r.detail;
+  EXPECT_EQ(r.finding, "WRONG_FIX") << r.detail;
+  EXPECT_NE(r.detail.find("one-way"), std::string::npos) << r.detail;
+  for (const std::string& control :
+       {std::string("builtin:reference"), std::string(test_plugins::kCarefulLm)}) {
+    auto client = open_estimator(control, in_process);
+    const PropertyResult ok = conformance::check_property(Property::kExact, *client, g, tol);
+    EXPECT_EQ(ok.status, CaseStatus::kPass) << control << ": " << ok.finding << " " << ok.detail;
+  }
+  // With the clocks perfect, the same one-way case is exact and all pass.
+  g[conformance::kVehicleClockOffsetS] = 0;
+  g[conformance::kBeaconClockOffsetS] = 0;
+  EXPECT_FALSE(conformance::build_case(g).inexact());
+  EXPECT_EQ(conformance::check_property(Property::kExact, *broken, g, tol).status,
+            CaseStatus::kPass);
 }
 
 TEST(FuzzVerdicts, OneDefectEverywhereGivesOneSignature) {

@@ -12,4 +12,5 @@ lblcheck_add_test(NAME test_compare_models_cli SOURCES test_compare_models_cli.c
                   LIBS lblcheck_core)
 add_dependencies(test_compare_models_cli lblcheck)
 # A moving vehicle's round trips: iterated back leg against the closed form.
-lblcheck_add_test(NAME test_moving_replies SOURCES test_moving_replies.cpp LIBS lblcheck_replies)
+lblcheck_add_test(NAME test_moving_replies SOURCES test_moving_replies.cpp test_one_way_replies.cpp
+    LIBS lblcheck_replies)

@@ -92,6 +92,25 @@ inline std::string scenario_differences(const Scenario& a, const Scenario& b) {
     const std::string at = "beacons[" + std::to_string(i) + "]";
     d.eq(at + ".id", a.beacons[i].id, b.beacons[i].id);
     d.vec(at, a.beacons[i].pos_end_m, b.beacons[i].pos_end_m);
+    d.eq(at + ".turnaround_s (set)", a.beacons[i].turnaround_s.has_value(),
+         b.beacons[i].turnaround_s.has_value());
+    d.eq(at + ".turnaround_s", a.beacons[i].turnaround_s.value_or(0.0),
+         b.beacons[i].turnaround_s.value_or(0.0));
+    d.eq(at + ".reply_channel", a.beacons[i].reply_channel, b.beacons[i].reply_channel);
+  }
+  d.eq("ranging.one_way", a.ranging.one_way, b.ranging.one_way);
+  d.eq("ranging.beacon_clocks (count)", a.ranging.beacon_clocks.size(),
+       b.ranging.beacon_clocks.size());
+  std::vector<std::pair<std::string, std::pair<ClockError, ClockError>>> clocks = {
+      {"ranging.vehicle_clock", {a.ranging.vehicle_clock, b.ranging.vehicle_clock}}};
+  for (size_t i = 0; i < std::min(a.ranging.beacon_clocks.size(), b.ranging.beacon_clocks.size());
+       ++i)
+    clocks.push_back({"beacons[" + std::to_string(i) + "].clock",
+                      {a.ranging.beacon_clocks[i], b.ranging.beacon_clocks[i]}});
+  for (const auto& [at, pair] : clocks) {
+    d.eq(at + ".offset_s", pair.first.offset_s, pair.second.offset_s);
+    d.eq(at + ".drift_ppm", pair.first.drift_ppm, pair.second.drift_ppm);
+    d.eq(at + ".synchronised_at_s", pair.first.synchronised_at_s, pair.second.synchronised_at_s);
   }
   d.num("turnaround_s", a.turnaround_s, b.turnaround_s);
   d.num("signal.frequency_hz", a.signal.frequency_hz, b.signal.frequency_hz);

@@ -35,6 +35,24 @@ TEST(ScenarioRoundTrip, WritesShortNumbersAndNullForNoReply) {
   EXPECT_EQ(testing::scenario_differences(s, parse_scenario(yaml, "w.yaml")), "");
 }
 
+TEST(ScenarioRoundTrip, TranspondersAndOneWayClocksSurvive) {
+  Scenario s = load_scenario("paper");
+  s.beacons[1].turnaround_s = 0.0125;
+  s.beacons[3].turnaround_s = 0.0;  // its own, though equal to the default
+  s.beacons[2].reply_channel = 7;
+  s.ranging.one_way = true;
+  s.ranging.vehicle_clock = {1.5e-4, -0.02, 100.0};
+  s.ranging.beacon_clocks.assign(s.beacons.size(), ClockError{});
+  s.ranging.beacon_clocks[0] = {-3e-5, 0.25, 0.0};
+  const std::string yaml = scenario_to_yaml(s);
+  const Scenario back = parse_scenario(yaml, "w.yaml");
+  EXPECT_EQ(testing::scenario_differences(s, back), "") << yaml;
+  EXPECT_NE(yaml.find("turnaround_s: 0.0125"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("one_way"), std::string::npos) << yaml;
+  // Two-way scenarios are written as they always were: no ranging section.
+  EXPECT_EQ(scenario_to_yaml(load_scenario("paper")).find("ranging"), std::string::npos);
+}
+
 const std::vector<std::string> kAwkwardText = {"B1",
                                                "null",
                                                "~",

@@ -5,7 +5,7 @@ target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Shared-library estimators run out of process, in the plugin host.
 lblcheck_add_test(NAME test_sweep_estimators
-    SOURCES test_sweep_estimators.cpp test_sweep_velocity.cpp
+    SOURCES test_sweep_estimators.cpp test_sweep_velocity.cpp test_sweep_one_way.cpp
     LIBS lblcheck_sweep lblcheck_test_plugins)
 add_dependencies(test_sweep_estimators lblcheck-plugin-host)
 

@@ -263,7 +263,7 @@ TEST(CellPing, RoundTripIsTwiceOneWayPlusTurnaroundAndNoiseIsPerPosition) {
   const Scenario paper = load_scenario("paper");
   const auto source = make_reply_source("exact", paper, 0.005);
   PingSettings s;
-  s.turnaround_s = 0.01;
+  s.turnaround_s = {0.01};
   const CellPing p = make_cell_ping(*source, s, Vec3(30, 40, 10));
   EXPECT_NEAR(p.ping.twtt_s[0], 2 * 50.0 / 1535.0 + 0.01, 1e-15);
   ASSERT_TRUE(p.ping.depth_m);

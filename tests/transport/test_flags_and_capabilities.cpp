@@ -192,11 +192,11 @@ TEST(FlagsAndCapabilities, AVersion1PeerIsSpokenToInVersion1) {
   EXPECT_EQ(wire_client->links_opened(), before);
 }
 
-TEST(FlagsAndCapabilities, ThePluginHostSpeaksVersion2) {
+TEST(FlagsAndCapabilities, ThePluginHostSpeaksVersion3) {
   auto client = open_isolated_plugin("builtin:reference", options_with_timeout(5.0));
   auto* wire_client = dynamic_cast<wire::WireClient*>(client.get());
   ASSERT_NE(wire_client, nullptr);
-  EXPECT_EQ(wire_client->protocol_version(), 2u);
+  EXPECT_EQ(wire_client->protocol_version(), 3u);
   EXPECT_EQ(wire_client->links_opened(), 1u);
 }
 

@@ -25,7 +25,10 @@ namespace {
 std::string setup_error_of(const std::string& spec, const EstimatorOptions& options = {}) {
   try {
     auto client = open_estimator(spec, options);
-    client->configure(LblConfig{{Beacon{"A", Vec3(0, 0, 10)}}, 1500, 0});
+    LblConfig config;
+    config.beacons = {Beacon{"A", Vec3(0, 0, 10)}};
+    config.sound_speed_mps = 1500;
+    client->configure(config);
   } catch (const SetupError& e) {
     return e.what();
   }
@@ -75,16 +78,16 @@ TEST(TransportSetupErrors, ExecOfACommandThatDoesNotSpeakTheProtocol) {
 }
 
 TEST(TransportSetupErrors, ExecOfAPeerWithAnotherProtocolVersion) {
-  // A fake estimator written in shell: answers HELLO with protocol 3 (newer
+  // A fake estimator written in shell: answers HELLO with protocol 4 (newer
   // than offered: against the protocol, which answers at most the offer).
-  const std::string hello = "HELLO 3 1 estimator future 9.0";
+  const std::string hello = "HELLO 4 1 estimator future 9.0";
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x", wire::crc32(hello));
   const std::string message =
       setup_error_of("exec:read line; printf '%s*%s\\n' '" + hello + "' " + crc);
   EXPECT_MESSAGE_HAS(message, "version mismatch");
-  EXPECT_MESSAGE_HAS(message, "lblcheck speaks wire protocol 2 with ABI 1");
-  EXPECT_MESSAGE_HAS(message, "(future 9.0) speaks wire protocol 3 with ABI 1");
+  EXPECT_MESSAGE_HAS(message, "lblcheck speaks wire protocol 3 with ABI 1");
+  EXPECT_MESSAGE_HAS(message, "(future 9.0) speaks wire protocol 4 with ABI 1");
 }
 
 TEST(TransportSetupErrors, TcpConnectionRefused) {

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <limits>
 
+#include "transport/internal/wire_text.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_messages.h"
-#include "transport/internal/wire_text.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -252,7 +252,7 @@ TEST(WireMessages, HandshakeConfigAndErrorRoundTrip) {
   hello.software_version = "0.1.0";
   std::string payload;
   encode_hello(hello, &payload);
-  EXPECT_EQ(payload, "HELLO 2 1 harness lblcheck 0.1.0");
+  EXPECT_EQ(payload, "HELLO 3 1 harness lblcheck 0.1.0");
   Hello back;
   std::string reason;
   ASSERT_TRUE(decode_hello(payload, &back, &reason)) << reason;
@@ -271,18 +271,33 @@ TEST(WireMessages, HandshakeConfigAndErrorRoundTrip) {
   ASSERT_TRUE(decode_config(payload, &config_back, &reason)) << reason;
   EXPECT_EQ(config_back.num_options, 2u);
   EXPECT_EQ(config_back.timing_sigma_s, 0.0);
-  encode_config(config, &payload);
+  encode_config(config, &payload, 2);
   EXPECT_EQ(payload, "CONFIG 42 1535 0.0125 4 2 1e-05");
   ASSERT_TRUE(decode_config(payload, &config_back, &reason)) << reason;
   EXPECT_EQ(config_back.timing_sigma_s, 1e-5);
+  EXPECT_FALSE(config_back.one_way);
+  config.one_way = true;
+  encode_config(config, &payload);
+  EXPECT_EQ(payload, "CONFIG 42 1535 0.0125 4 2 1e-05 1") << "version 3: the ranging";
+  ASSERT_TRUE(decode_config(payload, &config_back, &reason)) << reason;
+  EXPECT_TRUE(config_back.one_way);
   EXPECT_FALSE(decode_config("CONFIG 42 1535 0 17 0", &config_back, &reason));
 
   BeaconLine beacon{2, Beacon{"B 3", Vec3(100, 100, 10)}};
-  encode_beacon(beacon, &payload);
+  encode_beacon(beacon, &payload, 2);
   EXPECT_EQ(payload, "BEACON 2 B%203 100 100 10");
   BeaconLine beacon_back;
   ASSERT_TRUE(decode_beacon(payload, &beacon_back, &reason)) << reason;
   EXPECT_EQ(beacon_back.beacon.id, "B 3");
+  EXPECT_FALSE(beacon_back.beacon.turnaround_s) << "version 2: the config's delay";
+  beacon.beacon.turnaround_s = 0.0125;
+  beacon.beacon.reply_channel = 4;
+  encode_beacon(beacon, &payload);
+  EXPECT_EQ(payload, "BEACON 2 B%203 100 100 10 0.0125 4") << "version 3: its own delay, channel";
+  ASSERT_TRUE(decode_beacon(payload, &beacon_back, &reason)) << reason;
+  EXPECT_EQ(beacon_back.beacon.turnaround_s, 0.0125);
+  EXPECT_EQ(beacon_back.beacon.reply_channel, 4);
+  EXPECT_FALSE(decode_beacon("BEACON 2 B3 100 100 10 0.01 -1", &beacon_back, &reason));
 
   OptionLine option{"max_iterations", "20"};
   encode_option(option, &payload);

@@ -10,12 +10,12 @@
 #include "core/errors.h"
 #include "estimators/builtin_registry.h"
 #include "lblcheck/conformance/cases.h"
+#include "transport/internal/wire_server.h"
 #include "transport/tcp_client.h"
 #include "transport/wire_channel.h"
 #include "transport/wire_checksum.h"
 #include "transport/wire_client.h"
 #include "transport/wire_messages.h"
-#include "transport/internal/wire_server.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -167,9 +167,9 @@ TEST_F(WireServerTest, Version2CarriesTimingSigmaCapabilitiesAndFlags) {
 
 // A harness newer than this server is answered with the newest version it
 // speaks; a version-1 harness gets version-1 messages only (the v1 tests above).
-TEST_F(WireServerTest, ANewerHarnessIsAnsweredWithVersion2) {
-  send("HELLO 3 1 harness future 0");
-  EXPECT_EQ(reply(), "HELLO 2 1 estimator test-server 9");
+TEST_F(WireServerTest, ANewerHarnessIsAnsweredWithVersion3) {
+  send("HELLO 4 1 harness future 0");
+  EXPECT_EQ(reply(), "HELLO 3 1 estimator test-server 9");
 }
 
 TEST_F(WireServerTest, GarbageGetsOneErrorEachAndTheStreamStaysInStep) {
@@ -237,7 +237,7 @@ TEST_F(WireServerTest, VersionMismatchIsRefusedNamingBothVersions) {
   send("HELLO 2 7 harness future-lblcheck 9.9");
   const std::string r = reply();
   EXPECT_EQ(r.rfind("ERROR version", 0), 0u) << r;
-  EXPECT_NE(r.find("protocol%202%20with%20ABI%201"), std::string::npos) << r;
+  EXPECT_NE(r.find("protocol%203%20with%20ABI%201"), std::string::npos) << r;
   EXPECT_NE(r.find("protocol%202%20with%20ABI%207"), std::string::npos) << r;
   EXPECT_EQ(finish(), SessionEnd::kRefused);
 }

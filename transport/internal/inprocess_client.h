@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -57,6 +58,8 @@ class InProcessClient final : public EstimatorClient {
   EstimatorCapabilities capabilities_;  // from the table, read once
   lblcheck_estimator* instance_ = nullptr;
   uint32_t num_beacons_ = 0;
+  // Set when the plugin reads one turnaround for all beacons and they differ.
+  std::optional<LblConfig> common_turnaround_only_;
   // Reused between fixes so that a fix allocates nothing.
   lblcheck_ping ping_{};
   lblcheck_fix fix_{};

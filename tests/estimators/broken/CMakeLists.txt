@@ -7,7 +7,7 @@ set(LBLCHECK_DEFECT_PLUGINS
     crash_near_beacon hang_in_box nan_on_diagonal mirror_pick hardcoded_sound_speed
     chatty_naive_solver surface_depth placeholder_covariance deep_root_unflagged prior_picks_root
     float_time_gate sticky_gate short_ranges leak_per_fix slow_fix crash_in_create_5plus
-    clock_seeded_restart)
+    clock_seeded_restart single_turnaround gives_up_flagged)
 # Hostile plugins of the fault-injection suite (tests/reliability/): crashes
 # and hangs outside fix(), processes that outlive their host, output at load
 # time, and attempts to leave the sandbox.

@@ -1,8 +1,8 @@
 // Test plugin `abi_old_header`: stands for a plugin compiled against the
-// previous header, before the fix's flags and used_beacons and the table's
-// capabilities and max_beacons were appended. It declares its own copies of
-// those two structs as they were then, and computes builtin:reference's fixes
-// into them, so that the host must
+// previous header, before the fix's flags and used_beacons, the table's
+// capabilities and max_beacons and the config's per-beacon delays were appended. It declares its
+// own copies of those two structs as they were then, and computes builtin:reference's fixes into
+// them, so that the host must
 //   - read no capabilities past the table's struct_size (the bytes after it
 //     here look like a declaration: a host that reads them is caught), and
 //   - report flags 0 and used beacons "not reported" for fixes whose appended
@@ -50,8 +50,12 @@ const lblcheck_estimator_api* reference() {
   return lblcheck::find_builtin("reference");
 }
 
+// That header's config ended before the beacons' own delays: the plugin
+// reads turnaround_s alone, so the host must move each reply to it.
 lblcheck_estimator* old_create(const lblcheck_config* config, char* error, size_t error_len) {
-  return reference()->create(config, error, error_len);
+  lblcheck_config as_read = *config;
+  as_read.struct_size = offsetof(lblcheck_config, beacon_turnaround_s);
+  return reference()->create(&as_read, error, error_len);
 }
 void old_reset(lblcheck_estimator* self) {
   reference()->reset(self);

@@ -23,6 +23,8 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
                                    const double* depth_m, const simple_lbl_point* start,
                                    simple_lbl_point* out, char* reason, size_t reason_len) {
   simple_lbl_problem instant = *problem;
-  instant.turnaround_s = 0.0; /* the defect: the reply delay is forgotten */
+  int b;
+  for (b = 0; b < SIMPLE_LBL_MAX_BEACONS; ++b)
+    instant.turnaround_s[b] = 0.0; /* the defect: the reply delay is forgotten */
   return simple_lbl_solve_as_shipped(&instant, twtt_s, depth_m, start, out, reason, reason_len);
 }

@@ -479,9 +479,13 @@ class CarefulLm {
       error = "sound speed must be finite and positive";
       return nullptr;
     }
-    if (!std::isfinite(config.turnaround_s) || config.turnaround_s < 0.0) {
-      error = "turnaround must be finite and not negative";
-      return nullptr;
+    for (uint32_t i = 0; i < config.num_beacons && i < LBLCHECK_MAX_BEACONS; ++i) {
+      const double turnaround_s = config.beacon_turnaround_s[i];
+      if (!std::isfinite(turnaround_s) || turnaround_s < 0.0) {
+        error = "beacon " + std::to_string(i + 1) + ": turnaround must be finite and not negative";
+        return nullptr;
+      }
+      self->turnaround_s_[i] = turnaround_s;
     }
     self->count_ = static_cast<int>(config.num_beacons);
     for (int i = 0; i < self->count_; ++i) {
@@ -499,7 +503,6 @@ class CarefulLm {
         }
     }
     self->sound_speed_mps_ = config.sound_speed_mps;
-    self->turnaround_s_ = config.turnaround_s;
     const bool stated = std::isfinite(config.timing_sigma_s) && config.timing_sigma_s > 0.0;
     self->sigma_m_ =
         stated ? config.timing_sigma_s * config.sound_speed_mps : self->options_.range_sigma_m;
@@ -528,7 +531,7 @@ class CarefulLm {
     for (int i = 0; i < count_; ++i) {
       const double twtt_s = ping.twtt_s[i];
       if (std::isnan(twtt_s)) continue;  // no reply
-      range_m[i] = 0.5 * (twtt_s - turnaround_s_) * sound_speed_mps_;
+      range_m[i] = 0.5 * (twtt_s - turnaround_s_[i]) * sound_speed_mps_;
       if (!std::isfinite(range_m[i]) || range_m[i] <= 0.0 || range_m[i] > options_.max_range_m) {
         char text[LBLCHECK_REASON_LEN];
         std::snprintf(text, sizeof(text), "beacon %d: reply time %g s gives no usable range", i + 1,
@@ -638,7 +641,7 @@ class CarefulLm {
   int count_ = 0;
   std::array<Vec3, LBLCHECK_MAX_BEACONS> beacons_m_{};
   double sound_speed_mps_ = 0.0;
-  double turnaround_s_ = 0.0;
+  std::array<double, LBLCHECK_MAX_BEACONS> turnaround_s_{};  // per beacon
   double sigma_m_ = 0.015;
 };
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock_model.h"
 #include "core/ping.h"
 #include "lblcheck/conformance/genome.h"
 
@@ -24,6 +25,13 @@ struct Case {
   // The vehicle's velocity while property 1's replies are timed (END, m/s;
   // zero: at rest). truth_end_m is then its place at the interrogation.
   Vec3 velocity_end_mps = Vec3::Zero();
+  // One-way ranging (config.one_way): the clocks that time property 1's
+  // replies, synchronised since_sync before t0_s. Perfect when two-way.
+  ClockError vehicle_clock;
+  std::vector<ClockError> beacon_clocks;  // one per beacon
+  // The replies are not the exact ranges of one place: the vehicle moves, or
+  // clocks that disagree time them.
+  bool inexact() const;
 };
 
 // Ping time of a case: 0, or 10^gene s (long uptimes, where time counters wrap).
@@ -40,6 +48,10 @@ Ping exact_ping(const Case& c);
 // lines, core/vehicle_motion.h); the ping does not carry the motion, as the
 // estimator is not told it.
 Ping moving_exact_ping(const Case& c);
+// Property 1's ping of a one-way case: each beacon transmits by its clock
+// its delay after t0_s, the vehicle (moving at c.velocity_end_mps) times
+// the arrival by its clock; the reply times are 2 x measured + delay.
+Ping one_way_ping(const Case& c);
 // Exact reply times for a vehicle at pos_end_m; the depth is included when asked.
 Ping exact_ping(const LblConfig& config, const Vec3& pos_end_m, bool with_depth = true);
 

@@ -41,15 +41,22 @@ enum Gene : int {
   kNoiseSeed,
   // Appended genes (a genome text written before they existed reads back
   // with them at their nominal values).
-  kBeaconDepthSpreadM,  // 0..40: beacon depths spread about kBeaconDepthM (3-D layouts)
-  kPriorKind,           // 0 none, 1 exact, 2 metres off, 3 far off, 4 on a beacon, 5 mirror root
-  kPriorU,              // 0..1: direction / size of the prior's offset
-  kPingTimeLog10S,      // 0: pings at t = 0; else at t = 10^gene s (up to ~30 years of uptime)
-  kHeadingRad,          // direction of travel of a ping sequence
-  kStreakKind,          // 0 every reply lost, 1 two replies only, 2 one reply late
-  kStreakStart,         // first ping of the streak in a sequence (after some owed fixes)
-  kStreakLength,        // pings in the streak
-  kVehicleSpeedMps,     // 0..3: the vehicle moves (along kHeadingRad) while property 1 times it
+  kBeaconDepthSpreadM,    // 0..40: beacon depths spread about kBeaconDepthM (3-D layouts)
+  kPriorKind,             // 0 none, 1 exact, 2 metres off, 3 far off, 4 on a beacon, 5 mirror root
+  kPriorU,                // 0..1: direction / size of the prior's offset
+  kPingTimeLog10S,        // 0: pings at t = 0; else at t = 10^gene s (up to ~30 years of uptime)
+  kHeadingRad,            // direction of travel of a ping sequence
+  kStreakKind,            // 0 every reply lost, 1 two replies only, 2 one reply late
+  kStreakStart,           // first ping of the streak in a sequence (after some owed fixes)
+  kStreakLength,          // pings in the streak
+  kVehicleSpeedMps,       // 0..3: the vehicle moves (along kHeadingRad) while property 1 times it
+  kTurnaroundSpreadS,     // 0..0.02: each transponder's own delay, kTurnaroundS + up to this
+  kOneWay,                // 1: one-way ranging (synchronised clocks), property 1 times it so
+  kVehicleClockOffsetS,   // the vehicle clock's error when synchronised (s)
+  kVehicleClockDriftPpm,  // and its drift (ppm)
+  kBeaconClockOffsetS,    // 0..5e-4: each beacon clock's error, up to this either way
+  kBeaconClockDriftPpm,   // 0..0.5: each beacon clock's drift, up to this either way
+  kSinceSyncS,            // time from the clocks' synchronisation to the ping (s)
   kGeneCount
 };
 
