@@ -1,5 +1,6 @@
 # Reply times for a vehicle position, from a scenario: the reply-time sources
-# (exact, image, grt, table:FILE) and the factory that picks one, reply-time
+# (exact, image, grt, table:FILE, arr:FILE with Bellhop's arrivals files)
+# and the factory that picks one, reply-time
 # tables with the paper's bilinear interpolation and their interpolation
 # error, the trigger study, and the comparison of GRT with the image method
 # (Figure 6). This is where scenario types meet the physics of acoustics/.
@@ -14,6 +15,9 @@ add_library(lblcheck_replies STATIC
     reply_table_csv.cpp
     reply_table_parse.cpp
     reply_table_source.cpp
+    bellhop_arrivals.cpp
+    arrivals_grid.cpp
+    arrivals_reply_source.cpp
     bilinear.cpp
     interp_error.cpp
     trigger_study.cpp

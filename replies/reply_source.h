@@ -2,8 +2,10 @@
 // vehicle position, the one-way reply time of every beacon and which arrival
 // produced it. One interface, several physics: `exact` (distance / c),
 // `image` (image-method eigen-rays + trigger detection), `grt` (Gaussian ray
-// tracing) and `table:FILE` (a pre-computed reply-time table with the paper's
-// bilinear interpolation); replies/reply_source_factory.h chooses one by name.
+// tracing), `table:FILE` (a pre-computed reply-time table with the paper's
+// bilinear interpolation) and `arr:FILE` (Bellhop's eigen-rays, synthesised
+// and triggered as image and grt are); replies/reply_source_factory.h
+// chooses one by name.
 #pragma once
 
 #include <cstddef>

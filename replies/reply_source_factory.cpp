@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "replies/internal/analytic_reply_sources.h"
+#include "replies/internal/arrivals_reply_source.h"
 #include "replies/internal/grt_reply_source.h"
 #include "replies/internal/reply_table_source.h"
 #include "scenarios/scenario.h"
@@ -41,8 +42,12 @@ std::unique_ptr<ReplySource> make_reply_source(const std::string& kind_spec,
     if (kind_spec.size() == 6) throw InputError::option("times", "table: needs a file, table:FILE");
     return make_table_reply_source(std::filesystem::path(kind_spec.substr(6)), scenario);
   }
+  if (kind_spec.rfind("arr:", 0) == 0) {
+    require_trigger_level(trigger_level);
+    return make_arrivals_reply_source(kind_spec.substr(4), scenario, trigger_level);
+  }
   throw InputError::option("times", "unknown reply-time source '" + kind_spec +
-                                        "' (expected exact, image, grt or table:FILE)");
+                                        "' (expected exact, image, grt, table:FILE or arr:FILE)");
 }
 
 }  // namespace lblcheck

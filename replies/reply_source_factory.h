@@ -10,11 +10,12 @@
 
 namespace lblcheck {
 
-// `kind_spec`: exact | image | grt | table:FILE. `exact` uses the nominal
-// sound speed the estimator is told (scenarios/lbl_config.h), so exact times
-// are exactly consistent with it. Throws InputError::option
-// naming `times` (an unknown or unusable source) or `trigger` (the level
-// image and grt need: finite, > 0 volts).
+// `kind_spec`: exact | image | grt | table:FILE | arr:FILE (Bellhop's
+// arrivals; the forms of FILE in replies/internal/arrivals_reply_source.h).
+// `exact` uses the nominal sound speed the estimator is told
+// (scenarios/lbl_config.h), so exact times are exactly consistent with it.
+// Throws InputError::option naming `times` (an unknown or unusable source)
+// or `trigger` (the level image, grt and arr need: finite, > 0 volts).
 std::unique_ptr<ReplySource> make_reply_source(const std::string& kind_spec,
                                                const Scenario& scenario, double trigger_level);
 
