@@ -193,10 +193,14 @@ void setup_sweep(CLI::App& app) {
       "is one, over the whole area) or a resource check fails (DEADLINE_MISS, LEAK).");
   add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
-  cmd->add_option("--times", o->sweep.times, "reply times: exact | image | grt | table:FILE")
+  cmd->add_option("--times", o->sweep.times,
+                  "reply times: exact | image | grt | table:FILE | arr:FILE.arr (Bellhop's ASCII "
+                  "arrivals through lblcheck's synthesis and trigger; arr:B1=F1.arr,B2=F2.arr,... "
+                  "one file per beacon, arr:DIR the files DIR/lblcheck_<BEACON>.arr; "
+                  "docs/bellhop.md)")
       ->capture_default_str();
   cmd->add_option("--trigger-v,--trigger", o->sweep.trigger_level,
-                  "trigger level (volts) for image/grt times (default: the scenario's first)");
+                  "trigger level (volts) for image/grt/arr times (default: the scenario's first)");
   cmd->add_option("--noise-sigma-s", o->sweep.tolerance.noise_sigma_s,
                   "one-way timing noise added per ping (seconds, 1 sigma)")
       ->capture_default_str();

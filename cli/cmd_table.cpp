@@ -60,12 +60,14 @@ void setup_table_command(CLI::App& app) {
       "sidecar FILE.json beside it (keep the two together).");
   add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command
-      ->add_option("--model", options->build.model,
+      ->add_option("--model,--times", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
-                   "images + trigger detection) or grt (Gaussian ray tracing + trigger)")
+                   "images + trigger detection), grt (Gaussian ray tracing + trigger) or "
+                   "arr:FILE.arr (Bellhop's ASCII arrivals + trigger; arr:B1=F1.arr,... one file "
+                   "per beacon, arr:DIR the files DIR/lblcheck_<BEACON>.arr; docs/bellhop.md)")
       ->default_val("exact");
   command->add_option("--trigger-v,--trigger", options->build.trigger_level,
-                      "Trigger level, volts (Q R = 1 in the paper; needed by image and grt)");
+                      "Trigger level, volts (Q R = 1 in the paper; needed by image, grt and arr)");
   command
       ->add_option("--spacing-m", options->build.spacing_m,
                    "Distance between grid nodes, metres (must divide the area's extents)")

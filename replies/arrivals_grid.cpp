@@ -57,9 +57,8 @@ std::optional<Bracket> bracket(const std::vector<double>& v, double x, bool in_s
     return std::nullopt;
   x = std::clamp(x, v.front(), v.back());
   if (v.size() == 1) return Bracket{};
-  const std::size_t hi =
-      std::min<std::size_t>(v.size() - 1, static_cast<std::size_t>(
-                                              std::upper_bound(v.begin(), v.end(), x) - v.begin()));
+  const std::size_t hi = std::min<std::size_t>(
+      v.size() - 1, static_cast<std::size_t>(std::upper_bound(v.begin(), v.end(), x) - v.begin()));
   const std::size_t lo = hi - 1;
   const auto f = [&](double t) { return in_squares ? t * t : t; };
   Bracket b{lo, hi, (f(x) - f(v[lo])) / (f(v[hi]) - f(v[lo]))};
@@ -163,12 +162,15 @@ std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m) const {
         const Ray& ray = *entries[k].ray;
         t2 += w * ray.time_s * ray.time_s;
         linear_a += w * std::abs(ray.amplitude);
-        if (ray.amplitude == 0.0) zero_amplitude = true;
-        else inverse_a2 += w / (ray.amplitude * ray.amplitude);
+        if (ray.amplitude == 0.0) {
+          zero_amplitude = true;
+        } else {
+          inverse_a2 += w / (ray.amplitude * ray.amplitude);
+        }
       }
       const double magnitude = zero_amplitude ? linear_a : 1.0 / std::sqrt(inverse_a2);
-      out.push_back(to_arrival(*at_nearest, std::sqrt(t2),
-                               std::copysign(magnitude, at_nearest->amplitude)));
+      out.push_back(
+          to_arrival(*at_nearest, std::sqrt(t2), std::copysign(magnitude, at_nearest->amplitude)));
     } else if (at_nearest != nullptr) {
       out.push_back(to_arrival(*at_nearest, at_nearest->time_s, at_nearest->amplitude));
     }

@@ -24,12 +24,15 @@ constexpr double kSourceDepthToleranceM = 1e-3;
 // Bellhop writes the frequency in full; anything further apart is another run.
 constexpr double kFrequencyRelativeTolerance = 1e-6;
 
-std::string num(double v) { return reports::format_round_trip(v); }
+std::string num(double v) {
+  return reports::format_round_trip(v);
+}
 
 class ArrivalsReplySource final : public ReplySource {
  public:
-  ArrivalsReplySource(const Scenario& scenario, std::vector<std::shared_ptr<const ArrivalsGrid>> grids,
-                      double level, std::string files)
+  ArrivalsReplySource(const Scenario& scenario,
+                      std::vector<std::shared_ptr<const ArrivalsGrid>> grids, double level,
+                      std::string files)
       : tone_(scenario.signal), level_(level), grids_(std::move(grids)), files_(std::move(files)) {
     for (const Beacon& b : scenario.beacons) beacons_.push_back(b.pos_end_m);
   }
@@ -84,8 +87,8 @@ std::vector<std::filesystem::path> files_per_beacon(const std::string& spec,
       const std::string id = item.substr(0, eq);
       const std::optional<std::size_t> b = index_of(id);
       if (!b) {
-        throw InputError::option("times", "arr: no beacon '" + id +
-                                              "' in the scenario; its beacons: " + ids);
+        throw InputError::option(
+            "times", "arr: no beacon '" + id + "' in the scenario; its beacons: " + ids);
       }
       if (given[*b]) throw InputError::option("times", "arr: beacon " + id + " is given twice");
       given[*b] = true;
@@ -129,8 +132,8 @@ std::unique_ptr<ReplySource> make_arrivals_reply_source(const std::string& files
     const Beacon& beacon = scenario.beacons[b];
     const std::string key = paths[b].string();
     if (!std::filesystem::exists(paths[b])) {
-      throw InputError::option("times", "arr: beacon " + beacon.id + "'s arrivals file " + key +
-                                            " does not exist");
+      throw InputError::option(
+          "times", "arr: beacon " + beacon.id + "'s arrivals file " + key + " does not exist");
     }
     auto it = loaded.find(key);
     if (it == loaded.end()) {
@@ -156,8 +159,8 @@ std::unique_ptr<ReplySource> make_arrivals_reply_source(const std::string& files
     if (!source_index) {
       throw InputError(key, "Sz",
                        "no source depth at beacon " + beacon.id + "'s depth " +
-                           num(beacon.pos_end_m.z()) + " m (the file's source depths: " +
-                           depths + " m)");
+                           num(beacon.pos_end_m.z()) + " m (the file's source depths: " + depths +
+                           " m)");
     }
     auto& grid = prepared[{key, *source_index}];
     if (!grid) grid = std::make_shared<const ArrivalsGrid>(file, *source_index);

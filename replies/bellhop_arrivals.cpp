@@ -40,8 +40,9 @@ class TokenStream {
   Token expect(const std::string& field, const std::string& what) {
     if (std::optional<Token> t = next()) return *t;
     throw InputError(where(last_line()), field,
-                     "the file ends where " + what + " was expected (truncated, or a count "
-                     "above says more than the file holds)");
+                     "the file ends where " + what +
+                         " was expected (truncated, or a count "
+                         "above says more than the file holds)");
   }
 
   std::string where(std::size_t line) const { return source_ + ":" + std::to_string(line); }
@@ -78,7 +79,8 @@ std::optional<double> to_number(std::string_view s) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty() || s.size() > 64) return std::nullopt;
   std::string buffer(s);
-  std::replace_if(buffer.begin(), buffer.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
+  std::replace_if(
+      buffer.begin(), buffer.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
   double value = 0.0;
   const auto [end, ec] = std::from_chars(buffer.data(), buffer.data() + buffer.size(), value);
   if (end != buffer.data() + buffer.size()) return std::nullopt;
@@ -125,13 +127,17 @@ long read_count(TokenStream& in, const std::string& field, const std::string& wh
   return static_cast<long>(v);
 }
 
+// `line` is set to the line of the first value, for the checks on the list.
 std::vector<double> read_positions(TokenStream& in, long count, const std::string& name,
-                                   const std::string& what) {
+                                   const std::string& what, std::size_t& line) {
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(count));
   for (long i = 0; i < count; ++i) {
+    std::size_t at = 0;
     out.push_back(read_real(in, name + "[" + std::to_string(i + 1) + "]",
-                            what + " " + std::to_string(i + 1) + " of " + std::to_string(count)));
+                            what + " " + std::to_string(i + 1) + " of " + std::to_string(count),
+                            &at));
+    if (i == 0) line = at;
   }
   return out;
 }
@@ -170,9 +176,9 @@ BellhopArrival read_arrival(TokenStream& in, const std::string& at) {
   a.phase_deg = real("phase_deg", "the phase (degrees)");
   a.delay_s = real("delay_s", "the delay (s)");
   if (a.delay_s < 0.0) {
-    throw InputError(in.where(line), "delay_s",
-                     "the delay of " + at + " is negative (" +
-                         reports::format_round_trip(a.delay_s) + " s)");
+    throw InputError(
+        in.where(line), "delay_s",
+        "the delay of " + at + " is negative (" + reports::format_round_trip(a.delay_s) + " s)");
   }
   a.delay_imag_s = real("delay_imag_s", "the delay's imaginary part (s)");
   if (a.delay_imag_s > 0.0) {
@@ -213,6 +219,7 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
       flag.back() == flag.front())
     flag = flag.substr(1, flag.size() - 2);
   long n_sources = 0, n_depths = 0, n_ranges = 0;
+  std::size_t sz_line = 0, rz_line = 0, rr_line = 0;  // where each list starts
   const auto count = [&](const char* field, const char* what) {
     return read_count(in, field, what, 1, kMaxArrPositions);
   };
@@ -224,26 +231,26 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
   } else if (flag == "2D") {
     out.frequency_hz = read_real(in, "freq", "the frequency (Hz)");
     n_sources = count("Nsz", "the number of source depths");
-    out.source_depths_m = read_positions(in, n_sources, "Sz", "source depth (m)");
+    out.source_depths_m = read_positions(in, n_sources, "Sz", "source depth (m)", sz_line);
     n_depths = count("Nrz", "the number of receiver depths");
-    out.receiver_depths_m = read_positions(in, n_depths, "Rz", "receiver depth (m)");
+    out.receiver_depths_m = read_positions(in, n_depths, "Rz", "receiver depth (m)", rz_line);
     n_ranges = count("Nrr", "the number of receiver ranges");
-    out.receiver_ranges_m = read_positions(in, n_ranges, "Rr", "receiver range (m)");
+    out.receiver_ranges_m = read_positions(in, n_ranges, "Rr", "receiver range (m)", rr_line);
   } else if (const std::optional<double> f = to_number(first.text)) {
     // The older form: "freq Nsz Nrz Nrr", then the three lists without counts.
     out.headerless = true;
     if (!std::isfinite(*f)) {
-      throw InputError(in.where(first.line), "freq",
-                       "the frequency is " + quoted(first.text) +
-                           ": NaN and infinite values are refused");
+      throw InputError(
+          in.where(first.line), "freq",
+          "the frequency is " + quoted(first.text) + ": NaN and infinite values are refused");
     }
     out.frequency_hz = *f;
     n_sources = count("Nsz", "the number of source depths");
     n_depths = count("Nrz", "the number of receiver depths");
     n_ranges = count("Nrr", "the number of receiver ranges");
-    out.source_depths_m = read_positions(in, n_sources, "Sz", "source depth (m)");
-    out.receiver_depths_m = read_positions(in, n_depths, "Rz", "receiver depth (m)");
-    out.receiver_ranges_m = read_positions(in, n_ranges, "Rr", "receiver range (m)");
+    out.source_depths_m = read_positions(in, n_sources, "Sz", "source depth (m)", sz_line);
+    out.receiver_depths_m = read_positions(in, n_depths, "Rz", "receiver depth (m)", rz_line);
+    out.receiver_ranges_m = read_positions(in, n_ranges, "Rr", "receiver range (m)", rr_line);
   } else {
     throw InputError(in.where(first.line), "flag",
                      "not a Bellhop ASCII arrivals file: it opens with " + quoted(first.text) +
@@ -253,11 +260,11 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
   if (!(out.frequency_hz > 0.0)) {
     throw InputError(in.where(first.line), "freq", "the frequency must be > 0 Hz");
   }
+  require_distinct(out.source_depths_m, "Sz", "source depth (m)", in.where(sz_line));
+  require_distinct(out.receiver_depths_m, "Rz", "receiver depth (m)", in.where(rz_line));
+  require_distinct(out.receiver_ranges_m, "Rr", "receiver range (m)", in.where(rr_line));
+  require_non_negative(out.receiver_ranges_m, "Rr", "receiver range (m)", in.where(rr_line));
   const std::string header_where = in.where(first.line);
-  require_distinct(out.source_depths_m, "Sz", "source depth (m)", header_where);
-  require_distinct(out.receiver_depths_m, "Rz", "receiver depth (m)", header_where);
-  require_distinct(out.receiver_ranges_m, "Rr", "receiver range (m)", header_where);
-  require_non_negative(out.receiver_ranges_m, "Rr", "receiver range (m)", header_where);
 
   const long receivers_per_source = n_depths * n_ranges;
   if (n_sources * receivers_per_source > kMaxArrReceivers) {
@@ -270,8 +277,8 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
   long total = 0;
   for (long s = 0; s < n_sources; ++s) {
     const std::string source_at = "source depth " + std::to_string(s + 1);
-    const long max_arrivals = read_count(
-        in, "Narrmx", "the largest arrival count at " + source_at, 0, kMaxArrArrivals);
+    const long max_arrivals =
+        read_count(in, "Narrmx", "the largest arrival count at " + source_at, 0, kMaxArrArrivals);
     for (long z = 0; z < n_depths; ++z) {
       for (long r = 0; r < n_ranges; ++r) {
         const std::string receiver =
@@ -289,9 +296,8 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
             out.receivers[static_cast<std::size_t>((s * n_depths + z) * n_ranges + r)];
         list.reserve(static_cast<std::size_t>(n));
         for (long k = 0; k < n; ++k) {
-          list.push_back(read_arrival(
-              in, "arrival " + std::to_string(k + 1) + " of " + std::to_string(n) + " at " +
-                      receiver));
+          list.push_back(read_arrival(in, "arrival " + std::to_string(k + 1) + " of " +
+                                              std::to_string(n) + " at " + receiver));
         }
       }
     }
@@ -310,8 +316,8 @@ BellhopArrivals read_bellhop_arrivals(const std::filesystem::path& path) {
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(name, "cannot read the arrivals file: " + ec.message());
   if (size > kMaxArrFileBytes) {
-    throw InputError(name, "the arrivals file is " + std::to_string(size) +
-                               " bytes, more than the 1 GiB read");
+    throw InputError(
+        name, "the arrivals file is " + std::to_string(size) + " bytes, more than the 1 GiB read");
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(name, "cannot open the arrivals file");

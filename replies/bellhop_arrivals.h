@@ -31,8 +31,8 @@ struct BellhopArrival {
 };
 
 struct BellhopArrivals {
-  std::string source;      // the file, for messages
-  bool headerless = false; // the older variant, without the '2D' line
+  std::string source;       // the file, for messages
+  bool headerless = false;  // the older variant, without the '2D' line
   double frequency_hz = 0.0;
   std::vector<double> source_depths_m;    // as in the file (Bellhop writes metres)
   std::vector<double> receiver_depths_m;  // as in the file
@@ -50,10 +50,10 @@ struct BellhopArrivals {
 
 // Bounds: a file beyond them is refused (naming the count) before memory is
 // taken for it.
-inline constexpr long kMaxArrPositions = 100000;      // each of Nsz, Nrz, Nrr
-inline constexpr long kMaxArrReceivers = 10000000;    // Nsz x Nrz x Nrr
-inline constexpr long kMaxArrArrivals = 5000000;      // arrivals in the whole file
-inline constexpr long kMaxArrBounces = 100000;        // per arrival and boundary
+inline constexpr long kMaxArrPositions = 100000;    // each of Nsz, Nrz, Nrr
+inline constexpr long kMaxArrReceivers = 10000000;  // Nsz x Nrz x Nrr
+inline constexpr long kMaxArrArrivals = 5000000;    // arrivals in the whole file
+inline constexpr long kMaxArrBounces = 100000;      // per arrival and boundary
 inline constexpr std::size_t kMaxArrFileBytes = 1ull << 30;
 
 // Parses the text of an .arr file. Throws InputError("SOURCE:LINE", field,

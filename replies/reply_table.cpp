@@ -58,9 +58,9 @@ TableGrid table_grid_over(const ReceiverGrid& area, double spacing_m) {
 }
 
 void TableBuildOptions::validate() const {
-  if (model != "exact" && model != "image" && model != "grt")
-    throw InputError::option("model",
-                             "unknown model '" + model + "' (expected exact, image or grt)");
+  if (model != "exact" && model != "image" && model != "grt" && !model.starts_with("arr:"))
+    throw InputError::option(
+        "model", "unknown model '" + model + "' (expected exact, image, grt or arr:FILE)");
   if (model != "exact" && (!std::isfinite(trigger_level) || trigger_level <= 0.0))
     throw InputError::option(
         "trigger", "model " + model + " needs a trigger level, a finite number of volts > 0");

@@ -47,7 +47,7 @@ TableGrid table_grid_over(const ReceiverGrid& area, double spacing_m);
 struct ReplyTable {
   // How the table was made (the CSV's leading comment block).
   std::string scenario_name;
-  std::string model;                                                // exact | image | grt
+  std::string model;  // exact | image | grt | arr:FILE
   double trigger_level = std::numeric_limits<double>::quiet_NaN();  // volts; NaN for exact
   double sound_speed_mps = 1535.0;  // nominal speed (scenarios/lbl_config.h)
   double spacing_m = 1.0;
@@ -70,8 +70,9 @@ struct ReplyTable {
 };
 
 struct TableBuildOptions {
-  std::string model = "exact";  // exact | image | grt (make_reply_source kinds)
-  double trigger_level = std::numeric_limits<double>::quiet_NaN();  // volts; needed by image, grt
+  std::string model = "exact";  // exact | image | grt | arr:FILE (make_reply_source kinds)
+  double trigger_level =
+      std::numeric_limits<double>::quiet_NaN();  // volts; needed by image, grt, arr
   double spacing_m = 1.0;
   int threads = 1;  // <= 0: one per hardware thread; the table is identical for any count
 

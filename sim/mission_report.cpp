@@ -171,6 +171,8 @@ std::string trajectory_title(const MissionOptions& options, const std::string& e
   std::string times = options.times;
   if (times.starts_with("table:")) {
     times = std::filesystem::path(times.substr(6)).filename().string();
+  } else if (times.starts_with("arr:") && times.find('=') == std::string::npos) {
+    times = "arr:" + std::filesystem::path(times.substr(4)).filename().string();
   }
   constexpr size_t npos = std::string::npos;
   std::string label = estimator_label;
@@ -242,7 +244,6 @@ void write_trajectory_png(const Scenario& scenario, const MissionResult& result,
   }
   render_line_plot(plot, png_path);
 }
-
 
 void write_error_pngs(const MissionResult& result, const std::string& title,
                       const std::filesystem::path& dir) {

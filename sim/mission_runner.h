@@ -22,7 +22,7 @@
 namespace lblcheck::sim {
 
 struct MissionOptions {
-  std::string times = "exact";  // exact | image | grt | table:FILE
+  std::string times = "exact";  // exact | image | grt | table:FILE | arr:FILE
   double trigger_level = 0.0;   // volts, for image/grt; 0 = the scenario's first
   LoopMode loop = LoopMode::kOpen;
   // kVehicle (closed loop only): the estimator is vehicle software that steers

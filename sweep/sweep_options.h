@@ -18,7 +18,7 @@ struct Scenario;
 namespace lblcheck::sweep {
 
 struct SweepOptions {
-  std::string times = "exact";          // exact | image | grt | table:FILE
+  std::string times = "exact";          // exact | image | grt | table:FILE | arr:FILE
   std::optional<double> trigger_level;  // volts; default: the scenario's first trigger level
   double spacing_m = 2.0;               // base grid spacing (adjusted to divide the area evenly)
   std::optional<std::array<double, 4>> area;  // x0, y0, x1, y1 (m); default: beacon bounding box
