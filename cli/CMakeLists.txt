@@ -6,7 +6,7 @@ file(GLOB LBLCHECK_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(lblcheck_cli_options STATIC
     estimator_options.cpp figure_format_option.cpp image_path_options.cpp log_output.cpp mission_flags.cpp option_errors.cpp parse_guards.cpp
     resource_options.cpp run_control_options.cpp scenario_option.cpp sigint_flag.cpp
-    tolerance_options.cpp)
+    times_option.cpp tolerance_options.cpp)
 target_link_libraries(lblcheck_cli_options
     PUBLIC CLI11::CLI11 lblcheck_core lblcheck_scenarios lblcheck_acoustics lblcheck_transport
            lblcheck_sim lblcheck_sweep

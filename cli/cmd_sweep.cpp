@@ -14,6 +14,7 @@
 #include "cli/resource_options.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
+#include "cli/times_option.h"
 #include "cli/tolerance_options.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -193,12 +194,7 @@ void setup_sweep(CLI::App& app) {
       "is one, over the whole area) or a resource check fails (DEADLINE_MISS, LEAK).");
   add_scenario_option(*cmd, o->scenario, ScenarioDefault::kPaper);
   add_estimator_options(*cmd, o->estimator, EstimatorDefault::kScenarioElsePaperLike);
-  cmd->add_option("--times", o->sweep.times,
-                  "reply times: exact | image | grt | table:FILE | arr:FILE.arr (Bellhop's ASCII "
-                  "arrivals through lblcheck's synthesis and trigger; arr:B1=F1.arr,B2=F2.arr,... "
-                  "one file per beacon, arr:DIR the files DIR/lblcheck_<BEACON>.arr; "
-                  "docs/bellhop.md)")
-      ->capture_default_str();
+  add_times_option(*cmd, o->sweep.times);
   cmd->add_option("--trigger-v,--trigger", o->sweep.trigger_level,
                   "trigger level (volts) for image/grt/arr times (default: the scenario's first)");
   cmd->add_option("--noise-sigma-s", o->sweep.tolerance.noise_sigma_s,

@@ -11,6 +11,7 @@
 #include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
+#include "cli/times_option.h"
 #include "core/exit_codes.h"
 #include "replies/reply_table.h"
 #include "replies/reply_table_csv.h"
@@ -62,9 +63,8 @@ void setup_table_command(CLI::App& app) {
   command
       ->add_option("--model,--times", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
-                   "images + trigger detection), grt (Gaussian ray tracing + trigger) or "
-                   "arr:FILE.arr (Bellhop's ASCII arrivals + trigger; arr:B1=F1.arr,... one file "
-                   "per beacon, arr:DIR the files DIR/lblcheck_<BEACON>.arr; docs/bellhop.md)")
+                   "images + trigger detection), grt (Gaussian ray tracing + trigger) or " +
+                       arrivals_times_help())
       ->default_val("exact");
   command->add_option("--trigger-v,--trigger", options->build.trigger_level,
                       "Trigger level, volts (Q R = 1 in the paper; needed by image, grt and arr)");

@@ -1,5 +1,6 @@
 #include "cli/mission_flags.h"
 
+#include "cli/times_option.h"
 #include "core/errors.h"
 #include "sim/mission_report.h"
 
@@ -9,13 +10,7 @@ void add_mission_options(CLI::App& command, MissionFlags& flags, const std::stri
                          const std::string& depth_to) {
   sim::MissionOptions& m = flags.mission;
   flags.helm = helm_default;
-  command
-      .add_option("--times", m.times,
-                  "reply times: exact | image | grt | table:FILE | arr:FILE.arr (Bellhop's ASCII "
-                  "arrivals through lblcheck's synthesis and trigger; arr:B1=F1.arr,B2=F2.arr,... "
-                  "one file per beacon, arr:DIR the files DIR/lblcheck_<BEACON>.arr; "
-                  "docs/bellhop.md)")
-      ->capture_default_str();
+  add_times_option(command, m.times);
   command
       .add_option("--trigger-v,--trigger", m.trigger_level,
                   "trigger level (volts) for image/grt/arr times (0 = the scenario's first)")
