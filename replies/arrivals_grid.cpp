@@ -1,4 +1,4 @@
-#include "replies/internal/arrivals_grid.h"
+#include "replies/arrivals_grid.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 
 #include "acoustics/signal.h"
 #include "core/errors.h"
+#include "replies/arrivals_grid.h"
 #include "replies/bellhop_arrivals.h"
-#include "replies/internal/arrivals_grid.h"
 #include "replies/internal/trigger_reply.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"

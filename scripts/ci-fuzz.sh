@@ -12,7 +12,7 @@ root=$(pwd)
 build=${LBLCHECK_FUZZ_BUILD_DIR:-$root/build-ci-fuzz}
 seconds=${FUZZ_SECONDS:-20}
 jobs=${FUZZ_JOBS:-2}
-targets=(scenario_yaml reply_table_csv wire_decode ping_log_csv)
+targets=(scenario_yaml reply_table_csv bellhop_arrivals wire_decode ping_log_csv)
 
 if ! command -v clang++ >/dev/null; then
   echo "ci-fuzz: clang++ not found; libFuzzer targets skipped (the corpora are still replayed by ctest)"

@@ -17,6 +17,7 @@ endfunction()
 
 lblcheck_add_fuzzer(scenario_yaml lblcheck_scenarios)
 lblcheck_add_fuzzer(reply_table_csv lblcheck_replies)
+lblcheck_add_fuzzer(bellhop_arrivals lblcheck_replies)
 lblcheck_add_fuzzer(wire_decode lblcheck_transport)
 lblcheck_add_fuzzer(ping_log_csv lblcheck_logs)
 add_custom_target(lblcheck_fuzzers DEPENDS ${LBLCHECK_FUZZ_TARGETS})

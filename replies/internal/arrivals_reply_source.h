@@ -2,7 +2,7 @@
 // files, replies/bellhop_arrivals.h) through lblcheck's own tone-burst
 // synthesis and trigger, as the image and grt sources time theirs. How files
 // are matched to beacons, and how the receiver grid is interpolated, is in
-// docs/bellhop.md ("In") and replies/internal/arrivals_grid.h.
+// docs/bellhop.md ("In") and replies/arrivals_grid.h.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,7 @@
 # Corpus replay: each libFuzzer entry point of fuzz/targets/ compiled with the
 # normal compiler and a main that runs every file of fuzz/corpus/<target>/.
 foreach(pair IN ITEMS "scenario_yaml;lblcheck_scenarios" "reply_table_csv;lblcheck_replies"
+                      "bellhop_arrivals;lblcheck_replies"
                       "wire_decode;lblcheck_transport" "ping_log_csv;lblcheck_logs")
   list(GET pair 0 name)
   list(GET pair 1 lib)

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "core/errors.h"
+#include "replies/arrivals_grid.h"
 #include "replies/bellhop_arrivals.h"
-#include "replies/internal/arrivals_grid.h"
 #include "replies/reply_source_factory.h"
 #include "scenarios/bellhop_env.h"
 #include "scenarios/scenario.h"
