@@ -273,7 +273,8 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
                          std::to_string(n_ranges) + " receivers are more than the " +
                          std::to_string(kMaxArrReceivers) + " read");
   }
-  out.receivers.resize(static_cast<std::size_t>(n_sources * receivers_per_source));
+  // Grown as read, never sized from the counts: a short file claiming much
+  // takes no more memory than it holds.
   long total = 0;
   for (long s = 0; s < n_sources; ++s) {
     const std::string source_at = "source depth " + std::to_string(s + 1);
@@ -292,9 +293,7 @@ BellhopArrivals parse_bellhop_arrivals(std::string_view text, const std::string&
                            "more than " + std::to_string(kMaxArrArrivals) +
                                " arrivals in the file (at " + receiver + ")");
         }
-        std::vector<BellhopArrival>& list =
-            out.receivers[static_cast<std::size_t>((s * n_depths + z) * n_ranges + r)];
-        list.reserve(static_cast<std::size_t>(n));
+        std::vector<BellhopArrival>& list = out.receivers.emplace_back();
         for (long k = 0; k < n; ++k) {
           list.push_back(read_arrival(in, "arrival " + std::to_string(k + 1) + " of " +
                                               std::to_string(n) + " at " + receiver));

@@ -48,12 +48,12 @@ struct BellhopArrivals {
   }
 };
 
-// Bounds: a file beyond them is refused (naming the count) before memory is
-// taken for it.
-inline constexpr long kMaxArrPositions = 100000;    // each of Nsz, Nrz, Nrr
-inline constexpr long kMaxArrReceivers = 10000000;  // Nsz x Nrz x Nrr
-inline constexpr long kMaxArrArrivals = 5000000;    // arrivals in the whole file
-inline constexpr long kMaxArrBounces = 100000;      // per arrival and boundary
+// Bounds: a file beyond them is refused, naming the count; memory grows only
+// with what the file holds.
+inline constexpr long kMaxArrPositions = 100000;   // each of Nsz, Nrz, Nrr
+inline constexpr long kMaxArrReceivers = 1000000;  // Nsz x Nrz x Nrr
+inline constexpr long kMaxArrArrivals = 5000000;   // arrivals in the whole file
+inline constexpr long kMaxArrBounces = 100000;     // per arrival and boundary
 inline constexpr std::size_t kMaxArrFileBytes = 1ull << 30;
 
 // Parses the text of an .arr file. Throws InputError("SOURCE:LINE", field,

@@ -193,6 +193,21 @@ TEST(BellhopArrivalsReader, MalformedFilesNameTheLineAndField) {
   }
 }
 
+TEST(BellhopArrivalsReader, TooManyReceiversAreRefusedBeforeTheyAreRead) {
+  std::string text = "'2D'\n12000\n1 10\n1000";
+  for (int i = 0; i < 1000; ++i) text += " " + std::to_string(i);
+  text += "\n1001";
+  for (int i = 0; i < 1001; ++i) text += " " + std::to_string(i);
+  text += "\n";
+  try {
+    (void)parse_bellhop_arrivals(text, "big.arr");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "Nsz/Nrz/Nrr") << e.what();
+    EXPECT_NE(e.message().find("1 x 1000 x 1001 receivers"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BellhopArrivalsReader, APhaseThatIsNoSignIsRefusedWithItsLine) {
   const std::string good = slurp("tests/replies/data/isovelocity_2d.arr");
   const BellhopArrivals f = parse_bellhop_arrivals(
