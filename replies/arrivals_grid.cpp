@@ -104,7 +104,8 @@ ArrivalsGrid::ArrivalsGrid(const BellhopArrivals& file, std::size_t source_index
   }
 }
 
-std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m) const {
+std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m,
+                                         double sound_speed_mps) const {
   const std::optional<Bracket> r = bracket(ranges_m_, range_m, true);
   const std::optional<Bracket> z = bracket(depths_m_, depth_m, false);
   if (!r || !z) return std::nullopt;
@@ -134,6 +135,12 @@ std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m) const {
   std::size_t nearest = 0;
   for (std::size_t c = 1; c < corners.size(); ++c)
     if (corners[c].weight > corners[nearest].weight) nearest = c;
+  // (z - z0)(z1 - z) between two receiver depths: what the linear
+  // interpolation over depth adds to a straight ray's delay^2 (times c^2)
+  // and to its 1/amplitude^2 (times B^2), taken off again below.
+  const double span_m = depths_m_[z->hi] - depths_m_[z->lo];
+  const double depth_gap_m2 = z->w_hi * (1.0 - z->w_hi) * span_m * span_m;
+  const bool curve = depth_gap_m2 > 0.0 && std::isfinite(sound_speed_mps) && sound_speed_mps > 0.0;
 
   struct Entry {
     std::uint64_t family;
@@ -167,6 +174,14 @@ std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m) const {
         } else {
           inverse_a2 += w / (ray.amplitude * ray.amplitude);
         }
+      }
+      if (curve) {
+        const double c2 = sound_speed_mps * sound_speed_mps;
+        // B, the ray's product of reflection coefficients: |A| R = |A| c t.
+        const double b = at_nearest->amplitude * sound_speed_mps * at_nearest->time_s;
+        if (t2 - depth_gap_m2 / c2 > 0.0) t2 -= depth_gap_m2 / c2;
+        if (!zero_amplitude && b != 0.0 && inverse_a2 - depth_gap_m2 / (b * b) > 0.0)
+          inverse_a2 -= depth_gap_m2 / (b * b);
       }
       const double magnitude = zero_amplitude ? linear_a : 1.0 / std::sqrt(inverse_a2);
       out.push_back(

@@ -5,7 +5,8 @@
 // counts, its launch direction when those two are equal, its rank by delay
 // among rays of the same counts), and a family's delay and amplitude vary
 // smoothly with the receiver's position. Delay^2 and 1/amplitude^2 are
-// interpolated linearly in range^2 (and linearly in depth): a straight ray
+// interpolated linearly in range^2 (and in depth, with a straight ray's
+// curvature, at(...)): a straight ray
 // in isovelocity water -- every image-method ray -- has delay^2 = (r^2 +
 // h^2) / c^2 and 1/amplitude^2 = (r^2 + h^2) / B^2, both linear in r^2, so
 // between two ranges the interpolation is exact; in refracting water it is
@@ -16,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,8 +45,16 @@ class ArrivalsGrid {
   // The eigen-rays at horizontal range `range_m` and depth `depth_m`, sorted
   // by time; nullopt when the point is outside the receiver grid (beyond
   // kArrivalsGridToleranceM of its ranges or depths). path_m is 0: the file
-  // gives no path length, and the synthesis needs none.
-  std::optional<Arrivals> at(double range_m, double depth_m) const;
+  // gives no path length, and the synthesis needs none. Between receiver
+  // depths, `sound_speed_mps` (the water's speed at depth_m) gives the
+  // curvature in depth a straight ray has: delay^2 = (r^2 + (z - a)^2) / c^2
+  // is quadratic in z, so the linear interpolation overestimates it by
+  // (z - z0)(z1 - z) / c^2 (and 1/amplitude^2 by (z - z0)(z1 - z) / B^2),
+  // which is taken off: exact in isovelocity water, second order in
+  // refracting water. NaN: linear in depth.
+  std::optional<Arrivals> at(
+      double range_m, double depth_m,
+      double sound_speed_mps = std::numeric_limits<double>::quiet_NaN()) const;
 
   double source_depth_m() const { return source_depth_m_; }
 

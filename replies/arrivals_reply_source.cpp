@@ -33,7 +33,11 @@ class ArrivalsReplySource final : public ReplySource {
   ArrivalsReplySource(const Scenario& scenario,
                       std::vector<std::shared_ptr<const ArrivalsGrid>> grids, double level,
                       std::string files)
-      : tone_(scenario.signal), level_(level), grids_(std::move(grids)), files_(std::move(files)) {
+      : tone_(scenario.signal),
+        sound_speed_(scenario.water.sound_speed),
+        level_(level),
+        grids_(std::move(grids)),
+        files_(std::move(files)) {
     for (const Beacon& b : scenario.beacons) beacons_.push_back(b.pos_end_m);
   }
 
@@ -46,8 +50,8 @@ class ArrivalsReplySource final : public ReplySource {
   BeaconReply reply(size_t b, const Vec3& vehicle_end_m) const override {
     if (touches_beacon(vehicle_end_m, beacons_[b])) return immediate_reply();
     const Vec3 d = vehicle_end_m - beacons_[b];
-    const std::optional<Arrivals> arrivals =
-        grids_[b]->at(std::hypot(d.x(), d.y()), vehicle_end_m.z());
+    const std::optional<Arrivals> arrivals = grids_[b]->at(
+        std::hypot(d.x(), d.y()), vehicle_end_m.z(), sound_speed_.at(vehicle_end_m.z()));
     if (!arrivals) return {};  // outside the file's receivers: nothing known there
     return reply_from_trigger(detect_trigger(*arrivals, tone_, level_));
   }
@@ -57,6 +61,7 @@ class ArrivalsReplySource final : public ReplySource {
 
  private:
   ToneBurst tone_;
+  SoundSpeedProfile sound_speed_;  // between receiver depths (ArrivalsGrid::at)
   double level_;
   std::vector<Vec3> beacons_;
   std::vector<std::shared_ptr<const ArrivalsGrid>> grids_;  // per beacon, scenario order

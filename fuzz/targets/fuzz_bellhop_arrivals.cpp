@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const double r0 = file.receiver_ranges_m.front(), r1 = file.receiver_ranges_m.back();
       const double z0 = file.receiver_depths_m.front(), z1 = file.receiver_depths_m.back();
       for (const double f : {0.0, 0.37, 0.5, 1.0})
-        (void)grid.at(r0 + f * (r1 - r0), z0 + f * (z1 - z0));
+        (void)grid.at(r0 + f * (r1 - r0), z0 + f * (z1 - z0), 1500.0 * (1.0 + f));
     }
   } catch (const lblcheck::InputError&) {
     // bad input, reported

@@ -332,31 +332,34 @@ TEST(ArrivalsReplySource, TheOlderFormTimesTheSame) {
   }
 }
 
-TEST(ArrivalsReplySource, BetweenReceiverDepthsTheErrorIsTheDepthInterpolations) {
-  // Delay^2 is quadratic in depth, so linear interpolation over depth adds
-  // (z - z0)(z1 - z) / c^2 to it: exact on the receivers, small between.
+TEST(ArrivalsReplySource, BetweenReceiverDepthsTheCurvatureIsTakenOff) {
+  // Delay^2 is quadratic in depth ((z - a)^2 / c^2), so linear interpolation
+  // over depth adds (z - z0)(z1 - z) / c^2 to it; the source takes that off
+  // with the water's sound speed, and times the image method's replies.
   const fs::path dir = scratch("depths");
   const Scenario s = square();
-  write(dir / "depths.arr", image_arr_text(water_of(s), {10.0}, {8.0, 10.0, 12.0}, kRanges));
-  const auto arr = make_reply_source("arr:" + (dir / "depths.arr").string(), s, 0.005);
-  const auto image = make_reply_source("image", s, 0.005);
-  for (const double z : {8.0, 10.0, 12.0}) {
-    SCOPED_TRACE("z " + std::to_string(z));
-    EXPECT_LT(compare(*arr, *image, z, 9.1, 0.5).worst_s, 1e-9);
-  }
-  double worst_s = 0.0;
-  for (double x = 4.0; x <= 100.0; x += 9.1) {
-    const Vec3 p(x, 0.5 * x, 9.0);
-    const auto got = arr->replies(p), want = image->replies(p);
-    for (std::size_t b = 0; b < got.size(); ++b) {
-      ASSERT_EQ(got[b].label(), want[b].label());
-      if (want[b].replied)
-        worst_s = std::max(worst_s, std::abs(got[b].one_way_s - want[b].one_way_s));
+  const ImageWater w = water_of(s);
+  write(dir / "depths.arr", image_arr_text(w, {10.0}, {8.0, 10.0, 12.0}, kRanges));
+  for (const double level : {0.005, 0.013}) {
+    const auto arr = make_reply_source("arr:" + (dir / "depths.arr").string(), s, level);
+    const auto image = make_reply_source("image", s, level);
+    for (const double z : {8.0, 9.0, 10.0, 11.0, 11.5, 12.0}) {
+      SCOPED_TRACE("z " + std::to_string(z) + ", level " + std::to_string(level));
+      EXPECT_LT(compare(*arr, *image, z, 9.1, 0.5).worst_s, 1e-9);
     }
   }
-  std::printf("z = 9 m between receivers at 8 and 10 m: worst %.3g s\n", worst_s);
-  EXPECT_GT(worst_s, 0.0);
-  EXPECT_LT(worst_s, 2e-4);
+  // Linear alone (no sound speed): the direct ray's delay^2 is off by
+  // exactly (z - z0)(z1 - z) / c^2, 72 us at 4.5 m from the source.
+  const ArrivalsGrid grid(read_bellhop_arrivals(dir / "depths.arr"), 0);
+  for (const double r : {4.5, 30.0, 120.0}) {
+    const auto linear = grid.at(r, 9.0);
+    ASSERT_TRUE(linear.has_value());
+    const double truth_s = std::hypot(r, 1.0) / w.c_mps;
+    EXPECT_EQ((*linear)[0].bounces(), 0);
+    EXPECT_NEAR((*linear)[0].time_s, std::sqrt(truth_s * truth_s + 1.0 / (w.c_mps * w.c_mps)),
+                1e-15);
+    EXPECT_NEAR(grid.at(r, 9.0, w.c_mps)->front().time_s, truth_s, 1e-15);
+  }
 }
 
 TEST(ArrivalsReplySource, OutsideTheReceiversThereIsNoReply) {
