@@ -15,6 +15,12 @@ struct Arrival {
                            // GRT contributions also carry their Gaussian weight W(q_i)
   int surface_bounces = 0;
   int bottom_bounces = 0;
+  // Carrier phase (radians): the arrival sounds amplitude * s(t - time_s)
+  // with the burst's carrier sin(w tau) advanced to sin(w tau + phase_rad).
+  // 0 for the image method's and GRT's rays (their sign is in the
+  // amplitude); a Bellhop ray through a caustic has -pi/2. Last, so that
+  // brace-initialised arrivals keep their meaning.
+  double phase_rad = 0.0;
 
   int bounces() const { return surface_bounces + bottom_bounces; }
 };

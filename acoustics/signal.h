@@ -1,13 +1,14 @@
 // Received-signal synthesis and trigger detection: ONE implementation, fed by
 // any list of arrivals (image method or Gaussian ray tracing).
-//   V(t) = Q R sum_i amplitude_i s(t - time_i),  s the normalised tone burst.
+//   V(t) = Q R sum_i amplitude_i s_i(t - time_i),  s the normalised tone burst
+// (its carrier advanced by the arrival's phase_rad, 0 for image and GRT rays).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "core/waveguide.h"
 #include "acoustics/arrival.h"
+#include "core/waveguide.h"
 
 namespace lblcheck {
 

@@ -15,9 +15,10 @@ namespace detail {
 
 void require_finite_arrivals(const Arrivals& arrivals, const std::string& where) {
   for (size_t i = 0; i < arrivals.size(); ++i) {
-    if (!std::isfinite(arrivals[i].time_s) || !std::isfinite(arrivals[i].amplitude)) {
+    if (!std::isfinite(arrivals[i].time_s) || !std::isfinite(arrivals[i].amplitude) ||
+        !std::isfinite(arrivals[i].phase_rad)) {
       throw InputError(where, "arrivals[" + std::to_string(i) + "]",
-                       "arrival time and amplitude must be finite");
+                       "arrival time, amplitude and phase must be finite");
     }
   }
 }
@@ -34,9 +35,11 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
   }
   // Arrivals at exactly the same time (the pairs at mid-water) are merged:
   // their phasors add, so a cancelling pair weighs nothing in the bounds.
-  // re_ holds each entry's summed amplitude until it becomes the phasor.
+  // re_, im_ hold each entry's summed complex amplitude Q R a exp(i phase)
+  // until it becomes the phasor (im_ stays 0 for arrivals without a phase).
   time_s_.reserve(n);
   re_.reserve(n);
+  im_.reserve(n);
   size_t m = 0;  // entries so far; order_[0, m) is rewritten in place
   for (size_t k = 0; k < n; ++k) {
     const int index = order_[k];
@@ -44,16 +47,24 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
     if (time_s_.empty() || a.time_s != time_s_.back()) {
       time_s_.push_back(a.time_s);
       re_.push_back(0.0);
+      im_.push_back(0.0);
+      phased_.push_back(false);
       ++m;
     }
-    re_.back() += shape.qr * a.amplitude;
+    if (a.phase_rad == 0.0) {
+      re_.back() += shape.qr * a.amplitude;
+    } else {
+      re_.back() += shape.qr * a.amplitude * std::cos(a.phase_rad);
+      im_.back() += shape.qr * a.amplitude * std::sin(a.phase_rad);
+      phased_.back() = true;
+    }
     order_[m - 1] = index;  // the last of a tie is the latest begun
   }
   order_.resize(m);
-  im_.resize(m);
   abs_prefix_.assign(m + 1, 0.0);
   for (size_t k = 0; k < m; ++k) {
-    abs_prefix_[k + 1] = abs_prefix_[k] + std::abs(re_[k]);
+    const double magnitude = phased_[k] ? std::hypot(re_[k], im_[k]) : std::abs(re_[k]);
+    abs_prefix_[k + 1] = abs_prefix_[k] + magnitude;
   }
   // The phasors' prefix sums serve only ranges longer than kSplitAbove; a
   // shorter list turns its amplitudes into phasors as the scan reaches them
@@ -72,8 +83,16 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
 void SignalEvaluator::make_phasors(size_t upto) const {
   for (; phasors_ < upto; ++phasors_) {
     const double amp_sum = re_[phasors_];
-    re_[phasors_] = amp_sum * std::cos(shape_.omega_rad_s * time_s_[phasors_]);
-    im_[phasors_] = -amp_sum * std::sin(shape_.omega_rad_s * time_s_[phasors_]);
+    const double c = std::cos(shape_.omega_rad_s * time_s_[phasors_]);
+    const double s = std::sin(shape_.omega_rad_s * time_s_[phasors_]);
+    if (!phased_[phasors_]) {
+      re_[phasors_] = amp_sum * c;
+      im_[phasors_] = -amp_sum * s;
+    } else {  // (re + i im) exp(-i w t)
+      const double amp_im = im_[phasors_];
+      re_[phasors_] = amp_sum * c + amp_im * s;
+      im_[phasors_] = amp_im * c - amp_sum * s;
+    }
   }
 }
 
@@ -144,7 +163,7 @@ double received_voltage(const Arrivals& arrivals, const ToneBurst& tone, double 
   double v = 0.0;
   for (const Arrival& a : arrivals) {
     const double tau_s = t_s - a.time_s;
-    v += a.amplitude * shape.envelope(tau_s) * std::sin(shape.omega_rad_s * tau_s);
+    v += a.amplitude * shape.envelope(tau_s) * std::sin(shape.omega_rad_s * tau_s + a.phase_rad);
   }
   return shape.qr * v;
 }

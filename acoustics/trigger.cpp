@@ -95,6 +95,8 @@ TriggerResult detect_trigger(const Arrivals& arrivals, const ToneBurst& tone, do
   double scan_from_s = t0_s;
   if (peak < level) {
     scan_from_s = next_s;
+  } else if (arrivals[first].phase_rad != 0.0) {
+    // A phased carrier is not the lone burst solved below: scanned from its start.
   } else if (const auto tau_s = detail::lone_burst_crossing_s(shape, level / peak)) {
     if (t0_s + *tau_s < next_s) {
       return reply(arrivals, t0_s + *tau_s, static_cast<int>(first));

@@ -93,6 +93,9 @@ std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, 
 // its crossing, solved like the first arrival's in detect_trigger. The caller
 // knows nothing crossed before t_j.
 std::optional<double> lone_entry_crossing(const SignalEvaluator& ev, size_t j, double level) {
+  if (ev.has_phase(j)) {
+    return std::nullopt;  // the lone solution is for sin(w tau): scanned instead
+  }
   const double t_j = ev.time_s(j);
   if (ev.abs_sum(Range{ev.first_sounding_at(t_j), j}) != 0.0) {
     return std::nullopt;

@@ -8,9 +8,6 @@
 #include <string>
 #include <tuple>
 
-#include "core/errors.h"
-#include "reports/number_format.h"
-
 namespace lblcheck {
 namespace {
 
@@ -23,18 +20,14 @@ std::vector<std::size_t> sorted_order(const std::vector<double>& values) {
   return order;
 }
 
-// The sign a phase of a multiple of 180 degrees stands for.
-double phase_sign(const BellhopArrival& a, const std::string& source) {
-  const double half_turns = std::round(a.phase_deg / 180.0);
-  if (!(std::abs(a.phase_deg - 180.0 * half_turns) <= kArrivalsPhaseToleranceDeg)) {
-    throw InputError(source + ":" + std::to_string(a.line), "phase_deg",
-                     "phase " + reports::format_round_trip(a.phase_deg) +
-                         " degrees is not a multiple of 180: lblcheck's signal synthesis sums "
-                         "real amplitudes, so it takes the 0 and 180 degrees of rigid and "
-                         "pressure-release boundaries, not a caustic's or a lossy boundary's "
-                         "phase");
-  }
-  return std::fmod(std::abs(half_turns), 2.0) == 0.0 ? 1.0 : -1.0;
+// A phase within kArrivalsPhaseToleranceDeg of a multiple of 180 degrees is
+// the ray's sign (exactly what the image method's reflection coefficients
+// give); any other is kept as the carrier's phase. Returns {sign, phase_rad}.
+std::pair<double, double> sign_and_phase(double phase_deg) {
+  const double half_turns = std::round(phase_deg / 180.0);
+  if (std::abs(phase_deg - 180.0 * half_turns) <= kArrivalsPhaseToleranceDeg)
+    return {std::fmod(std::abs(half_turns), 2.0) == 0.0 ? 1.0 : -1.0, 0.0};
+  return {1.0, std::remainder(phase_deg, 360.0) * std::numbers::pi / 180.0};
 }
 
 // Packs a family: bounce counts (< 2^18 each, the reader bounds them to
@@ -93,8 +86,9 @@ ArrivalsGrid::ArrivalsGrid(const BellhopArrivals& file, std::size_t source_index
         Ray ray;
         ray.family = family_key(a.top_bounces, a.bottom_bounces, direction, rank);
         ray.time_s = a.delay_s;
-        ray.amplitude =
-            phase_sign(a, file.source) * a.amplitude * std::exp(omega_rad_s * a.delay_imag_s);
+        const auto [sign, phase_rad] = sign_and_phase(a.phase_deg);
+        ray.amplitude = sign * a.amplitude * std::exp(omega_rad_s * a.delay_imag_s);
+        ray.phase_rad = phase_rad;
         ray.surface_bounces = a.top_bounces;
         ray.bottom_bounces = a.bottom_bounces;
         out.push_back(ray);
@@ -122,6 +116,7 @@ std::optional<Arrivals> ArrivalsGrid::at(double range_m, double depth_m,
     Arrival a;
     a.time_s = time_s;
     a.amplitude = amplitude;
+    a.phase_rad = ray.phase_rad;
     a.surface_bounces = ray.surface_bounces;
     a.bottom_bounces = ray.bottom_bounces;
     return a;

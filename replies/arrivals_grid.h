@@ -29,15 +29,16 @@ namespace lblcheck {
 // Ends of the grid: a vehicle this close beyond the first or last range or
 // depth (the precision the file's numbers are written to) is on it.
 inline constexpr double kArrivalsGridToleranceM = 1e-3;
-// Phases within this of a multiple of 180 degrees are a sign.
+// Phases within this of a multiple of 180 degrees are a sign (Bellhop
+// writes single precision: 10 bounces of 180 degrees are 1800.0001).
 inline constexpr double kArrivalsPhaseToleranceDeg = 0.01;
 
 class ArrivalsGrid {
  public:
-  // Throws InputError naming the file, line and field for an arrival that
-  // lblcheck's synthesis cannot take: a phase that is not a multiple of 180
-  // degrees (a caustic's 90: the synthesis sums real amplitudes).
-  // Attenuation (the delay's imaginary part) scales the amplitude by
+  // A phase that is a multiple of 180 degrees becomes the ray's sign, any
+  // other (a caustic's -90) its carrier phase, taken between receivers from
+  // the nearest (a family keeps its phase across a cell unless a caustic
+  // crosses it). Attenuation (the delay's imaginary part) scales the amplitude by
   // exp(2 pi f Im(delay)) at the file's frequency f, as Bellhop's coherent
   // sum A exp(-i omega delay) does.
   ArrivalsGrid(const BellhopArrivals& file, std::size_t source_index);
@@ -62,7 +63,8 @@ class ArrivalsGrid {
   struct Ray {
     std::uint64_t family = 0;
     double time_s = 0.0;
-    double amplitude = 0.0;  // signed: the phase's sign and the attenuation applied
+    double amplitude = 0.0;  // signed: a phase of 0 or 180 degrees, and the attenuation applied
+    double phase_rad = 0.0;  // any other phase: the carrier's (Arrival::phase_rad)
     int surface_bounces = 0;
     int bottom_bounces = 0;
   };

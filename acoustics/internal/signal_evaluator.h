@@ -1,5 +1,5 @@
 // Arrivals prepared for many evaluations of V(t): sorted by time once, each
-// turned into a phasor p_i = Q R a_i exp(-i w t_i), so that
+// turned into a phasor p_i = Q R a_i exp(i (phase_i - w t_i)), so that
 //   V(t) = Im(exp(i w t) Z(t)),  Z(t) = sum_i p_i env(t - t_i).
 // Per arrival an evaluation costs one envelope (a cosine only on a ramp)
 // instead of a sine and a cosine, and |Z(t)| is the signal's envelope, which
@@ -44,6 +44,9 @@ class SignalEvaluator {
     make_phasors(sorted_i + 1);
     return im_[sorted_i];
   }
+  // Whether the entry has a carrier phase (Arrival::phase_rad): its burst is
+  // not sin(w tau) under the envelope, so it is scanned, never solved alone.
+  bool has_phase(size_t sorted_i) const { return phased_[sorted_i]; }
 
   // Moves `range` forward to the arrivals sounding at some instant of
   // [t_a_s, t_b_s]; calls must come with non-decreasing times.
@@ -90,6 +93,7 @@ class SignalEvaluator {
   std::vector<double> re_prefix_, im_prefix_;  // prefix sums of the phasors
   std::vector<double> abs_prefix_;             // abs_prefix_[k] = sum of Q R |a| over the first k
   std::vector<int> order_;                     // original index of each sorted arrival
+  std::vector<bool> phased_;                   // per entry: some arrival has a phase
 };
 
 }  // namespace lblcheck::detail

@@ -4,7 +4,7 @@ lblcheck_add_test(NAME test_image_signal
             test_image_method_paper.cpp test_image_method_input.cpp
             test_image_method_properties.cpp
             test_signal.cpp test_trigger.cpp test_trigger_properties.cpp
-            test_trigger_skip.cpp
+            test_trigger_skip.cpp test_trigger_phase.cpp
     LIBS lblcheck_acoustics)
 # End-to-end: `lblcheck arrivals | signal | trigger-bound` through the binary.
 lblcheck_add_test(NAME test_acoustics_cli SOURCES test_acoustics_cli.cpp LIBS lblcheck_core)

@@ -4,12 +4,14 @@
 // eigen-rays are the image rays, so the two must time the same reply.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "core/errors.h"
 #include "replies/arrivals_grid.h"
@@ -208,24 +210,35 @@ TEST(BellhopArrivalsReader, TooManyReceiversAreRefusedBeforeTheyAreRead) {
   }
 }
 
-TEST(BellhopArrivalsReader, APhaseThatIsNoSignIsRefusedWithItsLine) {
+TEST(ArrivalsGrid, APhaseThatIsNoSignIsTheCarriersPhase) {
   const std::string good = slurp("tests/replies/data/isovelocity_2d.arr");
-  const BellhopArrivals f = parse_bellhop_arrivals(
-      with_line(good, 15, "  1.58E-02  90.0  4.2E-02  0.0  -18.4  18.4  1  0"), "m.arr");
-  try {
-    ArrivalsGrid grid(f, 0);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "m.arr:15");
-    EXPECT_EQ(e.field(), "phase_deg");
+  for (const auto& [degrees, sign, phase_rad] :
+       {std::tuple{90.0, 1.0, std::numbers::pi / 2}, std::tuple{-90.0, 1.0, -std::numbers::pi / 2},
+        std::tuple{450.0, 1.0, std::numbers::pi / 2}, std::tuple{540.0, -1.0, 0.0},
+        std::tuple{1800.0001, 1.0, 0.0}, std::tuple{-180.0, -1.0, 0.0}}) {
+    SCOPED_TRACE(degrees);
+    const std::string line =
+        "  1.58E-02  " + std::to_string(degrees) + "  4.2E-02  0.0  -18.4  18.4  1  0";
+    const ArrivalsGrid grid(parse_bellhop_arrivals(with_line(good, 15, line), "m.arr"), 0);
+    const auto at60 = grid.at(60.0, 10.0);
+    ASSERT_TRUE(at60.has_value());
+    const auto ray = std::find_if(at60->begin(), at60->end(),
+                                  [](const Arrival& a) { return a.time_s == 4.2e-2; });
+    ASSERT_NE(ray, at60->end());
+    EXPECT_EQ(ray->amplitude, sign * 1.58e-2);
+    EXPECT_NEAR(ray->phase_rad, phase_rad, 1e-12);
+    // Between receivers the family keeps the nearest receiver's phase.
+    const auto at50 = grid.at(50.0, 10.0);
+    ASSERT_TRUE(at50.has_value());
+    const auto phased = std::count_if(at50->begin(), at50->end(),
+                                      [](const Arrival& a) { return a.phase_rad != 0.0; });
+    EXPECT_EQ(phased, phase_rad == 0.0 ? 0 : 1);
+    for (const Arrival& a : *at50) {
+      if (a.phase_rad != 0.0) {
+        EXPECT_NEAR(a.phase_rad, phase_rad, 1e-12);
+      }
+    }
   }
-  // 540 degrees (three pressure-release bounces) is a sign: accepted.
-  EXPECT_NO_THROW(
-      ArrivalsGrid(parse_bellhop_arrivals(with_line(good, 15,
-                                                    "  1.58E-02  540.0  4.2E-02  0.0  -18.4  "
-                                                    "18.4  1  0"),
-                                          "m.arr"),
-                   0));
 }
 
 // ---- the receiver grid ---------------------------------------------------
