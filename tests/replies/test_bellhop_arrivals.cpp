@@ -21,6 +21,7 @@
 #include "scenarios/scenario.h"
 #include "tests/replies/image_arr_text.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/text_file.h"
 
 namespace lblcheck {
 namespace {
@@ -28,13 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::image_arr_text;
 using test_support::ImageWater;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = test_support::fresh_scratch_dir("bellhop_arr_" + name);
@@ -152,7 +146,7 @@ std::string with_line(const std::string& text, std::size_t line, const std::stri
 }
 
 TEST(BellhopArrivalsReader, MalformedFilesNameTheLineAndField) {
-  const std::string good = slurp("tests/replies/data/isovelocity_2d.arr");
+  const std::string good = test_support::read_text("tests/replies/data/isovelocity_2d.arr");
   const std::string arrival9 =
       "  2.773500981E-02  180.000000  2.4037008503E-02  0.0  -33.690068  33.690068  1  0";
   std::string truncated = good.substr(0, good.rfind("  1.386750491E-02"));
@@ -211,7 +205,7 @@ TEST(BellhopArrivalsReader, TooManyReceiversAreRefusedBeforeTheyAreRead) {
 }
 
 TEST(ArrivalsGrid, APhaseThatIsNoSignIsTheCarriersPhase) {
-  const std::string good = slurp("tests/replies/data/isovelocity_2d.arr");
+  const std::string good = test_support::read_text("tests/replies/data/isovelocity_2d.arr");
   for (const auto& [degrees, sign, phase_rad] :
        {std::tuple{90.0, 1.0, std::numbers::pi / 2}, std::tuple{-90.0, 1.0, -std::numbers::pi / 2},
         std::tuple{450.0, 1.0, std::numbers::pi / 2}, std::tuple{540.0, -1.0, 0.0},

@@ -13,6 +13,7 @@
 #include "tests/replies/image_arr_text.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
@@ -23,13 +24,6 @@ fs::path scratch(const std::string& name) {
   const fs::path dir = lblcheck::test_support::fresh_scratch_dir("bellhop_arr_cli_" + name);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The paper's water (scenarios/paper.yaml): 20 m, 1535 m/s, pressure-release
@@ -65,8 +59,8 @@ TEST(BellhopArrivalsCli, SweepWithArrivalsMatchesTheImageSweep) {
   const auto i = run_cli(common + "--times image -o " + (dir / "image").string(), true);
   ASSERT_LE(a.exit_code, 1) << a.output;
   ASSERT_EQ(a.exit_code, i.exit_code) << a.output << i.output;
-  const auto got = rows(slurp(dir / "arr/cells.csv"));
-  const auto want = rows(slurp(dir / "image/cells.csv"));
+  const auto got = rows(lblcheck::test_support::read_text(dir / "arr/cells.csv"));
+  const auto want = rows(lblcheck::test_support::read_text(dir / "image/cells.csv"));
   ASSERT_GT(got.size(), 100u);
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t r = 0; r < got.size(); ++r) {
@@ -93,7 +87,7 @@ TEST(BellhopArrivalsCli, TableAndMissionTakeArrivals) {
                              true);
   ASSERT_EQ(table.exit_code, 0) << table.output;
   EXPECT_NE(table.output.find("model arr:"), std::string::npos) << table.output;
-  EXPECT_NE(slurp(dir / "t.csv").find("direct"), std::string::npos);
+  EXPECT_NE(lblcheck::test_support::read_text(dir / "t.csv").find("direct"), std::string::npos);
   const auto mission = run_cli(
       "mission --estimator builtin:reference --max-duration-s 20 --times arr:" + arr.string() +
           " -o " + (dir / "m").string(),
