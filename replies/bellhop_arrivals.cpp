@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -41,8 +42,8 @@ class TokenStream {
     if (std::optional<Token> t = next()) return *t;
     throw InputError(where(last_line()), field,
                      "the file ends where " + what +
-                         " was expected (truncated, or a count "
-                         "above says more than the file holds)");
+                         " was expected (truncated, or a count above says more than the file "
+                         "holds)");
   }
 
   std::string where(std::size_t line) const { return source_ + ":" + std::to_string(line); }
@@ -84,7 +85,11 @@ std::optional<double> to_number(std::string_view s) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(buffer.data(), buffer.data() + buffer.size(), value);
   if (end != buffer.data() + buffer.size()) return std::nullopt;
-  if (ec == std::errc::result_out_of_range) return HUGE_VAL;  // beyond double: not finite
+  if (ec == std::errc::result_out_of_range) {
+    // Beyond double: an overflow is not finite, an underflow is (nearly) 0.
+    const double rounded = std::strtod(buffer.c_str(), nullptr);
+    return std::isfinite(rounded) ? rounded : HUGE_VAL;
+  }
   if (ec != std::errc()) return std::nullopt;
   return value;
 }

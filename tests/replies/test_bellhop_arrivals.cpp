@@ -120,9 +120,11 @@ TEST(BellhopArrivalsReader, TheOlderHeaderlessFormReadsTheSame) {
 }
 
 TEST(BellhopArrivalsReader, AcceptsFortranSpellings) {
-  // A D exponent, a leading '+', the flag without quotes, a wrapped line.
+  // A D exponent, a leading '+', the flag without quotes, a wrapped line,
+  // an imaginary delay below the smallest double (0, not infinite).
   const BellhopArrivals f = parse_bellhop_arrivals(
-      "2D\n 1.2D+04\n 1 10.0\n 1 +10\n 1 30\n 1\n 1\n 3.3333333D-02 0 2.0D-02 0.0 0.0\n 0.0 0 0\n",
+      "2D\n 1.2D+04\n 1 10.0\n 1 +10\n 1 30\n 1\n 1\n 3.3333333D-02 0 2.0D-02 -1e-400 0.0\n "
+      "0.0 0 0\n",
       "wrapped.arr");
   EXPECT_EQ(f.frequency_hz, 12000.0);
   ASSERT_EQ(f.at(0, 0, 0).size(), 1u);
