@@ -11,6 +11,7 @@
 #include "cli/log_output.h"
 #include "cli/run_control_options.h"
 #include "cli/scenario_option.h"
+#include "cli/times_option.h"
 #include "core/exit_codes.h"
 #include "replies/reply_table.h"
 #include "replies/reply_table_csv.h"
@@ -60,12 +61,13 @@ void setup_table_command(CLI::App& app) {
       "sidecar FILE.json beside it (keep the two together).");
   add_scenario_option(*command, options->scenario, ScenarioDefault::kPaper);
   command
-      ->add_option("--model", options->build.model,
+      ->add_option("--model,--times", options->build.model,
                    "Acoustic model: exact (distance / nominal sound speed), image (method of "
-                   "images + trigger detection) or grt (Gaussian ray tracing + trigger)")
+                   "images + trigger detection), grt (Gaussian ray tracing + trigger) or " +
+                       arrivals_times_help())
       ->default_val("exact");
   command->add_option("--trigger-v,--trigger", options->build.trigger_level,
-                      "Trigger level, volts (Q R = 1 in the paper; needed by image and grt)");
+                      "Trigger level, volts (Q R = 1 in the paper; needed by image, grt and arr)");
   command
       ->add_option("--spacing-m", options->build.spacing_m,
                    "Distance between grid nodes, metres (must divide the area's extents)")
