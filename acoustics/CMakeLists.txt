@@ -13,6 +13,7 @@ add_library(lblcheck_acoustics STATIC
     ray_profile.cpp
     ray_segment.cpp
     ray_trace.cpp
+    ray_tube.cpp
     ray_fan.cpp
     grt_options.cpp
     grt_geometry.cpp

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "acoustics/internal/grt_geometry.h"
 #include "acoustics/grt_parallel.h"
+#include "acoustics/internal/grt_geometry.h"
+#include "acoustics/internal/ray_tube.h"
 #include "acoustics/ray_fan.h"
 #include "acoustics/ray_trace.h"
 
@@ -74,11 +75,15 @@ GeneralGrtResult grt_contributions_general(const Waveguide& water, const Vec3& s
         found[i].weights.push_back({rx * n_images + j, w * cell});
         const RayNode* in_copy = node_in_copy(ray, ca.segment, im.copy, layered.depth_m);
         if (in_copy == nullptr || in_copy->bounces() > options.max_bounces) continue;
-        const double s_eff = std::hypot(ca.s_m, miss);
+        // Every ray carries its own ray tube, taken at its closest point and
+        // carried to the receiver on the wavefront's curvatures (exact for
+        // the spherical wavefronts of isovelocity water, as in GrtModel).
+        const RayTube tube = ray_tube_at_range(ray, ca.rho_m);
         Arrival a;
-        a.time_s = ca.t_s + (s_eff - ca.s_m) / ca.c_mps;
-        a.path_m = s_eff;
-        a.amplitude = in_copy->amplitude * w * cell / s_eff;
+        a.time_s = ca.t_s + wavefront_delay_s(ca.s_m, ca.c_mps, tube.mu_in_plane, ca.miss_m,
+                                              tube.mu_across, side, a.path_m);
+        const double spreading = tube.valid ? tube.amplitude * ca.s_m / a.path_m : 1.0 / a.path_m;
+        a.amplitude = in_copy->amplitude * w * cell * spreading;
         a.surface_bounces = in_copy->surface_bounces;
         a.bottom_bounces = in_copy->bottom_bounces;
         found[i].hits.push_back({rx, j, a});

@@ -262,6 +262,7 @@ RayApproach closest_approach(const RayPath& ray, double rho_m, double z_unf_m) {
   out.s_m = a.s_m + sigma;
   out.t_s = a.t_s + p.dt_s;
   out.miss_m = std::hypot(px - p.d_rho_m, pz - p.d_z_m);
+  out.rho_m = a.rho_m + p.d_rho_m;
   out.c_mps = p.c_mps;
   out.amplitude = a.amplitude;
   out.surface_bounces = a.surface_bounces;

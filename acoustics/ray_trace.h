@@ -83,6 +83,7 @@ struct RayApproach {
   bool found = false;
   double s_m = 0.0, t_s = 0.0;
   double miss_m = 0.0;  // in-plane distance at the closest approach
+  double rho_m = 0.0;   // range of the closest point
   double c_mps = 0.0;   // sound speed there
   double amplitude = 1.0;
   int surface_bounces = 0, bottom_bounces = 0;

@@ -44,4 +44,22 @@ inline double linear_gradient_time_s(double g_per_s, double c1_mps, double c2_mp
   return std::acosh(1.0 + g_per_s * g_per_s * d2 / (2.0 * c1_mps * c2_mps)) / std::abs(g_per_s);
 }
 
+// Ray-tube amplitude of the direct path in c = c0 + g z (unbounded), in a
+// form that uses none of the tracer's: rays are circles centred on the depth
+// zeta = 0 where c = g zeta would vanish. The one through both points has its
+// centre x_c = (r^2 + zeta_r^2 - zeta_s^2) / (2 r) from the source and
+// radius R = |zeta_s| / cos(theta0). On it x = zeta_s tan(theta0) +- W,
+// W = sqrt(R^2 - zeta^2) and |sin(theta_r)| = W / R, which makes
+// |dr/dtheta0|_z |sin(theta_r)| = r / cos(theta0), so that A^2 = c_r
+// cos(theta0) / (c_s r |dr/dtheta0| |sin(theta_r)|) reduces to
+//   A = cos(theta0) sqrt(c_r / c_s) / r   (1 / R as g -> 0).
+inline double linear_gradient_amplitude(double g_per_s, double c1_mps, double c2_mps,
+                                        double horizontal_m) {
+  const double zeta1 = c1_mps / g_per_s, zeta2 = c2_mps / g_per_s;
+  const double r = horizontal_m;
+  const double x_c = (r * r + zeta2 * zeta2 - zeta1 * zeta1) / (2.0 * r);
+  const double cos0 = std::abs(zeta1) / std::hypot(x_c, zeta1);
+  return cos0 * std::sqrt(c2_mps / c1_mps) / r;
+}
+
 }  // namespace lblcheck::test
