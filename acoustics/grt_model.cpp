@@ -5,6 +5,7 @@
 #include <deque>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "acoustics/internal/grt_coalesce.h"
 #include "acoustics/internal/grt_geometry.h"
@@ -47,7 +48,8 @@ GrtModel::GrtModel(const Waveguide& water, const Vec3& source_end_m, double max_
     : water_(make_layered_water(water)),
       source_(source_end_m),
       max_range_m_(max_range_m),
-      options_(options) {
+      options_(options),
+      isovelocity_(water_.is_isovelocity()) {
   options_.require_valid(kWhere);
   require_in_water(water_, source_end_m, kWhere, "source_end_m");
   if (!std::isfinite(max_range_m) || max_range_m <= 0.0)
@@ -98,7 +100,7 @@ std::vector<GrtModel::Candidate> GrtModel::find_candidates(const View& v) const 
       sk.z_m = ray_depth_at_range(rays_[k], r);
     }
     std::deque<RayPath> extra;
-    samples = resolve_folds(samples, r, extra);
+    samples = resolve_folds(std::move(samples), r, extra);
     // An eigen-ray's time from a bracketing sample: its closest approach to
     // the image plus the curvature term (exact in isovelocity).
     const auto time_via = [&](const RayPath& ray, const ReceiverImage& im) {
@@ -133,7 +135,8 @@ std::vector<GrtModel::Candidate> GrtModel::find_candidates(const View& v) const 
         // them, and the trigger's window must not open after it.
         out.push_back({std::atan(u0 + f * (u1 - u0)), a.theta_rad, b.theta_rad, z0 - im.z_unf_m,
                        static_cast<size_t>(i),
-                       std::min(time_via(*a.ray, im), time_via(*b.ray, im))});
+                       isovelocity_ ? time_via(*(f < 0.5 ? a.ray : b.ray), im)
+                                    : std::min(time_via(*a.ray, im), time_via(*b.ray, im))});
       }
     }
     const size_t n = rays_.size();
@@ -162,7 +165,7 @@ std::vector<GrtModel::Candidate> GrtModel::find_candidates(const View& v) const 
   return out;
 }
 
-std::vector<GrtModel::Sample> GrtModel::resolve_folds(const std::vector<Sample>& rows, double r,
+std::vector<GrtModel::Sample> GrtModel::resolve_folds(std::vector<Sample> rows, double r,
                                                       std::deque<RayPath>& extra) const {
   RayLimits limits = limits_;
   limits.max_range_m = r + ray_tube_margin_m(r);
@@ -174,6 +177,12 @@ std::vector<GrtModel::Sample> GrtModel::resolve_folds(const std::vector<Sample>&
     m.z_m = ray_depth_at_range(*m.ray, r);
     return m;
   };
+  // Straight rays never fold (and most profiles' rows have no fold at a
+  // given range): nothing to insert.
+  bool any_fold = false;
+  for (size_t k = 1; k + 1 < rows.size() && !any_fold; ++k)
+    any_fold = (rows[k].z_m - rows[k - 1].z_m) * (rows[k + 1].z_m - rows[k].z_m) < 0.0;
+  if (!any_fold) return rows;
   std::vector<Sample> out;
   out.reserve(rows.size() + 4);
   for (size_t k = 0; k < rows.size(); ++k) {

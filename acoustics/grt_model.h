@@ -88,7 +88,7 @@ class GrtModel {
   View view(const Vec3& receiver_end_m) const;
   // The rows with the extremum of every fold of the ray family inserted
   // (traced rays kept in `extra`).
-  std::vector<Sample> resolve_folds(const std::vector<Sample>& rows, double range_m,
+  std::vector<Sample> resolve_folds(std::vector<Sample> rows, double range_m,
                                     std::deque<RayPath>& extra) const;
   std::vector<Candidate> find_candidates(const View& v) const;
   bool refine(const View& v, const Candidate& c, EigenRay& out) const;
@@ -98,6 +98,7 @@ class GrtModel {
   Vec3 source_;
   double max_range_m_;
   GrtOptions options_;
+  bool isovelocity_ = false;
   RayFan fan_;
   std::vector<RayPath> rays_;  // rays_[k]: declination of fan_.rows[k]
   RayPath vertical_[2];        // straight up, straight down (receivers at range 0)

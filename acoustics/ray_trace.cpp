@@ -163,6 +163,17 @@ RayPath trace_ray(const LayeredWater& water, double source_z_m, double declinati
   }
 }
 
+size_t segment_at_range(const RayPath& ray, double rho_m) {
+  // Range never decreases along a ray: binary search for the segment.
+  const auto& n = ray.nodes;
+  size_t lo = 0, hi = n.size() - 1;
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 RayAtRange ray_at_range(const RayPath& ray, double rho_m) {
   RayAtRange out;
   const auto& n = ray.nodes;
@@ -178,12 +189,7 @@ RayAtRange ray_at_range(const RayPath& ray, double rho_m) {
     out.turns = e.turns;
     return out;
   }
-  // Range never decreases along a ray: binary search for the segment.
-  size_t lo = 0, hi = n.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
-  }
+  const size_t lo = segment_at_range(ray, rho_m);
   const RayNode& a = n[lo];
   if (a.seg.cos_t <= 0.0) return out;  // vertical: no range to speak of
   const SegmentPoint p = point_at_range(a.seg, rho_m - a.rho_m);
@@ -204,11 +210,7 @@ double ray_depth_at_range(const RayPath& ray, double rho_m) {
     if (ray.end == RayEnd::kRange || e.seg.cos_t <= 0.0) return kNaN;
     return e.z_unf_m + e.unf_sign * e.seg.sin_t / e.seg.cos_t * (rho_m - e.rho_m);
   }
-  size_t lo = 0, hi = n.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
-  }
+  const size_t lo = segment_at_range(ray, rho_m);
   const RayNode& a = n[lo];
   if (a.seg.cos_t <= 0.0) return kNaN;
   const double d_rho = rho_m - a.rho_m;

@@ -72,6 +72,9 @@ struct RayAtRange {
   int turns = 0;
 };
 RayAtRange ray_at_range(const RayPath& ray, double rho_m);
+// Index of the node starting the segment that holds range rho_m (range never
+// decreases along a ray); rho_m within [0, the last node's range], a ray with nodes.
+size_t segment_at_range(const RayPath& ray, double rho_m);
 // Only the unfolded depth of ray_at_range (NaN when not reached): the cheap
 // query the eigen-ray search makes for every fan row.
 double ray_depth_at_range(const RayPath& ray, double rho_m);

@@ -60,11 +60,7 @@ AtRange at_range(const RayPath& ray, double rho_m) {
   AtRange out;
   const auto& n = ray.nodes;
   if (n.size() < 2 || !(rho_m >= 0.0) || rho_m > n.back().rho_m) return out;
-  size_t lo = 0, hi = n.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
-  }
+  const size_t lo = segment_at_range(ray, rho_m);
   const RayNode& a = n[lo];
   if (a.seg.cos_t <= 0.0) return out;
   const double sin0 = std::sin(ray.declination_rad), cos0 = std::cos(ray.declination_rad);
