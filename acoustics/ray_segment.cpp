@@ -56,11 +56,17 @@ SegmentPoint point_at_arclength(const SegmentStart& a, double sigma_m) {
   return p;
 }
 
+double cos_after_range(const SegmentStart& a, double d_rho_m) {
+  if (a.kappa_per_m == 0.0) return a.cos_t;
+  const double k = a.kappa_per_m * d_rho_m;
+  return std::sqrt(std::fmax(0.0, a.cos_t * a.cos_t - k * (2.0 * a.sin_t + k)));
+}
+
 SegmentPoint point_at_range(const SegmentStart& a, double d_rho_m) {
   SegmentPoint p;
   p.d_rho_m = d_rho_m;
   p.sin_t = std::fmax(-1.0, std::fmin(1.0, a.sin_t + a.kappa_per_m * d_rho_m));
-  p.cos_t = std::sqrt((1.0 - p.sin_t) * (1.0 + p.sin_t));
+  p.cos_t = cos_after_range(a, d_rho_m);
   p.theta_rad = a.kappa_per_m == 0.0 ? a.theta_rad : std::atan2(p.sin_t, p.cos_t);
   // dz = drho * tan(mean angle): tan((t0 + t1)/2) = (s0 + s1) / (c0 + c1).
   p.d_z_m = d_rho_m * (a.sin_t + p.sin_t) / (a.cos_t + p.cos_t);

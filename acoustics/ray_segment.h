@@ -34,6 +34,11 @@ double segment_time_s(const SegmentStart& a, double sin1, double cos1, double c1
 // The point `sigma_m` along the segment.
 SegmentPoint point_at_arclength(const SegmentStart& a, double sigma_m);
 
+// cos(theta) after the range has grown by d_rho_m: cos^2 = cos0^2 - kappa d
+// (2 sin0 + kappa d), exact for a straight segment and without the
+// cancellation of sqrt(1 - sin^2) for a steep ray (relative error eps / cos^2).
+double cos_after_range(const SegmentStart& a, double d_rho_m);
+
 // The point where the range has grown by d_rho_m (d_rho_m >= 0; sin(theta)
 // grows linearly with range: d sin(theta) / d rho = kappa). Requires a
 // non-vertical start (cos_t > 0).

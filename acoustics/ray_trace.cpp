@@ -215,8 +215,7 @@ double ray_depth_at_range(const RayPath& ray, double rho_m) {
   if (a.seg.cos_t <= 0.0) return kNaN;
   const double d_rho = rho_m - a.rho_m;
   const double sin1 = std::fmax(-1.0, std::fmin(1.0, a.seg.sin_t + a.seg.kappa_per_m * d_rho));
-  const double cos1 =
-      a.seg.kappa_per_m == 0.0 ? a.seg.cos_t : std::sqrt((1.0 - sin1) * (1.0 + sin1));
+  const double cos1 = cos_after_range(a.seg, d_rho);
   return a.z_unf_m + a.unf_sign * d_rho * (a.seg.sin_t + sin1) / (a.seg.cos_t + cos1);
 }
 

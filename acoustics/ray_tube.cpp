@@ -48,8 +48,8 @@ double partial_depth_derivative(double s_a, double cos_a, double s_b, double cos
   for (size_t i = 0; i < kX.size(); ++i) {
     for (const double sign : {-1.0, 1.0}) {
       const double x = 0.5 * length_m * (1.0 + sign * kX[i]);
-      const double s = s_a + kappa * x;
-      const double c2 = (1.0 - s) * (1.0 + s);
+      // cos^2 without the cancellation of 1 - S^2 for a steep ray.
+      const double c2 = cos_a * cos_a - kappa * x * (2.0 * s_a + kappa * x);
       sum += kW[i] * (sigma0 + sigma1 * x) / (c2 * std::sqrt(c2));
     }
   }

@@ -266,6 +266,26 @@ TEST(GrtProfile, LinearGradientDirectPathMatchesClosedForms) {
   }
 }
 
+// Straight below or above the source the ray tube has its r -> 0 limit,
+// sqrt(c_s c_r) / integral(c dz): continuous with the eigen-rays of a
+// receiver just off the vertical, for every image.
+TEST(GrtProfile, VerticalEigenRaysAreTheLimitOfNearlyVerticalOnes) {
+  for (const bool thermo : {false, true}) {
+    const Waveguide w = thermo ? thermocline() : linear_gradient();
+    const GrtModel model(w, Vec3(0, 0, 6), 10.0, GrtOptions{});
+    const std::vector<EigenRay> on = model.eigen_rays(Vec3(0, 0, 14));
+    const std::vector<EigenRay> near = model.eigen_rays(Vec3(1e-4, 0, 14));
+    ASSERT_EQ(on.size(), 21u);
+    ASSERT_EQ(near.size(), on.size());
+    for (size_t i = 0; i < on.size(); ++i) {
+      EXPECT_EQ(on[i].copy, near[i].copy);
+      EXPECT_NEAR(on[i].time_s, near[i].time_s, 1e-9);
+      EXPECT_NEAR(on[i].spreading / near[i].spreading, 1.0, 1e-6) << i;
+      EXPECT_EQ(on[i].surface_bounces, near[i].surface_bounces);
+    }
+  }
+}
+
 // Beyond the end of the refracted direct path (350.4 m at 10 m depth in the
 // 20 m gradient: the ray that grazes the surface comes back to 10 m there)
 // the receiver is in the direct path's shadow: no direct arrival at all.
