@@ -258,8 +258,7 @@ TEST(GrtProfile, LinearGradientDirectPathMatchesClosedForms) {
         const EigenRay& direct = eigen.front();
         ASSERT_EQ(direct.copy, 0);
         EXPECT_NEAR(direct.time_s, test::linear_gradient_time_s(g, cs, cr, r, zr - zs), 1e-10);
-        EXPECT_NEAR(direct.spreading / test::linear_gradient_amplitude(g, cs, cr, r), 1.0,
-                    1e-8)
+        EXPECT_NEAR(direct.spreading / test::linear_gradient_amplitude(g, cs, cr, r), 1.0, 1e-8)
             << zs << " " << zr << " " << r;
       }
     }
