@@ -163,6 +163,17 @@ RayPath trace_ray(const LayeredWater& water, double source_z_m, double declinati
   }
 }
 
+size_t segment_at_range(const RayPath& ray, double rho_m) {
+  // Range never decreases along a ray: binary search for the segment.
+  const auto& n = ray.nodes;
+  size_t lo = 0, hi = n.size() - 1;
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 RayAtRange ray_at_range(const RayPath& ray, double rho_m) {
   RayAtRange out;
   const auto& n = ray.nodes;
@@ -178,12 +189,7 @@ RayAtRange ray_at_range(const RayPath& ray, double rho_m) {
     out.turns = e.turns;
     return out;
   }
-  // Range never decreases along a ray: binary search for the segment.
-  size_t lo = 0, hi = n.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
-  }
+  const size_t lo = segment_at_range(ray, rho_m);
   const RayNode& a = n[lo];
   if (a.seg.cos_t <= 0.0) return out;  // vertical: no range to speak of
   const SegmentPoint p = point_at_range(a.seg, rho_m - a.rho_m);
@@ -204,17 +210,12 @@ double ray_depth_at_range(const RayPath& ray, double rho_m) {
     if (ray.end == RayEnd::kRange || e.seg.cos_t <= 0.0) return kNaN;
     return e.z_unf_m + e.unf_sign * e.seg.sin_t / e.seg.cos_t * (rho_m - e.rho_m);
   }
-  size_t lo = 0, hi = n.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (n[mid].rho_m <= rho_m ? lo : hi) = mid;
-  }
+  const size_t lo = segment_at_range(ray, rho_m);
   const RayNode& a = n[lo];
   if (a.seg.cos_t <= 0.0) return kNaN;
   const double d_rho = rho_m - a.rho_m;
   const double sin1 = std::fmax(-1.0, std::fmin(1.0, a.seg.sin_t + a.seg.kappa_per_m * d_rho));
-  const double cos1 =
-      a.seg.kappa_per_m == 0.0 ? a.seg.cos_t : std::sqrt((1.0 - sin1) * (1.0 + sin1));
+  const double cos1 = cos_after_range(a.seg, d_rho);
   return a.z_unf_m + a.unf_sign * d_rho * (a.seg.sin_t + sin1) / (a.seg.cos_t + cos1);
 }
 
@@ -262,6 +263,7 @@ RayApproach closest_approach(const RayPath& ray, double rho_m, double z_unf_m) {
   out.s_m = a.s_m + sigma;
   out.t_s = a.t_s + p.dt_s;
   out.miss_m = std::hypot(px - p.d_rho_m, pz - p.d_z_m);
+  out.rho_m = a.rho_m + p.d_rho_m;
   out.c_mps = p.c_mps;
   out.amplitude = a.amplitude;
   out.surface_bounces = a.surface_bounces;

@@ -72,6 +72,9 @@ struct RayAtRange {
   int turns = 0;
 };
 RayAtRange ray_at_range(const RayPath& ray, double rho_m);
+// Index of the node starting the segment that holds range rho_m (range never
+// decreases along a ray); rho_m within [0, the last node's range], a ray with nodes.
+size_t segment_at_range(const RayPath& ray, double rho_m);
 // Only the unfolded depth of ray_at_range (NaN when not reached): the cheap
 // query the eigen-ray search makes for every fan row.
 double ray_depth_at_range(const RayPath& ray, double rho_m);
@@ -83,6 +86,7 @@ struct RayApproach {
   bool found = false;
   double s_m = 0.0, t_s = 0.0;
   double miss_m = 0.0;  // in-plane distance at the closest approach
+  double rho_m = 0.0;   // range of the closest point
   double c_mps = 0.0;   // sound speed there
   double amplitude = 1.0;
   int surface_bounces = 0, bottom_bounces = 0;
