@@ -160,7 +160,9 @@ TEST(TableCsv, OldFormWithCommentBlockStillReads) {
   ASSERT_EQ(old.entries.size(), t.entries.size());
   for (std::size_t i = 0; i < t.entries.size(); ++i) {
     EXPECT_EQ(old.entries[i].replied, t.entries[i].replied);
-    if (t.entries[i].replied) EXPECT_EQ(old.entries[i].one_way_s, t.entries[i].one_way_s);
+    if (t.entries[i].replied) {
+      EXPECT_EQ(old.entries[i].one_way_s, t.entries[i].one_way_s);
+    }
   }
   EXPECT_EQ(old.lblcheck_version, "0.1.0");
   EXPECT_EQ(reply_table_metadata(old), reply_table_metadata(t));
