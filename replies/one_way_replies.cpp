@@ -4,6 +4,13 @@
 
 namespace lblcheck {
 
+bool OneWayClocks::perfect() const {
+  if (!vehicle.perfect()) return false;
+  for (const ClockError& b : beacons)
+    if (!b.perfect()) return false;
+  return true;
+}
+
 std::vector<MovingReply> one_way_replies(const ReplySource& source, const Vec3& ref_t0_end_m,
                                          const VehicleMotion& motion, double t0_s,
                                          const std::vector<double>& delay_s,

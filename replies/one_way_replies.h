@@ -16,6 +16,7 @@ namespace lblcheck {
 struct OneWayClocks {
   ClockError vehicle;
   std::vector<ClockError> beacons;  // empty (all perfect) or one per beacon
+  bool perfect() const;             // every clock: no offset, no drift
 };
 
 // Each beacon's reply as a MovingReply at rest: legs.out_s = legs.back_s =

@@ -27,6 +27,7 @@ struct CellContext {
   OracleOptions oracle;
   double depth_m = 0.0;
   const CreateFailure* create_failure = nullptr;  // set: no estimator to call
+  bool clocks_disagree = false;                   // one-way ranging with clock errors
 };
 
 // The cell's verdict from the estimator's outcome for its ping.
@@ -34,8 +35,8 @@ CellResult judge_cell(const CellContext& ctx, const CellTask& task, const CellPi
                       const FixOutcome& est) {
   const Vec3 pos = cp.truth_end_m;
   const OracleFix oracle = solve_fix(ctx.config, cp.ping, ctx.oracle);
-  Judgement j =
-      judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance, cp.ping.prior_pos_end_m);
+  Judgement j = judge(pos, est, oracle, cp.ping.twtt_s, cp.direct, ctx.tolerance,
+                      cp.ping.prior_pos_end_m, ctx.clocks_disagree);
   // create() failed whatever the vehicle position: the estimator's fault
   // everywhere, even where the geometry or the signal would excuse a fix.
   if (ctx.create_failure != nullptr) j.attribution = Attribution::kEstimatorDefect;
@@ -238,6 +239,7 @@ CellEngine::CellEngine(const Scenario& scenario, const SweepOptions& options,
   ctx.source = make_reply_source(options.times, scenario, s.trigger_level);
   s.times_description = ctx.source->describe();
   ctx.ping = ping_settings_for(scenario, options);
+  ctx.clocks_disagree = ctx.ping.one_way && !ctx.ping.one_way->perfect();
   ctx.tolerance = options.tolerance;
   ctx.oracle = oracle_options_for(options.tolerance);
   ctx.depth_m = scenario.grid.depth_m;

@@ -102,7 +102,8 @@ OracleOptions oracle_options_for(const ToleranceOptions& tolerance) {
 
 Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
                 const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
-                const ToleranceOptions& tolerance, const std::optional<Vec3>& prior_end_m) {
+                const ToleranceOptions& tolerance, const std::optional<Vec3>& prior_end_m,
+                bool clocks_disagree) {
   Judgement j;
   // The bound only widens the tolerance when noise is really added: with
   // exact times a correct solver is exact, and the floor is all it needs.
@@ -178,12 +179,12 @@ Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const Oracl
     // best possible answer; departing from it is still the estimator's fault.
     const bool agrees = j.verdict == Verdict::kWrongFix &&
                         horizontal_m(*estimate.pos_end_m, oracle.pos_end_m) <= j.tolerance_m;
-    // Where the replies visibly fit no one place (the oracle's residual RMS
-    // above 3 range sigmas: clocks that disagree, a triggering bounce),
-    // declining them or setting some aside (OUTLIER) is what a careful
-    // estimator does: the cell still fails, as the replies' fault.
+    // Clocks that disagree make replies that visibly fit no one place (the
+    // oracle's residual RMS above 3 range sigmas): declining them or setting
+    // some aside (OUTLIER) is what a careful estimator does; the cell still
+    // fails, as the replies' fault.
     const bool misfit_shows =
-        oracle.replies_used > 0 &&
+        clocks_disagree && oracle.replies_used > 0 &&
         std::sqrt(oracle.cost_m2 / oracle.replies_used) > 3.0 * oracle.range_sigma_m;
     const bool careful =
         misfit_shows && (estimate.kind == FixKind::kNoFix ||

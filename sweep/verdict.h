@@ -65,10 +65,16 @@ struct Judgement {
 // later arrival or none); empty = unknown, taken as direct when the ping has
 // a reply and as not direct when it has none.
 // `prior_end_m`: the ping's prior, which decides the right root where two fit.
+// `clocks_disagree`: the replies were timed one way by clocks with errors
+// (the scenario's), so they fit no one place by design; where that misfit
+// shows, a decline or a fix flagged OUTLIER is then the replies' fault
+// (SIGNAL). Only then: elsewhere a decline stays the estimator's (the
+// paper's central hole declines where image-method times misfit too).
 Judgement judge(const Vec3& truth_end_m, const FixOutcome& estimate, const OracleFix& oracle,
                 const std::vector<double>& twtt_s, const std::vector<bool>& replies_direct,
                 const ToleranceOptions& tolerance,
-                const std::optional<Vec3>& prior_end_m = std::nullopt);
+                const std::optional<Vec3>& prior_end_m = std::nullopt,
+                bool clocks_disagree = false);
 
 // Oracle options that match the noise in use (its covariance and bound are
 // for that sigma; with no noise, the oracle default sigma feeds only the HDOP).
