@@ -57,12 +57,12 @@ void fill_replies(const std::vector<Reply>& replies, RoundTrip round_trip_s, Cel
   }
 }
 
-CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& settings,
-                               const Vec3& vehicle_end_m) {
+// The ping of replies given as legs (a moving vehicle's round trips, or
+// one-way times as legs at rest): each leg carries the cell's noise.
+CellPing ping_of_legs(const std::vector<MovingReply>& replies, const PingSettings& settings,
+                      const Vec3& vehicle_end_m) {
   CellPing out;
   out.truth_end_m = vehicle_end_m;
-  const std::vector<MovingReply> replies =
-      moving_replies(source, vehicle_end_m, *settings.motion, settings.turnaround_s);
   const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
   fill_replies(
       replies,
@@ -72,27 +72,24 @@ CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& se
       },
       out);
   add_sensors(settings, vehicle_end_m, out);
+  return out;
+}
+
+CellPing make_moving_cell_ping(const ReplySource& source, const PingSettings& settings,
+                               const Vec3& vehicle_end_m) {
+  CellPing out =
+      ping_of_legs(moving_replies(source, vehicle_end_m, *settings.motion, settings.turnaround_s),
+                   settings, vehicle_end_m);
   out.ping.motion = settings.motion;
   return out;
 }
 
 CellPing make_one_way_cell_ping(const ReplySource& source, const PingSettings& settings,
                                 const Vec3& vehicle_end_m) {
-  CellPing out;
-  out.truth_end_m = vehicle_end_m;
-  const std::vector<MovingReply> replies =
+  return ping_of_legs(
       one_way_replies(source, vehicle_end_m, settings.motion.value_or(VehicleMotion{}),
-                      settings.t_s, settings.turnaround_s, *settings.one_way);
-  const uint64_t cell_stream = cell_stream_of(vehicle_end_m);
-  fill_replies(
-      replies,
-      [&](size_t b) {
-        return replies[b].legs.twtt_s(settings.turnaround_for(b),
-                                      noise_s(settings, cell_stream + b));
-      },
-      out);
-  add_sensors(settings, vehicle_end_m, out);
-  return out;
+                      settings.t_s, settings.turnaround_s, *settings.one_way),
+      settings, vehicle_end_m);
 }
 
 }  // namespace
