@@ -135,10 +135,15 @@ SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const
 }
 
 double SignalEvaluator::voltage_at(double t_s, const Range& range) const {
+  const double phase = shape_.omega_rad_s * t_s;
+  return voltage_at(t_s, range, std::sin(phase), std::cos(phase));
+}
+
+double SignalEvaluator::voltage_at(double t_s, const Range& range, double sin_phase,
+                                   double cos_phase) const {
   double zr = 0.0, zi = 0.0;
   phasor_sum(t_s, range, zr, zi);
-  const double phase = shape_.omega_rad_s * t_s;
-  return std::sin(phase) * zr + std::cos(phase) * zi;
+  return sin_phase * zr + cos_phase * zi;
 }
 
 size_t SignalEvaluator::first_sounding_at(double t_s) const {
@@ -186,12 +191,28 @@ SampledSignal sample_signal(const Arrivals& arrivals, const ToneBurst& tone, dou
   }
   const size_t n = static_cast<size_t>(count);
   out.voltage.resize(n);
-  const detail::SignalEvaluator evaluator(arrivals, detail::ToneShape(tone));
+  const detail::ToneShape shape(tone);
+  const detail::SignalEvaluator evaluator(arrivals, shape);
   detail::SignalEvaluator::Range range;
+  // The carrier's phase advances by the same step every sample: sin and cos
+  // are turned by it (one rotation), and computed afresh every kExactEvery
+  // samples so that rounding cannot build up (16 turns: ~1e-15 relative).
+  constexpr size_t kExactEvery = 16;
+  const double step_rad = shape.omega_rad_s * out.dt_s;
+  const double sin_step = std::sin(step_rad), cos_step = std::cos(step_rad);
+  double sin_phase = 0.0, cos_phase = 1.0;
   for (size_t k = 0; k < n; ++k) {
     const double t_s = t0_s + static_cast<double>(k) * out.dt_s;
+    if (k % kExactEvery == 0) {
+      sin_phase = std::sin(shape.omega_rad_s * t_s);
+      cos_phase = std::cos(shape.omega_rad_s * t_s);
+    } else {
+      const double s = sin_phase * cos_step + cos_phase * sin_step;
+      cos_phase = cos_phase * cos_step - sin_phase * sin_step;
+      sin_phase = s;
+    }
     evaluator.advance(range, t_s, t_s);
-    out.voltage[k] = evaluator.voltage_at(t_s, range);
+    out.voltage[k] = evaluator.voltage_at(t_s, range, sin_phase, cos_phase);
   }
   return out;
 }

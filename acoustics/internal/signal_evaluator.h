@@ -71,6 +71,9 @@ class SignalEvaluator {
   Value at(double t_s, const Range& range) const;
   // at(t_s, range).voltage without the envelope (its square root).
   double voltage_at(double t_s, const Range& range) const;
+  // The same with sin and cos of the carrier's phase at t_s given (a caller
+  // stepping through evenly spaced times turns them instead of computing them).
+  double voltage_at(double t_s, const Range& range, double sin_phase, double cos_phase) const;
   // First entry (time order) still sounding at t (its burst ends after t).
   size_t first_sounding_at(double t_s) const;
   // Index (time order) of the latest arrival that has begun by t, or -1.

@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "core/errors.h"
 #include "acoustics/signal.h"
+#include "core/errors.h"
 #include "tests/acoustics/image_test_util.h"
 
 namespace lblcheck {
@@ -95,7 +95,8 @@ rc::Gen<Arrivals> gen_arrivals(int max_count) {
 
 // The sampled signal (sorted arrivals, phasor sums over the sounding ones,
 // prefix sums for those on their plateau)
-// equals the direct reference sum at every sample, for unsorted input.
+// equals the direct reference sum at every sample, for unsorted input: the
+// carrier's sin and cos turned from sample to sample as well as computed.
 RC_GTEST_PROP(SampleSignal, MatchesTheDirectSumAtEverySample, ()) {
   const Arrivals arrivals = *gen_arrivals(300);  // past 24 sounding: the prefix-sum path
   ToneBurst tone = test::paper_tone();
@@ -106,7 +107,7 @@ RC_GTEST_PROP(SampleSignal, MatchesTheDirectSumAtEverySample, ()) {
   RC_ASSERT(s.t0_s == t0);
   RC_ASSERT(s.dt_s == 1.0 / tone.sample_rate_hz);
   RC_ASSERT(s.voltage.size() == static_cast<size_t>(std::floor((t1 - t0) / s.dt_s + 1e-9)) + 1);
-  for (size_t k = 0; k < s.voltage.size(); k += 7) {
+  for (size_t k = 0; k < s.voltage.size(); ++k) {
     const double t = t0 + static_cast<double>(k) * s.dt_s;
     RC_ASSERT(std::abs(s.voltage[k] - received_voltage(arrivals, tone, t)) <= 1e-12);
   }
