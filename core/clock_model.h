@@ -1,9 +1,10 @@
 // Clocks for one-way ranging. In a synchronous LBL system the beacons
 // transmit on a schedule kept by their own clocks and the vehicle times each
 // arrival by its own: the one-way travel time is what the vehicle's clock
-// reads at the arrival minus the scheduled time. Each clock was set at t = 0
-// (its synchronisation) with an offset and runs fast or slow by a drift, so
-// that a reading is t + offset + drift t. A clock error of 1 ms is 1.5 m of
+// reads at the arrival minus the scheduled time. Each clock was set at its
+// synchronisation (synchronised_at_s, 0 by default) with an offset and runs
+// fast or slow by a drift, so that a reading is t + offset + drift (t -
+// synchronised_at_s). A clock error of 1 ms is 1.5 m of
 // range; a drift of 1 ppm is 86 ms (130 m) a day, which is why one-way
 // systems carry ovenised or atomic clocks.
 #pragma once
