@@ -7,11 +7,6 @@
 namespace lblcheck {
 namespace {
 
-// Beacon b's delay from a list of one per beacon, or of one for all.
-double turnaround_at(const std::vector<double>& turnaround_s, size_t b) {
-  return turnaround_s.size() == 1 ? turnaround_s.front() : turnaround_s.at(b);
-}
-
 MovingReply closed_form(const StraightLineWater& water, size_t b, const Vec3& ref_t0_end_m,
                         const VehicleMotion& motion, double turnaround_s) {
   MovingReply r;

@@ -30,6 +30,11 @@ struct BackLegSolve {
   double tolerance_s = 1e-13;  // |u_k+1 - u_k| that counts as converged
 };
 
+// Beacon b's delay from a list of one per beacon, or of one for all.
+inline double turnaround_at(const std::vector<double>& turnaround_s, size_t b) {
+  return turnaround_s.size() == 1 ? turnaround_s.front() : turnaround_s.at(b);
+}
+
 // A signal leaving beacon b when the transducer is at start_m, the
 // transducer moving at velocity_end_mps: its arrival (one_way_s the travel
 // time u, the fixed point of u = T(start + v u), bracketed where the

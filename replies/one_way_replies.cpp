@@ -22,7 +22,7 @@ std::vector<MovingReply> one_way_replies(const ReplySource& source, const Vec3& 
   if (!motion.moving()) at_rest = source.replies(t0_end_m);
   std::vector<MovingReply> out(n);
   for (size_t b = 0; b < n; ++b) {
-    const double delay = delay_s.size() == 1 ? delay_s.front() : delay_s.at(b);
+    const double delay = turnaround_at(delay_s, b);
     const ClockError beacon_clock = b < clocks.beacons.size() ? clocks.beacons[b] : ClockError{};
     const double sent_after_s = transmit_after_s(beacon_clock, t0_s, delay);
     MovingReply& r = out[b];

@@ -24,9 +24,7 @@ struct PingSettings {
   bool give_depth = true;  // the estimator has a depth sensor
   // Each beacon's turnaround delay (beacon_turnarounds_s), or one for all.
   std::vector<double> turnaround_s{0.0};
-  double turnaround_for(size_t b) const {
-    return turnaround_s.size() == 1 ? turnaround_s.front() : turnaround_s.at(b);
-  }
+  double turnaround_for(size_t b) const { return turnaround_at(turnaround_s, b); }
   // A dead-reckoning prior at the truth plus this offset (END, m); none when unset.
   std::optional<Vec3> prior_offset_m;
   double t_s = 0.0;  // the ping's time (long uptimes: where time counters wrap)
