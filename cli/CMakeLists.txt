@@ -19,3 +19,6 @@ target_link_libraries(lblcheck
             lblcheck_scale lblcheck_diff lblcheck_logs CLI11::CLI11 nlohmann_json::nlohmann_json
             lblcheck_warnings)
 install(TARGETS lblcheck RUNTIME DESTINATION bin)
+# The subcommands share CLI11 and nlohmann/json, header-only and heavy to
+# compile: built in batches, each batch parses them once instead of per file.
+set_target_properties(lblcheck PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)

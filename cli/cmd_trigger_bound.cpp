@@ -44,7 +44,7 @@ LargestRange largest_beacon_to_grid_range(const Scenario& scenario) {
   return best;
 }
 
-std::string fmt(double v) {
+std::string six_digits(double v) {
   return reports::format_significant(v, 6);
 }
 
@@ -59,8 +59,8 @@ void print_bounds(const TriggerBoundOptions& options) {
   const ToneBurst tone = scenario ? scenario->signal : ToneBurst{};
   std::string out;
   if (options.r_max_m) {
-    out += "r_max_m=" + fmt(*options.r_max_m) +
-           " trigger_level_bound=" + fmt(trigger_level_bound(tone, *options.r_max_m)) + "\n";
+    out += "r_max_m=" + six_digits(*options.r_max_m) +
+           " trigger_level_bound=" + six_digits(trigger_level_bound(tone, *options.r_max_m)) + "\n";
   }
   if (scenario) {
     if (scenario->beacons.empty() || scenario->grid.size() < 1) {
@@ -69,11 +69,11 @@ void print_bounds(const TriggerBoundOptions& options) {
     }
     const LargestRange far = largest_beacon_to_grid_range(*scenario);
     const double bound = trigger_level_bound(tone, far.r_m);
-    out += "scenario=" + scenario->name + " r_max_m=" + fmt(far.r_m) + " (beacon " + far.beacon_id +
-           " to grid point " + std::to_string(far.grid_index) +
-           ") trigger_level_bound=" + fmt(bound) + "\n";
+    out += "scenario=" + scenario->name + " r_max_m=" + six_digits(far.r_m) + " (beacon " +
+           far.beacon_id + " to grid point " + std::to_string(far.grid_index) +
+           ") trigger_level_bound=" + six_digits(bound) + "\n";
     for (double level : scenario->trigger_levels) {
-      out += "  trigger level " + fmt(level) +
+      out += "  trigger level " + six_digits(level) +
              (level <= bound ? ": at or below the bound\n"
                              : ": ABOVE the bound: the farthest receivers may reply late (on a "
                                "later arrival) or not at all\n");

@@ -33,7 +33,7 @@ struct TriggerStudyCommandOptions {
   TriggerStudyOptions study;
 };
 
-std::string fmt(double v, int digits = 4) {
+std::string significant(double v, int digits = 4) {
   return reports::format_significant(v, digits);
 }
 
@@ -62,20 +62,21 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
   }
   result_out() << "trigger study, scenario " << scenario.name << ", model " << options.study.model
                << ", " << result.grid.nx << " x " << result.grid.ny << " nodes\n"
-               << "bound: R Q / r_max = " << fmt(result.level_bound)
-               << " V for r_max = " << fmt(result.r_max_m)
-               << " m (largest beacon-to-area distance); the paper's " << fmt(paper_bound, 2)
-               << " V is for its rounded r_max = 150 m\n";
+               << "bound: R Q / r_max = " << significant(result.level_bound)
+               << " V for r_max = " << significant(result.r_max_m)
+               << " m (largest beacon-to-area distance); the paper's "
+               << significant(paper_bound, 2) << " V is for its rounded r_max = 150 m\n";
   for (const TriggerStudyCell& c : result.cells) {
-    const std::string png =
-        "range_error_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
+    const std::string png = "range_error_" + file_name_part(significant(c.level)) + "_" +
+                            file_name_part(c.beacon_id) + ".png";
     reports::render_heatmap(trigger_range_error_map(result, c, scenario.beacons), dir / png);
-    result_out() << "  level " << fmt(c.level) << " V ("
+    result_out() << "  level " << significant(c.level) << " V ("
                  << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "
-                 << c.beacon_id << ": direct " << fmt(100 * c.direct_fraction, 3) << "%, later "
-                 << fmt(100 * c.later_fraction, 3) << "%, none " << fmt(100 * c.none_fraction, 3)
-                 << "%; range error max " << fmt(c.max_range_error_m) << " m, mean "
-                 << fmt(c.mean_range_error_m) << " m  -> " << png << "\n";
+                 << c.beacon_id << ": direct " << significant(100 * c.direct_fraction, 3)
+                 << "%, later " << significant(100 * c.later_fraction, 3) << "%, none "
+                 << significant(100 * c.none_fraction, 3) << "%; range error max "
+                 << significant(c.max_range_error_m) << " m, mean "
+                 << significant(c.mean_range_error_m) << " m  -> " << png << "\n";
   }
   set_exit_code(kExitOk);
 }

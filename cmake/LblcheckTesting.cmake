@@ -13,6 +13,9 @@ endif()
 function(lblcheck_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
+  # GoogleTest and RapidCheck are heavy to compile: a test's files are built
+  # in batches, each batch parsing them once.
+  set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} rapidcheck GTest::gtest GTest::gmock
                                           GTest::gtest_main lblcheck_warnings)
   target_compile_definitions(${T_NAME} PRIVATE

@@ -8,12 +8,13 @@
 
 #include "acoustics/grt_options.h"
 #include "acoustics/ray_fan.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using test_support::kDeg;
+using test_support::kPi;
 
 struct WeightSums {
   double quadrature = 0.0;  // sum of W dOmega / Omega_0

@@ -9,11 +9,12 @@
 
 #include "acoustics/ray_trace.h"
 #include "grt_test_util.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test_support::kDeg;
 
 TEST(RayTrace, IsovelocityRayIsAStraightLineInTheUnfoldedPlane) {
   const LayeredWater water = make_layered_water(Waveguide{});  // 20 m, 1535 m/s

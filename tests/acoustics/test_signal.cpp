@@ -9,11 +9,12 @@
 #include "acoustics/signal.h"
 #include "core/errors.h"
 #include "tests/acoustics/image_test_util.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 TEST(ToneBurst, ZeroOutsideTheWindowAndSineOnThePlateau) {
   const ToneBurst tone = test::paper_tone();

@@ -7,15 +7,16 @@
 #include <limits>
 #include <numbers>
 
-#include "core/errors.h"
 #include "acoustics/image_method.h"
 #include "acoustics/signal.h"
+#include "core/errors.h"
 #include "tests/acoustics/image_test_util.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 Arrivals figure4_arrivals() {
   return image_arrivals(test::paper_water(), Vec3(0, 0, 10), Vec3(43.4, 0, 10), 10);

@@ -10,11 +10,12 @@
 #include "acoustics/signal.h"
 #include "core/errors.h"
 #include "tests/acoustics/image_test_util.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test_support::kPi;
 
 Arrival ray(double t_s, double amplitude, double phase_rad, int surface = 0) {
   Arrival a;

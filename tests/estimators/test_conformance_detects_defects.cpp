@@ -8,6 +8,7 @@
 
 #include "lblcheck/conformance/gtest.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/in_process_options.h"
 
 namespace lblcheck {
 namespace {
@@ -16,11 +17,7 @@ using conformance::failing_checks;
 using conformance::run_check;
 using Names = std::vector<std::string>;
 
-EstimatorOptions in_process() {
-  EstimatorOptions options;
-  options.in_process = true;
-  return options;
-}
+using test_support::in_process;
 
 constexpr const char* kWholeFixAtThreePlaces =
     "the whole fix: z is the depth reading, no false flag, used beacons replied";

@@ -1,15 +1,12 @@
 // The estimators that must pass the whole battery, one line each.
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/gtest.h"
+#include "lblcheck_test_plugins.h"
+#include "tests/support/in_process_options.h"
 
 namespace lblcheck {
 namespace {
 
-EstimatorOptions in_process() {
-  EstimatorOptions options;
-  options.in_process = true;
-  return options;
-}
+using test_support::in_process;
 
 LBLCHECK_CONFORMANCE_SUITE(Reference, "builtin:reference");
 // The same estimator as a dlopen'ed plugin: the in-process transport adds nothing.

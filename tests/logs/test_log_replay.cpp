@@ -7,14 +7,12 @@
 #include "logs/log_replay.h"
 #include "logs/log_report.h"
 #include "scenarios/lbl_config.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck::logs {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 // Exact round trips from `truth` to the paper's beacons.
 std::vector<double> exact_twtt(const Vec3& truth) {

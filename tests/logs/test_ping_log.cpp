@@ -7,14 +7,12 @@
 #include "core/errors.h"
 #include "logs/ping_log.h"
 #include "scenarios/scenario.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck::logs {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 std::string error_of(const std::string& text, const Scenario& s = paper()) {
   try {

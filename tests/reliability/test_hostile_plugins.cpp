@@ -10,12 +10,13 @@
 #include <fstream>
 #include <thread>
 
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/cases.h"
+#include "lblcheck_test_plugins.h"
 #include "tests/reliability/fault_log.h"
 #include "tests/reliability/process_probe.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/text_file.h"
 #include "tests/transport/transport_test_support.h"
 
 namespace lblcheck::reliability {
@@ -26,9 +27,7 @@ using conformance::exact_ping;
 using conformance::standard_config;
 using transport_test::options_with_timeout;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test_support::contains;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

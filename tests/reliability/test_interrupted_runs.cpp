@@ -20,6 +20,7 @@
 #include "tests/reliability/fault_log.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scratch_dir.h"
+#include "tests/support/text_file.h"
 
 namespace lblcheck::reliability {
 namespace {
@@ -28,9 +29,7 @@ namespace fs = std::filesystem;
 using test_support::run_cli;
 using test_support::RunResult;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test_support::contains;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);

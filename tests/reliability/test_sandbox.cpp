@@ -10,9 +10,10 @@
 #include <chrono>
 
 #include "core/errors.h"
-#include "lblcheck_test_plugins.h"
 #include "lblcheck/conformance/cases.h"
+#include "lblcheck_test_plugins.h"
 #include "tests/reliability/fault_log.h"
+#include "tests/support/text_file.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/sandbox_limits.h"
 
@@ -23,9 +24,7 @@ using conformance::exact_ping;
 using conformance::standard_config;
 using transport_test::options_with_timeout;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test_support::contains;
 
 // $LBLCHECK_SANDBOX for one scope.
 class SandboxEnvironment {

@@ -11,26 +11,15 @@
 #include "replies/moving_replies.h"
 #include "replies/reply_source_factory.h"
 #include "scenarios/scenario.h"
+#include "tests/replies/opaque_source.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
-// The exact source with its closed form hidden: the iterated solve.
-class Opaque final : public ReplySource {
- public:
-  explicit Opaque(const ReplySource& inner) : inner_(inner) {}
-  size_t beacon_count() const override { return inner_.beacon_count(); }
-  std::vector<BeaconReply> replies(const Vec3& p) const override { return inner_.replies(p); }
-  std::string describe() const override { return "opaque " + inner_.describe(); }
-
- private:
-  const ReplySource& inner_;
-};
+using test_support::Opaque;
 
 VehicleMotion moving(double vx, double vy, const Vec3& arm = Vec3::Zero()) {
   return motion_along(Vec3(vx, vy, 0.0), arm);

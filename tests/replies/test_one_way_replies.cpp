@@ -10,25 +10,15 @@
 #include "replies/one_way_replies.h"
 #include "replies/reply_source_factory.h"
 #include "scenarios/scenario.h"
+#include "tests/replies/opaque_source.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
-class Opaque final : public ReplySource {  // the exact source without its closed form
- public:
-  explicit Opaque(const ReplySource& inner) : inner_(inner) {}
-  size_t beacon_count() const override { return inner_.beacon_count(); }
-  std::vector<BeaconReply> replies(const Vec3& p) const override { return inner_.replies(p); }
-  std::string describe() const override { return "opaque"; }
-
- private:
-  const ReplySource& inner_;
-};
+using test_support::Opaque;
 
 TEST(OneWayReplies, AtRestWithPerfectClocksTheyAreTheSourcesTimes) {
   const auto image = make_reply_source("image", paper(), 0.005);

@@ -18,15 +18,13 @@
 #include "reports/json_io.h"
 #include "reports/number_format.h"
 #include "scenarios/scenario.h"
+#include "tests/support/paper_scenario.h"
 #include "tests/support/scratch_dir.h"
 
 namespace lblcheck {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 // A table with every kind of entry: direct, later arrivals and none.
 const ReplyTable& mixed_table() {

@@ -12,6 +12,7 @@
 #include "replies/interp_error.h"
 #include "replies/reply_table.h"
 #include "scenarios/scenario.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck {
 namespace {
@@ -115,10 +116,7 @@ TEST(Bilinear, RoundTripIsTwiceOneWayPlusTurnaround) {
   EXPECT_TRUE(std::isnan(table_round_trip_s(t, 0, 100.0, 12.0, 0.0)));
 }
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 TEST(InterpError, CellNextToABeaconMatchesTheClosedForm) {
   // Beacon B1 on the corner node (0, 0) at the table's depth: in the first

@@ -5,17 +5,15 @@
 
 #include <cmath>
 
-#include "replies/reply_table.h"
 #include "core/errors.h"
+#include "replies/reply_table.h"
 #include "scenarios/scenario.h"
+#include "tests/support/paper_scenario.h"
 
 namespace lblcheck {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 double range_m(const ReplyTable& table, int ix, int iy, std::size_t b) {
   return (table.grid.node_end_m(ix, iy) - table.beacons[b].pos_end_m).norm();

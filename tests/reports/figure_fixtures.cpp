@@ -5,11 +5,12 @@
 #include <numbers>
 
 #include "reports/palette.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck::reports::test {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 Series beacons() {
   return {"beacons", {0, 100, 100, 0}, {0, 0, 100, 100}, SeriesStyle::kCircles, colour::kBlack};

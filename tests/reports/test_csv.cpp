@@ -16,23 +16,18 @@
 #include "core/errors.h"
 #include "figure_fixtures.h"
 #include "reports/csv_writer.h"
+#include "tests/support/math_constants.h"
+#include "tests/support/text_file.h"
 
 namespace lblcheck::reports {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 // The reader the project uses for its own tables, with '#' comment lines.
 using Reader = io::CSVReader<3, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>,
                              io::throw_on_overflow, io::single_line_comment<'#'>>;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 double parse_exact(const std::string& s) {
   double v = kNaN;
@@ -53,7 +48,7 @@ TEST(CsvWriter, RoundTripsThroughFccp) {
     w.commit();
   }
   // The header row first: what pandas and csv.DictReader take as the columns.
-  EXPECT_EQ(slurp(dir / "t.csv").rfind("x_m,label,time_s\n", 0), 0u);
+  EXPECT_EQ(test_support::read_text(dir / "t.csv").rfind("x_m,label,time_s\n", 0), 0u);
   Reader reader((dir / "t.csv").string());
   reader.read_header(io::ignore_no_column, "x_m", "label", "time_s");
   std::string x, label, t;
@@ -134,7 +129,7 @@ TEST(CsvAppender, CreatesWithHeaderAndResumes) {
     a.row({0.0, 0.0, "PASS"});
     a.row({1.0, 0.0, "NO_FIX"});
     // A full batch is on disk before the appender goes away.
-    EXPECT_EQ(slurp(p), "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n");
+    EXPECT_EQ(test_support::read_text(p), "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n");
     a.row({2.0, 0.0, "PASS"});
   }
   {
@@ -142,7 +137,8 @@ TEST(CsvAppender, CreatesWithHeaderAndResumes) {
     EXPECT_EQ(a.existing_rows(), 3u);
     a.row({3.0, 0.0, "CRASH"});
   }
-  EXPECT_EQ(slurp(p), "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
+  EXPECT_EQ(test_support::read_text(p),
+            "x_m,y_m,verdict\n0,0,PASS\n1,0,NO_FIX\n2,0,PASS\n3,0,CRASH\n");
 }
 
 TEST(CsvAppender, DropsTornLastLineFromKilledRun) {
@@ -167,7 +163,7 @@ TEST(CsvAppender, HeaderFromAnotherRunIsInputError) {
   const fs::path p = dir / "cells.csv";
   { std::ofstream(p, std::ios::binary) << "a,b\n1,2\n"; }
   EXPECT_THROW(CsvAppender(p, {"x_m", "y_m"}), InputError);
-  EXPECT_EQ(slurp(p), "a,b\n1,2\n") << "a refused file is left alone";
+  EXPECT_EQ(test_support::read_text(p), "a,b\n1,2\n") << "a refused file is left alone";
 }
 
 TEST(CsvAppender, EmptyOrHeaderlessFileStartsOver) {
@@ -179,7 +175,7 @@ TEST(CsvAppender, EmptyOrHeaderlessFileStartsOver) {
     EXPECT_EQ(a.existing_rows(), 0u);
     a.row({1, 2});
   }
-  EXPECT_EQ(slurp(p), "x_m,y_m\n1,2\n");
+  EXPECT_EQ(test_support::read_text(p), "x_m,y_m\n1,2\n");
 }
 
 }  // namespace

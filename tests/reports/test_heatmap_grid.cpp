@@ -7,11 +7,12 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck::reports {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 Heatmap grid(int nx, int ny, double fill) {
   Heatmap m;

@@ -8,16 +8,10 @@
 #include "core/errors.h"
 #include "figure_fixtures.h"
 #include "reports/plot.h"
+#include "tests/support/text_file.h"
 
 namespace lblcheck::reports {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string base64_decode(std::string_view in) {
   auto value = [](char c) -> int {
@@ -96,7 +90,7 @@ TEST(HtmlPage, EmbedsFigureAsDataUriWithNoExternalReference) {
   HtmlPage page("report");
   page.figure(dir / "fig.png", "Figure 1: a <test>");
   page.write(dir / "index.html");
-  const std::string html = slurp(dir / "index.html");
+  const std::string html = test_support::read_text(dir / "index.html");
   EXPECT_EQ(html, page.html());
   const std::string marker = "src=\"data:image/png;base64,";
   const auto at = html.find(marker);
@@ -104,7 +98,7 @@ TEST(HtmlPage, EmbedsFigureAsDataUriWithNoExternalReference) {
   const auto end = html.find('"', at + marker.size());
   EXPECT_EQ(
       base64_decode(std::string_view(html).substr(at + marker.size(), end - at - marker.size())),
-      slurp(dir / "fig.png"));
+      test_support::read_text(dir / "fig.png"));
   EXPECT_NE(html.find("width=\"400\" height=\"300\""), std::string::npos);
   EXPECT_NE(html.find("<figcaption>Figure 1: a &lt;test&gt;</figcaption>"), std::string::npos);
   EXPECT_EQ(html.find("fig.png"), std::string::npos) << "the page must not refer to the file";

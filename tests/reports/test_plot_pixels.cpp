@@ -11,11 +11,12 @@
 #include "png_pixels.h"
 #include "reports/palette.h"
 #include "reports/plot.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck::reports {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 struct Blob {
   long count = 0;

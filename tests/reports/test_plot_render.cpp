@@ -12,14 +12,15 @@
 
 #include "core/errors.h"
 #include "figure_fixtures.h"
-#include "reports/plot.h"
 #include "reports/internal/png_info.h"
+#include "reports/plot.h"
+#include "tests/support/math_constants.h"
 
 namespace lblcheck::reports {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 void expect_png(const fs::path& p, int w, int h) {
   ASSERT_TRUE(fs::exists(p)) << p;

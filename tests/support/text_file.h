@@ -1,5 +1,6 @@
 // A whole file's text, for tests that compare or search what a command wrote
-// (empty when the file cannot be read: the comparison then fails visibly).
+// (empty when the file cannot be read: the comparison then fails visibly),
+// and the search itself.
 #pragma once
 
 #include <filesystem>
@@ -14,6 +15,10 @@ inline std::string read_text(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 }  // namespace lblcheck::test_support

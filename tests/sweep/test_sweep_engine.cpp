@@ -17,6 +17,7 @@
 #include "sweep/replay.h"
 #include "sweep/report.h"
 #include "sweep/sweep_runner.h"
+#include "tests/support/paper_scenario.h"
 #include "tests/support/scratch_dir.h"
 #include "tests/sweep/fake_estimators.h"
 
@@ -47,10 +48,7 @@ SweepOptions coarse(double spacing_m, int levels) {
   return o;
 }
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 TEST(SweepEngine, FindsThePlantedDiscAsAnEstimatorDefectRegion) {
   const PlantedDisc disc{30, 60, 6, FixKind::kNoFix};

@@ -7,15 +7,13 @@
 #include "scenarios/scenario.h"
 #include "sweep/regions.h"
 #include "sweep/sweep_runner.h"
+#include "tests/support/paper_scenario.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck::sweep {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 struct Swept {
   SweepResult result;

@@ -10,15 +10,13 @@
 #include "scenarios/scenario.h"
 #include "sweep/sweep_runner.h"
 #include "tests/estimators/broken/slow_with_pauses.h"
+#include "tests/support/paper_scenario.h"
 #include "transport/estimator_client.h"
 
 namespace lblcheck::sweep {
 namespace {
 
-const Scenario& paper() {
-  static const Scenario s = load_scenario("paper");
-  return s;
-}
+using test_support::paper;
 
 // The estimator as a plain client: every fix waited for up to the full
 // deadline (fix_or_set_aside() left to its default), as before the adaptive

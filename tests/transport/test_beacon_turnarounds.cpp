@@ -10,6 +10,7 @@
 
 #include "core/straight_line_times.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/in_process_options.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 
@@ -43,11 +44,7 @@ Ping exact(const LblConfig& config, bool with_depth) {
   return ping;
 }
 
-EstimatorOptions in_process() {
-  EstimatorOptions options;
-  options.in_process = true;
-  return options;
-}
+using test_support::in_process;
 
 TEST(BeaconTurnarounds, TheRoundTripOfEachBeaconHoldsItsOwnDelay) {
   const LblConfig config = three_beacons();

@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "lblcheck/conformance/battery.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/in_process_options.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 #include "transport/wire_client.h"
@@ -63,11 +64,7 @@ std::vector<Case> cases() {
   return {exact_case(), late_reply_case(), coplanar_case()};
 }
 
-EstimatorOptions in_process() {
-  EstimatorOptions options;
-  options.in_process = true;
-  return options;
-}
+using test_support::in_process;
 
 void expect_capabilities_of_the_reference(const EstimatorCapabilities& caps,
                                           const std::string& where) {

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "lblcheck/conformance/battery.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/in_process_options.h"
 #include "transport/internal/inprocess_client.h"
 
 namespace lblcheck {
@@ -15,11 +16,7 @@ namespace {
 using conformance::exact_ping;
 using conformance::standard_config;
 
-EstimatorOptions in_process() {
-  EstimatorOptions options;
-  options.in_process = true;
-  return options;
-}
+using test_support::in_process;
 
 TEST(InProcessClient, DescribesSpecNameVersionAndTransport) {
   auto client = open_estimator("builtin:reference", {});

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "lblcheck/conformance/battery.h"
 #include "lblcheck_test_plugins.h"
+#include "tests/support/text_file.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/out_of_process.h"
 
@@ -24,9 +25,7 @@ constexpr bool kSanitized = true;
 constexpr bool kSanitized = false;
 #endif
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test_support::contains;
 
 // Pings at t_s = 0, 1, 2, ...: the misbehaving plugin's trigger is t_s = 3.
 std::vector<Ping> timed_pings(int count) {
