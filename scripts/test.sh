@@ -10,6 +10,20 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DLBLCHECK_SANITIZE=ON
         -DLBLCHECK_BUILD_BENCH=OFF)
+  # clang, where installed: it compiles this code base's instrumented build in
+  # about two thirds of GCC's time, and scripts/ci-fuzz.sh builds its libraries
+  # with these very flags, so after this stage ccache hands them over. GCC
+  # otherwise (LBLCHECK_SANITIZE_CXX=g++ forces it).
+  sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-$(command -v clang++ >/dev/null && echo clang++ || echo g++)}
+  sanitize_cc=$([[ $sanitize_cxx == clang++ ]] && echo clang || echo gcc)
+  args+=(-DCMAKE_C_COMPILER="$sanitize_cc" -DCMAKE_CXX_COMPILER="$sanitize_cxx")
+  # A build folder configured with the other compiler cannot switch in place.
+  if [[ -f $build/CMakeCache.txt ]]; then
+    cached=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+    if [[ $(realpath -q "$cached") != $(realpath -q "$(command -v "$sanitize_cxx")") ]]; then
+      rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"
+    fi
+  fi
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
   export LSAN_OPTIONS=suppressions=$here/scripts/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -180,9 +180,18 @@ void print(const char* profile, double zs, double zr, const Worst& w) {
 // eigen-ray the exact solver finds, GRT finds (and no other), with its
 // amplitude within 2 % and its reply time within 1 us (measured: amplitude
 // 6e-6, reply times 1e-9 s: both solve the same rays exactly).
+// Every metre in the Release run; under the sanitizers (where this grid costs
+// over a minute and exercises no memory handling the coarser one does not)
+// every seventh, which still crosses each shadow edge and caustic band.
+#ifdef LBLCHECK_SANITIZED_BUILD
+constexpr double kProfileRangeStep_m = 7.0;
+#else
+constexpr double kProfileRangeStep_m = 1.0;
+#endif
+
 TEST(GrtProfile, AmplitudesAndReplyTimesMatchTheExactSolution) {
   const std::vector<double> levels = {0.005, 0.01, 0.013};
-  const std::vector<double> rs = ranges(1.0, 150.0, 1.0);
+  const std::vector<double> rs = ranges(1.0, 150.0, kProfileRangeStep_m);
   for (const bool thermo : {false, true}) {
     const Waveguide w = thermo ? thermocline() : linear_gradient();
     for (const double zs : {2.0, 10.0, 18.0}) {
@@ -194,7 +203,7 @@ TEST(GrtProfile, AmplitudesAndReplyTimesMatchTheExactSolution) {
         EXPECT_LT(worst.reply_us, 1.0);
         EXPECT_EQ(worst.missing, 0);
         EXPECT_EQ(worst.extra, 0);
-        EXPECT_GT(worst.replies, 300);
+        EXPECT_GT(worst.replies, 2 * static_cast<int>(rs.size()));
         EXPECT_LE(worst.degenerate, 1);
       }
     }
