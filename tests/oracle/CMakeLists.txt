@@ -12,7 +12,7 @@ add_dependencies(test_multilateration_cli lblcheck)
 # The oracle's fix against a dense brute-force least-squares search.
 lblcheck_add_test(NAME test_multilateration_global
     SOURCES test_multilateration_global.cpp test_multilateration_local_minimum.cpp
-            dense_least_squares.cpp
+            dense_least_squares.cpp oracle_cases.cpp
     LIBS lblcheck_oracle)
 # (LBLCHECK_SANITIZED_BUILD, defined for every test under the sanitizers,
 # makes it run fewer cases there.)
