@@ -109,7 +109,11 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
   };
   const auto solve_plain = [&](const Vec3& start) {
     mlat::Refined s = solver.solve(start);
-    if (normal.dot(s.pos_c_m) < 0.0) s.pos_c_m = mlat::mirror_about(s.pos_c_m, normal);
+    if (normal.dot(s.pos_c_m) < 0.0) {
+      // (The layout is symmetric only up to rounding: the cost is the mirror's own.)
+      s.pos_c_m = mlat::mirror_about(s.pos_c_m, normal);
+      s.sum_sq_m2 = mlat::sum_sq_residuals_m2(problem, s.pos_c_m);
+    }
     keep(std::move(s));
   };
   const auto solve_from = [&](const Vec3& start) {

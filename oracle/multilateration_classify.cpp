@@ -13,18 +13,26 @@ namespace {
 // mirror is about the beacon plane: a solution above the sea surface (z < 0)
 // is impossible, and LBL beacons usually sit below the vehicle (on the
 // seabed), so the shallower in-water solution comes first. In 2-D (mirror
-// about the beacons' line) the side with the normal's first non-zero
-// component positive comes first.
+// about the beacons' line), and in 3-D where the plane is vertical (both
+// solutions at one depth), the side with the normal's first component
+// that is not zero positive comes first; "zero" and "one depth" up to the
+// rounding of the normal and the solve, so that which comes first never
+// depends on how the solver rounded.
 bool comes_first(const Vec3& a_c_m, const Vec3& b_c_m, const CentredProblem& problem,
                  const Eigen::Vector3d& normal) {
+  constexpr double kRoundingRel = 1e-9;
   if (problem.dims == 3) {
     const double za = a_c_m.z() + problem.origin_end_m.z();
     const double zb = b_c_m.z() + problem.origin_end_m.z();
     if ((za < 0.0) != (zb < 0.0)) return zb < 0.0;
-    return za <= zb;
+    if (std::abs(za - zb) > kRoundingRel * problem.scale_m) return za <= zb;
   }
   Eigen::Vector3d n = normal;
-  if (n.x() < 0.0 || (n.x() == 0.0 && n.y() < 0.0)) n = -n;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(n[k]) <= kRoundingRel) continue;
+    if (n[k] < 0.0) n = -n;
+    break;
+  }
   return n.dot(a_c_m) >= n.dot(b_c_m);
 }
 
