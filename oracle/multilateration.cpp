@@ -39,7 +39,7 @@ void fill_covariance(OracleFix& fix, const mlat::Dop& dop, mlat::RangeSolver& so
     return;
   }
   if (options.covariance == CovarianceSource::kCeres) {
-    if (auto cov = solver.ceres_covariance_m2(pos_c_m)) {
+    if (auto cov = solver.covariance_m2(pos_c_m)) {
       fix.covariance_m2 = *cov;
       return;
     }
@@ -98,7 +98,8 @@ void search_globally(const mlat::CentredProblem& problem, const mlat::BeaconGeom
 mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
                                const mlat::BeaconGeometry& geometry, const OracleOptions& options,
                                const Vec3& first_start_c_m, mlat::RangeSolver& solver,
-                               mlat::Refined first, int& extra_iterations) {
+                               mlat::LocalSolver local, mlat::Refined first,
+                               int& extra_iterations) {
   const Eigen::Vector3d normal = geometry.weakest_direction();
   mlat::Refined best = std::move(first);
   std::vector<Vec3> known_c_m{best.pos_c_m};
@@ -117,7 +118,7 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
     keep(std::move(s));
   };
   const auto solve_from = [&](const Vec3& start) {
-    keep(mlat::solve_mirror_symmetric(problem, geometry, start, options));
+    keep(mlat::solve_mirror_symmetric(problem, geometry, start, options, local));
     solve_plain(start);
   };
   solve_plain(first_start_c_m);
@@ -136,7 +137,7 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
 }  // namespace
 
 OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
-                                 const OracleOptions& options) {
+                                 const OracleOptions& options, mlat::LocalSolver local) {
   OracleFix fix;
   mlat::CentredProblem problem;
   if (auto why = mlat::prepare_problem(config, ping, options, problem)) {
@@ -164,7 +165,7 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
                                                "of solutions");
   }
 
-  mlat::RangeSolver solver(problem, options);
+  mlat::RangeSolver solver(problem, options, local);
   mlat::Candidates candidates;
   const bool deficient = geometry.rank == dims - 1;
   // Weak full-rank geometry is also solved from the mirror starts so that a
@@ -174,9 +175,10 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
   int extra_iterations = 0;  // of starts whose solutions are not candidates
   if (deficient) {
     // Exact mirror symmetry: solve once, reflect for the other solution.
-    mlat::Refined plus = mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options);
+    mlat::Refined plus =
+        mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options, local);
     if (!(plus.converged && mlat::proven_global(problem, geometry, plus.sum_sq_m2))) {
-      plus = global_symmetric(problem, geometry, options, starts.front(), solver, plus,
+      plus = global_symmetric(problem, geometry, options, starts.front(), solver, local, plus,
                               extra_iterations);
     }
     mlat::Refined minus = plus;

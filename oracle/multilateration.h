@@ -35,10 +35,15 @@
 //   line/plane and each beacon's parallel, and the discrete local minima of
 //   the cost on a grid over the region that could still cost less, and keeps
 //   the lowest cost (tested against a dense brute-force search on
-//   hundreds of random layouts). A start that runs out of iterations is
-//   resumed and finished by Newton's method with the exact Hessian. With a
-//   robust loss the same starts are solved and the proof is still made on
-//   the plain cost, so it is a guarantee for RobustLoss::kNone only.
+//   hundreds of random layouts). Each start is refined by Levenberg-Marquardt
+//   (ceres::TinySolver) and finished by Newton's method with the exact
+//   Hessian, so the fix is the minimum itself to the rounding of the cost
+//   (ceres::Solve stops within its tolerance of it: microns with a late
+//   reply); mirror-symmetric layouts are solved in the symmetric solver's
+//   coordinates to a tight tolerance. A start that runs out of iterations
+//   is resumed. With a robust loss ceres::Solve refines the same starts and
+//   the proof is still made on the plain cost, so it is a guarantee for
+//   RobustLoss::kNone only.
 // - The CRB is sigma_r^2 (H^T H)^-1 with H the unit line-of-sight Jacobian,
 //   evaluated at the fix (the oracle does not know the truth); GDOP is the DOP
 //   of all solved coordinates (no clock term: round-trip ranging).
@@ -65,9 +70,11 @@ const char* to_string(GeometryClass c);  // "WELL_POSED", "ILL_CONDITIONED", ...
 enum class RobustLoss { kNone, kHuber, kCauchy };
 const char* to_string(RobustLoss loss);  // "none", "huber", "cauchy"
 
-// Where OracleFix::covariance_m2 comes from. kCeres uses ceres::Covariance on
-// the solved problem (includes the robust loss' reweighting); kAnalytic is
-// sigma_r^2 (J^T J)^-1 from the unweighted Jacobian (about 4 us cheaper).
+// Where OracleFix::covariance_m2 comes from. kCeres is ceres::Covariance's
+// (DENSE_SVD: the SVD of the Jacobian at the fix; computed directly for the
+// plain cost, by ceres::Covariance itself with a robust loss, whose
+// reweighting it includes); kAnalytic is sigma_r^2 (J^T J)^-1 from the
+// eigen-decomposition of the unweighted J^T J (about 0.7 us cheaper).
 enum class CovarianceSource { kCeres, kAnalytic };
 const char* to_string(CovarianceSource source);
 

@@ -2,10 +2,12 @@
 // unit line-of-sight Jacobian H (d range / d position). Analytic because it
 // is exact for Gaussian range noise and costs well under a microsecond.
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 
 #include "oracle/internal/multilateration_detail.h"
+#include "oracle/internal/range_residual.h"
 
 namespace lblcheck::mlat {
 namespace {
@@ -79,6 +81,44 @@ double sum_sq_residuals_m2(const CentredProblem& problem, const Vec3& pos_c_m) {
 
 Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m) {
   return problem.dims == 2 ? dop<2>(problem, pos_c_m) : dop<3>(problem, pos_c_m);
+}
+
+std::optional<Eigen::Matrix3d> jacobian_covariance_m2(const CentredProblem& problem,
+                                                      const Vec3& pos_c_m) {
+  // The matrix types, decomposition and truncation rule of ceres::Covariance
+  // (DENSE_SVD, its default min_reciprocal_condition_number 1e-14 and
+  // null_space_rank 0), so the numbers are its numbers.
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  constexpr double kMinReciprocalCondition = 1e-14;
+  const int d = problem.dims;
+  const int n = static_cast<int>(problem.beacons_c_m.size());
+  Matrix jacobian = Matrix::Zero(n, d);
+  for (int i = 0; i < n; ++i) {
+    // The cost functions' own Jacobian (the solvers' residuals, to the bit).
+    double residual = 0.0;
+    if (d == 2) {
+      const RangeResidual<2> term{problem.beacons_c_m[i], problem.ranges_m[i], problem.depth_c_m};
+      term.evaluate(pos_c_m.data(), &residual, jacobian.row(i).data());
+    } else {
+      const RangeResidual<3> term{problem.beacons_c_m[i], problem.ranges_m[i], problem.depth_c_m};
+      term.evaluate(pos_c_m.data(), &residual, jacobian.row(i).data());
+    }
+  }
+  const Eigen::BDCSVD<Matrix> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd singular = svd.singularValues();
+  if (singular.size() < d || !(singular[0] > 0.0)) return std::nullopt;
+  Eigen::VectorXd inverse_sq = Eigen::VectorXd::Zero(singular.size());
+  for (int k = 0; k < singular.size(); ++k) {
+    if (singular[k] / singular[0] < std::sqrt(kMinReciprocalCondition)) return std::nullopt;
+    inverse_sq[k] = 1.0 / (singular[k] * singular[k]);
+  }
+  const Matrix covariance = svd.matrixV() * inverse_sq.asDiagonal() * svd.matrixV().transpose();
+  const double sigma2 = problem.range_sigma_m * problem.range_sigma_m;
+  Eigen::Matrix3d out = Eigen::Matrix3d::Zero();
+  for (int r = 0; r < d; ++r)
+    for (int c = 0; c < d; ++c) out(r, c) = covariance(r, c) * sigma2;
+  if (!out.allFinite()) return std::nullopt;
+  return out;
 }
 
 }  // namespace lblcheck::mlat

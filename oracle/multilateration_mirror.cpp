@@ -10,49 +10,109 @@
 // active bound u >= 0 makes Ceres' projected LM crawl); if it comes out
 // negative the spheres do not reach off the plane and u is re-solved held at 0.
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "oracle/internal/multilateration_ceres.h"
 #include "oracle/internal/multilateration_detail.h"
+#include "oracle/internal/range_residual.h"
+#include "oracle/internal/tiny_minimise.h"
 
 namespace lblcheck::mlat {
 namespace {
 
-// D parameters: D - 1 in-span coordinates a, then u (squared offset from the line/plane).
+// One reply's symmetric residual (range_residual.h) as a Ceres cost function.
 template <int D>
 class SymmetricRangeCost final : public ceres::SizedCostFunction<1, D> {
  public:
-  // beacon_a: in-span coordinates of the beacon; fixed_sq_m2: the squared
-  // distance that does not depend on the solution (its own tiny offset from
-  // the plane, and the vertical offset to the known depth in 2-D).
-  SymmetricRangeCost(const Eigen::Matrix<double, D - 1, 1>& beacon_a, double fixed_sq_m2,
-                     double range_m)
-      : beacon_a_(beacon_a), fixed_sq_m2_(fixed_sq_m2), range_m_(range_m) {}
+  explicit SymmetricRangeCost(const SymmetricRangeResidual<D>& residual) : residual_(residual) {}
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const double* p = parameters[0];
-    double sq = fixed_sq_m2_ + p[D - 1];
-    for (int k = 0; k < D - 1; ++k) sq += (p[k] - beacon_a_[k]) * (p[k] - beacon_a_[k]);
-    if (sq < 0.0) return false;  // an imaginary distance: Ceres rejects the step
-    const double dist_m = std::sqrt(sq);
-    residuals[0] = dist_m - range_m_;
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      for (int k = 0; k < D - 1; ++k)
-        jacobians[0][k] = dist_m > 0.0 ? (p[k] - beacon_a_[k]) / dist_m : 0.0;
-      jacobians[0][D - 1] = dist_m > 0.0 ? 0.5 / dist_m : 0.0;
-    }
-    return std::isfinite(residuals[0]);
+    double* gradient = jacobians != nullptr ? jacobians[0] : nullptr;
+    return residual_.evaluate(parameters[0], residuals, gradient);
   }
 
  private:
-  Eigen::Matrix<double, D - 1, 1> beacon_a_;
-  double fixed_sq_m2_;
-  double range_m_;
+  SymmetricRangeResidual<D> residual_;
 };
+
+// ceres::Solve on the symmetric problem from params (in place): u free,
+// then, if it came out negative, held at 0.
+template <int D>
+LocalRun minimise_with_problem(const std::vector<SymmetricRangeResidual<D>>& terms, double* params,
+                               const OracleOptions& options) {
+  const std::unique_ptr<ceres::LossFunction> loss = make_loss(options);
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
+  ceres::Problem ceres_problem(make_problem_options());
+  for (const auto& term : terms) {
+    costs.push_back(std::make_unique<SymmetricRangeCost<D>>(term));
+    ceres_problem.AddResidualBlock(costs.back().get(), loss.get(), params);
+  }
+  const ceres::Solver::Options solver_options = make_solver_options(options);
+  ceres::Solver::Summary summary;
+  LocalRun run;
+  const auto solve = [&] {
+    for (int round = 0; round < kSolveRounds; ++round) {
+      ceres::Solve(solver_options, &ceres_problem, &summary);
+      run.iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+      if (summary.termination_type != ceres::NO_CONVERGENCE) break;
+    }
+  };
+  solve();
+  if (params[D - 1] < 0.0) {
+    params[D - 1] = 0.0;
+    ceres_problem.SetManifold(params,
+                              new ceres::SubsetManifold(D, {D - 1}));  // owned by the problem
+    solve();
+  }
+  run.converged = summary.termination_type == ceres::CONVERGENCE ||
+                  summary.termination_type == ceres::USER_SUCCESS;
+  if (!run.converged) run.message = summary.message;
+  return run;
+}
+
+// The symmetric residual with u in units of length_m metres. In m^2 its
+// gradient (1 / 2 rho) is small beside the in-span ones, and TinySolver's
+// absolute gradient tolerance would end a run with u still far from its
+// minimum (a vehicle on the plane given two mirror solutions, not one).
+template <int D>
+struct LengthScaledU {
+  SymmetricRangeResidual<D> residual;
+  double length_m = 1.0;
+
+  bool evaluate(const double* p, double* r, double* gradient) const {
+    double q[D];
+    for (int k = 0; k < D; ++k) q[k] = p[k];
+    q[D - 1] *= length_m;
+    if (!residual.evaluate(q, r, gradient)) return false;
+    if (gradient != nullptr) gradient[D - 1] *= length_m;
+    return true;
+  }
+};
+
+// The same with ceres::TinySolver (the held u: a solve of the in-span
+// coordinates alone).
+template <int D>
+LocalRun minimise_tiny(const std::vector<SymmetricRangeResidual<D>>& terms, double length_m,
+                       double* params, const OracleOptions& options) {
+  std::vector<LengthScaledU<D>> scaled(terms.size());
+  for (size_t i = 0; i < terms.size(); ++i) scaled[i] = {terms[i], length_m};
+  params[D - 1] /= length_m;
+  LocalRun run = tiny_minimise<LengthScaledU<D>, D>(scaled, params, D, options);
+  if (params[D - 1] < 0.0) {
+    params[D - 1] = 0.0;
+    const int before = run.iterations;
+    run = tiny_minimise<LengthScaledU<D>, D - 1>(scaled, params, D, options);
+    run.iterations += before;
+  }
+  params[D - 1] *= length_m;
+  return run;
+}
 
 template <int D>
 Refined solve_symmetric(const CentredProblem& problem, const BeaconGeometry& geometry,
-                        const Vec3& start_c_m, const OracleOptions& options) {
+                        const Vec3& start_c_m, const OracleOptions& options, LocalSolver local) {
   using VecA = Eigen::Matrix<double, D - 1, 1>;
   const Eigen::Vector3d normal = geometry.weakest_direction();
   const auto in_span = [&](const Vec3& v) {
@@ -66,37 +126,20 @@ Refined solve_symmetric(const CentredProblem& problem, const BeaconGeometry& geo
     return out;
   };
   double params[D];  // outlives the problem that refers to it
-  const std::unique_ptr<ceres::LossFunction> loss = make_loss(options);
-  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
-  ceres::Problem ceres_problem(make_problem_options());
   const VecA a0 = in_span(solved(start_c_m));
   for (int k = 0; k < D - 1; ++k) params[k] = a0[k];
   params[D - 1] = std::pow(normal.dot(solved(start_c_m)), 2);
+  std::vector<SymmetricRangeResidual<D>> terms(problem.beacons_c_m.size());
   for (size_t i = 0; i < problem.beacons_c_m.size(); ++i) {
     const Vec3 q = solved(problem.beacons_c_m[i]);
     double fixed_sq = std::pow(normal.dot(q), 2);
     if (D == 2) fixed_sq += std::pow(problem.depth_c_m - problem.beacons_c_m[i].z(), 2);
-    costs.push_back(
-        std::make_unique<SymmetricRangeCost<D>>(in_span(q), fixed_sq, problem.ranges_m[i]));
-    ceres_problem.AddResidualBlock(costs.back().get(), loss.get(), params);
+    terms[i] = {in_span(q), fixed_sq, problem.ranges_m[i]};
   }
-  const ceres::Solver::Options solver_options = make_solver_options(options);
-  ceres::Solver::Summary summary;
-  int iterations = 0;
-  const auto solve = [&] {
-    for (int round = 0; round < kSolveRounds; ++round) {
-      ceres::Solve(solver_options, &ceres_problem, &summary);
-      iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
-      if (summary.termination_type != ceres::NO_CONVERGENCE) break;
-    }
-  };
-  solve();
-  if (params[D - 1] < 0.0) {
-    params[D - 1] = 0.0;
-    ceres_problem.SetManifold(params,
-                              new ceres::SubsetManifold(D, {D - 1}));  // owned by the problem
-    solve();
-  }
+  // TinySolver has no robust loss: a robust solve keeps ceres::Solve.
+  const bool tiny = local == LocalSolver::kTinySolver && options.loss == RobustLoss::kNone;
+  const LocalRun run = tiny ? minimise_tiny<D>(terms, problem.scale_m, params, options)
+                            : minimise_with_problem<D>(terms, params, options);
 
   Refined out;
   Vec3 pos = Vec3::Zero();
@@ -104,10 +147,9 @@ Refined solve_symmetric(const CentredProblem& problem, const BeaconGeometry& geo
   pos += std::sqrt(std::max(params[D - 1], 0.0)) * normal;
   if (D == 2) pos.z() = problem.depth_c_m;
   out.pos_c_m = pos;
-  out.converged = summary.termination_type == ceres::CONVERGENCE ||
-                  summary.termination_type == ceres::USER_SUCCESS;
-  if (!out.converged) out.message = summary.message;
-  out.iterations = iterations;
+  out.converged = run.converged;
+  if (!out.converged) out.message = run.message;
+  out.iterations = run.iterations;
   for (double r : range_residuals_m(problem, out.pos_c_m)) out.sum_sq_m2 += r * r;
   if (!std::isfinite(out.sum_sq_m2) || !out.pos_c_m.allFinite()) {
     out.converged = false;
@@ -119,9 +161,10 @@ Refined solve_symmetric(const CentredProblem& problem, const BeaconGeometry& geo
 }  // namespace
 
 Refined solve_mirror_symmetric(const CentredProblem& problem, const BeaconGeometry& geometry,
-                               const Vec3& start_c_m, const OracleOptions& options) {
-  return problem.dims == 2 ? solve_symmetric<2>(problem, geometry, start_c_m, options)
-                           : solve_symmetric<3>(problem, geometry, start_c_m, options);
+                               const Vec3& start_c_m, const OracleOptions& options,
+                               LocalSolver local) {
+  return problem.dims == 2 ? solve_symmetric<2>(problem, geometry, start_c_m, options, local)
+                           : solve_symmetric<3>(problem, geometry, start_c_m, options, local);
 }
 
 }  // namespace lblcheck::mlat

@@ -65,19 +65,29 @@ struct Refined {
   int iterations = 0;
 };
 
+// Which Ceres solver refines each start. kTinySolver: ceres::TinySolver on
+// the plain cost (a robust loss falls back to kCeresProblem), and
+// ceres::Covariance's DENSE_SVD computation done on the Jacobian directly;
+// kCeresProblem: a ceres::Problem, ceres::Solve and ceres::Covariance, the
+// reference the fast path is tested against (same minima, same covariance
+// to the rounding).
+enum class LocalSolver { kTinySolver, kCeresProblem };
+
 // Ceres refinement; one object solves any number of starts of one problem and
 // then gives the ceres::Covariance at a chosen solution.
 class RangeSolver {
  public:
-  RangeSolver(const CentredProblem& problem, const OracleOptions& options);
+  RangeSolver(const CentredProblem& problem, const OracleOptions& options,
+              LocalSolver local = LocalSolver::kTinySolver);
   ~RangeSolver();
   RangeSolver(const RangeSolver&) = delete;
   RangeSolver& operator=(const RangeSolver&) = delete;
 
   Refined solve(const Vec3& start_c_m);
   // sigma_r^2-scaled covariance of the solved coordinates at pos_c_m (3x3, z
-  // zero in 2-D), or std::nullopt when Ceres finds it rank deficient.
-  std::optional<Eigen::Matrix3d> ceres_covariance_m2(const Vec3& pos_c_m);
+  // zero in 2-D) as ceres::Covariance gives it (with the robust loss'
+  // reweighting), or std::nullopt when rank deficient.
+  std::optional<Eigen::Matrix3d> covariance_m2(const Vec3& pos_c_m);
 
  private:
   struct Impl;
@@ -88,7 +98,8 @@ class RangeSolver {
 // in (in-span coordinates, squared offset from the beacons' line/plane) and
 // returns the solution on the +normal side; its mirror is mirror_about(it).
 Refined solve_mirror_symmetric(const CentredProblem& problem, const BeaconGeometry& geometry,
-                               const Vec3& start_c_m, const OracleOptions& options);
+                               const Vec3& start_c_m, const OracleOptions& options,
+                               LocalSolver local = LocalSolver::kTinySolver);
 
 // The global search (multilateration_global.cpp). proven_global: whether a
 // local minimum of this cost is certainly the global one (every point
@@ -123,6 +134,12 @@ struct Dop {
 };
 Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m);
 
+// sigma_r^2 (J^T J)^-1 of the plain cost at pos_c_m (3x3, z zero in 2-D)
+// computed as ceres::Covariance's DENSE_SVD does (J = U S V^T, V S^-2 V^T),
+// or std::nullopt where it would report rank deficiency.
+std::optional<Eigen::Matrix3d> jacobian_covariance_m2(const CentredProblem& problem,
+                                                      const Vec3& pos_c_m);
+
 // The result of all starts, before it becomes an OracleFix.
 struct Candidates {
   std::vector<Refined> solutions;  // one per start
@@ -148,7 +165,8 @@ GeometryClass classify(const BeaconGeometry& geometry, int dims, const Selection
 
 // solve_fix for a ping without motion (ping.motion ignored): the whole
 // solve. solve_fix (multilateration_motion.cpp) wraps it for a moving vehicle.
-OracleFix solve_static_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options);
+OracleFix solve_static_fix(const LblConfig& config, const Ping& ping, const OracleOptions& options,
+                           LocalSolver local = LocalSolver::kTinySolver);
 
 // The static ping whose ranges a moving vehicle's replies give at the
 // reference point ref_end_m: each reply's round trip less what the motion

@@ -14,5 +14,9 @@ lblcheck_add_test(NAME test_multilateration_global
     SOURCES test_multilateration_global.cpp test_multilateration_local_minimum.cpp
             dense_least_squares.cpp oracle_cases.cpp
     LIBS lblcheck_oracle)
+# The fast path (ceres::TinySolver) against the reference (ceres::Problem).
+lblcheck_add_test(NAME test_multilateration_fast_path
+    SOURCES test_multilateration_fast_path.cpp oracle_cases.cpp
+    LIBS lblcheck_oracle)
 # (LBLCHECK_SANITIZED_BUILD, defined for every test under the sanitizers,
 # makes it run fewer cases there.)
