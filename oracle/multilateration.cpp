@@ -173,6 +173,16 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
   const bool weak = !deficient && geometry.spread_ratio < options.weak_geometry_ratio;
   const std::vector<Vec3> starts = mlat::closed_form_starts(problem, geometry, weak);
   int extra_iterations = 0;  // of starts whose solutions are not candidates
+  // The proof for the last cost asked about (one solution is asked twice).
+  double proof_cost_m2 = std::numeric_limits<double>::quiet_NaN();
+  bool proof = false;
+  const auto proven = [&](double cost_m2) {
+    if (!(cost_m2 == proof_cost_m2)) {
+      proof_cost_m2 = cost_m2;
+      proof = mlat::proven_global(problem, geometry, cost_m2);
+    }
+    return proof;
+  };
   if (deficient) {
     // Exact mirror symmetry: solve once, reflect for the other solution.
     mlat::Refined plus =
@@ -188,7 +198,27 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
     minus.iterations = 0;
     candidates.solutions = {plus, minus};
   } else {
-    for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
+    candidates.solutions.push_back(solver.solve(starts.front()));
+    // Weak geometry's mirror and reflection starts look for a second
+    // minimum that fits about as well as the first (AMBIGUOUS). There is
+    // none where the first is proven global even for the cost
+    // ambiguity_chi2 above its own: everything costing that much lies where
+    // the cost has one minimum (and so does everything costing no more than
+    // the first: it is proven global too). The fast path's starts each end
+    // at a minimum, so they could find no other; the reference path, whose
+    // starts can stop short, solves them all.
+    const mlat::Refined& first = candidates.solutions.front();
+    const double band_m2 = options.ambiguity_chi2 * problem.range_sigma_m * problem.range_sigma_m;
+    const bool alone = local == mlat::LocalSolver::kTinySolver && starts.size() > 1 &&
+                       first.converged &&
+                       mlat::proven_global(problem, geometry, first.sum_sq_m2 + band_m2);
+    if (alone) {
+      proof_cost_m2 = first.sum_sq_m2;
+      proof = true;
+    } else {
+      for (size_t i = 1; i < starts.size(); ++i)
+        candidates.solutions.push_back(solver.solve(starts[i]));
+    }
   }
   std::optional<Vec3> prior_c_m;
   if (ping.prior_pos_end_m) prior_c_m = *ping.prior_pos_end_m - problem.origin_end_m;
@@ -207,7 +237,7 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
   }
   if (!deficient) {
     const mlat::Refined& found = candidates.solutions[selection.primary];
-    if (!(found.converged && mlat::proven_global(problem, geometry, found.sum_sq_m2))) {
+    if (!(found.converged && proven(found.sum_sq_m2))) {
       search_globally(problem, geometry, weak, options, solver, candidates);
       selection = mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
       dop = mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);

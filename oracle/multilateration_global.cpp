@@ -24,7 +24,7 @@
 // line/plane and each beacon's parallel, and the discrete local minima of
 // the cost on a grid over the region that holds every point costing less
 // than C (the ball above, cut to where every range sphere reaches).
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -36,6 +36,18 @@ namespace {
 
 // Times the convexity check may halve its pieces (at most 8^2 of them in 3-D).
 constexpr int kCubeSplits = 2;
+
+// Whether the smallest eigenvalue of the symmetric m exceeds bound: exactly
+// when m - bound I is positive definite, which a Cholesky factorisation
+// tells in a few flops (and to the rounding of m, where the closed-form
+// eigenvalues carry an error of eps times the largest).
+template <int D>
+bool smallest_eigenvalue_above(const Eigen::Matrix<double, D, D>& m, double bound) {
+  if (!m.allFinite() || !std::isfinite(bound)) return false;
+  Eigen::Matrix<double, D, D> shifted = m;
+  shifted.diagonal().array() -= bound;
+  return Eigen::LLT<Eigen::Matrix<double, D, D>>(shifted).info() == Eigen::Success;
+}
 
 // Solved coordinates' horizontal distance reach of beacon i's sphere of
 // radius range + eps at the solve depth (2-D), or its radius (3-D).
@@ -189,14 +201,9 @@ bool convex_over(const CentredProblem& problem, const Vec3& centre_c_m, double r
     const double e_lo_m = dist_m - problem.ranges_m[i] - radius_m;
     if (e_lo_m < 0.0) loss += -e_lo_m / (dist_m - radius_m);
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  if (d == 2) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig2;
-    eig2.computeDirect(hth.topLeftCorner<2, 2>());
-    return eig2.eigenvalues()[0] > loss * (1.0 + 1e-9) + 1e-12;
-  }
-  eig.computeDirect(hth);
-  return eig.eigenvalues()[0] > loss * (1.0 + 1e-9) + 1e-12;
+  const double bound = loss * (1.0 + 1e-9) + 1e-12;
+  if (d == 2) return smallest_eigenvalue_above<2>(hth.topLeftCorner<2, 2>(), bound);
+  return smallest_eigenvalue_above<3>(hth, bound);
 }
 
 // The same over the cube of half-width half_m about centre_c_m (which holds
@@ -286,17 +293,10 @@ bool convex_symmetric_slice(const CentredProblem& problem, const BeaconGeometry&
       const double e_lo = rho_lo - r;
       if (e_lo < 0.0) loss += -e_lo / rho_lo;
     }
-    double smallest = 0.0;
-    if (span == 1) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
-      eig.computeDirect(m.topLeftCorner<2, 2>());
-      smallest = eig.eigenvalues()[0];
-    } else {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-      eig.computeDirect(m);
-      smallest = eig.eigenvalues()[0];
-    }
-    if (smallest > loss * (1.0 + 1e-9) + 1e-12) return true;
+    const double bound = loss * (1.0 + 1e-9) + 1e-12;
+    if (span == 1 ? smallest_eigenvalue_above<2>(m.topLeftCorner<2, 2>(), bound)
+                  : smallest_eigenvalue_above<3>(m, bound))
+      return true;
   }
   return false;
 }
