@@ -3,8 +3,8 @@
 // beside estimators on fuzzed input.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "oracle/internal/lazy_message.h"
 #include "oracle/internal/multilateration_detail.h"
 
 namespace lblcheck::mlat {
@@ -16,7 +16,7 @@ bool finite(const Vec3& v) {
 
 // First problem with the ping's round-trip times, or "".
 std::string check_twtt(const LblConfig& config, const Ping& ping) {
-  std::ostringstream why;
+  LazyMessage why;
   if (ping.twtt_s.size() != config.beacons.size()) {
     why << "twtt_s has " << ping.twtt_s.size() << " times for " << config.beacons.size()
         << " beacons";
@@ -42,7 +42,7 @@ std::string check_twtt(const LblConfig& config, const Ping& ping) {
 
 // First problem with the fixed configuration, the depth or the prior, or "".
 std::string check_config(const LblConfig& config, const Ping& ping) {
-  std::ostringstream why;
+  LazyMessage why;
   if (!(std::isfinite(config.sound_speed_mps) && config.sound_speed_mps > 0.0)) {
     why << "sound_speed_mps = " << config.sound_speed_mps << " must be finite and > 0";
   } else if (!(std::isfinite(config.turnaround_s) && config.turnaround_s >= 0.0)) {

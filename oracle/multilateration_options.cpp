@@ -1,8 +1,8 @@
 // Names of the oracle's enums (as printed by `lblcheck fix`) and validation
 // of OracleOptions.
 #include <cmath>
-#include <sstream>
 
+#include "oracle/internal/lazy_message.h"
 #include "oracle/multilateration.h"
 
 namespace lblcheck {
@@ -58,7 +58,7 @@ const char* to_string(OracleTermination t) {
 }
 
 std::string OracleOptions::validate() const {
-  std::ostringstream why;
+  mlat::LazyMessage why;
   const auto positive = [&](double v, const char* name) {
     if (!(std::isfinite(v) && v > 0.0))
       why << name << " must be finite and > 0 (got " << v << "); ";
