@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "core/straight_line_times.h"
 #include "oracle/internal/multilateration_detail.h"
 #include "oracle/multilateration.h"
 #include "tests/oracle/oracle_cases.h"
+#include "tests/oracle/test_multilateration_util.h"
 
 namespace lblcheck {
 namespace {
@@ -282,24 +282,11 @@ TEST_P(MultilaterationFastPath, SameAnswersAsTheReferenceOnRandomCases) {
 
 INSTANTIATE_TEST_SUITE_P(Kinds, MultilaterationFastPath, ::testing::Range(0, oracle_cases::kKinds));
 
-// The paper's square (beacons at the corners of 100 m, 10 m deep).
-LblConfig paper_square() {
-  LblConfig config;
-  config.beacons = {
-      {"B1", {0, 0, 10}}, {"B2", {100, 0, 10}}, {"B3", {100, 100, 10}}, {"B4", {0, 100, 10}}};
-  config.sound_speed_mps = 1535.0;
-  return config;
-}
+using mlat_test::paper_square;
 
 Ping ping_at(const LblConfig& config, const Vec3& truth, bool with_depth, double sigma_s,
              std::mt19937_64& rng) {
-  std::normal_distribution<double> noise(0.0, sigma_s);
-  Ping ping;
-  for (double one_way_s : straight_line_one_way_s(config, truth))
-    ping.twtt_s.push_back(
-        round_trip_s(one_way_s + (sigma_s > 0.0 ? noise(rng) : 0.0), config.turnaround_s));
-  if (with_depth) ping.depth_m = truth.z();
-  return ping;
+  return mlat_test::ping_from(config, truth, with_depth, sigma_s, sigma_s > 0.0 ? &rng : nullptr);
 }
 
 struct Place {
@@ -320,13 +307,7 @@ TEST(MultilaterationFastPath, SameAnswersAtHandPickedPlacesOfThePaperSquare) {
       {"above the beacons", {70, 20, 2}},      {"on the diagonal", {25, 25, 10}},
   };
   std::mt19937_64 rng(19);
-  for (const LblConfig& config : {paper_square(), [] {
-                                    LblConfig tilted = paper_square();
-                                    const double depths_m[] = {2.0, 18.0, 4.0, 15.0};
-                                    for (int i = 0; i < 4; ++i)
-                                      tilted.beacons[i].pos_end_m.z() = depths_m[i];
-                                    return tilted;
-                                  }()}) {
+  for (const LblConfig& config : {paper_square(), mlat_test::tilted_array()}) {
     for (const Place& place : places) {
       for (bool with_depth : {true, false}) {
         for (double sigma_s : {0.0, 1e-5}) {
