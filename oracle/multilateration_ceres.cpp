@@ -162,6 +162,10 @@ struct RangeSolver::Impl {
     for (int round = 0; round < kSolveRounds; ++round) {
       const LocalRun loose = tiny_run(kLmHandOverTolerance, 1);
       run.iterations += loose.iterations;
+      if (!loose.converged && !loose.out_of_iterations) {  // not even the start evaluates
+        run.message = loose.message;
+        return run;
+      }
       Vec3 pos_c_m = get_params();
       if (newton_polish(problem, pos_c_m)) {
         set_params(pos_c_m);

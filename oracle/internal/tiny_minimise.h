@@ -39,6 +39,18 @@ class TermsFunctor {
   }
   int NumResiduals() const { return static_cast<int>(terms_.size()); }
 
+  // Whether every term can be evaluated at p (TinySolver does not look at a
+  // failed first evaluation).
+  bool evaluable_at(const double* p) const {
+    double full[3] = {full_[0], full_[1], full_[2]};
+    for (int k = 0; k < P; ++k) full[k] = p[k];
+    for (const Term& term : terms_) {
+      double residual = 0.0;
+      if (!term.evaluate(full, &residual, nullptr)) return false;
+    }
+    return true;
+  }
+
   // jacobian: column-major, NumResiduals() x P (TinySolver's layout). A
   // term that cannot be evaluated gives a NaN residual, so TinySolver
   // rejects the step (as ceres::Solve does a failed evaluation).
@@ -90,6 +102,10 @@ LocalRun tiny_minimise(const std::vector<Term>& terms, double* params, int param
   typename Solver::Parameters x;
   for (int k = 0; k < P; ++k) x[k] = params[k];
   LocalRun run;
+  if (!functor.evaluable_at(x.data())) {
+    run.message = "Residual and Jacobian evaluation failed at the start.";
+    return run;
+  }
   for (int round = 0; round < rounds; ++round) {
     const auto& summary = solver.Solve(functor, &x);
     run.converged = summary.status != Solver::HIT_MAX_ITERATIONS;
