@@ -16,3 +16,7 @@ add_library(lblcheck_oracle STATIC
     multilateration_global.cpp
     multilateration_newton.cpp)
 target_link_libraries(lblcheck_oracle PUBLIC lblcheck_core PRIVATE Ceres::ceres lblcheck_warnings)
+# The oracle never reads errno: without it square roots are inlined and the
+# global search's cost grid vectorises (results are the same, sqrt being
+# correctly rounded either way).
+target_compile_options(lblcheck_oracle PRIVATE -fno-math-errno)

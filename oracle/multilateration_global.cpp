@@ -406,11 +406,30 @@ std::vector<Vec3> grid_starts(const CentredProblem& problem, const BeaconGeometr
     return p;
   };
   const auto flat = [&](int i0, int i1, int i2) { return (i2 * count[1] + i1) * count[0] + i0; };
-  std::vector<double> cost(static_cast<size_t>(count[0]) * count[1] * count[2]);
+  const size_t cells = static_cast<size_t>(count[0]) * count[1] * count[2];
+  std::vector<double> x_m(cells), y_m(cells), z_m(cells);
   for (int i2 = 0; i2 < count[2]; ++i2)
     for (int i1 = 0; i1 < count[1]; ++i1)
-      for (int i0 = 0; i0 < count[0]; ++i0)
-        cost[flat(i0, i1, i2)] = sum_sq_residuals_m2(problem, point(i0, i1, i2));
+      for (int i0 = 0; i0 < count[0]; ++i0) {
+        const Vec3 p = point(i0, i1, i2);
+        const int c = flat(i0, i1, i2);
+        x_m[c] = p.x();
+        y_m[c] = p.y();
+        z_m[c] = p.z();
+      }
+  // The cost of every cell, one reply at a time over all cells (a loop the
+  // compiler vectorises; the terms are added in reply order, as
+  // sum_sq_residuals_m2 adds them).
+  std::vector<double> cost(cells, 0.0);
+  for (size_t i = 0; i < problem.beacons_c_m.size(); ++i) {
+    const Vec3& b = problem.beacons_c_m[i];
+    const double range_m = problem.ranges_m[i];
+    for (size_t c = 0; c < cells; ++c) {
+      const double dx = x_m[c] - b.x(), dy = y_m[c] - b.y(), dz = z_m[c] - b.z();
+      const double e_m = std::sqrt(dx * dx + dy * dy + dz * dz) - range_m;
+      cost[c] += e_m * e_m;
+    }
+  }
   // Discrete local minima; ties go to the lower index, so one per plateau.
   struct Seed {
     double cost_m2;
