@@ -39,7 +39,7 @@ void fill_covariance(OracleFix& fix, const mlat::Dop& dop, mlat::RangeSolver& so
     return;
   }
   if (options.covariance == CovarianceSource::kCeres) {
-    if (auto cov = solver.ceres_covariance_m2(pos_c_m)) {
+    if (auto cov = solver.covariance_m2(pos_c_m)) {
       fix.covariance_m2 = *cov;
       return;
     }
@@ -98,7 +98,8 @@ void search_globally(const mlat::CentredProblem& problem, const mlat::BeaconGeom
 mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
                                const mlat::BeaconGeometry& geometry, const OracleOptions& options,
                                const Vec3& first_start_c_m, mlat::RangeSolver& solver,
-                               mlat::Refined first, int& extra_iterations) {
+                               mlat::LocalSolver local, mlat::Refined first,
+                               int& extra_iterations) {
   const Eigen::Vector3d normal = geometry.weakest_direction();
   mlat::Refined best = std::move(first);
   std::vector<Vec3> known_c_m{best.pos_c_m};
@@ -109,11 +110,15 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
   };
   const auto solve_plain = [&](const Vec3& start) {
     mlat::Refined s = solver.solve(start);
-    if (normal.dot(s.pos_c_m) < 0.0) s.pos_c_m = mlat::mirror_about(s.pos_c_m, normal);
+    if (normal.dot(s.pos_c_m) < 0.0) {
+      // (The layout is symmetric only up to rounding: the cost is the mirror's own.)
+      s.pos_c_m = mlat::mirror_about(s.pos_c_m, normal);
+      s.sum_sq_m2 = mlat::sum_sq_residuals_m2(problem, s.pos_c_m);
+    }
     keep(std::move(s));
   };
   const auto solve_from = [&](const Vec3& start) {
-    keep(mlat::solve_mirror_symmetric(problem, geometry, start, options));
+    keep(mlat::solve_mirror_symmetric(problem, geometry, start, options, local));
     solve_plain(start);
   };
   solve_plain(first_start_c_m);
@@ -132,7 +137,7 @@ mlat::Refined global_symmetric(const mlat::CentredProblem& problem,
 }  // namespace
 
 OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
-                                 const OracleOptions& options) {
+                                 const OracleOptions& options, mlat::LocalSolver local) {
   OracleFix fix;
   mlat::CentredProblem problem;
   if (auto why = mlat::prepare_problem(config, ping, options, problem)) {
@@ -160,7 +165,7 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
                                                "of solutions");
   }
 
-  mlat::RangeSolver solver(problem, options);
+  mlat::RangeSolver solver(problem, options, local);
   mlat::Candidates candidates;
   const bool deficient = geometry.rank == dims - 1;
   // Weak full-rank geometry is also solved from the mirror starts so that a
@@ -168,11 +173,22 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
   const bool weak = !deficient && geometry.spread_ratio < options.weak_geometry_ratio;
   const std::vector<Vec3> starts = mlat::closed_form_starts(problem, geometry, weak);
   int extra_iterations = 0;  // of starts whose solutions are not candidates
+  // The proof for the last cost asked about (one solution is asked twice).
+  double proof_cost_m2 = std::numeric_limits<double>::quiet_NaN();
+  bool proof = false;
+  const auto proven = [&](double cost_m2) {
+    if (!(cost_m2 == proof_cost_m2)) {
+      proof_cost_m2 = cost_m2;
+      proof = mlat::proven_global(problem, geometry, cost_m2);
+    }
+    return proof;
+  };
   if (deficient) {
     // Exact mirror symmetry: solve once, reflect for the other solution.
-    mlat::Refined plus = mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options);
+    mlat::Refined plus =
+        mlat::solve_mirror_symmetric(problem, geometry, starts.front(), options, local);
     if (!(plus.converged && mlat::proven_global(problem, geometry, plus.sum_sq_m2))) {
-      plus = global_symmetric(problem, geometry, options, starts.front(), solver, plus,
+      plus = global_symmetric(problem, geometry, options, starts.front(), solver, local, plus,
                               extra_iterations);
     }
     mlat::Refined minus = plus;
@@ -182,7 +198,27 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
     minus.iterations = 0;
     candidates.solutions = {plus, minus};
   } else {
-    for (const Vec3& start : starts) candidates.solutions.push_back(solver.solve(start));
+    candidates.solutions.push_back(solver.solve(starts.front()));
+    // Weak geometry's mirror and reflection starts look for a second
+    // minimum that fits about as well as the first (AMBIGUOUS). There is
+    // none where the first is proven global even for the cost
+    // ambiguity_chi2 above its own: everything costing that much lies where
+    // the cost has one minimum (and so does everything costing no more than
+    // the first: it is proven global too). The fast path's starts each end
+    // at a minimum, so they could find no other; the reference path, whose
+    // starts can stop short, solves them all.
+    const mlat::Refined& first = candidates.solutions.front();
+    const double band_m2 = options.ambiguity_chi2 * problem.range_sigma_m * problem.range_sigma_m;
+    const bool alone = local == mlat::LocalSolver::kTinySolver && starts.size() > 1 &&
+                       first.converged &&
+                       mlat::proven_global(problem, geometry, first.sum_sq_m2 + band_m2);
+    if (alone) {
+      proof_cost_m2 = first.sum_sq_m2;
+      proof = true;
+    } else {
+      for (size_t i = 1; i < starts.size(); ++i)
+        candidates.solutions.push_back(solver.solve(starts[i]));
+    }
   }
   std::optional<Vec3> prior_c_m;
   if (ping.prior_pos_end_m) prior_c_m = *ping.prior_pos_end_m - problem.origin_end_m;
@@ -201,7 +237,7 @@ OracleFix mlat::solve_static_fix(const LblConfig& config, const Ping& ping,
   }
   if (!deficient) {
     const mlat::Refined& found = candidates.solutions[selection.primary];
-    if (!(found.converged && mlat::proven_global(problem, geometry, found.sum_sq_m2))) {
+    if (!(found.converged && proven(found.sum_sq_m2))) {
       search_globally(problem, geometry, weak, options, solver, candidates);
       selection = mlat::select_solution(problem, geometry, candidates, prior_c_m, options);
       dop = mlat::dilution_of_precision(problem, candidates.solutions[selection.primary].pos_c_m);
