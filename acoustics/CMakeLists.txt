@@ -5,6 +5,7 @@
 # internal/ is this library's own (and its tests' and benchmarks').
 add_library(lblcheck_acoustics STATIC
     image_method.cpp
+    wedge_images.cpp
     tone_burst.cpp
     signal_synthesis.cpp
     trigger_ramp.cpp

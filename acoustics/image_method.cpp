@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "acoustics/wedge_images.h"
 #include "core/errors.h"
 
 namespace lblcheck {
@@ -50,12 +51,19 @@ void check_waveguide(const Waveguide& water) {
   };
   check_coefficient(water.surface_reflection, "surface_reflection");
   check_coefficient(water.bottom_reflection, "bottom_reflection");
+  if (water.bathymetry) {
+    const BottomPlane& plane = water.bathymetry->plane;
+    if (!std::isfinite(plane.depth0_m) || !std::isfinite(plane.slope_x) ||
+        !std::isfinite(plane.slope_y))
+      throw InputError(kWhere, "bathymetry", "the bottom plane must be finite");
+  }
 }
 
-void check_point(const Vec3& p, double depth_m, const char* field) {
+void check_point(const Vec3& p, const Waveguide& water, const char* field) {
   if (!p.allFinite()) {
     throw InputError(kWhere, field, "position must be finite (no NaN or inf)");
   }
+  const double depth_m = water.bottom_plane().depth_at(p.x(), p.y());
   if (p.z() < 0.0 || p.z() > depth_m) {
     throw InputError(kWhere, field,
                      "depth z = " + std::to_string(p.z()) + " m is outside the water column [0, " +
@@ -98,6 +106,26 @@ void insertion_sort(Arrivals& arrivals) {
   }
 }
 
+// The eigen-rays of a tilted bottom: the valid images of the wedge it makes
+// with the surface.
+void append_wedge_arrivals(const Waveguide& water, const Vec3& source_end_m,
+                           const Vec3& receiver_end_m, int max_bounces, double c_mps,
+                           Arrivals& out) {
+  thread_local std::vector<WedgeImage> images;
+  wedge_images_into(water.bathymetry->plane, source_end_m, receiver_end_m, max_bounces, images);
+  for (const WedgeImage& w : images) {
+    if (!w.valid) continue;
+    Arrival a;
+    a.path_m = w.path_m;
+    a.time_s = w.path_m * (1.0 / c_mps);
+    a.amplitude = int_power(water.surface_reflection, w.surface_bounces) *
+                  int_power(water.bottom_reflection, w.bottom_bounces) / a.path_m;
+    a.surface_bounces = w.surface_bounces;
+    a.bottom_bounces = w.bottom_bounces;
+    out.push_back(a);
+  }
+}
+
 }  // namespace
 
 double image_vertical_extent_m(double depth_m, double source_z_m, double receiver_z_m, int bounces,
@@ -121,8 +149,8 @@ void image_arrivals_into(const Waveguide& water, const Vec3& source_end_m,
                          const Vec3& receiver_end_m, int max_bounces, Arrivals& out) {
   check_waveguide(water);
   const double c_mps = isovelocity_speed_mps(water.sound_speed);
-  check_point(source_end_m, water.depth_m, "source_end_m");
-  check_point(receiver_end_m, water.depth_m, "receiver_end_m");
+  check_point(source_end_m, water, "source_end_m");
+  check_point(receiver_end_m, water, "receiver_end_m");
   if (max_bounces < 0 || max_bounces > kMaxBounces) {
     throw InputError(
         kWhere, "max_bounces",
@@ -141,6 +169,11 @@ void image_arrivals_into(const Waveguide& water, const Vec3& source_end_m,
 
   out.clear();
   out.reserve(2 * static_cast<size_t>(max_bounces) + 1);
+  if (water.has_sloping_bottom()) {
+    append_wedge_arrivals(water, source_end_m, receiver_end_m, max_bounces, c_mps, out);
+    insertion_sort(out);
+    return;
+  }
   const auto add = [&](double vertical_m, int surface, int bottom) {
     Arrival a;
     a.path_m = std::sqrt(horizontal2_m2 + vertical_m * vertical_m);

@@ -4,9 +4,9 @@
 // source above the surface or below the bottom.
 #pragma once
 
+#include "acoustics/arrival.h"
 #include "core/geometry.h"
 #include "core/waveguide.h"
-#include "acoustics/arrival.h"
 
 namespace lblcheck {
 
@@ -15,6 +15,10 @@ namespace lblcheck {
 // arrivals, sorted by path length (= by time); ties are ordered by bounce
 // count, then surface bounces. Amplitude = B_i / S_i with B_i the product of
 // the reflection coefficients met. Any depths in [0, depth_m].
+// With a sloping bottom (water.has_sloping_bottom()) the images are the
+// wedge's (acoustics/wedge_images.h), in 3-D, and only the valid ones are
+// arrivals (at most 2 N + 1); points must lie between the surface and the
+// bottom plane under them. A flat bathymetry is the flat bottom exactly.
 // Throws InputError when: the sound speed is not constant (the image method
 // needs isovelocity water), a point is non-finite or outside the water column,
 // source and receiver coincide, or max_bounces is outside [0, 100000].

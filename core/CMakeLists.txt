@@ -10,7 +10,7 @@ add_custom_target(lblcheck_build_version
     VERBATIM)
 add_library(lblcheck_core STATIC atomic_file.cpp error_stats.cpp fnv1a.cpp invocation.cpp
                                  parse_values.cpp run_control.cpp seawater_sound_speed.cpp
-                                 vehicle_motion.cpp ping.cpp clock_model.cpp
+                                 vehicle_motion.cpp ping.cpp clock_model.cpp bathymetry.cpp
                                  ${LBLCHECK_BUILD_VERSION_CPP})
 add_dependencies(lblcheck_core lblcheck_build_version)
 target_include_directories(lblcheck_core PUBLIC ${PROJECT_SOURCE_DIR})

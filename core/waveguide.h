@@ -4,7 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
+
+#include "core/bathymetry.h"
 
 namespace lblcheck {
 
@@ -29,12 +32,23 @@ struct SoundSpeedProfile {
   }
 };
 
-// Flat-bottom waveguide: surface at z = 0, bottom at z = depth_m.
+// The waveguide: surface at z = 0, bottom at z = depth_m (flat) or, with a
+// bathymetry, the plane fitted through it (depth_m then holds the deepest
+// surveyed point, the depth a profile must reach).
 struct Waveguide {
   double depth_m = 20.0;
   SoundSpeedProfile sound_speed;
   double surface_reflection = -1.0;  // pressure-release surface
   double bottom_reflection = 1.0;    // rigid bottom
+  // Last, so that brace-initialised waveguides keep their meaning.
+  std::optional<Bathymetry> bathymetry;
+
+  // The bottom as a plane (flat at depth_m without a bathymetry).
+  BottomPlane bottom_plane() const {
+    return bathymetry ? bathymetry->plane : BottomPlane{depth_m, 0.0, 0.0};
+  }
+  // Set when the bottom is a tilted plane (a flat bathymetry is not).
+  bool has_sloping_bottom() const { return bathymetry && !bathymetry->plane.is_flat(); }
 };
 
 // The emitted signal: a tone burst with Hann-ramped ends.

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "acoustics/grt_model.h"
+#include "core/errors.h"
 #include "replies/grt_scenario_options.h"
 #include "replies/internal/trigger_reply.h"
 #include "scenarios/scenario.h"
@@ -18,6 +19,9 @@ constexpr double kMaxRange_m = 10000.0;
 class GrtReplySource final : public ReplySource {
  public:
   GrtReplySource(const Scenario& scenario, double level) : tone_(scenario.signal), level_(level) {
+    if (scenario.water.has_sloping_bottom())
+      throw InputError(scenario.source, "water.bathymetry",
+                       "model grt does not support water.bathymetry yet; use model image");
     const GrtOptions options =
         grt_options_from(scenario.grt, scenario.max_bounces, scenario.source + ": grt");
     for (const Beacon& b : scenario.beacons) {

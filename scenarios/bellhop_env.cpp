@@ -32,6 +32,14 @@ BellhopEnvironment bellhop_environment(const Scenario& s, const std::string& bea
     throw InputError(s.source, "--beacon",
                      "no beacon '" + beacon_id + "' in the scenario; its beacons: " + ids);
   }
+  // A flat bathymetry is the flat bottom; a tilted one would need a .bty per
+  // receiver bearing, which the export does not write: refusing beats a
+  // flat environment that silently drops the slope.
+  if (s.water.has_sloping_bottom())
+    throw InputError(s.source, "water.bathymetry",
+                     "export-bellhop does not write a sloping bottom (.bty) yet; the scenario's "
+                     "bottom slopes " +
+                         format_g9(s.water.bathymetry->plane.slope_deg()) + " deg");
   const char top = boundary_option(s.water.surface_reflection, "surface_reflection", s.source);
   const char bottom = boundary_option(s.water.bottom_reflection, "bottom_reflection", s.source);
 

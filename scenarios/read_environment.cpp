@@ -40,13 +40,49 @@ void read_ctd(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
   }
 }
 
+// Soundings of a sloping bottom, fitted to its plane; a problem names the
+// point's own node (file and line) and field.
+Bathymetry read_bathymetry(YamlReader& reader, const LocatedNode& at) {
+  const auto nodes = reader.sequence(at);
+  std::vector<BathymetryPoint> points;
+  for (const auto& node : nodes) {
+    const auto entry = reader.mapping(node, {"x_m", "y_m", "depth_m"});
+    BathymetryPoint p;
+    p.x_m = reader.number(reader.require(entry, node, "x_m", "x_m: 0"));
+    p.y_m = reader.number(reader.require(entry, node, "y_m", "y_m: 0"));
+    p.depth_m = reader.number(reader.require(entry, node, "depth_m", "depth_m: 20"));
+    points.push_back(p);
+  }
+  if (const auto problem = bathymetry_problem(points)) {
+    // "bathymetry[2].depth_m": point 2's node, the field below it.
+    const size_t open = problem->field.find('['), close = problem->field.find(']');
+    if (open == std::string::npos) reader.fail(at, problem->message);
+    const size_t i = std::stoul(problem->field.substr(open + 1, close - open - 1));
+    LocatedNode field = nodes[i];
+    field.path = at.path + problem->field.substr(open);
+    reader.fail(field, problem->message);
+  }
+  return fit_bathymetry(std::move(points));
+}
+
 }  // namespace
 
 Waveguide read_water(YamlReader& reader, const LocatedNode& at, CtdCast& cast) {
-  const auto fields = reader.mapping(at, {"depth_m", "sound_speed_mps", "sound_speed_profile",
-                                          "ctd", "ctd_file", "sound_speed_equation"});
+  const auto fields =
+      reader.mapping(at, {"depth_m", "bathymetry", "sound_speed_mps", "sound_speed_profile", "ctd",
+                          "ctd_file", "sound_speed_equation"});
   Waveguide water;
-  water.depth_m = reader.number(reader.require(fields, at, "depth_m", "depth_m: 20"));
+  const LocatedNode* depth = YamlReader::find(fields, "depth_m");
+  const LocatedNode* bathymetry = YamlReader::find(fields, "bathymetry");
+  if (depth != nullptr && bathymetry != nullptr)
+    reader.fail(*bathymetry,
+                "give depth_m (a flat bottom) or bathymetry (a sloping one), not both");
+  if (bathymetry != nullptr) {
+    water.bathymetry = read_bathymetry(reader, *bathymetry);
+    water.depth_m = water.bathymetry->deepest_m();
+  } else {
+    water.depth_m = reader.number(reader.require(fields, at, "depth_m", "depth_m: 20"));
+  }
   const LocatedNode* constant = YamlReader::find(fields, "sound_speed_mps");
   const LocatedNode* profile = YamlReader::find(fields, "sound_speed_profile");
   const LocatedNode* ctd = YamlReader::find(fields, "ctd");

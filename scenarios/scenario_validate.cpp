@@ -1,6 +1,7 @@
 #include "scenarios/scenario_validate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -65,8 +66,54 @@ class Checker {
   const FieldLocations& locations_;
 };
 
+// The shallowest bottom under a horizontal rectangle: at one of its corners,
+// the bottom being a plane.
+double shallowest_bottom_m(const Waveguide& water, double x0_m, double y0_m, double x1_m,
+                           double y1_m) {
+  const BottomPlane plane = water.bottom_plane();
+  return std::min({plane.depth_at(x0_m, y0_m), plane.depth_at(x0_m, y1_m),
+                   plane.depth_at(x1_m, y0_m), plane.depth_at(x1_m, y1_m)});
+}
+
+// The horizontal box holding everything the models place in the water:
+// beacons, receiver grid, mission area and the soundings themselves.
+std::array<double, 4> site_box(const Scenario& s) {
+  std::array<double, 4> box{s.grid.x0_m, s.grid.y0_m, s.grid.x1_m, s.grid.y1_m};
+  const auto add = [&box](double x, double y) {
+    box[0] = std::min(box[0], x), box[1] = std::min(box[1], y);
+    box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
+  };
+  for (const Beacon& b : s.beacons) add(b.pos_end_m.x(), b.pos_end_m.y());
+  if (s.mission) add(s.mission->x0_m, s.mission->y0_m), add(s.mission->x1_m, s.mission->y1_m);
+  for (const BathymetryPoint& p : s.water.bathymetry->points) add(p.x_m, p.y_m);
+  return box;
+}
+
+void check_bathymetry(const Checker& check, const Scenario& s) {
+  const Bathymetry& bathymetry = *s.water.bathymetry;
+  if (const auto problem = bathymetry_problem(bathymetry.points))
+    check.require(false, "water." + problem->field, problem->message);
+  check.require(s.water.depth_m == bathymetry.deepest_m(), "water.depth_m",
+                "with a bathymetry, depth_m must be its deepest point (" +
+                    num(bathymetry.deepest_m()) + " m), got " + num(s.water.depth_m));
+  const BottomPlane& plane = bathymetry.plane;
+  check.require(plane.slope_deg() <= kMaxBottomSlopeDeg, "water.bathymetry",
+                "the bottom fitted through the points slopes " + num(plane.slope_deg()) +
+                    " deg, steeper than the " + num(kMaxBottomSlopeDeg) +
+                    " deg the models accept; check the points' depths and positions");
+  const auto box = site_box(s);
+  const double shallowest_m = shallowest_bottom_m(s.water, box[0], box[1], box[2], box[3]);
+  check.require(shallowest_m > 0.0, "water.bathymetry",
+                "the bottom fitted through the points reaches the surface inside the site (x " +
+                    num(box[0]) + ".." + num(box[2]) + " m, y " + num(box[1]) + ".." + num(box[3]) +
+                    " m: depth " + num(shallowest_m) +
+                    " m at a corner); the models need water everywhere between beacons and "
+                    "vehicle");
+}
+
 void check_water(const Checker& check, const Scenario& s) {
   check.positive(s.water.depth_m, "water.depth_m", "m");
+  if (s.water.bathymetry) check_bathymetry(check, s);
   const SoundSpeedProfile& profile = s.water.sound_speed;
   check.require(!profile.speed_mps.empty() && profile.speed_mps.size() == profile.depth_m.size(),
                 "water.sound_speed_profile",
@@ -170,8 +217,9 @@ void check_beacons(const Checker& check, const Scenario& s) {
                   "beacon id '" + b.id + "' is used twice; give each beacon its own id");
     check.finite(b.pos_end_m.x(), indexed("beacons", i, "x_m"));
     check.finite(b.pos_end_m.y(), indexed("beacons", i, "y_m"));
-    check.in_water(b.pos_end_m.z(), s.water.depth_m, indexed("beacons", i, "z_m"),
-                   "beacon '" + b.id + "'");
+    check.in_water(b.pos_end_m.z(),
+                   s.water.bottom_plane().depth_at(b.pos_end_m.x(), b.pos_end_m.y()),
+                   indexed("beacons", i, "z_m"), "beacon '" + b.id + "'");
     if (b.turnaround_s) {
       check.non_negative(*b.turnaround_s, indexed("beacons", i, "turnaround_s"), "s");
     }
@@ -235,7 +283,8 @@ void check_model(const Checker& check, const Scenario& s) {
                 "x1_m (" + num(g.x1_m) + ") must not be less than x0_m (" + num(g.x0_m) + ")");
   check.require(g.y1_m >= g.y0_m, "receiver_grid.y1_m",
                 "y1_m (" + num(g.y1_m) + ") must not be less than y0_m (" + num(g.y0_m) + ")");
-  check.in_water(g.depth_m, s.water.depth_m, "receiver_grid.depth_m", "the receiver grid");
+  check.in_water(g.depth_m, shallowest_bottom_m(s.water, g.x0_m, g.y0_m, g.x1_m, g.y1_m),
+                 "receiver_grid.depth_m", "the receiver grid");
 
   check.require(!s.trigger_levels.empty(), "trigger_levels",
                 "give at least one trigger level, e.g. [0.005, 0.01, 0.013]");
@@ -284,7 +333,8 @@ void check_mission(const Checker& check, const Scenario& s) {
   check.positive(m.max_speed_mps, "mission.max_speed_mps", "m/s");
   check.require(m.speed_mps <= m.max_speed_mps, "mission.speed_mps",
                 "speed_mps " + num(m.speed_mps) + " exceeds max_speed_mps " + num(m.max_speed_mps));
-  check.in_water(m.depth_m, s.water.depth_m, "mission.depth_m", "the mission");
+  check.in_water(m.depth_m, shallowest_bottom_m(s.water, m.x0_m, m.y0_m, m.x1_m, m.y1_m),
+                 "mission.depth_m", "the mission");
   check.positive(m.ping_interval_s, "mission.ping_interval_s", "s");
   check.positive(m.max_turn_rate_dps, "mission.max_turn_rate_dps", "deg/s");
   check.finite(m.current_east_mps, "mission.current_east_mps");

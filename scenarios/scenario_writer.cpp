@@ -32,7 +32,17 @@ void emit_vec3(YAML::Emitter& out, const Vec3& v) {
 
 void emit_water(YAML::Emitter& out, const Waveguide& water) {
   out << YAML::Key << "water" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "depth_m" << YAML::Value << Num{water.depth_m};
+  if (water.bathymetry) {
+    out << YAML::Key << "bathymetry" << YAML::Value << YAML::BeginSeq;
+    for (const BathymetryPoint& p : water.bathymetry->points) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "x_m" << YAML::Value << Num{p.x_m}
+          << YAML::Key << "y_m" << YAML::Value << Num{p.y_m} << YAML::Key << "depth_m"
+          << YAML::Value << Num{p.depth_m} << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  } else {
+    out << YAML::Key << "depth_m" << YAML::Value << Num{water.depth_m};
+  }
   const SoundSpeedProfile& profile = water.sound_speed;
   if (profile.is_constant()) {
     out << YAML::Key << "sound_speed_mps" << YAML::Value << Num{profile.speed_mps.front()};

@@ -2,7 +2,7 @@
 lblcheck_add_test(NAME test_image_signal
     SOURCES image_test_util.cpp
             test_image_method_paper.cpp test_image_method_input.cpp
-            test_image_method_properties.cpp
+            test_image_method_properties.cpp test_wedge_image_method.cpp
             test_signal.cpp test_trigger.cpp test_trigger_properties.cpp
             test_trigger_skip.cpp test_trigger_phase.cpp
     LIBS lblcheck_acoustics)

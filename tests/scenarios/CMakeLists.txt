@@ -11,6 +11,7 @@ lblcheck_add_test(NAME scenarios_test
             geo_frame_test.cpp
             scenario_fingerprint_test.cpp
             bellhop_env_test.cpp
+            bathymetry_scenario_test.cpp
     LIBS lblcheck_scenarios lblcheck_geographiclib)
 
 # End-to-end tests of `lblcheck scenario ...` through the built binary.

@@ -79,6 +79,37 @@ TEST_P(RejectsBadScenario, NamingFileLineFieldAndFix) {
 }
 
 const BadCase kBadCases[] = {
+    // A sloping bottom: the points, the plane through them, the site over it.
+    {"BathymetryAndDepthBoth",
+     with_water("water: {depth_m: 20, sound_speed_mps: 1535, bathymetry: [{x_m: 0, y_m: 0, "
+                "depth_m: 20}, {x_m: 100, y_m: 0, depth_m: 25}, {x_m: 0, y_m: 100, depth_m: 20}]}"),
+     "water.bathymetry", "bathymetry", "not both"},
+    {"BathymetryTooFewPoints",
+     with_water("water: {sound_speed_mps: 1535, bathymetry: [{x_m: 0, y_m: 0, depth_m: 20}, "
+                "{x_m: 100, y_m: 0, depth_m: 25}]}"),
+     "water.bathymetry", "bathymetry", "at least 3 points"},
+    {"BathymetryCollinear",
+     with_water("water: {sound_speed_mps: 1535, bathymetry: [{x_m: 0, y_m: 0, depth_m: 20}, "
+                "{x_m: 50, y_m: 0, depth_m: 25}, {x_m: 100, y_m: 0, depth_m: 30}]}"),
+     "water.bathymetry", "bathymetry", "lie on one line"},
+    {"BathymetryPointDepthNotPositive",
+     with_water("water:\n  sound_speed_mps: 1535\n  bathymetry:\n"
+                "    - {x_m: 0, y_m: 0, depth_m: 20}\n    - {x_m: 100, y_m: 0, depth_m: 25}\n"
+                "    - {x_m: 0, y_m: 100, depth_m: -3}"),
+     "water.bathymetry[2].depth_m", "depth_m: -3", "must be finite and > 0 m"},
+    {"BathymetryTooSteep",
+     with_water("water: {sound_speed_mps: 1535, bathymetry: [{x_m: 0, y_m: 0, depth_m: 20}, "
+                "{x_m: 100, y_m: 0, depth_m: 80}, {x_m: 0, y_m: 100, depth_m: 20}]}"),
+     "water.bathymetry", "bathymetry", "steeper than the 20 deg"},
+    {"BathymetryReachesTheSurface",
+     with_water("water: {sound_speed_mps: 1535, bathymetry: [{x_m: 50, y_m: 0, depth_m: 5}, "
+                "{x_m: 100, y_m: 0, depth_m: 15}, {x_m: 50, y_m: 100, depth_m: 5}]}"),
+     "water.bathymetry", "bathymetry", "reaches the surface inside the site"},
+    {"BeaconBelowTheSlopingBottom",
+     scenario_text("water: {sound_speed_mps: 1535, bathymetry: [{x_m: 0, y_m: 0, depth_m: 12}, "
+                   "{x_m: 100, y_m: 0, depth_m: 30}, {x_m: 0, y_m: 100, depth_m: 12}]}",
+                   "  - {id: B2, x_m: 100, y_m: 0, z_m: 35}"),
+     "beacons[1].z_m", "z_m: 35", "is below the bottom (water depth 30 m)"},
     // Unknown keys, at every level.
     {"UnknownTopLevelKey", with_extra("wter: 1\n"), "wter", "wter", "did you mean 'water'"},
     {"UnknownKeyInWater", with_water("water: {depth_m: 20, sound_speed_mps: 1535, salinity: 35}"),
