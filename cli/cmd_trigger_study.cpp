@@ -16,6 +16,7 @@
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
+#include "replies/direct_path_map.h"
 #include "replies/paper_figures.h"
 #include "replies/trigger_study.h"
 #include "reports/csv_writer.h"
@@ -35,6 +36,42 @@ struct TriggerStudyCommandOptions {
 
 std::string fmt(double v, int digits = 4) {
   return reports::format_significant(v, digits);
+}
+
+// DIR/direct_map.csv (a row per level, node and beacon) and a map per level
+// and beacon of where the direct path is shadowed or out-triggered.
+void write_direct_map(const Scenario& scenario, const TriggerStudyCommandOptions& options,
+                      const TriggerStudyResult& result, const std::filesystem::path& dir) {
+  const TableGrid& g = result.grid;
+  reports::write_csv_sidecar(
+      dir / "direct_map.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
+      {{"scenario", scenario.name},
+       {"model", options.study.model},
+       {"spacing_m", options.study.spacing_m},
+       {"depth_m", g.depth_m},
+       {"note",
+        "direct_status: direct (the direct eigen-ray triggered), missed (it exists, nothing "
+        "triggered), out_triggered (it exists, a bounced arrival triggered), shadowed (no direct "
+        "eigen-ray); range_error_m = reply range - true range, empty without a reply"}});
+  reports::CsvWriter csv(dir / "direct_map.csv", {"level", "x_m", "y_m", "beacon", "direct_status",
+                                                  "trigger_path", "range_error_m"});
+  for (const TriggerStudyCell& c : result.cells) {
+    for (int iy = 0; iy < g.ny; ++iy) {
+      for (int ix = 0; ix < g.nx; ++ix) {
+        const std::size_t i = static_cast<std::size_t>(iy) * g.nx + ix;
+        const BeaconReply& reply = c.replies[i];
+        const DirectStatus status = direct_status(result.direct_eigen_ray[c.beacon][i], reply);
+        const reports::CsvField error =
+            reply.replied ? reports::CsvField(c.range_error_m[i]) : reports::CsvField::none();
+        csv.row({c.level, g.x_m(ix), g.y_m(iy), c.beacon_id, direct_status_name(status),
+                 reply.label(), error});
+      }
+    }
+    const std::string png =
+        "direct_map_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
+    reports::render_heatmap(direct_status_map(result, c, scenario.beacons), dir / png);
+  }
+  csv.commit();
 }
 
 void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
@@ -66,6 +103,7 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
                << " V for r_max = " << fmt(result.r_max_m)
                << " m (largest beacon-to-area distance); the paper's " << fmt(paper_bound, 2)
                << " V is for its rounded r_max = 150 m\n";
+  if (options.study.direct_map) write_direct_map(scenario, options, result, dir);
   for (const TriggerStudyCell& c : result.cells) {
     const std::string png =
         "range_error_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
@@ -100,6 +138,10 @@ void setup_trigger_study_command(CLI::App& app) {
       ->add_option("--spacing-m", options->study.spacing_m,
                    "Distance between grid nodes, metres (must divide the area's extents)")
       ->default_val(1.0);
+  command->add_flag("--direct-map", options->study.direct_map,
+                    "Also write DIR/direct_map.csv and a map per level and beacon of where the "
+                    "direct path is shadowed (no direct eigen-ray) or out-triggered (a bounce "
+                    "gives the reply time)");
   add_threads_option(*command, options->study.threads);
   command->callback([options] { run_trigger_study_command(*options); });
 }

@@ -21,6 +21,7 @@ add_library(lblcheck_replies STATIC
     bilinear.cpp
     interp_error.cpp
     trigger_study.cpp
+    direct_path_map.cpp
     paper_figures.cpp
     model_comparison.cpp
     model_std_report.cpp)

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "replies/direct_path_map.h"
 #include "reports/number_format.h"
 
 namespace lblcheck {
@@ -111,6 +112,29 @@ reports::Heatmap trigger_range_error_map(const TriggerStudyResult& result,
   set_extent(heat, g, 0.5 * g.dx_m(), 0.5 * g.dy_m());
   heat.values = cell.range_error_m;
   heat.v_min = 0.0;
+  heat.overlays.push_back(beacon_marks(beacons));
+  return heat;
+}
+
+reports::Heatmap direct_status_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
+                                   const std::vector<Beacon>& beacons) {
+  const TableGrid& g = result.grid;
+  reports::Heatmap heat;
+  heat.title = "Direct path, beacon " + cell.beacon_id + ", trigger " +
+               reports::format_significant(cell.level, 4) + " V";
+  heat.colourbar_label = "what the reply time comes from";
+  set_extent(heat, g, 0.5 * g.dx_m(), 0.5 * g.dy_m());
+  heat.palette = reports::Palette::kCategorical;
+  // In the categorical colour order: green, grey, orange, red.
+  for (const DirectStatus s : {DirectStatus::kDirect, DirectStatus::kMissed,
+                               DirectStatus::kOutTriggered, DirectStatus::kShadowed})
+    heat.category_labels.push_back(direct_status_name(s));
+  heat.v_min = 0;
+  heat.v_max = static_cast<double>(heat.category_labels.size() - 1);
+  heat.values.resize(g.nodes());
+  for (std::size_t i = 0; i < g.nodes(); ++i)
+    heat.values[i] = static_cast<double>(
+        direct_status(result.direct_eigen_ray[cell.beacon][i], cell.replies[i]));
   heat.overlays.push_back(beacon_marks(beacons));
   return heat;
 }

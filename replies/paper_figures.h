@@ -50,6 +50,12 @@ reports::Heatmap trigger_range_error_map(const TriggerStudyResult& result,
                                          const TriggerStudyCell& cell,
                                          const std::vector<Beacon>& beacons);
 
+// The direct path's fate over the receiver area for one trigger level and
+// beacon (result.direct_eigen_ray filled): direct, missed, out-triggered,
+// shadowed (replies/direct_path_map.h), one colour each.
+reports::Heatmap direct_status_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
+                                   const std::vector<Beacon>& beacons);
+
 // Interpolated minus exact range for one beacon, on the fine grid (log scale
 // for an exact table, whose errors are all upward).
 reports::Heatmap interp_error_map(const InterpErrorResult& result, const InterpErrorMap& map,

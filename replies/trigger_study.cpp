@@ -5,6 +5,7 @@
 
 #include "acoustics/signal.h"
 #include "core/errors.h"
+#include "replies/direct_path_map.h"
 #include "scenarios/scenario.h"
 
 namespace lblcheck {
@@ -36,11 +37,13 @@ std::vector<TriggerStudyCell> summarise_trigger_table(const ReplyTable& table) {
     cell.beacon_id = table.beacons[b].id;
     cell.nodes = g.nodes();
     cell.range_error_m.assign(g.nodes(), std::nan(""));
+    cell.replies.assign(g.nodes(), BeaconReply{});
     std::size_t direct = 0, later = 0;
     double sum = 0.0, worst = 0.0;
     for (int ix = 0; ix < g.nx; ++ix) {
       for (int iy = 0; iy < g.ny; ++iy) {
         const BeaconReply& e = table.at(ix, iy, b);
+        cell.replies[static_cast<std::size_t>(iy) * g.nx + ix] = e;
         if (!e.replied) continue;
         (e.bounces == 0 ? direct : later) += 1;
         const double range_m = (g.node_end_m(ix, iy) - table.beacons[b].pos_end_m).norm();
@@ -75,6 +78,8 @@ TriggerStudyResult run_trigger_study(const Scenario& scenario, const TriggerStud
     for (TriggerStudyCell& cell : summarise_trigger_table(table))
       result.cells.push_back(std::move(cell));
   }
+  if (options.direct_map)
+    result.direct_eigen_ray = direct_eigen_rays(scenario, options.model, result.grid);
   return result;
 }
 

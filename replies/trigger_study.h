@@ -18,6 +18,9 @@ struct TriggerStudyOptions {
   std::string model = "image";  // image | grt (a model that synthesises the signal)
   double spacing_m = 1.0;       // table spacing over the receiver area
   int threads = 1;              // <= 0: all cores; results identical for any count
+  // Also decide, per beacon and node, whether a direct eigen-ray exists
+  // (replies/direct_path_map.h): the shadowed / out-triggered map.
+  bool direct_map = false;
 
   // Throws InputError naming --model, --spacing-m or --threads.
   void validate() const;
@@ -33,6 +36,8 @@ struct TriggerStudyCell {
   double max_range_error_m = 0.0, mean_range_error_m = 0.0;
   // range_error_m[iy * grid.nx + ix]; NaN where nothing triggered.
   std::vector<double> range_error_m;
+  // replies[iy * grid.nx + ix]: what triggered there.
+  std::vector<BeaconReply> replies;
 };
 
 struct TriggerStudyResult {
@@ -40,6 +45,8 @@ struct TriggerStudyResult {
   double r_max_m = 0.0;                 // largest beacon-to-area distance
   double level_bound = 0.0;             // R Q / r_max (oracle trigger_level_bound)
   std::vector<TriggerStudyCell> cells;  // level-major, then beacon order
+  // With options.direct_map: direct_eigen_ray[beacon][iy * grid.nx + ix].
+  std::vector<std::vector<bool>> direct_eigen_ray;
 };
 
 // Largest distance from any beacon to the receiver area (a corner of it, at its depth).

@@ -5,7 +5,7 @@ lblcheck_add_test(NAME test_table
     LIBS lblcheck_replies)
 add_dependencies(test_table lblcheck)  # test_table_cli.cpp runs the binary
 lblcheck_add_test(NAME test_trigger_study
-    SOURCES test_trigger_study.cpp
+    SOURCES test_trigger_study.cpp test_sloping_replies.cpp
     LIBS lblcheck_replies)
 # compare-models (Figure 6) through the binary.
 lblcheck_add_test(NAME test_compare_models_cli SOURCES test_compare_models_cli.cpp

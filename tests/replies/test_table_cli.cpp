@@ -131,4 +131,26 @@ TEST(TableCli, TriggerStudyWritesItsTableAndMaps) {
   fs::remove_all(dir);
 }
 
+TEST(TableCli, TriggerStudyMapsTheDirectPathOfASlopingSite) {
+  const fs::path dir = fresh_dir("direct_map_cli");
+  const std::string site = std::string(LBLCHECK_SOURCE_DIR) + "/scenarios/examples/";
+  const RunResult study =
+      run("trigger-study --scenario " + site +
+          "sloping_site.yaml --spacing-m 20 --threads 2 --direct-map -o " + dir.string());
+  ASSERT_EQ(study.exit_code, 0) << study.output;
+  const std::string csv = slurp(dir / "direct_map.csv");
+  EXPECT_EQ(csv.rfind("level,x_m,y_m,beacon,direct_status,trigger_path,range_error_m\n", 0), 0u);
+  // 3 levels x 36 nodes x 4 beacons, and the beacon's own node replies at once.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 36 * 4);
+  EXPECT_NE(csv.find("0.005,0,0,B1,direct,direct,0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",out_triggered,bounce:"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(dir / "direct_map_0_013_B3.png"));
+  EXPECT_TRUE(fs::exists(dir / "direct_map.csv.json"));
+  expect_bad_input("trigger-study --scenario " + site +
+                       "sloping_thermocline.yaml --model grt --direct-map -o " +
+                       (dir / "g").string(),
+                   "water.bathymetry");
+  fs::remove_all(dir);
+}
+
 }  // namespace

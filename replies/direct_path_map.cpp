@@ -1,0 +1,70 @@
+#include "replies/direct_path_map.h"
+
+#include <algorithm>
+
+#include "acoustics/grt_model.h"
+#include "core/errors.h"
+#include "replies/grt_scenario_options.h"
+#include "replies/internal/trigger_reply.h"
+#include "scenarios/scenario.h"
+
+namespace lblcheck {
+
+const char* direct_status_name(DirectStatus status) {
+  switch (status) {
+    case DirectStatus::kDirect:
+      return "direct";
+    case DirectStatus::kMissed:
+      return "missed";
+    case DirectStatus::kOutTriggered:
+      return "out_triggered";
+    case DirectStatus::kShadowed:
+      return "shadowed";
+  }
+  return "?";
+}
+
+DirectStatus direct_status(bool direct_eigen_ray, const BeaconReply& reply) {
+  if (!direct_eigen_ray) return DirectStatus::kShadowed;
+  if (!reply.replied) return DirectStatus::kMissed;
+  return reply.bounces == 0 ? DirectStatus::kDirect : DirectStatus::kOutTriggered;
+}
+
+std::vector<std::vector<bool>> direct_eigen_rays(const Scenario& scenario, const std::string& model,
+                                                 const TableGrid& grid) {
+  std::vector<std::vector<bool>> exists(scenario.beacons.size(),
+                                        std::vector<bool>(grid.nodes(), true));
+  if (model == "image") return exists;
+  if (model != "grt")
+    throw InputError::option("model",
+                             "the direct-path map needs model image or grt, got '" + model + "'");
+  if (scenario.water.has_sloping_bottom())
+    throw InputError(scenario.source, "water.bathymetry",
+                     "model grt does not support water.bathymetry yet; use model image");
+  const GrtOptions options =
+      grt_options_from(scenario.grt, scenario.max_bounces, scenario.source + ": grt");
+  for (std::size_t b = 0; b < scenario.beacons.size(); ++b) {
+    const Vec3& beacon = scenario.beacons[b].pos_end_m;
+    double reach_m = 1.0;
+    for (double x : {grid.x0_m, grid.x1_m})
+      for (double y : {grid.y0_m, grid.y1_m})
+        reach_m = std::max(reach_m, std::hypot(x - beacon.x(), y - beacon.y()) + 1.0);
+    // Direct rays only: no eigen-ray with a reflection is needed to decide.
+    GrtOptions direct_only = options;
+    direct_only.max_bounces = 0;
+    const GrtModel model_b(scenario.water, beacon, reach_m, direct_only);
+    for (int iy = 0; iy < grid.ny; ++iy) {
+      for (int ix = 0; ix < grid.nx; ++ix) {
+        const Vec3 node = grid.node_end_m(ix, iy);
+        if (touches_beacon(node, beacon)) continue;
+        const auto rays = model_b.eigen_rays(node);
+        exists[b][static_cast<std::size_t>(iy) * grid.nx + ix] = std::any_of(
+            rays.begin(), rays.end(),
+            [](const EigenRay& e) { return e.surface_bounces + e.bottom_bounces == 0; });
+      }
+    }
+  }
+  return exists;
+}
+
+}  // namespace lblcheck

@@ -1,0 +1,31 @@
+# The sloping site of issue 16's done-when: a thermocline (1530 m/s to 15 m,
+# 1490 m/s from 25 m) over a bottom deepening from 30 m to 47 m (8.7 deg).
+# Loads and validates; no model times it yet: `image` needs isovelocity
+# water and `grt` refuses a sloping bottom (its rays stay in one vertical
+# plane), each with an error that says so, rather than dropping the slope.
+name: sloping_thermocline
+
+water:
+  sound_speed_profile:
+    - {depth_m: 0, speed_mps: 1530}
+    - {depth_m: 15, speed_mps: 1530}
+    - {depth_m: 25, speed_mps: 1490}
+    - {depth_m: 50, speed_mps: 1490}
+  bathymetry:
+    - {x_m: 0, y_m: 0, depth_m: 30}
+    - {x_m: 100, y_m: 0, depth_m: 45}
+    - {x_m: 0, y_m: 100, depth_m: 32}
+    - {x_m: 100, y_m: 100, depth_m: 47}
+surface_reflection: -1
+bottom_reflection: 1
+
+beacons:
+  - {id: B1, x_m: 0, y_m: 0, z_m: 20}
+  - {id: B2, x_m: 100, y_m: 0, z_m: 20}
+  - {id: B3, x_m: 100, y_m: 100, z_m: 20}
+  - {id: B4, x_m: 0, y_m: 100, z_m: 20}
+turnaround_s: 0
+
+receiver_grid: {x0_m: 0, y0_m: 0, x1_m: 100, y1_m: 100, nx: 10, ny: 8, depth_m: 10}
+trigger_levels: [0.005, 0.01, 0.013]
+max_bounces: 10
