@@ -6,6 +6,8 @@
 add_library(lblcheck_acoustics STATIC
     image_method.cpp
     wedge_images.cpp
+    slope_ray.cpp
+    slope_grt.cpp
     tone_burst.cpp
     signal_synthesis.cpp
     trigger_ramp.cpp

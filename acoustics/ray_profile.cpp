@@ -23,13 +23,14 @@ void check_waveguide(const Waveguide& water) {
   };
   check_r(water.surface_reflection, "surface_reflection");
   check_r(water.bottom_reflection, "bottom_reflection");
-  // The tracer's rays stay in one vertical plane, which a tilted bottom
-  // would turn them out of: tracing them off a flat bottom instead would
-  // give plausible, wrong reply times. A flat bathymetry is depth_m.
+  // A flat-bottom tracer's rays stay in one vertical plane, which a tilted
+  // bottom would turn them out of: tracing them off a flat bottom instead
+  // would give plausible, wrong reply times (SlopeGrtModel reflects them in
+  // 3-D). A flat bathymetry is depth_m.
   if (water.has_sloping_bottom())
     throw InputError("waveguide", "water.bathymetry",
-                     "model grt does not support water.bathymetry yet (a sloping bottom); use "
-                     "model image");
+                     "this ray tracer reflects off a flat bottom only; a sloping bottom needs "
+                     "SlopeGrtModel (acoustics/slope_grt.h)");
 }
 
 void check_samples(const SoundSpeedProfile& p, double depth_m) {

@@ -35,7 +35,7 @@ Boundary nth_boundary(bool surface_first, int j) {  // j = 1 .. n
 // be crossed on its physical part; the crossing becomes the next target and
 // the image's mirror the next image.
 bool path_valid(const BottomPlane& bottom, Vec3 image, const Vec3& receiver, int n,
-                bool surface_first) {
+                bool surface_first, Vec3& first_point) {
   Vec3 target = receiver;
   for (int j = n; j >= 1; --j) {
     const Boundary b = nth_boundary(surface_first, j);
@@ -48,6 +48,7 @@ bool path_valid(const BottomPlane& bottom, Vec3 image, const Vec3& receiver, int
     target = crossing;
     image = mirror(bottom, b, image);
   }
+  first_point = target;
   return true;
 }
 
@@ -61,6 +62,7 @@ void wedge_images_into(const BottomPlane& bottom, const Vec3& source_end_m,
   direct.image_end_m = source_end_m;
   direct.valid = true;  // the wedge is convex: the straight line stays in the water
   direct.path_m = (source_end_m - receiver_end_m).norm();
+  direct.first_point_end_m = receiver_end_m;
   out.push_back(direct);
   Vec3 image[2] = {source_end_m, source_end_m};  // surface-first, bottom-first
   int counts[2][2] = {{0, 0}, {0, 0}};           // [family][surface, bottom]
@@ -75,7 +77,8 @@ void wedge_images_into(const BottomPlane& bottom, const Vec3& source_end_m,
       w.surface_bounces = counts[family][0];
       w.bottom_bounces = counts[family][1];
       w.path_m = (image[family] - receiver_end_m).norm();
-      w.valid = path_valid(bottom, image[family], receiver_end_m, n, surface_first);
+      w.valid =
+          path_valid(bottom, image[family], receiver_end_m, n, surface_first, w.first_point_end_m);
       out.push_back(w);
     }
   }

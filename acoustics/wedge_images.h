@@ -20,6 +20,9 @@ struct WedgeImage {
   int surface_bounces = 0, bottom_bounces = 0;
   bool valid = false;   // the unfolded line meets every boundary in order, on its physical part
   double path_m = 0.0;  // |image - receiver|: the eigen-ray's length when valid
+  // Where the path first meets a boundary (the receiver for the direct path),
+  // when valid: the source's launch direction is toward it.
+  Vec3 first_point_end_m = Vec3::Zero();
 };
 
 // The direct path and, for n = 1..max_bounces, the surface-first and the

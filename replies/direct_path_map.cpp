@@ -3,8 +3,10 @@
 #include <algorithm>
 
 #include "acoustics/grt_model.h"
+#include "acoustics/slope_grt.h"
 #include "core/errors.h"
 #include "replies/grt_scenario_options.h"
+#include "replies/internal/grt_reply_source.h"
 #include "replies/internal/trigger_reply.h"
 #include "scenarios/scenario.h"
 
@@ -38,9 +40,22 @@ std::vector<std::vector<bool>> direct_eigen_rays(const Scenario& scenario, const
   if (model != "grt")
     throw InputError::option("model",
                              "the direct-path map needs model image or grt, got '" + model + "'");
-  if (scenario.water.has_sloping_bottom())
-    throw InputError(scenario.source, "water.bathymetry",
-                     "model grt does not support water.bathymetry yet; use model image");
+  if (scenario.water.has_sloping_bottom()) {
+    for (std::size_t b = 0; b < scenario.beacons.size(); ++b) {
+      const Beacon& beacon = scenario.beacons[b];
+      // Direct rays only: no eigen-ray with a reflection is needed to decide.
+      const SlopeGrtModel model_b(scenario.water, beacon.pos_end_m,
+                                  sloping_reach_m(scenario, beacon), 0);
+      for (int iy = 0; iy < grid.ny; ++iy)
+        for (int ix = 0; ix < grid.nx; ++ix) {
+          const Vec3 node = grid.node_end_m(ix, iy);
+          if (touches_beacon(node, beacon.pos_end_m)) continue;
+          exists[b][static_cast<std::size_t>(iy) * grid.nx + ix] =
+              !model_b.eigen_rays(node).empty();
+        }
+    }
+    return exists;
+  }
   const GrtOptions options =
       grt_options_from(scenario.grt, scenario.max_bounces, scenario.source + ": grt");
   for (std::size_t b = 0; b < scenario.beacons.size(); ++b) {

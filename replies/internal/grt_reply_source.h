@@ -8,7 +8,14 @@
 
 namespace lblcheck {
 
-// Throws InputError for bad GRT parameters or profile in the scenario.
+struct Beacon;
+
+// Throws InputError for bad GRT parameters or profile in the scenario. Over a
+// sloping bottom each beacon's arrivals are SlopeGrtModel's.
 std::unique_ptr<ReplySource> make_grt_reply_source(const Scenario& scenario, double trigger_level);
+
+// How far a sloping-bottom model's legs may run from `beacon`: a few times
+// its distance to the farthest corner of the receiver grid or mission area.
+double sloping_reach_m(const Scenario& scenario, const Beacon& beacon);
 
 }  // namespace lblcheck

@@ -1,6 +1,7 @@
 # A sloping site: the paper's 100 m square of beacons over a bottom that
 # deepens from 14 m in the south-west to 28 m in the north-east (7 deg), in
-# isovelocity water, so `--model image` times it through the wedge's images.
+# isovelocity water, so `--model image` times it through the wedge's images
+# (and `--model grt`, whose 3-D rays give the same eigen-rays here).
 # Where the direct path is out-triggered, per beacon:
 #   lblcheck trigger-study --scenario scenarios/examples/sloping_site.yaml \
 #       --model image --direct-map -o out/sloping_site

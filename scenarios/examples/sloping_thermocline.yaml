@@ -1,8 +1,9 @@
 # The sloping site of issue 16's done-when: a thermocline (1530 m/s to 15 m,
 # 1490 m/s from 25 m) over a bottom deepening from 30 m to 47 m (8.7 deg).
-# Loads and validates; no model times it yet: `image` needs isovelocity
-# water and `grt` refuses a sloping bottom (its rays stay in one vertical
-# plane), each with an error that says so, rather than dropping the slope.
+# `--model grt` times it with rays reflected off the tilted plane in 3-D
+# (docs/grt.md, "A sloping bottom"); `image` refuses it (not isovelocity).
+#   lblcheck trigger-study --scenario scenarios/examples/sloping_thermocline.yaml \
+#       --model grt --direct-map -o out/sloping_thermocline
 name: sloping_thermocline
 
 water:
@@ -20,10 +21,10 @@ surface_reflection: -1
 bottom_reflection: 1
 
 beacons:
-  - {id: B1, x_m: 0, y_m: 0, z_m: 20}
-  - {id: B2, x_m: 100, y_m: 0, z_m: 20}
-  - {id: B3, x_m: 100, y_m: 100, z_m: 20}
-  - {id: B4, x_m: 0, y_m: 100, z_m: 20}
+  - {id: B1, x_m: 0, y_m: 0, z_m: 10}
+  - {id: B2, x_m: 100, y_m: 0, z_m: 10}
+  - {id: B3, x_m: 100, y_m: 100, z_m: 10}
+  - {id: B4, x_m: 0, y_m: 100, z_m: 10}
 turnaround_s: 0
 
 receiver_grid: {x0_m: 0, y0_m: 0, x1_m: 100, y1_m: 100, nx: 10, ny: 8, depth_m: 10}

@@ -77,16 +77,29 @@ TEST(SlopingReplies, ATiltedBottomChangesTheImageReplies) {
   }
 }
 
-TEST(SlopingReplies, GrtRefusesASlopingBottom) {
-  const Scenario sloping = load_scenario(kExamples + "sloping_thermocline.yaml");
-  try {
-    build_reply_table(sloping, {"grt", 0.005, 20.0, 1});
-    FAIL() << "grt accepted a sloping bottom";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "water.bathymetry");
-    EXPECT_NE(std::string(e.what()).find("use model image"), std::string::npos) << e.what();
+TEST(SlopingReplies, GrtOverASlopeInIsovelocityWaterIsTheImageModel) {
+  const Scenario sloping = load_scenario(kExamples + "sloping_site.yaml");
+  // (Not 0.01 V: beacons 100 m from a node have their direct peak exactly at
+  // that level, where either model triggers or not on rounding.)
+  for (double level : {0.005, 0.013}) {
+    const ReplyTable grt = build_reply_table(sloping, {"grt", level, 20.0, 2});
+    const ReplyTable image = build_reply_table(sloping, {"image", level, 20.0, 2});
+    ASSERT_EQ(grt.entries.size(), image.entries.size());
+    for (std::size_t i = 0; i < grt.entries.size(); ++i) {
+      EXPECT_EQ(grt.entries[i].replied, image.entries[i].replied) << level << " " << i;
+      EXPECT_EQ(grt.entries[i].bounces, image.entries[i].bounces) << level << " " << i;
+      EXPECT_NEAR(grt.entries[i].one_way_s, image.entries[i].one_way_s, 1e-8) << level << " " << i;
+    }
   }
-  // image needs isovelocity water: the thermocline is refused there too.
+}
+
+TEST(SlopingReplies, AThermoclineOverASlopeIsTimedByGrtOnly) {
+  const Scenario sloping = load_scenario(kExamples + "sloping_thermocline.yaml");
+  const ReplyTable t = build_reply_table(sloping, {"grt", 0.005, 20.0, 2});
+  std::size_t replied = 0;
+  for (const BeaconReply& e : t.entries) replied += e.replied;
+  EXPECT_GT(replied, t.entries.size() / 2);
+  // image needs isovelocity water: the thermocline is refused there.
   EXPECT_THROW(build_reply_table(sloping, {"image", 0.005, 20.0, 1}), InputError);
 }
 

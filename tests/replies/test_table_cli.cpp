@@ -146,10 +146,12 @@ TEST(TableCli, TriggerStudyMapsTheDirectPathOfASlopingSite) {
   EXPECT_NE(csv.find(",out_triggered,bounce:"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(dir / "direct_map_0_013_B3.png"));
   EXPECT_TRUE(fs::exists(dir / "direct_map.csv.json"));
-  expect_bad_input("trigger-study --scenario " + site +
-                       "sloping_thermocline.yaml --model grt --direct-map -o " +
-                       (dir / "g").string(),
-                   "water.bathymetry");
+  const RunResult grt = run("trigger-study --scenario " + site +
+                            "sloping_thermocline.yaml --model grt --spacing-m 20 --threads 2 "
+                            "--direct-map -o " +
+                            (dir / "g").string());
+  ASSERT_EQ(grt.exit_code, 0) << grt.output;
+  EXPECT_TRUE(fs::exists(dir / "g" / "direct_map_0_005_B1.png"));
   fs::remove_all(dir);
 }
 

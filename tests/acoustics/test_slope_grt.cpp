@@ -1,0 +1,97 @@
+// Rays over a sloping bottom (acoustics/slope_grt.h): in isovelocity water
+// they are the wedge's image method; in a profile they are reciprocal and,
+// as the slope vanishes, the flat-bottom GRT's eigen-rays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "acoustics/grt_model.h"
+#include "acoustics/image_method.h"
+#include "acoustics/slope_grt.h"
+
+namespace lblcheck {
+namespace {
+
+Waveguide sloping(const BottomPlane& plane, SoundSpeedProfile profile = {}) {
+  Waveguide w;
+  w.sound_speed = std::move(profile);
+  w.bathymetry = Bathymetry{{}, plane};
+  w.depth_m = plane.depth0_m;
+  return w;
+}
+
+SoundSpeedProfile thermocline(double bottom_m) {
+  SoundSpeedProfile p;
+  p.depth_m = {0.0, 15.0, 25.0, bottom_m};
+  p.speed_mps = {1530.0, 1530.0, 1490.0, 1490.0};
+  return p;
+}
+
+TEST(SlopeGrt, IsovelocityIsTheWedgeImageMethod) {
+  SoundSpeedProfile iso;
+  iso.speed_mps = {1500.0};
+  for (const BottomPlane& plane : {BottomPlane{20.0, 0.12, 0.02}, BottomPlane{25.0, -0.05, 0.08},
+                                   BottomPlane{18.0, 0.0, 0.3}}) {
+    const Waveguide w = sloping(plane, iso);
+    const Vec3 s(0.0, 0.0, 10.0);
+    const SlopeGrtModel model(w, s, 800.0, 6);
+    for (const Vec3& r : {Vec3(60.0, 20.0, 10.0), Vec3(100.0, 100.0, 4.0), Vec3(5.0, 30.0, 15.0)}) {
+      const Arrivals expected = image_arrivals(w, s, r, 6);
+      const Arrivals got = model.arrivals(r);
+      ASSERT_EQ(got.size(), expected.size()) << r.transpose();
+      for (size_t i = 0; i < got.size(); ++i) {
+        EXPECT_NEAR(got[i].time_s, expected[i].time_s, 1e-9) << i;
+        EXPECT_NEAR(got[i].amplitude, expected[i].amplitude, 1e-6 * std::abs(expected[i].amplitude))
+            << i;
+        EXPECT_EQ(got[i].surface_bounces, expected[i].surface_bounces) << i;
+        EXPECT_EQ(got[i].bottom_bounces, expected[i].bottom_bounces) << i;
+      }
+    }
+  }
+}
+
+TEST(SlopeGrt, ReciprocalInAThermocline) {
+  const Waveguide w = sloping({32.0, 0.1, -0.04}, thermocline(80.0));
+  const Vec3 a(0.0, 0.0, 10.0), b(90.0, 40.0, 20.0);
+  const auto ab = SlopeGrtModel(w, a, 800.0, 4).eigen_rays(b);
+  const auto ba = SlopeGrtModel(w, b, 800.0, 4).eigen_rays(a);
+  ASSERT_GT(ab.size(), 4u);
+  ASSERT_EQ(ab.size(), ba.size());
+  for (size_t i = 0; i < ab.size(); ++i) {
+    EXPECT_NEAR(ab[i].time_s, ba[i].time_s, 1e-9) << i;
+    EXPECT_EQ(ab[i].bottom_bounces, ba[i].bottom_bounces) << i;
+    // A = 1 / sqrt(rho |dZ/dtheta0|) is reciprocal (Snell's law turns the
+    // speed ratio and the launch angles into each other).
+    EXPECT_NEAR(ab[i].spreading, ba[i].spreading, 1e-5 * ab[i].spreading) << i;
+  }
+}
+
+TEST(SlopeGrt, AVanishingSlopeIsTheFlatGrt) {
+  const double slope = 1e-6;
+  const Waveguide w = sloping({30.0, slope, 0.0}, thermocline(30.0));
+  Waveguide flat = w;
+  flat.bathymetry.reset();
+  const Vec3 s(0.0, 0.0, 10.0);
+  const SlopeGrtModel model(w, s, 800.0, 3);
+  const GrtModel reference(flat, s, 800.0, GrtOptions{});
+  for (const Vec3& r : {Vec3(40.0, 0.0, 18.0), Vec3(0.0, 120.0, 5.0), Vec3(70.0, -70.0, 12.0)}) {
+    const auto got = model.eigen_rays(r);
+    const auto want = reference.eigen_rays(r);
+    ASSERT_FALSE(got.empty());
+    for (const SlopeEigenRay& e : got) {
+      // The flat eigen-ray with the same reflections and the nearest time.
+      const EigenRay* best = nullptr;
+      for (const EigenRay& f : want)
+        if (f.surface_bounces == e.surface_bounces && f.bottom_bounces == e.bottom_bounces &&
+            (best == nullptr || std::abs(f.time_s - e.time_s) < std::abs(best->time_s - e.time_s)))
+          best = &f;
+      ASSERT_NE(best, nullptr) << e.surface_bounces << "/" << e.bottom_bounces;
+      // A slope of 1e-6 moves the bottom by < 1e-4 m over the paths here.
+      EXPECT_NEAR(e.time_s, best->time_s, 2e-7) << r.transpose();
+      EXPECT_NEAR(e.spreading, best->spreading, 1e-4 * best->spreading) << r.transpose();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lblcheck
