@@ -108,21 +108,31 @@ bool SlopeGrtModel::refine(const Candidate& c, const Vec3& r, SlopeEigenRay& out
   if (!shot.valid) return false;
   Eigen::Matrix2d j;
   bool converged = miss(shot).norm() < kMissTolerance_m;
+  // Newton with Broyden's rank-one updates of the finite-difference
+  // Jacobian (one shot per step), recomputed when a step does not help.
+  if (!converged && !jacobian(x, shot, j)) return false;
+  bool fresh = true;
   for (int step = 0; step < kMaxNewtonSteps && !converged; ++step) {
-    if (!jacobian(x, shot, j)) return false;
     const double det = j.determinant();
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
-    Eigen::Vector2d delta = -j.inverse() * miss(shot);
     bool improved = false;
-    for (int halving = 0; halving < 12 && !improved; ++halving, delta *= 0.5) {
-      const SlopeShot next = shoot(x + delta);
-      if (next.valid && miss(next).norm() < miss(shot).norm()) {
-        x += delta;
-        shot = next;
-        improved = true;
+    if (std::abs(det) > 0.0 && std::isfinite(det)) {
+      Eigen::Vector2d delta = -j.inverse() * miss(shot);
+      for (int halving = 0; halving < 12 && !improved; ++halving, delta *= 0.5) {
+        const SlopeShot next = shoot(x + delta);
+        if (next.valid && miss(next).norm() < miss(shot).norm()) {
+          j += (miss(next) - miss(shot) - j * delta) * delta.transpose() / delta.squaredNorm();
+          x += delta;
+          shot = next;
+          improved = true;
+        }
       }
     }
-    if (!improved) return false;
+    if (!improved) {
+      if (fresh || !jacobian(x, shot, j)) return false;
+      fresh = true;
+      continue;
+    }
+    fresh = false;
     converged = miss(shot).norm() < kMissTolerance_m;
   }
   if (!converged) return false;
