@@ -38,17 +38,31 @@ std::string fmt(double v, int digits = 4) {
   return reports::format_significant(v, digits);
 }
 
+// The sidecar of one of the study's CSV files: provenance, scenario, model,
+// spacing and the file's own fields.
+void write_study_sidecar(const std::filesystem::path& csv, const Scenario& scenario,
+                         const TriggerStudyCommandOptions& options, const nlohmann::json& fields) {
+  nlohmann::json all = {{"scenario", scenario.name},
+                        {"model", options.study.model},
+                        {"spacing_m", options.study.spacing_m}};
+  all.update(fields);
+  reports::write_csv_sidecar(csv, reports::this_run_provenance(scenario_fingerprint(scenario)),
+                             all);
+}
+
+// A level's and beacon's figure: PREFIX_LEVEL_BEACON.png.
+std::string cell_png(const std::string& prefix, const TriggerStudyCell& c) {
+  return prefix + "_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
+}
+
 // DIR/direct_map.csv (a row per level, node and beacon) and a map per level
 // and beacon of where the direct path is shadowed or out-triggered.
 void write_direct_map(const Scenario& scenario, const TriggerStudyCommandOptions& options,
                       const TriggerStudyResult& result, const std::filesystem::path& dir) {
   const TableGrid& g = result.grid;
-  reports::write_csv_sidecar(
-      dir / "direct_map.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
-      {{"scenario", scenario.name},
-       {"model", options.study.model},
-       {"spacing_m", options.study.spacing_m},
-       {"depth_m", g.depth_m},
+  write_study_sidecar(
+      dir / "direct_map.csv", scenario, options,
+      {{"depth_m", g.depth_m},
        {"note",
         "direct_status: direct (the direct eigen-ray triggered), missed (it exists, nothing "
         "triggered), out_triggered (it exists, a bounced arrival triggered), shadowed (no direct "
@@ -67,9 +81,8 @@ void write_direct_map(const Scenario& scenario, const TriggerStudyCommandOptions
                  reply.label(), error});
       }
     }
-    const std::string png =
-        "direct_map_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
-    reports::render_heatmap(direct_status_map(result, c, scenario.beacons), dir / png);
+    reports::render_heatmap(direct_status_map(result, c, scenario.beacons),
+                            dir / cell_png("direct_map", c));
   }
   csv.commit();
 }
@@ -81,12 +94,9 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
   ensure_directory(dir);
   const double paper_bound = trigger_level_bound(scenario.signal, 150.0);
   {
-    reports::write_csv_sidecar(
-        dir / "trigger_study.csv", reports::this_run_provenance(scenario_fingerprint(scenario)),
-        {{"scenario", scenario.name},
-         {"model", options.study.model},
-         {"spacing_m", options.study.spacing_m},
-         {"r_max_m", result.r_max_m},
+    write_study_sidecar(
+        dir / "trigger_study.csv", scenario, options,
+        {{"r_max_m", result.r_max_m},
          {"trigger_level_bound", result.level_bound},
          {"note", "fractions are of the grid nodes; range errors over the nodes that replied"}});
     reports::CsvWriter csv(dir / "trigger_study.csv",
@@ -105,8 +115,7 @@ void run_trigger_study_command(const TriggerStudyCommandOptions& options) {
                << " V is for its rounded r_max = 150 m\n";
   if (options.study.direct_map) write_direct_map(scenario, options, result, dir);
   for (const TriggerStudyCell& c : result.cells) {
-    const std::string png =
-        "range_error_" + file_name_part(fmt(c.level)) + "_" + file_name_part(c.beacon_id) + ".png";
+    const std::string png = cell_png("range_error", c);
     reports::render_heatmap(trigger_range_error_map(result, c, scenario.beacons), dir / png);
     result_out() << "  level " << fmt(c.level) << " V ("
                  << (c.level <= result.level_bound ? "<= bound" : "ABOVE bound") << ") beacon "

@@ -101,29 +101,39 @@ void set_extent(reports::Heatmap& heat, const TableGrid& g, double half_x, doubl
 
 }  // namespace
 
+namespace {
+
+// A map over the study's grid for one level and beacon, beacons marked.
+reports::Heatmap study_cell_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
+                                const std::vector<Beacon>& beacons, const std::string& what,
+                                const std::string& colourbar_label) {
+  const TableGrid& g = result.grid;
+  reports::Heatmap heat;
+  heat.title = what + ", beacon " + cell.beacon_id + ", trigger " +
+               reports::format_significant(cell.level, 4) + " V";
+  heat.colourbar_label = colourbar_label;
+  set_extent(heat, g, 0.5 * g.dx_m(), 0.5 * g.dy_m());
+  heat.overlays.push_back(beacon_marks(beacons));
+  return heat;
+}
+
+}  // namespace
+
 reports::Heatmap trigger_range_error_map(const TriggerStudyResult& result,
                                          const TriggerStudyCell& cell,
                                          const std::vector<Beacon>& beacons) {
-  const TableGrid& g = result.grid;
-  reports::Heatmap heat;
-  heat.title = "Range error, beacon " + cell.beacon_id + ", trigger " +
-               reports::format_significant(cell.level, 4) + " V";
-  heat.colourbar_label = "reply range - true range (m); blank = no reply";
-  set_extent(heat, g, 0.5 * g.dx_m(), 0.5 * g.dy_m());
+  reports::Heatmap heat = study_cell_map(result, cell, beacons, "Range error",
+                                         "reply range - true range (m); blank = no reply");
   heat.values = cell.range_error_m;
   heat.v_min = 0.0;
-  heat.overlays.push_back(beacon_marks(beacons));
   return heat;
 }
 
 reports::Heatmap direct_status_map(const TriggerStudyResult& result, const TriggerStudyCell& cell,
                                    const std::vector<Beacon>& beacons) {
   const TableGrid& g = result.grid;
-  reports::Heatmap heat;
-  heat.title = "Direct path, beacon " + cell.beacon_id + ", trigger " +
-               reports::format_significant(cell.level, 4) + " V";
-  heat.colourbar_label = "what the reply time comes from";
-  set_extent(heat, g, 0.5 * g.dx_m(), 0.5 * g.dy_m());
+  reports::Heatmap heat =
+      study_cell_map(result, cell, beacons, "Direct path", "what the reply time comes from");
   heat.palette = reports::Palette::kCategorical;
   // In the categorical colour order: green, grey, orange, red.
   for (const DirectStatus s : {DirectStatus::kDirect, DirectStatus::kMissed,
@@ -135,7 +145,6 @@ reports::Heatmap direct_status_map(const TriggerStudyResult& result, const Trigg
   for (std::size_t i = 0; i < g.nodes(); ++i)
     heat.values[i] = static_cast<double>(
         direct_status(result.direct_eigen_ray[cell.beacon][i], cell.replies[i]));
-  heat.overlays.push_back(beacon_marks(beacons));
   return heat;
 }
 
