@@ -18,6 +18,10 @@ constexpr double kMissTolerance_m = 1e-9;
 constexpr int kMaxNewtonSteps = 30;
 // Launch-angle step of the finite-difference Jacobian (radians).
 constexpr double kAngleStep_rad = 1e-6;
+// The declinations tried about an isovelocity launch direction that does
+// not follow its sequence in the profile.
+constexpr double kStartScanStep_rad = 0.004;
+constexpr int kStartScanSteps = 25;
 // As GrtModel::trigger: the window is the first eigen-ray's ramp plus two
 // cycles, and a guard.
 constexpr double kExtraCycles = 2.0;
@@ -105,6 +109,19 @@ bool SlopeGrtModel::refine(const Candidate& c, const Vec3& r, SlopeEigenRay& out
     return true;
   };
   SlopeShot shot = shoot(x);
+  // Refraction can turn the isovelocity launch direction onto another
+  // sequence (a steep ray meeting a boundary one leg early): then start from
+  // the nearest declination, within 0.1 rad, that follows the sequence.
+  for (int k = 1; k <= kStartScanSteps && !shot.valid; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::Vector2d y(x(0) + sign * k * kStartScanStep_rad, x(1));
+      const SlopeShot s = shoot(y);
+      if (s.valid) {
+        x = y, shot = s;
+        break;
+      }
+    }
+  }
   if (!shot.valid) return false;
   Eigen::Matrix2d j;
   bool converged = miss(shot).norm() < kMissTolerance_m;
