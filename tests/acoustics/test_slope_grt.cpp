@@ -66,6 +66,21 @@ TEST(SlopeGrt, ReciprocalInAThermocline) {
   }
 }
 
+// The example thermocline site (scenarios/examples/sloping_thermocline.yaml):
+// from the far corner, every sequence of up to 10 reflections has its
+// eigen-ray, including the steep ones whose isovelocity launch direction
+// refraction turns onto another sequence.
+TEST(SlopeGrt, EverySequenceIsFoundAcrossTheThermocline) {
+  const Waveguide w = sloping({30.0, 0.15, 0.02}, thermocline(80.0));
+  const Vec3 s(100.0, 100.0, 10.0);
+  const SlopeGrtModel model(w, s, 800.0, 10);
+  for (const Vec3& r : {Vec3(32.0, 0.0, 10.0), Vec3(35.0, 0.0, 10.0)}) {
+    const auto rays = model.eigen_rays(r);
+    EXPECT_EQ(rays.size(), 21u) << r.transpose();
+    for (size_t i = 1; i < rays.size(); ++i) EXPECT_GE(rays[i].time_s, rays[i - 1].time_s);
+  }
+}
+
 TEST(SlopeGrt, AVanishingSlopeIsTheFlatGrt) {
   const double slope = 1e-6;
   const Waveguide w = sloping({30.0, slope, 0.0}, thermocline(30.0));
