@@ -41,6 +41,20 @@ std::vector<int> legs_of(int n, bool surface_first) {
   return legs;
 }
 
+// The flat waveguide at the tilted bottom's depth under the source.
+Waveguide flat_under(const Waveguide& water, const Vec3& source) {
+  Waveguide flat = water;
+  if (water.bathymetry) flat.depth_m = water.bathymetry->plane.depth_at(source.x(), source.y());
+  flat.bathymetry.reset();
+  return flat;
+}
+
+GrtOptions vertical_options() {
+  GrtOptions o;
+  o.max_bounces = 1;  // direct and surface-reflected
+  return o;
+}
+
 double int_power(double base, int exponent) {
   double r = 1.0;
   for (int i = 0; i < exponent; ++i) r *= base;
@@ -51,7 +65,10 @@ double int_power(double base, int exponent) {
 
 SlopeGrtModel::SlopeGrtModel(const Waveguide& water, const Vec3& source_end_m, double max_range_m,
                              int max_bounces)
-    : water_(water), tracer_(water, source_end_m, max_range_m), max_bounces_(max_bounces) {
+    : water_(water),
+      tracer_(water, source_end_m, max_range_m),
+      vertical_(flat_under(water, source_end_m), source_end_m, 1.0, vertical_options()),
+      max_bounces_(max_bounces) {
   if (max_bounces < 0 || max_bounces > 1000)
     throw InputError(kWhere, "max_bounces",
                      "must be in [0, 1000], got " + std::to_string(max_bounces));
@@ -92,7 +109,24 @@ std::vector<SlopeGrtModel::Candidate> SlopeGrtModel::candidates(const Vec3& r) c
 
 bool SlopeGrtModel::refine(const Candidate& c, const Vec3& r, SlopeEigenRay& out) const {
   const Vec3 d = (c.first_point_end_m - tracer_.source()).normalized();
-  if (!(std::hypot(d.x(), d.y()) > 1e-9)) return false;  // vertical: no azimuth to solve for
+  if (!(std::hypot(d.x(), d.y()) > 1e-9)) {
+    // Vertical: no azimuth to solve for; the flat tracer's ray, which a
+    // tilted bottom does not meet (a bottom reflection is never vertical).
+    if (c.bottom_bounces != 0) return false;
+    for (const EigenRay& f : vertical_.eigen_rays(r)) {
+      if (f.bottom_bounces != 0 || f.surface_bounces != c.surface_bounces) continue;
+      out.time_s = f.time_s;
+      out.path_m = f.path_m;
+      out.spreading = f.spreading;
+      out.reflection = f.reflection;
+      out.surface_bounces = f.surface_bounces;
+      out.bottom_bounces = 0;
+      out.declination_rad = f.declination_rad;
+      out.azimuth_rad = 0.0;
+      return true;
+    }
+    return false;
+  }
   Eigen::Vector2d x(std::atan2(d.z(), std::hypot(d.x(), d.y())), std::atan2(d.y(), d.x()));
   const auto shoot = [&](const Eigen::Vector2d& a) {
     return tracer_.shoot(a(0), a(1), c.surface_per_leg, r);

@@ -3,7 +3,8 @@
 // (acoustics/wedge_images.h), each found by Newton on the launch
 // declination and azimuth of a ray traced in 3-D (acoustics/slope_ray.h)
 // from the isovelocity image's launch direction, with the ray-tube
-// amplitude from the Jacobian of the miss at the receiver. GRT's
+// amplitude from the Jacobian of the miss at the receiver (vertical rays,
+// which do not meet the bottom, from the flat-bottom tracer). GRT's
 // normalised beams sum to exactly this (one arrival per eigen-ray,
 // amplitude B A at the eigen-ray's time: docs/grt.md), so this is the
 // `grt` model over a tilted bottom. What is exact and what approximate:
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "acoustics/arrival.h"
+#include "acoustics/grt_model.h"
 #include "acoustics/signal.h"
 #include "acoustics/slope_ray.h"
 #include "core/geometry.h"
@@ -58,6 +60,10 @@ class SlopeGrtModel {
 
   Waveguide water_;
   SlopeRayTracer tracer_;
+  // For a receiver straight above or below the source, whose direct and
+  // surface-reflected rays are vertical (no azimuth to solve for) and never
+  // meet the bottom: the flat tracer over the bottom's depth at the source.
+  GrtModel vertical_;
   int max_bounces_;
   double c_max_mps_;
 };

@@ -81,6 +81,34 @@ TEST(SlopeGrt, EverySequenceIsFoundAcrossTheThermocline) {
   }
 }
 
+// Straight above the source the direct and surface rays are vertical: no
+// azimuth to solve for, and the flat tracer's rays (the tilted bottom is
+// never met on them).
+TEST(SlopeGrt, AReceiverStraightAboveTheSourceHasItsVerticalRays) {
+  SoundSpeedProfile iso;
+  iso.speed_mps = {1500.0};
+  const Vec3 s(10.0, 20.0, 20.0), r(10.0, 20.0, 5.0);
+  const Waveguide w = sloping({25.0, 0.1, 0.0}, iso);
+  const Arrivals got = SlopeGrtModel(w, s, 500.0, 4).arrivals(r);
+  const Arrivals expected = image_arrivals(w, s, r, 4);
+  ASSERT_EQ(got.size(), expected.size());
+  EXPECT_NEAR(got[0].time_s, 15.0 / 1500.0, 1e-12);
+  EXPECT_NEAR(got[0].amplitude, 1.0 / 15.0, 1e-9);
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(got[i].time_s, expected[i].time_s, 1e-9) << i;
+    EXPECT_NEAR(got[i].amplitude, expected[i].amplitude, 1e-6 * std::abs(expected[i].amplitude));
+  }
+  // In the thermocline: the direct ray is the flat GRT's vertical one.
+  const Waveguide t = sloping({32.0, 0.1, 0.0}, thermocline(80.0));
+  const auto rays = SlopeGrtModel(t, Vec3(0.0, 0.0, 30.0), 500.0, 2).eigen_rays(Vec3(0, 0, 5));
+  ASSERT_FALSE(rays.empty());
+  EXPECT_EQ(rays[0].surface_bounces + rays[0].bottom_bounces, 0);
+  // Time through the layers: 5 m at 1490, 10 m through 1490 -> 1530 (the
+  // integral of dz / c: dz ln(c1 / c0) / (c1 - c0)), 10 m at 1530.
+  const double expected_s = 5.0 / 1490.0 + 10.0 * std::log(1530.0 / 1490.0) / 40.0 + 10.0 / 1530.0;
+  EXPECT_NEAR(rays[0].time_s, expected_s, 1e-9);
+}
+
 TEST(SlopeGrt, AVanishingSlopeIsTheFlatGrt) {
   const double slope = 1e-6;
   const Waveguide w = sloping({30.0, slope, 0.0}, thermocline(30.0));
