@@ -93,9 +93,6 @@ SlopeRayTracer::SlopeRayTracer(const Waveguide& water, const Vec3& source_end_m,
     : deep_(make_layered_water(deep_copy(water, source_end_m, max_range_m))),
       plane_(water.bathymetry->plane),
       source_(source_end_m) {
-  // A leg meets the surface at most once between bottom reflections; the
-  // tracer stops at its third boundary, past any crossing that matters.
-  limits_.max_reflections = 2;
   limits_.max_range_m = max_range_m;
 }
 
@@ -120,8 +117,12 @@ SlopeShot SlopeRayTracer::shoot(double declination_rad, double azimuth_rad,
     const Eigen::Vector2d w(receiver_end_m.x() - q.x(), receiver_end_m.y() - q.y());
     const double along_m = w.dot(u);
     if (last && !(along_m > 0.0)) return shot;
-    // The last leg is needed only up to the receiver's range.
+    // The leg follows the plan only if it meets the tilted bottom (or, the
+    // last one, reaches the receiver's range) before its next boundary after
+    // the planned surface reflections: the tracer may stop there. The last
+    // leg is needed only up to the receiver's range.
     RayLimits limits = limits_;
+    limits.max_reflections = surface_per_leg[leg];
     if (last) limits.max_range_m = std::min(limits.max_range_m, along_m * (1.0 + 1e-9) + 1e-6);
     const RayPath ray = trace_ray(deep_, q.z(), theta, limits);
     const double s_a = plane_.slope_x * u.x() + plane_.slope_y * u.y();
