@@ -16,7 +16,7 @@
 #include "cli/scenario_option.h"
 #include "core/atomic_file.h"
 #include "core/exit_codes.h"
-#include "replies/direct_path_map.h"
+#include "replies/direct_map_report.h"
 #include "replies/paper_figures.h"
 #include "replies/trigger_study.h"
 #include "reports/csv_writer.h"
@@ -60,32 +60,11 @@ std::string cell_png(const std::string& prefix, const TriggerStudyCell& c) {
 // and beacon of where the direct path is shadowed or out-triggered.
 void write_direct_map(const Scenario& scenario, const TriggerStudyCommandOptions& options,
                       const TriggerStudyResult& result, const std::filesystem::path& dir) {
-  const TableGrid& g = result.grid;
-  write_study_sidecar(
-      dir / "direct_map.csv", scenario, options,
-      {{"depth_m", g.depth_m},
-       {"note",
-        "direct_status: direct (the direct eigen-ray triggered), missed (it exists, nothing "
-        "triggered), out_triggered (it exists, a bounced arrival triggered), shadowed (no direct "
-        "eigen-ray); range_error_m = reply range - true range, empty without a reply"}});
-  reports::CsvWriter csv(dir / "direct_map.csv", {"level", "x_m", "y_m", "beacon", "direct_status",
-                                                  "trigger_path", "range_error_m"});
+  write_direct_map_csv(scenario, options.study, result, dir / "direct_map.csv");
   for (const TriggerStudyCell& c : result.cells) {
-    for (int iy = 0; iy < g.ny; ++iy) {
-      for (int ix = 0; ix < g.nx; ++ix) {
-        const std::size_t i = static_cast<std::size_t>(iy) * g.nx + ix;
-        const BeaconReply& reply = c.replies[i];
-        const DirectStatus status = direct_status(result.direct_eigen_ray[c.beacon][i], reply);
-        const reports::CsvField error =
-            reply.replied ? reports::CsvField(c.range_error_m[i]) : reports::CsvField::none();
-        csv.row({c.level, g.x_m(ix), g.y_m(iy), c.beacon_id, direct_status_name(status),
-                 reply.label(), error});
-      }
-    }
     reports::render_heatmap(direct_status_map(result, c, scenario.beacons),
                             dir / cell_png("direct_map", c));
   }
-  csv.commit();
 }
 
 void run_trigger_study_command(const TriggerStudyCommandOptions& options) {

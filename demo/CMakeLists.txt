@@ -6,6 +6,7 @@ add_library(lblcheck_demo STATIC
     sweep_section.cpp
     mission_section.cpp
     models_section.cpp
+    multipath_section.cpp
     signal_section.cpp
     tables_section.cpp)
 target_link_libraries(lblcheck_demo

@@ -50,6 +50,12 @@ DemoResult run_demo(const DemoOptions& o, const DemoProgress& progress) {
     left_out.push_back(std::string("trigger study / tables: ") + e.what());
     progress(std::string("tables left out: ") + e.what());
   }
+  try {
+    multipath_section(c);
+  } catch (const InputError& e) {
+    left_out.push_back(std::string("multipath outliers on a sloping site: ") + e.what());
+    progress(std::string("multipath section left out: ") + e.what());
+  }
   if (!left_out.empty()) {
     page.heading("Not in this demo");
     page.list(left_out);

@@ -22,6 +22,7 @@ add_library(lblcheck_replies STATIC
     interp_error.cpp
     trigger_study.cpp
     direct_path_map.cpp
+    direct_map_report.cpp
     paper_figures.cpp
     model_comparison.cpp
     model_std_report.cpp)

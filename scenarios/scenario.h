@@ -121,7 +121,8 @@ struct Scenario {
 };
 
 // Loads and validates a scenario. `spec` is a file path, or `paper` (also
-// `builtin:paper`) for the built-in paper scenario. Throws InputError naming
+// `builtin:paper`) for the built-in paper scenario, `builtin:sloping_thermocline`
+// for the demo's sloping site. Throws InputError naming
 // file, line and field.
 Scenario load_scenario(const std::string& spec);
 // Parses YAML text; `source_name` is used in error messages.
@@ -138,5 +139,7 @@ void place_surveyed_positions(Scenario& scenario);
 std::string scenario_to_yaml(const Scenario& scenario);
 // The built-in paper scenario's YAML text (scenarios/paper.yaml, compiled in).
 const std::string& builtin_paper_yaml();
+// The sloping site with a thermocline (scenarios/examples/sloping_thermocline.yaml).
+const std::string& builtin_sloping_thermocline_yaml();
 
 }  // namespace lblcheck

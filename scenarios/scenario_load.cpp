@@ -57,8 +57,13 @@ Scenario load_scenario(const std::string& spec) {
   if (builtin_name == "paper") {
     return parse_scenario(builtin_paper_yaml(), "builtin:paper");
   }
+  if (builtin_name == "sloping_thermocline") {
+    return parse_scenario(builtin_sloping_thermocline_yaml(), "builtin:sloping_thermocline");
+  }
   if (!builtin_name.empty()) {
-    throw InputError(spec, "", "unknown built-in scenario; the built-in is 'paper'");
+    throw InputError(spec, "",
+                     "unknown built-in scenario; the built-ins are 'paper' and "
+                     "'sloping_thermocline'");
   }
   return parse_scenario(read_scenario_file(spec), spec);
 }

@@ -39,5 +39,9 @@ void models_section(const SectionContext& c);
 // interpolation error (Figure 11, DIR/interp_error/), then a table and a
 // mission per trigger level, and the worst table flown again in closed loop.
 void tables_section(const SectionContext& c);
+// Where a sloping site with a thermocline (builtin:sloping_thermocline) has
+// its direct paths out-triggered by bounces or shadowed, per beacon and
+// trigger level, by GRT (DIR/multipath/).
+void multipath_section(const SectionContext& c);
 
 }  // namespace lblcheck::demo

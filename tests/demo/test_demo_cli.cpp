@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -130,6 +131,36 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   EXPECT_GE(reply_s, 43.4 / 1535.0);
   EXPECT_LT(reply_s, 43.4 / 1535.0 + 2.0 / 12000.0);
   EXPECT_NE(html.find("s (direct)", reply), std::string::npos);
+
+  // Multipath outliers on the built-in sloping thermocline site (GRT, 5 m grid):
+  // every node's direct path triggers below the paper's bound, and above it the
+  // far nodes are out-triggered by bounces, with ranges metres too long.
+  EXPECT_NE(html.find("\">Multipath outliers on a sloping site</a></li>"), std::string::npos);
+  std::istringstream map(slurp(d / "multipath" / "direct_map.csv"));
+  ASSERT_TRUE(std::getline(map, line));
+  EXPECT_EQ(line, "level,x_m,y_m,beacon,direct_status,trigger_path,range_error_m");
+  std::map<std::string, std::map<std::string, int>> by_level;
+  double worst_bounce_m = 0.0;
+  while (std::getline(map, line)) {
+    std::vector<std::string> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 6u) << line;
+    ++by_level[f[0]][f[4]];
+    if (f[4] == "out_triggered") worst_bounce_m = std::max(worst_bounce_m, std::stod(f[6]));
+  }
+  ASSERT_EQ(by_level.size(), 3u);
+  for (const auto& [level, counts] : by_level) {
+    int nodes = 0;
+    for (const auto& [status, n] : counts) nodes += n;
+    EXPECT_EQ(nodes, 4 * 21 * 21) << level;
+  }
+  EXPECT_EQ(by_level["0.005"]["direct"], 4 * 21 * 21);
+  EXPECT_GT(by_level["0.013"]["out_triggered"], 4 * 21 * 21 / 4);
+  EXPECT_GT(worst_bounce_m, 1.0);
+  for (const char* beacon : {"B1", "B2", "B3", "B4"})
+    EXPECT_TRUE(is_png(d / "multipath" / ("direct_map_0_013_" + std::string(beacon) + ".png")));
+  EXPECT_NE(html.find("href=\"multipath/direct_map.csv\""), std::string::npos);
 }
 
 }  // namespace

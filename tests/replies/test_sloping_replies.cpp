@@ -4,13 +4,19 @@
 // map says where the direct path is shadowed or out-triggered.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "core/errors.h"
+#include "replies/direct_map_report.h"
 #include "replies/direct_path_map.h"
 #include "replies/reply_table.h"
 #include "replies/trigger_study.h"
 #include "scenarios/scenario.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/text_file.h"
 
 namespace lblcheck {
 namespace {
@@ -132,8 +138,46 @@ TEST(DirectPathMap, TheSlopingSitesOutTriggeredNodesAreItsLaterReplies) {
     EXPECT_EQ(shadowed, 0u);  // straight rays in a convex wedge: never shadowed
     EXPECT_EQ(static_cast<double>(out_triggered) / c.nodes, c.later_fraction);
     out_triggered_total += out_triggered;
+    // The shares the demo tabulates are these counts, and add up to 1.
+    const DirectStatusShares shares = direct_status_shares(r, c);
+    EXPECT_EQ(shares.out_triggered, c.later_fraction);
+    EXPECT_EQ(shares.missed, c.none_fraction);
+    EXPECT_EQ(shares.direct, c.direct_fraction);
+    EXPECT_EQ(shares.shadowed, 0.0);
+    EXPECT_NEAR(shares.direct + shares.missed + shares.out_triggered + shares.shadowed, 1.0, 1e-12);
   }
   EXPECT_GT(out_triggered_total, 0u);
+}
+
+TEST(DirectPathMap, SharesAndTheCsvNeedTheMapAndTheCsvHasARowPerLevelNodeAndBeacon) {
+  const Scenario sloping = load_scenario(kExamples + "sloping_site.yaml");
+  TriggerStudyOptions options{"image", 20.0, 1};
+  const TriggerStudyResult without = run_trigger_study(sloping, options);
+  EXPECT_THROW(direct_status_shares(without, without.cells.front()), InputError);
+  const std::filesystem::path dir = test_support::fresh_scratch_dir("direct_map_csv");
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(write_direct_map_csv(sloping, options, without, dir / "no.csv"), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "no.csv"));
+
+  options.direct_map = true;
+  const TriggerStudyResult r = run_trigger_study(sloping, options);
+  write_direct_map_csv(sloping, options, r, dir / "direct_map.csv");
+  std::istringstream csv(test_support::read_text(dir / "direct_map.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, "level,x_m,y_m,beacon,direct_status,trigger_path,range_error_m");
+  std::size_t rows = 0, out_triggered = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.find(",out_triggered,bounce:") != std::string::npos) ++out_triggered;
+  }
+  EXPECT_EQ(rows, r.cells.size() * static_cast<std::size_t>(r.grid.nx * r.grid.ny));
+  std::size_t expected_out = 0;
+  for (const TriggerStudyCell& c : r.cells) {
+    expected_out += static_cast<std::size_t>(std::lround(c.later_fraction * c.nodes));
+  }
+  EXPECT_EQ(out_triggered, expected_out);
+  EXPECT_TRUE(std::filesystem::exists(dir / "direct_map.csv.json"));
 }
 
 // The linear gradient (20 m, 1540 -> 1520 m/s): at 10 m depth the

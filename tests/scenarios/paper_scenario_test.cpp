@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/errors.h"
 #include "scenarios/scenario.h"
 #include "tests/scenarios/scenario_compare.h"
 
@@ -85,6 +86,25 @@ TEST(PaperScenario, BuiltinNamesAndTheFileOnDiskAgree) {
       load_scenario(std::string(LBLCHECK_SOURCE_DIR) + "/scenarios/paper.yaml");
   EXPECT_EQ(testing::scenario_differences(builtin, from_file), "");
   EXPECT_EQ(from_file.source, std::string(LBLCHECK_SOURCE_DIR) + "/scenarios/paper.yaml");
+}
+
+TEST(PaperScenario, TheBuiltinSlopingSiteIsItsExampleFile) {
+  std::ifstream in(std::string(LBLCHECK_SOURCE_DIR) +
+                   "/scenarios/examples/sloping_thermocline.yaml");
+  std::stringstream file_text;
+  file_text << in.rdbuf();
+  ASSERT_FALSE(file_text.str().empty());
+  EXPECT_EQ(builtin_sloping_thermocline_yaml(), file_text.str())
+      << "the compiled-in copy is stale: re-run cmake";
+  const Scenario site = load_scenario("builtin:sloping_thermocline");
+  EXPECT_EQ(site.source, "builtin:sloping_thermocline");
+  EXPECT_FALSE(site.water.sound_speed.is_constant());
+  try {
+    load_scenario("builtin:no_such_site");
+    ADD_FAILURE() << "an unknown built-in loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'sloping_thermocline'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PaperScenario, RelativePathLoadsFromTheSourceRoot) {
