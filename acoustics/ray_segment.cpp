@@ -32,22 +32,33 @@ double segment_time_s(const SegmentStart& a, double sin1, double cos1, double c1
   return std::atanh(ds / denom) / a.g_per_s;
 }
 
-SegmentPoint point_at_arclength(const SegmentStart& a, double sigma_m) {
-  SegmentPoint p;
-  p.sigma_m = sigma_m;
+SegmentDisplacement displacement_at_arclength(const SegmentStart& a, double sigma_m) {
+  SegmentDisplacement d;
   if (a.kappa_per_m == 0.0) {
-    p.d_rho_m = sigma_m * a.cos_t;
-    p.d_z_m = sigma_m * a.sin_t;
-    p.theta_rad = a.theta_rad;
-    p.sin_t = a.sin_t;
-    p.cos_t = a.cos_t;
+    d.d_rho_m = sigma_m * a.cos_t;
+    d.d_z_m = sigma_m * a.sin_t;
   } else {
     const double half = 0.5 * a.kappa_per_m * sigma_m;
     const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
     const double mid = a.theta_rad + half;
-    p.d_rho_m = sigma_m * sinc * std::cos(mid);
-    p.d_z_m = sigma_m * sinc * std::sin(mid);
-    p.theta_rad = a.theta_rad + 2.0 * half;
+    d.d_rho_m = sigma_m * sinc * std::cos(mid);
+    d.d_z_m = sigma_m * sinc * std::sin(mid);
+  }
+  return d;
+}
+
+SegmentPoint point_at_arclength(const SegmentStart& a, double sigma_m) {
+  SegmentPoint p;
+  p.sigma_m = sigma_m;
+  const SegmentDisplacement d = displacement_at_arclength(a, sigma_m);
+  p.d_rho_m = d.d_rho_m;
+  p.d_z_m = d.d_z_m;
+  if (a.kappa_per_m == 0.0) {
+    p.theta_rad = a.theta_rad;
+    p.sin_t = a.sin_t;
+    p.cos_t = a.cos_t;
+  } else {
+    p.theta_rad = a.theta_rad + 2.0 * (0.5 * a.kappa_per_m * sigma_m);
     p.sin_t = std::sin(p.theta_rad);
     p.cos_t = std::cos(p.theta_rad);
   }

@@ -34,6 +34,13 @@ double segment_time_s(const SegmentStart& a, double sin1, double cos1, double c1
 // The point `sigma_m` along the segment.
 SegmentPoint point_at_arclength(const SegmentStart& a, double sigma_m);
 
+// Only its displacement (the same bits as point_at_arclength's): the cheap
+// query of root searches along a segment, which need no direction or time.
+struct SegmentDisplacement {
+  double d_rho_m = 0.0, d_z_m = 0.0;
+};
+SegmentDisplacement displacement_at_arclength(const SegmentStart& a, double sigma_m);
+
 // cos(theta) after the range has grown by d_rho_m: cos^2 = cos0^2 - kappa d
 // (2 sin0 + kappa d), exact for a straight segment and without the
 // cancellation of sqrt(1 - sin^2) for a steep ray (relative error eps / cos^2).

@@ -93,6 +93,14 @@ int starting_layer(const LayeredWater& water, double z, double sin_t) {
 RayPath trace_ray(const LayeredWater& water, double source_z_m, double declination_rad,
                   const RayLimits& limits) {
   RayPath ray;
+  trace_ray_into(water, source_z_m, declination_rad, limits, ray);
+  return ray;
+}
+
+void trace_ray_into(const LayeredWater& water, double source_z_m, double declination_rad,
+                    const RayLimits& limits, RayPath& ray) {
+  ray.nodes.clear();
+  ray.end = RayEnd::kRange;
   ray.declination_rad = declination_rad;
   RayNode node;
   node.z_m = source_z_m;
@@ -112,7 +120,7 @@ RayPath trace_ray(const LayeredWater& water, double source_z_m, double declinati
       if (reflections == limits.max_reflections) {
         ray.end = RayEnd::kReflections;
         ray.nodes.push_back(node);
-        return ray;
+        return;
       }
       ++reflections;
       node.amplitude *= at_surface ? water.surface_reflection : water.bottom_reflection;
@@ -124,7 +132,7 @@ RayPath trace_ray(const LayeredWater& water, double source_z_m, double declinati
       if (std::abs(node.amplitude) < limits.min_amplitude_fraction) {
         ray.end = RayEnd::kAmplitude;
         ray.nodes.push_back(node);
-        return ray;
+        return;
       }
     }
     ray.nodes.push_back(node);
@@ -147,7 +155,7 @@ RayPath trace_ray(const LayeredWater& water, double source_z_m, double declinati
       next.seg.c_mps = e.c_mps;
       ray.end = RayEnd::kRange;
       ray.nodes.push_back(next);
-      return ray;
+      return;
     }
     const bool down = e.sin_t > 0.0;
     const bool leaves_water = (next.z_m <= 0.0 && !down) || (next.z_m >= water.depth_m && down);

@@ -59,6 +59,10 @@ struct RayLimits {
 // `water` must come from make_layered_water (validated).
 RayPath trace_ray(const LayeredWater& water, double source_z_m, double declination_rad,
                   const RayLimits& limits);
+// The same ray written into `ray` (its node storage reused): for callers
+// that trace many rays in a loop and would otherwise allocate for each.
+void trace_ray_into(const LayeredWater& water, double source_z_m, double declination_rad,
+                    const RayLimits& limits, RayPath& ray);
 
 // Where a ray is at a given range: unfolded depth, time, path length. A ray
 // that stopped (reflections, amplitude) before that range is continued in a

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "acoustics/ray_segment.h"
 #include "core/errors.h"
 
 namespace lblcheck {
@@ -50,7 +51,7 @@ Crossing first_crossing(const RayPath& ray, double zb0_m, double s_a, double rho
     const double length_m = ray.nodes[i + 1].s_m - a.s_m;
     if (!(length_m > 0.0)) continue;
     const auto f = [&](double sigma) {
-      const SegmentPoint p = point_at_arclength(a.seg, sigma);
+      const SegmentDisplacement p = displacement_at_arclength(a.seg, sigma);
       return a.z_m + p.d_z_m - zb0_m - s_a * (a.rho_m + p.d_rho_m);
     };
     double cuts[3] = {0.0, length_m, length_m};
@@ -124,7 +125,9 @@ SlopeShot SlopeRayTracer::shoot(double declination_rad, double azimuth_rad,
     RayLimits limits = limits_;
     limits.max_reflections = surface_per_leg[leg];
     if (last) limits.max_range_m = std::min(limits.max_range_m, along_m * (1.0 + 1e-9) + 1e-6);
-    const RayPath ray = trace_ray(deep_, q.z(), theta, limits);
+    // One node buffer per thread, reused by every leg of every shot.
+    thread_local RayPath ray;
+    trace_ray_into(deep_, q.z(), theta, limits, ray);
     const double s_a = plane_.slope_x * u.x() + plane_.slope_y * u.y();
     const double zb0 = plane_.depth_at(q.x(), q.y());
     const double limit_m = last ? along_m : std::numeric_limits<double>::infinity();
