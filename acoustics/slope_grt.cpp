@@ -253,14 +253,15 @@ TriggerResult SlopeGrtModel::trigger(const Vec3& r, const ToneBurst& tone, doubl
   // found before the next unrefined candidate's earliest time is the one
   // the full signal gives (arrivals starting later cannot change V before).
   // The first horizon is the first eigen-ray's ramp (plus two cycles and a
-  // guard); then the trigger found so far, or everything when none is.
+  // guard); then the trigger found so far or, while none is, one window
+  // past the next candidate's earliest time: the later, many-leg sequences,
+  // the costliest to refine, are refined only when nothing earlier triggers.
+  const double window_s = (tone.ramp_cycles + kExtraCycles) / tone.frequency_hz + kWindowGuard_s;
   double horizon_s = std::numeric_limits<double>::infinity();
   while (true) {
     for (; used < cs.size() && cs[used].earliest_s < horizon_s; ++used) {
       if (!refine(cs[used], r, e)) continue;
-      if (arrivals.empty())
-        horizon_s =
-            e.time_s + (tone.ramp_cycles + kExtraCycles) / tone.frequency_hz + kWindowGuard_s;
+      if (arrivals.empty()) horizon_s = e.time_s + window_s;
       arrivals.push_back(arrival(e));
     }
     std::stable_sort(arrivals.begin(), arrivals.end(), by_time);
@@ -268,7 +269,7 @@ TriggerResult SlopeGrtModel::trigger(const Vec3& r, const ToneBurst& tone, doubl
     if (used == cs.size()) return t;
     const double next_s = cs[used].earliest_s;
     if (t.replied && t.time_s < next_s) return t;
-    horizon_s = t.replied ? t.time_s : std::numeric_limits<double>::infinity();
+    horizon_s = t.replied ? t.time_s : next_s + window_s;
     if (horizon_s <= next_s) horizon_s = next_s + 1e-12;  // at least one more candidate
   }
 }
