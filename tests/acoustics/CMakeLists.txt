@@ -15,4 +15,5 @@ add_dependencies(test_acoustics_cli lblcheck)
 lblcheck_add_test(NAME test_grt
     SOURCES test_ray_trace.cpp test_ray_fan.cpp test_grt_model.cpp test_grt_input.cpp
             exact_eigenrays.cpp test_grt_profile.cpp test_slope_grt.cpp
+            test_slope_trigger.cpp
     LIBS lblcheck_acoustics lblcheck_replies)
