@@ -43,8 +43,9 @@ class SlopeGrtModel {
   Arrivals arrivals(const Vec3& receiver_end_m) const;
   // detect_trigger on the arrivals, refining only the sequences that can
   // sound before the first eigen-ray's ramp is over (their straight image
-  // path at the fastest speed is a lower bound on their time), and all of
-  // them when the level is not reached there: the same answer.
+  // path at the fastest speed is a lower bound on their time), then, while
+  // the level is not reached, one window of sequences more at a time: the
+  // same answer, bit for bit.
   TriggerResult trigger(const Vec3& receiver_end_m, const ToneBurst& tone, double level) const;
 
  private:
