@@ -19,7 +19,7 @@ namespace {
 
 // Coarse enough that ray tracing the site (every reflection sequence before
 // the trigger, above the bound) takes seconds, fine enough to draw its edges.
-constexpr double kSiteSpacing_m = 5.0;
+constexpr double kSiteSpacing_m = 2.0;
 
 std::string percent(double fraction) {
   return fmt(100.0 * fraction) + " %";

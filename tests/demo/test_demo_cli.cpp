@@ -132,7 +132,7 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   EXPECT_LT(reply_s, 43.4 / 1535.0 + 2.0 / 12000.0);
   EXPECT_NE(html.find("s (direct)", reply), std::string::npos);
 
-  // Multipath outliers on the built-in sloping thermocline site (GRT, 5 m grid):
+  // Multipath outliers on the built-in sloping thermocline site (GRT, 2 m grid):
   // every node's direct path triggers below the paper's bound, and above it the
   // far nodes are out-triggered by bounces, with ranges metres too long.
   EXPECT_NE(html.find("\">Multipath outliers on a sloping site</a></li>"), std::string::npos);
@@ -153,10 +153,10 @@ TEST(DemoCli, PaperLikeDemoFindsTheCentralDefectAndLinksEveryReport) {
   for (const auto& [level, counts] : by_level) {
     int nodes = 0;
     for (const auto& [status, n] : counts) nodes += n;
-    EXPECT_EQ(nodes, 4 * 21 * 21) << level;
+    EXPECT_EQ(nodes, 4 * 51 * 51) << level;
   }
-  EXPECT_EQ(by_level["0.005"]["direct"], 4 * 21 * 21);
-  EXPECT_GT(by_level["0.013"]["out_triggered"], 4 * 21 * 21 / 4);
+  EXPECT_EQ(by_level["0.005"]["direct"], 4 * 51 * 51);
+  EXPECT_GT(by_level["0.013"]["out_triggered"], 4 * 51 * 51 / 4);
   EXPECT_GT(worst_bounce_m, 1.0);
   for (const char* beacon : {"B1", "B2", "B3", "B4"})
     EXPECT_TRUE(is_png(d / "multipath" / ("direct_map_0_013_" + std::string(beacon) + ".png")));
