@@ -1,4 +1,4 @@
-// Speed of Gaussian ray tracing (issue 3). Goals, measured here and never
+// Speed of Gaussian ray tracing. Goals, measured here and never
 // asserted in tests: the whole Figure 6 evaluation (80 receivers x 4
 // beacons, full signals of both models) under 1 s on 2 cores; a GRT
 // reply-time table at 1 m over the paper's square (101 x 101 x 4, trigger
@@ -9,11 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "replies/model_comparison.h"
 #include "acoustics/grt_model.h"
 #include "acoustics/grt_parallel.h"
 #include "acoustics/ray_fan.h"
 #include "acoustics/ray_trace.h"
+#include "replies/model_comparison.h"
 
 namespace lblcheck {
 namespace {

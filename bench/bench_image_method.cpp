@@ -1,5 +1,5 @@
 // Speed of the reply time at a trigger level for one beacon-receiver pair
-// (image-method arrivals + trigger detection), the goal being at
+// (image-method arrivals + trigger detection), the goal being at
 // least 1,000,000 pairs per second on one core. Run by hand:
 //   build/bench/bench_image_method --benchmark_filter=ReplyTime
 #include <benchmark/benchmark.h>

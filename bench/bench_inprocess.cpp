@@ -1,6 +1,6 @@
 // In-process call overhead: a fix through the plugin ABI (InProcessClient:
 // Ping -> lblcheck_ping -> table->fix -> lblcheck_fix -> FixOutcome) versus
-// a direct C++ call of the same solver. Goal (issue 6): under 100 ns added
+// a direct C++ call of the same solver. Goal: under 100 ns added
 // per fix. Compare BM_InProcessClientFix with BM_DirectReadAndSolve (the
 // same validation and solve, without the ABI); BM_RawTableCall isolates the
 // C call itself.

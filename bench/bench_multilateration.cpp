@@ -1,4 +1,4 @@
-// Speed of the multilateration oracle (issue 5 goal: <= 20 us per fix per core
+// Speed of the multilateration oracle (goal: <= 20 us per fix per core
 // including the diagnostics). The paper's square (beacons at the corners of
 // 100 m, 10 m deep), pings from a grid of vehicle positions with 1e-5 s timing
 // noise, solved in turn. Run: build/bench/bench_multilateration

@@ -1,5 +1,5 @@
-// Property cases per second, in-process against builtin:reference (issue 8
-// goal: >= 50,000/s). One iteration = one generated genome checked against
+// Property cases per second, in-process against builtin:reference (goal:
+// >= 50,000/s). One iteration = one generated genome checked against
 // one property, exactly as `lblcheck fuzz` does it (generation, case
 // construction, configure, fix, judgement); items/s is cases/s.
 #include <benchmark/benchmark.h>

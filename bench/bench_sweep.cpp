@@ -1,4 +1,4 @@
-// Sweep throughput. The goal: 1,000,000 cells (0.1 m over the
+// Sweep throughput. The goal: 1,000,000 cells (0.1 m over the
 // paper's 100 m square) with the in-process reference estimator, exact
 // times and the oracle, report included, in under 30 s on this 2-core
 // machine. Run: build/bench/bench_sweep --benchmark_filter=Million
@@ -46,7 +46,7 @@ void run_once(benchmark::State& state, const std::string& spec, double spacing_m
       benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The figure: 1000 x 1000 cells, report included.
+// The goal's figure: 1000 x 1000 cells, report included.
 void BM_MillionCellsReference(benchmark::State& state) {
   run_once(state, "builtin:reference", 0.1, 3, true);
 }

@@ -1,4 +1,4 @@
-// Speed of reply-time tables (issue 4), measured here, never asserted:
+// Speed of reply-time tables, measured here, never asserted:
 // building the paper's table with the image model at 1 m spacing (101 x 101
 // nodes x 4 beacons, trigger detection included) on 1 and 2 threads, the
 // same at the high trigger level (later arrivals: the slower general scan),

@@ -1,5 +1,5 @@
 // Fixes per second through the out-of-process transports on loopback
-// (issue 6 goal: >= 20,000/s each for isolated, exec and tcp), with
+// (goal: >= 20,000/s each for isolated, exec and tcp), with
 // builtin:reference served by lblcheck-plugin-host. "Batch" pipelines 1000
 // pings per fix_batch() call; "OneByOne" waits for each fix before sending
 // the next ping (round-trip bound). InProcess is the baseline.

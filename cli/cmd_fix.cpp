@@ -1,4 +1,4 @@
-// `lblcheck fix`: one ping through the multilateration oracle (issue 5),
+// `lblcheck fix`: one ping through the multilateration oracle,
 // printed as JSON: the fix, its mirror when AMBIGUOUS, the geometry class,
 // DOPs, Cramer-Rao bound, covariance and residuals. Bad input (wrong number
 // of times, negative times, non-finite depth) is an InputError: exit 2.

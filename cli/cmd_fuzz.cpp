@@ -1,5 +1,5 @@
-// `lblcheck fuzz`: property-based conformance fuzzing of an estimator (issue
-// 8): seeded cases within a time budget, failures shrunk towards the paper's
+// `lblcheck fuzz`: property-based conformance fuzzing of an estimator:
+// seeded cases within a time budget, failures shrunk towards the paper's
 // geometry, written as replayable scenario files, deduplicated by signature
 // and kept in a corpus replayed first next time. Every run writes its report
 // (index.html, summary.json, junit.xml) into -o DIR; --nightly replays and

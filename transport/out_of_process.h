@@ -1,8 +1,8 @@
 // The out-of-process transports: the estimator runs in another process (or
 // on another computer) and speaks the wire protocol of docs/protocol.md, so
 // a crash or a hang is a FixOutcome (CRASH, TIMEOUT), not the end of the run.
-// Implemented by the wire-protocol work of issue 6 (process_client.cpp for
-// the isolated plugin host and exec:, tcp_client.cpp for tcp://);
+// Implemented over the wire protocol (process_client.cpp for the isolated
+// plugin host and exec:, tcp_client.cpp for tcp://);
 // open_estimator() dispatches to them.
 #pragma once
 

@@ -211,7 +211,7 @@ TEST(GrtProfile, AmplitudesAndReplyTimesMatchTheExactSolution) {
 }
 
 // Far ranges, where refraction focuses and defocuses most (spreading 0.5x
-// to 3x of 1 / path length in the comparison).
+// to 3x of 1 / path length in a comparison with Bellhop).
 TEST(GrtProfile, FarRangesMatchTheExactSolution) {
   const std::vector<double> levels = {0.001, 0.002, 0.005};
   for (const bool thermo : {false, true}) {
@@ -230,7 +230,7 @@ TEST(GrtProfile, FarRangesMatchTheExactSolution) {
   }
 }
 
-// The reply-time case: source 2 m, receiver 18 m across the
+// The hardest reply-time case: source 2 m, receiver 18 m across the
 // thermocline, the paper's trigger level 0.005 V, every metre to 150 m.
 TEST(GrtProfile, ReplyTimeAcrossTheThermoclineAtThePapersTrigger) {
   const Waveguide w = thermocline();

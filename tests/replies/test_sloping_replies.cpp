@@ -180,7 +180,7 @@ TEST(DirectPathMap, SharesAndTheCsvNeedTheMapAndTheCsvHasARowPerLevelNodeAndBeac
   EXPECT_TRUE(std::filesystem::exists(dir / "direct_map.csv.json"));
 }
 
-// The linear gradient (20 m, 1540 -> 1520 m/s): at 10 m depth the
+// The linear gradient of docs/grt.md (20 m, 1540 -> 1520 m/s): at 10 m depth the
 // refracted direct path ends at 350.4 m (docs/grt.md), beyond which the
 // direct path is shadowed.
 TEST(DirectPathMap, GrtFindsTheGradientsShadowZone) {
