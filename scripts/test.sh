@@ -10,11 +10,12 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DLBLCHECK_SANITIZE=ON
         -DLBLCHECK_BUILD_BENCH=OFF)
-  # clang, where installed: it compiles this code base's instrumented build in
-  # about two thirds of GCC's time, and scripts/ci-fuzz.sh builds its libraries
-  # with these very flags, so after this stage ccache hands them over. GCC
-  # otherwise (LBLCHECK_SANITIZE_CXX=g++ forces it).
-  sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-$(command -v clang++ >/dev/null && echo clang++ || echo g++)}
+  # GCC by default. LBLCHECK_SANITIZE_CXX=clang++ builds this stage with clang
+  # instead: about two thirds of GCC's compile time, and the flags
+  # scripts/ci-fuzz.sh gives its libraries, so the fuzz build would take them
+  # from ccache; but five timing- and fuzz-related tests still fail under
+  # clang's sanitizers (docs/ARCHITECTURE.md), so CI stays on GCC.
+  sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-g++}
   sanitize_cc=$([[ $sanitize_cxx == clang++ ]] && echo clang || echo gcc)
   args+=(-DCMAKE_C_COMPILER="$sanitize_cc" -DCMAKE_CXX_COMPILER="$sanitize_cxx")
   # A build folder configured with the other compiler cannot switch in place.

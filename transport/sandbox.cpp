@@ -1,4 +1,5 @@
 #include "transport/internal/sandbox.h"
+#include "core/sanitizer_build.h"
 
 #include <errno.h>
 #include <pthread.h>
@@ -123,7 +124,7 @@ std::string install_filter(const SandboxLimits& limits) {
   }
   for (const char* call : {"tkill", "pidfd_send_signal"}) filter.deny(call, signal_why);
   const char* trace_why = "tracing or reading another process";
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(LBLCHECK_ADDRESS_SANITIZER)
   // LeakSanitizer traces its own process at exit: sanitized builds allow it.
   filter.deny("ptrace", trace_why);
 #endif
@@ -198,7 +199,7 @@ std::string enter_sandbox(const SandboxLimits& limits) {
   ::pthread_atfork(nullptr, nullptr, child_dies_with_parent);
   constexpr uint64_t kMiB = 1024 * 1024;
   std::string why;
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(LBLCHECK_ADDRESS_SANITIZER)
   // AddressSanitizer reserves terabytes of address space: sanitized builds
   // leave it unlimited.
   why += limit(RLIMIT_AS, limits.address_space_mib, kMiB, "the address space");

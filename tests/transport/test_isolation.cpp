@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "core/errors.h"
+#include "core/sanitizer_build.h"
 #include "lblcheck/conformance/battery.h"
 #include "lblcheck_test_plugins.h"
 #include "tests/support/text_file.h"
@@ -19,7 +20,7 @@ namespace {
 using conformance::exact_ping;
 using conformance::standard_config;
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(LBLCHECK_ADDRESS_SANITIZER)
 constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;

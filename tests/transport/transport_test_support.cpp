@@ -10,12 +10,13 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/sanitizer_build.h"
 #include "lblcheck/conformance/battery.h"
 #include "transport/wire_channel.h"
 
 namespace lblcheck::transport_test {
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(LBLCHECK_ADDRESS_SANITIZER)
 namespace {
 // Under AddressSanitizer, a child that segfaults would print a report and
 // exit(1); these tests want the real signal, as a user's build gets it.
