@@ -85,10 +85,14 @@ Dop dilution_of_precision(const CentredProblem& problem, const Vec3& pos_c_m) {
 
 std::optional<Eigen::Matrix3d> jacobian_covariance_m2(const CentredProblem& problem,
                                                       const Vec3& pos_c_m) {
-  // The matrix types, decomposition and truncation rule of ceres::Covariance
-  // (DENSE_SVD, its default min_reciprocal_condition_number 1e-14 and
-  // null_space_rank 0), so the numbers are its numbers.
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The decomposition and truncation rule of ceres::Covariance (DENSE_SVD,
+  // its default min_reciprocal_condition_number 1e-14 and null_space_rank
+  // 0), so the numbers are its numbers to rounding. Not its very matrix type:
+  // BDCSVD of that type is also instantiated inside the Ceres library, built
+  // with other flags, and the two copies of one template must not meet at
+  // link time (under AddressSanitizer one frees what the other allocated).
+  using Matrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor | Eigen::DontAlign>;
   constexpr double kMinReciprocalCondition = 1e-14;
   const int d = problem.dims;
   const int n = static_cast<int>(problem.beacons_c_m.size());
