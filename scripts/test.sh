@@ -13,8 +13,8 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   # GCC by default. LBLCHECK_SANITIZE_CXX=clang++ builds this stage with clang
   # instead: about two thirds of GCC's compile time, and the flags
   # scripts/ci-fuzz.sh gives its libraries, so the fuzz build would take them
-  # from ccache; but five timing- and fuzz-related tests still fail under
-  # clang's sanitizers (docs/ARCHITECTURE.md), so CI stays on GCC.
+  # from ccache; but five tests still fail under clang's sanitizers, for a
+  # reason not yet known (docs/ARCHITECTURE.md lists them), so CI stays on GCC.
   sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-g++}
   sanitize_cc=$([[ $sanitize_cxx == clang++ ]] && echo clang || echo gcc)
   args+=(-DCMAKE_C_COMPILER="$sanitize_cc" -DCMAKE_CXX_COMPILER="$sanitize_cxx")
