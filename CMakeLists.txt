@@ -15,6 +15,18 @@ option(LBLCHECK_BUILD_TESTS "Build the test suite" ON)
 option(LBLCHECK_BUILD_BENCH "Build the Google Benchmark executables" ON)
 option(LBLCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LBLCHECK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+# Each target's files are compiled in batches of 8, each batch parsing the
+# heavy headers (Eigen, Ceres, yaml-cpp, CLI11, GoogleTest) once: about half
+# the compile time of a cold build. Files of one target therefore share a
+# translation unit: helpers in anonymous namespaces must have distinct names
+# (or live in one header). OFF gives one object per file, which ccache can
+# share between checkouts in different folders (the batch files name their
+# sources by absolute path).
+option(LBLCHECK_UNITY_BUILD "Compile each target's files in batches" ON)
+if(LBLCHECK_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

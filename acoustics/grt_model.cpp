@@ -15,7 +15,7 @@
 namespace lblcheck {
 namespace {
 
-constexpr const char* kWhere = "grt";
+constexpr const char* kGrtWhere = "grt";
 
 // Time after the first eigen-ray within which the trigger is searched before
 // falling back to every bundle, beyond its ramp: a few carrier cycles.
@@ -50,10 +50,10 @@ GrtModel::GrtModel(const Waveguide& water, const Vec3& source_end_m, double max_
       max_range_m_(max_range_m),
       options_(options),
       isovelocity_(water_.is_isovelocity()) {
-  options_.require_valid(kWhere);
-  require_in_water(water_, source_end_m, kWhere, "source_end_m");
+  options_.require_valid(kGrtWhere);
+  require_in_water(water_, source_end_m, kGrtWhere, "source_end_m");
   if (!std::isfinite(max_range_m) || max_range_m <= 0.0)
-    throw InputError(kWhere, "max_range_m", "the range to trace to must be finite and > 0");
+    throw InputError(kGrtWhere, "max_range_m", "the range to trace to must be finite and > 0");
   fan_ = make_fan(options_.fan, options_.spacing_rad());
   // One reflection more than the model keeps, so that the fan's unfolded
   // depths at any range bracket every image up to max_bounces.
@@ -70,8 +70,8 @@ GrtModel::GrtModel(const Waveguide& water, const Vec3& source_end_m, double max_
 }
 
 GrtModel::View GrtModel::view(const Vec3& receiver_end_m) const {
-  return {
-      view_receiver(water_, source_, receiver_end_m, max_range_m_, options_.max_bounces, kWhere)};
+  return {view_receiver(water_, source_, receiver_end_m, max_range_m_, options_.max_bounces,
+                        kGrtWhere)};
 }
 
 std::vector<GrtModel::Candidate> GrtModel::find_candidates(const View& v) const {
@@ -400,7 +400,7 @@ Arrivals GrtModel::arrivals(const Vec3& receiver_end_m) const {
 
 TriggerResult GrtModel::trigger(const Vec3& receiver_end_m, const ToneBurst& tone,
                                 double level) const {
-  require_usable_tone(tone, kWhere);
+  require_usable_tone(tone, kGrtWhere);
   const View v = view(receiver_end_m);
   const std::vector<Candidate> candidates = find_candidates(v);
   // Any bundle left out starts after cutoff + guard - (its spread) > cutoff,

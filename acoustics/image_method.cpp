@@ -9,7 +9,7 @@
 namespace lblcheck {
 namespace {
 
-constexpr const char* kWhere = "image method";
+constexpr const char* kImageWhere = "image method";
 constexpr int kMaxBounces = 100000;
 // Below this separation the direct amplitude 1/S is meaningless (and 1/0 at 0).
 constexpr double kMinSeparation_m = 1e-9;
@@ -18,18 +18,18 @@ constexpr double kMinSeparation_m = 1e-9;
 // samples all carry the same speed is accepted as isovelocity too.
 double isovelocity_speed_mps(const SoundSpeedProfile& profile) {
   if (profile.speed_mps.empty()) {
-    throw InputError(kWhere, "sound_speed", "the sound-speed profile is empty");
+    throw InputError(kImageWhere, "sound_speed", "the sound-speed profile is empty");
   }
   for (double s : profile.speed_mps) {
     if (!std::isfinite(s) || s <= 0.0) {
-      throw InputError(kWhere, "sound_speed_mps",
+      throw InputError(kImageWhere, "sound_speed_mps",
                        "sound speed must be finite and > 0, got " + std::to_string(s));
     }
   }
   const double c = profile.speed_mps.front();
   for (double s : profile.speed_mps) {
     if (s != c) {
-      throw InputError(kWhere, "sound_speed",
+      throw InputError(kImageWhere, "sound_speed",
                        "the image method needs isovelocity water (a constant sound speed); "
                        "this profile varies with depth: use the ray tracer");
     }
@@ -39,13 +39,13 @@ double isovelocity_speed_mps(const SoundSpeedProfile& profile) {
 
 void check_waveguide(const Waveguide& water) {
   if (!std::isfinite(water.depth_m) || water.depth_m <= 0.0) {
-    throw InputError(kWhere, "depth_m",
+    throw InputError(kImageWhere, "depth_m",
                      "water depth must be finite and > 0, got " + std::to_string(water.depth_m));
   }
   const auto check_coefficient = [](double r, const char* field) {
     if (!std::isfinite(r) || std::abs(r) > 1.0) {
       throw InputError(
-          kWhere, field,
+          kImageWhere, field,
           "reflection coefficient must be finite and in [-1, 1], got " + std::to_string(r));
     }
   };
@@ -55,17 +55,17 @@ void check_waveguide(const Waveguide& water) {
     const BottomPlane& plane = water.bathymetry->plane;
     if (!std::isfinite(plane.depth0_m) || !std::isfinite(plane.slope_x) ||
         !std::isfinite(plane.slope_y))
-      throw InputError(kWhere, "bathymetry", "the bottom plane must be finite");
+      throw InputError(kImageWhere, "bathymetry", "the bottom plane must be finite");
   }
 }
 
 void check_point(const Vec3& p, const Waveguide& water, const char* field) {
   if (!p.allFinite()) {
-    throw InputError(kWhere, field, "position must be finite (no NaN or inf)");
+    throw InputError(kImageWhere, field, "position must be finite (no NaN or inf)");
   }
   const double depth_m = water.bottom_plane().depth_at(p.x(), p.y());
   if (p.z() < 0.0 || p.z() > depth_m) {
-    throw InputError(kWhere, field,
+    throw InputError(kImageWhere, field,
                      "depth z = " + std::to_string(p.z()) + " m is outside the water column [0, " +
                          std::to_string(depth_m) + "] m");
   }
@@ -153,11 +153,11 @@ void image_arrivals_into(const Waveguide& water, const Vec3& source_end_m,
   check_point(receiver_end_m, water, "receiver_end_m");
   if (max_bounces < 0 || max_bounces > kMaxBounces) {
     throw InputError(
-        kWhere, "max_bounces",
+        kImageWhere, "max_bounces",
         "must be in [0, " + std::to_string(kMaxBounces) + "], got " + std::to_string(max_bounces));
   }
   if ((source_end_m - receiver_end_m).norm() < kMinSeparation_m) {
-    throw InputError(kWhere, "source_end_m",
+    throw InputError(kImageWhere, "source_end_m",
                      "source and receiver coincide: the direct path has zero length");
   }
 

@@ -1,4 +1,5 @@
 #include "acoustics/internal/ray_tube.h"
+#include "core/nan.h"
 
 #include <algorithm>
 #include <array>
@@ -7,8 +8,6 @@
 
 namespace lblcheck {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct AtRange {
   double dz_dtheta0 = kNaN;  // unfolded, at fixed range

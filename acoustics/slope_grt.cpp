@@ -12,7 +12,7 @@
 namespace lblcheck {
 namespace {
 
-constexpr const char* kWhere = "grt (sloping bottom)";
+constexpr const char* kSlopeGrtWhere = "grt (sloping bottom)";
 // Newton stops when the ray passes within this of the receiver.
 constexpr double kMissTolerance_m = 1e-9;
 constexpr int kMaxNewtonSteps = 30;
@@ -55,9 +55,10 @@ GrtOptions vertical_options() {
   return o;
 }
 
-double int_power(double base, int exponent) {
+// A boundary's reflection coefficient once per bounce, multiplied in turn.
+double bounce_product(double reflection, int bounces) {
   double r = 1.0;
-  for (int i = 0; i < exponent; ++i) r *= base;
+  for (int i = 0; i < bounces; ++i) r *= reflection;
   return r;
 }
 
@@ -70,11 +71,11 @@ SlopeGrtModel::SlopeGrtModel(const Waveguide& water, const Vec3& source_end_m, d
       vertical_(flat_under(water, source_end_m), source_end_m, 1.0, vertical_options()),
       max_bounces_(max_bounces) {
   if (max_bounces < 0 || max_bounces > 1000)
-    throw InputError(kWhere, "max_bounces",
+    throw InputError(kSlopeGrtWhere, "max_bounces",
                      "must be in [0, 1000], got " + std::to_string(max_bounces));
   const double bottom_m = tracer_.bottom().depth_at(source_end_m.x(), source_end_m.y());
   if (!source_end_m.allFinite() || source_end_m.z() < 0.0 || source_end_m.z() > bottom_m)
-    throw InputError(kWhere, "source_end_m", "the source must be in the water");
+    throw InputError(kSlopeGrtWhere, "source_end_m", "the source must be in the water");
   c_max_mps_ = tracer_.max_speed_mps();
 }
 
@@ -82,8 +83,8 @@ std::vector<SlopeGrtModel::Candidate> SlopeGrtModel::candidates(const Vec3& r) c
   const Vec3& s = tracer_.source();
   const double bottom_m = tracer_.bottom().depth_at(r.x(), r.y());
   if (!r.allFinite() || r.z() < 0.0 || r.z() > bottom_m)
-    throw InputError(kWhere, "receiver_end_m", "the receiver must be in the water");
-  if ((r - s).norm() < 1e-9) throw InputError(kWhere, "receiver_end_m", "on the source");
+    throw InputError(kSlopeGrtWhere, "receiver_end_m", "the receiver must be in the water");
+  if ((r - s).norm() < 1e-9) throw InputError(kSlopeGrtWhere, "receiver_end_m", "on the source");
   thread_local std::vector<WedgeImage> images;
   wedge_images_into(tracer_.bottom(), s, r, max_bounces_, images);
   std::vector<Candidate> out;
@@ -206,8 +207,8 @@ bool SlopeGrtModel::refine(const Candidate& c, const Vec3& r, SlopeEigenRay& out
   out.path_m = shot.path_m;
   out.spreading = std::sqrt(shot.c_at_receiver_mps / tracer_.c_at(tracer_.source().z()) *
                             std::cos(x(0)) / tube);
-  out.reflection = int_power(water_.surface_reflection, c.surface_bounces) *
-                   int_power(water_.bottom_reflection, c.bottom_bounces);
+  out.reflection = bounce_product(water_.surface_reflection, c.surface_bounces) *
+                   bounce_product(water_.bottom_reflection, c.bottom_bounces);
   out.surface_bounces = c.surface_bounces;
   out.bottom_bounces = c.bottom_bounces;
   out.declination_rad = x(0);
@@ -243,7 +244,7 @@ Arrivals SlopeGrtModel::arrivals(const Vec3& r) const {
 }
 
 TriggerResult SlopeGrtModel::trigger(const Vec3& r, const ToneBurst& tone, double level) const {
-  require_usable_tone(tone, kWhere);
+  require_usable_tone(tone, kSlopeGrtWhere);
   const std::vector<Candidate> cs = candidates(r);
   const auto by_time = [](const Arrival& a, const Arrival& b) { return a.time_s < b.time_s; };
   Arrivals arrivals;

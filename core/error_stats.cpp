@@ -1,4 +1,5 @@
 #include "core/error_stats.h"
+#include "core/nan.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -9,8 +10,6 @@
 
 namespace lblcheck {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double percentile(const std::vector<double>& sorted, double fraction) {
   const double h = fraction * static_cast<double>(sorted.size() - 1);

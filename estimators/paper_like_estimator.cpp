@@ -38,7 +38,7 @@
 namespace lblcheck::estimators {
 namespace {
 
-constexpr std::array<NumericOption, 3> kOptions{{
+constexpr std::array<NumericOption, 3> kPaperLikeOptions{{
     {"stall_threshold_m", 5.0, 0.0, 1e6},
     {"max_iterations", 20.0, 1.0, 1000.0},
     {"max_range_m", 100000.0, 1.0, 1e8},
@@ -51,8 +51,8 @@ class PaperLikeEstimator {
   static std::unique_ptr<PaperLikeEstimator> create(const lblcheck_config& config,
                                                     std::string& error) {
     auto self = std::make_unique<PaperLikeEstimator>();
-    std::array<double, kOptions.size()> values{};
-    error = parse_numeric_options(config, kOptions, values);
+    std::array<double, kPaperLikeOptions.size()> values{};
+    error = parse_numeric_options(config, kPaperLikeOptions, values);
     if (error.empty()) error = read_beacons(config, self->beacons_);
     if (!error.empty()) return nullptr;
     self->stall_threshold_m_ = values[0];
@@ -115,7 +115,7 @@ class PaperLikeEstimator {
   double max_range_m_ = 100000.0;
 };
 
-constexpr lblcheck_estimator_api kTable =
+constexpr lblcheck_estimator_api kPaperLikeTable =
     // Declares only what is true: no state between pings. It needs the depth,
     // never reads the prior, gives no covariance and raises no flags.
     AbiAdapter<PaperLikeEstimator>::table("paper-like", "1.0.0", LBLCHECK_CAP_STATELESS,
@@ -124,7 +124,7 @@ constexpr lblcheck_estimator_api kTable =
 }  // namespace
 
 const lblcheck_estimator_api* paper_like_estimator_api() {
-  return &kTable;
+  return &kPaperLikeTable;
 }
 
 }  // namespace lblcheck::estimators

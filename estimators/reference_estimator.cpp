@@ -14,7 +14,7 @@
 namespace lblcheck::estimators {
 namespace {
 
-constexpr std::array<NumericOption, 4> kOptions{{
+constexpr std::array<NumericOption, 4> kReferenceOptions{{
     {"outlier_rms_m", 1.0, 0.0, 1e6},
     {"range_sigma_m", 0.015, 0.0, 1e3},
     {"max_iterations", 30.0, 1.0, 1000.0},
@@ -39,8 +39,8 @@ class ReferenceEstimator {
   static std::unique_ptr<ReferenceEstimator> create(const lblcheck_config& config,
                                                     std::string& error) {
     auto self = std::make_unique<ReferenceEstimator>();
-    std::array<double, kOptions.size()> values{};
-    error = parse_numeric_options(config, kOptions, values);
+    std::array<double, kReferenceOptions.size()> values{};
+    error = parse_numeric_options(config, kReferenceOptions, values);
     if (error.empty()) error = read_beacons(config, self->beacons_);
     if (!error.empty()) return nullptr;
     self->settings_.outlier_rms_m = values[0];
@@ -84,13 +84,13 @@ class ReferenceEstimator {
   ReferenceSettings settings_;
 };
 
-constexpr lblcheck_estimator_api kTable = AbiAdapter<ReferenceEstimator>::table(
+constexpr lblcheck_estimator_api kReferenceTable = AbiAdapter<ReferenceEstimator>::table(
     "reference", "1.0.0", kCapabilities, LBLCHECK_MAX_BEACONS);
 
 }  // namespace
 
 const lblcheck_estimator_api* reference_estimator_api() {
-  return &kTable;
+  return &kReferenceTable;
 }
 
 }  // namespace lblcheck::estimators

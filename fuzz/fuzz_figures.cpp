@@ -6,12 +6,11 @@
 #include <map>
 #include <vector>
 
+#include "core/nan.h"
 #include "reports/palette.h"
 
 namespace lblcheck::fuzz {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A stem from zero to `value` at `x`, broken from the next by a NaN.
 void add_stem(reports::Series& stems, reports::Series& tops, double x, double value) {

@@ -24,10 +24,6 @@ constexpr double kSourceDepthToleranceM = 1e-3;
 // Bellhop writes the frequency in full; anything further apart is another run.
 constexpr double kFrequencyRelativeTolerance = 1e-6;
 
-std::string num(double v) {
-  return reports::format_round_trip(v);
-}
-
 class ArrivalsReplySource final : public ReplySource {
  public:
   ArrivalsReplySource(const Scenario& scenario,
@@ -146,8 +142,9 @@ std::unique_ptr<ReplySource> make_arrivals_reply_source(const std::string& files
       const double f_file = it->second.frequency_hz, f_tone = scenario.signal.frequency_hz;
       if (!(std::abs(f_file - f_tone) <= kFrequencyRelativeTolerance * f_tone)) {
         throw InputError(key, "freq",
-                         "the arrivals were computed at " + num(f_file) +
-                             " Hz, the scenario's tone burst is " + num(f_tone) +
+                         "the arrivals were computed at " + reports::format_round_trip(f_file) +
+                             " Hz, the scenario's tone burst is " +
+                             reports::format_round_trip(f_tone) +
                              " Hz (signal.frequency_hz): amplitudes and boundary phases "
                              "depend on it; run Bellhop at the burst's frequency");
       }
@@ -156,7 +153,7 @@ std::unique_ptr<ReplySource> make_arrivals_reply_source(const std::string& files
     std::optional<std::size_t> source_index;
     std::string depths;
     for (std::size_t s = 0; s < file.source_depths_m.size(); ++s) {
-      depths += (depths.empty() ? "" : ", ") + num(file.source_depths_m[s]);
+      depths += (depths.empty() ? "" : ", ") + reports::format_round_trip(file.source_depths_m[s]);
       if (std::abs(file.source_depths_m[s] - beacon.pos_end_m.z()) <= kSourceDepthToleranceM &&
           !source_index)
         source_index = s;
@@ -164,8 +161,8 @@ std::unique_ptr<ReplySource> make_arrivals_reply_source(const std::string& files
     if (!source_index) {
       throw InputError(key, "Sz",
                        "no source depth at beacon " + beacon.id + "'s depth " +
-                           num(beacon.pos_end_m.z()) + " m (the file's source depths: " + depths +
-                           " m)");
+                           reports::format_round_trip(beacon.pos_end_m.z()) +
+                           " m (the file's source depths: " + depths + " m)");
     }
     auto& grid = prepared[{key, *source_index}];
     if (!grid) grid = std::make_shared<const ArrivalsGrid>(file, *source_index);

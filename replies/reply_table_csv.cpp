@@ -8,14 +8,6 @@
 #include "reports/number_format.h"
 
 namespace lblcheck {
-namespace {
-
-std::string num(double v) {
-  return reports::format_round_trip(v);
-}
-
-}  // namespace
-
 nlohmann::json reply_table_metadata(const ReplyTable& table) {
   nlohmann::json beacons = nlohmann::json::array();
   for (const Beacon& b : table.beacons)
@@ -45,15 +37,15 @@ std::string reply_table_to_csv(const ReplyTable& table) {
   out.reserve(64 + table.entries.size() * 40);
   out += "x_m,y_m,beacon,time_s,arrival\n";
   for (int ix = 0; ix < table.grid.nx; ++ix) {
-    const std::string x = num(table.grid.x_m(ix)) + ",";
+    const std::string x = reports::format_round_trip(table.grid.x_m(ix)) + ",";
     for (int iy = 0; iy < table.grid.ny; ++iy) {
-      const std::string xy = x + num(table.grid.y_m(iy)) + ",";
+      const std::string xy = x + reports::format_round_trip(table.grid.y_m(iy)) + ",";
       for (std::size_t b = 0; b < table.beacons.size(); ++b) {
         const BeaconReply& e = table.at(ix, iy, b);
         out += xy;
         out += reports::csv_quote(table.beacons[b].id);
         out += ',';
-        if (e.replied) out += num(e.one_way_s);
+        if (e.replied) out += reports::format_round_trip(e.one_way_s);
         out += ',';
         out += e.label();
         out += '\n';

@@ -21,10 +21,6 @@
 namespace lblcheck {
 namespace {
 
-std::string num(double v) {
-  return reports::format_round_trip(v);
-}
-
 // Line 0: a value of the sidecar JSON, named by the file alone.
 std::string at_line(const std::string& source, std::size_t line) {
   return line == 0 ? source : source + ":" + std::to_string(line);
@@ -89,7 +85,7 @@ std::string json_scalar_text(const nlohmann::json& v, const std::string& source,
                              const std::string& key) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  if (v.is_number()) return num(v.get<double>());
+  if (v.is_number()) return reports::format_round_trip(v.get<double>());
   if (v.is_null()) return "none";
   throw InputError(source, key, "expected a number or a string, got " + v.dump());
 }
@@ -200,11 +196,12 @@ void read_header_block(const Metadata& meta, const std::string& source, ReplyTab
   const double tol = 1e-6 * table.spacing_m;
   if (!(table.spacing_m > 0.0) || std::abs(g.dx_m() - table.spacing_m) > tol ||
       std::abs(g.dy_m() - table.spacing_m) > tol)
-    throw InputError(at_line(source, meta.values.at("spacing_m").second), "spacing_m",
-                     "spacing " + num(table.spacing_m) + " m does not match the grid (" +
-                         std::to_string(g.nx) + " x " + std::to_string(g.ny) + " nodes over " +
-                         num(g.x0_m) + ".." + num(g.x1_m) + " x " + num(g.y0_m) + ".." +
-                         num(g.y1_m) + " m)");
+    throw InputError(
+        at_line(source, meta.values.at("spacing_m").second), "spacing_m",
+        "spacing " + reports::format_round_trip(table.spacing_m) + " m does not match the grid (" +
+            std::to_string(g.nx) + " x " + std::to_string(g.ny) + " nodes over " +
+            reports::format_round_trip(g.x0_m) + ".." + reports::format_round_trip(g.x1_m) + " x " +
+            reports::format_round_trip(g.y0_m) + ".." + reports::format_round_trip(g.y1_m) + " m)");
   if (meta.beacons.empty()) throw InputError(source, "beacon", "no beacon in " + meta.where);
   for (const auto& [value, line] : meta.beacons) {
     Beacon b = parse_beacon(value, line, source);
@@ -275,13 +272,17 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
       const int ix = node_of(x, table.grid.x0_m, table.grid.dx_m(), table.grid.nx);
       if (ix < 0)
         bad_field(source_name, line, 1, "x_m",
-                  num(x) + " is not a node of the table's grid (" + num(table.grid.x0_m) + ".." +
-                      num(table.grid.x1_m) + " m every " + num(table.spacing_m) + " m)");
+                  reports::format_round_trip(x) + " is not a node of the table's grid (" +
+                      reports::format_round_trip(table.grid.x0_m) + ".." +
+                      reports::format_round_trip(table.grid.x1_m) + " m every " +
+                      reports::format_round_trip(table.spacing_m) + " m)");
       const int iy = node_of(y, table.grid.y0_m, table.grid.dy_m(), table.grid.ny);
       if (iy < 0)
         bad_field(source_name, line, 2, "y_m",
-                  num(y) + " is not a node of the table's grid (" + num(table.grid.y0_m) + ".." +
-                      num(table.grid.y1_m) + " m every " + num(table.spacing_m) + " m)");
+                  reports::format_round_trip(y) + " is not a node of the table's grid (" +
+                      reports::format_round_trip(table.grid.y0_m) + ".." +
+                      reports::format_round_trip(table.grid.y1_m) + " m every " +
+                      reports::format_round_trip(table.spacing_m) + " m)");
       const std::string id = beacon_text;
       std::size_t b = 0;
       while (b < n_beacons && table.beacons[b].id != id) ++b;
@@ -312,7 +313,8 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
       const std::size_t index = table.index(ix, iy, b);
       if (seen[index])
         bad_field(source_name, line, 1, "x_m",
-                  "second row for node (" + num(x) + ", " + num(y) + ") and beacon " + id);
+                  "second row for node (" + reports::format_round_trip(x) + ", " +
+                      reports::format_round_trip(y) + ") and beacon " + id);
       seen[index] = 1;
       table.entries[index] = reply;
       ++filled;
@@ -328,8 +330,9 @@ ReplyTable parse_reply_table(std::string_view text, const std::string& source_na
     const int iy = static_cast<int>(node % static_cast<std::size_t>(table.grid.ny));
     throw InputError(source_name, "rows",
                      std::to_string(entries - filled) + " entries missing, the first at x_m " +
-                         num(table.grid.x_m(ix)) + ", y_m " + num(table.grid.y_m(iy)) +
-                         ", beacon " + table.beacons[missing % n_beacons].id);
+                         reports::format_round_trip(table.grid.x_m(ix)) + ", y_m " +
+                         reports::format_round_trip(table.grid.y_m(iy)) + ", beacon " +
+                         table.beacons[missing % n_beacons].id);
   }
   return table;
 }

@@ -6,12 +6,11 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/nan.h"
 #include "reports/internal/axis_range.h"
 
 namespace lblcheck::reports {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void check_shape(const Heatmap& map, const std::string& what) {
   if (map.nx <= 0 || map.ny <= 0)

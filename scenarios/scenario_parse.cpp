@@ -82,10 +82,6 @@ Scenario read_document(YamlReader& reader, const LocatedNode& root,
   return s;
 }
 
-std::string where(const std::string& source, const YAML::Mark& mark) {
-  return FieldLocations::format(source, mark.line, mark.column);
-}
-
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
@@ -105,7 +101,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   } catch (const YAML::Exception& e) {
     // yaml-cpp's own refusals while walking the tree (an alias it cannot
     // resolve, say) are still the input's fault.
-    throw InputError(where(source_name, e.mark), "", "unreadable YAML: " + e.msg);
+    throw InputError(yaml_location(source_name, e.mark), "", "unreadable YAML: " + e.msg);
   }
   scenario.source = source_name;
   validate_scenario(scenario, locations);

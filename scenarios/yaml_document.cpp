@@ -28,18 +28,18 @@ class DocumentStarts : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-std::string where(const std::string& source, const YAML::Mark& mark) {
-  return FieldLocations::format(source, mark.line, mark.column);
-}
-
 [[noreturn]] void malformed(const std::string& source, const YAML::Mark& mark,
                             const std::string& what) {
   throw InputError(
-      where(source, mark), "",
+      yaml_location(source, mark), "",
       "malformed YAML: " + what + "; check the indentation, colons, brackets and quotes near here");
 }
 
 }  // namespace
+
+std::string yaml_location(const std::string& source, const YAML::Mark& mark) {
+  return FieldLocations::format(source, mark.line, mark.column);
+}
 
 YAML::Node load_single_yaml_document(const std::string& text, const std::string& source) {
   // First pass with the event parser, at most two documents deep: yaml-cpp
@@ -57,7 +57,7 @@ YAML::Node load_single_yaml_document(const std::string& text, const std::string&
         if (second.pos == first.pos) {
           malformed(source, second, "unexpected ',' or other text the parser cannot read");
         }
-        throw InputError(where(source, second), "",
+        throw InputError(yaml_location(source, second), "",
                          "more than one YAML document ('---'); a scenario file holds exactly one");
       }
     }

@@ -13,4 +13,7 @@ namespace lblcheck {
 // for more than one document.
 YAML::Node load_single_yaml_document(const std::string& text, const std::string& source);
 
+// "source:line:column" of a place in the YAML text (1-based, as editors count).
+std::string yaml_location(const std::string& source, const YAML::Mark& mark);
+
 }  // namespace lblcheck

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/atomic_file.h"
+#include "core/nan.h"
 #include "reports/html_page.h"
 #include "reports/plot.h"
 #include "sweep/internal/reproducer.h"
@@ -17,7 +18,6 @@ namespace lblcheck::sweep {
 namespace {
 
 constexpr int64_t kMaxDisplayCells = 600;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Raster {
   int nx = 0, ny = 0;

@@ -1,4 +1,5 @@
 #include "sweep/verdict.h"
+#include "core/nan.h"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +12,6 @@ constexpr const char* kVerdictNames[kVerdictCount] = {
     "TIMEOUT", "INVALID", "UNFLAGGED_AMBIGUITY", "SANDBOX_VIOLATION"};
 constexpr const char* kAttributionNames[kAttributionCount] = {"", "ESTIMATOR_DEFECT",
                                                               "GEOMETRY_LIMIT", "SIGNAL"};
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double horizontal_m(const Vec3& a, const Vec3& b) {
   return std::hypot(a.x() - b.x(), a.y() - b.y());

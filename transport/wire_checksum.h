@@ -24,6 +24,9 @@ void append_sealed_line(std::string& out, std::string_view payload);
 // reason that quotes the start of the line.
 bool unseal_line(std::string_view line, std::string_view* payload, std::string* reason);
 
+// The value of one hexadecimal digit (either case), or -1 for another char.
+int hex_value(char c);
+
 // The start of a received line, made printable, for error reasons.
 std::string quote_for_reason(std::string_view bytes);
 

@@ -14,19 +14,6 @@ bool needs_escape(unsigned char c) {
   return c <= 0x20 || c >= 0x7F || c == '%' || c == '*';
 }
 
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') {
-    return c - '0';
-  }
-  if (c >= 'a' && c <= 'f') {
-    return c - 'a' + 10;
-  }
-  if (c >= 'A' && c <= 'F') {
-    return c - 'A' + 10;
-  }
-  return -1;
-}
-
 // Cuts at kMaxTextBytes without splitting a UTF-8 sequence.
 std::string_view clip_text(std::string_view text) {
   if (text.size() <= kMaxTextBytes) {

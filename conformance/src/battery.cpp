@@ -5,14 +5,6 @@
 #include "conformance/src/battery_checks.h"
 
 namespace lblcheck::conformance {
-namespace {
-
-CheckResult fail(std::string detail) {
-  return {false, std::move(detail)};
-}
-
-}  // namespace
-
 Subject::Subject(std::string spec, EstimatorOptions options)
     : spec_(std::move(spec)), options_(std::move(options)) {}
 

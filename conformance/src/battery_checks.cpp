@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/errors.h"
+#include "core/nan.h"
 #include "lblcheck/conformance/fix_measures.h"
 #include "lblcheck/conformance/genome.h"
 #include "lblcheck/conformance/properties.h"
@@ -14,7 +15,6 @@
 namespace lblcheck::conformance {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr uint64_t kRandomSeed = 20240611;
 
@@ -29,13 +29,6 @@ std::string describe(const FixOutcome& fix) {
   if (fix.pos_end_m) out += " at " + where(*fix.pos_end_m);
   if (!fix.reason.empty()) out += ": " + fix.reason;
   return out;
-}
-
-CheckResult pass(std::string detail) {
-  return {true, std::move(detail)};
-}
-CheckResult fail(std::string detail) {
-  return {false, std::move(detail)};
 }
 
 // Portable uniform draw in [lo, hi): std::uniform_real_distribution differs

@@ -1,16 +1,13 @@
 // The measures of one fix (fix_measures.h).
 #include "lblcheck/conformance/fix_measures.h"
+#include "core/nan.h"
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 namespace lblcheck::conformance {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
+namespace {}  // namespace
 
 bool declined(const FixOutcome& f) {
   return f.kind == FixKind::kNoFix || f.kind == FixKind::kInvalidInput;

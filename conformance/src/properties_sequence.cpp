@@ -7,11 +7,11 @@
 
 #include "conformance/src/property_checks.h"
 #include "conformance/src/property_support.h"
+#include "core/nan.h"
 
 namespace lblcheck::conformance::detail {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSpeedMps = 1.5;       // a survey AUV
 constexpr double kPingIntervalS = 2.0;  // a typical LBL cycle
 // Dead reckoning drifts: the prior a sequence carries walks off the truth by

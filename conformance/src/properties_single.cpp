@@ -11,11 +11,11 @@
 #include "conformance/src/property_checks.h"
 #include "conformance/src/property_support.h"
 #include "core/errors.h"
+#include "core/nan.h"
 
 namespace lblcheck::conformance::detail {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool oracle_well_posed(const LblConfig& config, const Ping& ping) {

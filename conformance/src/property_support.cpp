@@ -1,5 +1,6 @@
 // The shared judgement of one fix (see property_support.h).
 #include "conformance/src/property_support.h"
+#include "core/nan.h"
 
 #include <algorithm>
 #include <bit>
@@ -12,8 +13,6 @@
 
 namespace lblcheck::conformance::detail {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // AMBIGUOUS raised where the oracle finds one well-conditioned answer (DOP
 // at most this) on a layout that is nowhere near a line (known depth) or a
