@@ -31,6 +31,8 @@ add_library(lblcheck_scenarios STATIC
     scenario_validate.cpp
     scenario_writer.cpp
     bellhop_env.cpp
+    bellhop_env_text.cpp
+    bellhop3d_env.cpp
     ctd_file.cpp
     yaml_document.cpp
     yaml_numbers.cpp

@@ -1,4 +1,4 @@
-# The sloping site of issue 16's done-when: a thermocline (1530 m/s to 15 m,
+# A sloping site with a thermocline (1530 m/s to 15 m,
 # 1490 m/s from 25 m) over a bottom deepening from 30 m to 47 m (8.7 deg).
 # `--model grt` times it with rays reflected off the tilted plane in 3-D
 # (docs/grt.md, "A sloping bottom"); `image` refuses it (not isovelocity).

@@ -1,6 +1,7 @@
 // `--times arr:...` through the binary: a sweep, a table and a mission on the
 // paper's water with Bellhop arrivals written from the image method's closed
-// form, the sweep's cells the same as with `--times image`.
+// form, the sweep's cells the same as with `--times image`; and
+// `export-bellhop`'s files, for a flat site and for a sloping one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,6 +113,43 @@ TEST(BellhopArrivalsCli, BadArrivalsAreBadInput) {
     const auto help = run_cli(std::string(command) + " --help", true);
     EXPECT_NE(help.output.find("arr:FILE.arr"), std::string::npos) << command;
   }
+}
+
+TEST(ExportBellhopCli, AFlatSiteForBellhopASlopingOneForBellhop3d) {
+  const fs::path dir = scratch("export");
+  const auto flat = run_cli("export-bellhop --beacon B1 -o " + (dir / "flat").string(), true);
+  ASSERT_EQ(flat.exit_code, 0) << flat.output;
+  EXPECT_TRUE(fs::exists(dir / "flat" / "lblcheck_B1.env"));
+  EXPECT_FALSE(fs::exists(dir / "flat" / "lblcheck_B1.bty")) << "a flat bottom needs none";
+  const auto flat_rows = rows(lblcheck::test_support::read_text(dir / "flat" / "receivers.csv"));
+  ASSERT_FALSE(flat_rows.empty());
+  EXPECT_EQ(flat_rows[0], (std::vector<std::string>{"index", "x_m", "y_m", "range_km"}));
+  EXPECT_NE(flat.output.find("bellhop.exe"), std::string::npos) << flat.output;
+
+  const auto sloping = run_cli(
+      "export-bellhop --scenario scenarios/examples/sloping_thermocline.yaml --beacon B3 -o " +
+          (dir / "sloping").string(),
+      true);
+  ASSERT_EQ(sloping.exit_code, 0) << sloping.output;
+  EXPECT_NE(sloping.output.find("bellhop3d.exe"), std::string::npos) << sloping.output;
+  const std::string env = lblcheck::test_support::read_text(dir / "sloping" / "lblcheck_B3.env");
+  const std::string bty = lblcheck::test_support::read_text(dir / "sloping" / "lblcheck_B3.bty");
+  EXPECT_NE(env.find("'R~' 0.0"), std::string::npos) << env;
+  EXPECT_EQ(bty.rfind("'R'", 0), 0u) << bty;
+  const auto sloping_rows =
+      rows(lblcheck::test_support::read_text(dir / "sloping" / "receivers.csv"));
+  ASSERT_EQ(sloping_rows.size(), 81u) << "a header and the 10 x 8 grid";
+  EXPECT_EQ(sloping_rows[0],
+            (std::vector<std::string>{"index", "x_m", "y_m", "range_km", "bearing_deg",
+                                      "polar_range_index", "polar_bearing_index", "offset_m"}));
+  for (std::size_t i = 1; i < sloping_rows.size(); ++i)
+    EXPECT_LE(std::stod(sloping_rows[i][7]), 10.0 / std::sqrt(2.0) + 1e-9) << "row " << i;
+
+  const auto unknown = run_cli(
+      "export-bellhop --scenario scenarios/examples/sloping_thermocline.yaml --beacon B7 -o " +
+          (dir / "bad").string(),
+      true);
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }
 
 }  // namespace
