@@ -38,8 +38,16 @@ Case build_case(const Genome& g) {
   const double bz = g[kBeaconDepthM];
   uint64_t s = static_cast<uint64_t>(g[kLayoutSeed]) * 2654435761ull + 17;
   std::vector<Vec3> pos;
+  // Each draw is a statement of its own: the order in which a call's
+  // arguments are evaluated is unspecified (GCC goes right to left, clang
+  // left to right), and the same seed must give the same layout from every
+  // compiler. y is drawn before x, the order the cases were first made in.
   if (kind == 1) {
-    for (int i = 0; i < n; ++i) pos.emplace_back(unit(s) * side, unit(s) * side, bz);
+    for (int i = 0; i < n; ++i) {
+      const double y = unit(s) * side;
+      const double x = unit(s) * side;
+      pos.emplace_back(x, y, bz);
+    }
   } else if (kind == 2) {
     // Near-collinear: along x, off the line by at most 2 % of the side.
     for (int i = 0; i < n; ++i)
@@ -48,8 +56,13 @@ Case build_case(const Genome& g) {
     pos = square_layout(n, side, bz);
   }
   const double jitter = g[kLayoutJitter] * 0.2 * side;
-  if (kind != 1 && jitter > 0)
-    for (Vec3& p : pos) p += Vec3((unit(s) - 0.5) * jitter, (unit(s) - 0.5) * jitter, 0);
+  if (kind != 1 && jitter > 0) {
+    for (Vec3& p : pos) {
+      const double dy = (unit(s) - 0.5) * jitter;
+      const double dx = (unit(s) - 0.5) * jitter;
+      p += Vec3(dx, dy, 0);
+    }
+  }
   // Beacons at different depths (moored at several heights, or on a slope):
   // the layout is then 3-D and a solve without depth has a unique answer.
   // Drawn last, so the horizontal layout of a seed does not depend on it.

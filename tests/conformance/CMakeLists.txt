@@ -15,6 +15,8 @@ target_compile_definitions(test_conformance_kit PRIVATE
     LBLCHECK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
     LBLCHECK_TEST_CMAKE="${CMAKE_COMMAND}"
     LBLCHECK_TEST_CTEST="${CMAKE_CTEST_COMMAND}"
+    LBLCHECK_TEST_C_COMPILER="${CMAKE_C_COMPILER}"
+    LBLCHECK_TEST_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
     LBLCHECK_CLI="$<TARGET_FILE:lblcheck>")
 # The installed library is instrumented in a sanitizer build: so must be the
 # C++ test that links it.

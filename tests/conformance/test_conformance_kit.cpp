@@ -28,11 +28,15 @@ class ConformanceKit : public test_support::TempRootTest {
   test_support::RunResult cmake(const std::string& args) {
     return run_command(quoted(LBLCHECK_TEST_CMAKE) + " " + args, true);
   }
-  // Configures and builds the project at `source` against the prefix.
+  // Configures and builds the project at `source` against the prefix, with
+  // this build's compilers: a sanitized kit links only into code built with
+  // the same sanitizer runtime (GCC's and clang's do not mix).
   void build_project(const fs::path& source, const fs::path& build, const std::string& extra) {
     const auto configured =
         cmake("-S " + quoted(source) + " -B " + quoted(build) + " -DCMAKE_BUILD_TYPE=Release" +
-              " -DCMAKE_PREFIX_PATH=" + quoted(prefix()) + " " + extra);
+              " -DCMAKE_PREFIX_PATH=" + quoted(prefix()) +
+              " -DCMAKE_C_COMPILER=" + quoted(LBLCHECK_TEST_C_COMPILER) +
+              " -DCMAKE_CXX_COMPILER=" + quoted(LBLCHECK_TEST_CXX_COMPILER) + " " + extra);
     ASSERT_EQ(configured.exit_code, 0) << configured.output;
     const auto built = cmake("--build " + quoted(build) + " -j2");
     ASSERT_EQ(built.exit_code, 0) << built.output;
