@@ -5,7 +5,9 @@
 # regression run. Fails when a target crashes, leaks or trips a sanitizer;
 # a crashing input is saved as build-ci-fuzz/artifacts/<target>/crash-*.
 # Bounded: FUZZ_SECONDS per target (default 20 s) plus the build; about
-# 5 minutes on 2 cores once the libraries are cached by ccache.
+# 5 minutes on 2 cores once the libraries are cached by ccache, 2 on the
+# libraries of scripts/test.sh --sanitize's clang build
+# (LBLCHECK_FUZZ_BUILD_DIR=build-asan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -19,11 +21,15 @@ if ! command -v clang++ >/dev/null; then
   exit 0
 fi
 
+# The flags of scripts/test.sh --sanitize under clang, so that a folder that
+# stage built (LBLCHECK_FUZZ_BUILD_DIR=build-asan, as .ci/run does) only adds
+# the fuzz targets; its tests stay configured. A folder of its own skips them.
+own_dir=$([[ -z ${LBLCHECK_FUZZ_BUILD_DIR:-} ]] && echo 1 || echo 0)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DLBLCHECK_BUILD_FUZZERS=ON -DLBLCHECK_SANITIZE=ON \
-  -DLBLCHECK_BUILD_TESTS=OFF -DLBLCHECK_BUILD_BENCH=OFF >/dev/null
+  -DLBLCHECK_BUILD_FUZZERS=ON -DLBLCHECK_SANITIZE=ON -DLBLCHECK_BUILD_BENCH=OFF \
+  $( ((own_dir)) && echo -DLBLCHECK_BUILD_TESTS=OFF) >/dev/null
 cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}

@@ -10,12 +10,13 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DLBLCHECK_SANITIZE=ON
         -DLBLCHECK_BUILD_BENCH=OFF)
-  # GCC by default. LBLCHECK_SANITIZE_CXX=clang++ builds this stage with clang
-  # instead: about two thirds of GCC's compile time, and the flags
-  # scripts/ci-fuzz.sh gives its libraries, so the fuzz build would take them
-  # from ccache; but five tests still fail under clang's sanitizers, for a
-  # reason not yet known (docs/ARCHITECTURE.md lists them), so CI stays on GCC.
-  sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-g++}
+  # clang by default (GCC with LBLCHECK_SANITIZE_CXX=g++): it compiles this
+  # stage in about two thirds of GCC's time, and with the flags
+  # scripts/ci-fuzz.sh builds its libraries with, so .ci/run builds the
+  # fuzz targets in this folder on the libraries already here. GCC where
+  # clang is missing.
+  default_cxx=$(command -v clang++ >/dev/null && echo clang++ || echo g++)
+  sanitize_cxx=${LBLCHECK_SANITIZE_CXX:-$default_cxx}
   sanitize_cc=$([[ $sanitize_cxx == clang++ ]] && echo clang || echo gcc)
   args+=(-DCMAKE_C_COMPILER="$sanitize_cc" -DCMAKE_CXX_COMPILER="$sanitize_cxx")
   # A build folder configured with the other compiler cannot switch in place.
