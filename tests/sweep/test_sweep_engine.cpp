@@ -4,8 +4,10 @@
 // and the report folder with a replayable reproducer.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -161,22 +163,43 @@ TEST(SweepEngine, ResumeRefusesALogOfAnotherSweep) {
   std::filesystem::remove_all(dir);
 }
 
+// A correct estimator that raises the stop flag, as SIGINT would, once the
+// workers together have asked it for `after` fixes: the stop then comes
+// mid-sweep however fast the machine is.
+class StopsTheSweepAfter final : public EstimatorClient {
+ public:
+  StopsTheSweepAfter(std::atomic<int>& fixes, std::atomic<bool>& stop, int after)
+      : fixes_(fixes), stop_(stop), after_(after) {}
+  void configure(const LblConfig& config) override { inner_.configure(config); }
+  void reset() override { inner_.reset(); }
+  FixOutcome fix(const Ping& ping) override {
+    if (fixes_.fetch_add(1) + 1 == after_) stop_ = true;
+    return inner_.fix(ping);
+  }
+  std::string describe() const override { return inner_.describe(); }
+
+ private:
+  testing::DiscDefectEstimator inner_{PlantedDisc{}};
+  std::atomic<int>& fixes_;
+  std::atomic<bool>& stop_;
+  int after_;
+};
+
 TEST(SweepEngine, StopFlagFinishesInFlightCellsAndKeepsThem) {
   std::atomic<bool> stop{false};
+  std::atomic<int> fixes{0};
   SweepControl control;
   control.stop = &stop;
-  uint64_t seen = 0;
-  control.on_progress = [&](const SweepProgress& p) {
-    seen = p.cells_done;
-    stop = true;  // as SIGINT would, at the first progress report
-  };
   const auto dir = temp_dir("stop");
-  SweepOptions o = coarse(0.5, 0);  // 40,000 cells: far more than one 50 ms drain
-  const SweepResult r =
-      run_sweep(paper(), o, disc_factory({}), "s", dir / "cells.partial", control);
+  SweepOptions o = coarse(0.5, 0);  // 40,000 cells
+  const auto stops_after_200 = [&] {
+    return std::make_unique<StopsTheSweepAfter>(fixes, stop, 200);
+  };
+  const SweepResult r = run_sweep(paper(), o, stops_after_200, "s", dir / "cells.partial", control);
   EXPECT_FALSE(r.complete);
-  EXPECT_LT(r.cells.size(), 40000u);
-  EXPECT_GE(r.cells.size(), seen);
+  // The fix that raised the flag and those in flight with it are kept.
+  EXPECT_GE(r.cells.size(), 200u);
+  EXPECT_LT(r.cells.size(), 200u + 2 * o.threads);
   o.resume = true;
   const SweepResult rest = run_sweep(paper(), o, disc_factory({}), "s", dir / "cells.partial");
   EXPECT_TRUE(rest.complete);
