@@ -1,10 +1,14 @@
 /*
  * A small LBL position solver in plain C99, shared by the two examples
  * (example_plugin.c and vehicle_tcp_client.c). Gauss-Newton on the ranges
- * at a known depth (a ping without one is declined). Deliberately simple: it is an
- * example of the interfaces, not a reference estimator; but it keeps the
- * rules lblcheck's conformance battery checks: one reply more than the
- * unknowns, bad reply times refused, replies that do not fit declined.
+ * at a known depth (a ping without one is declined), started from the
+ * closed-form least-squares position (and the prior, and their mirror images
+ * across the beacons' line), each step halved while it makes the fit worse.
+ * Of two roots that fit equally well it takes the one nearer the prior, and
+ * without a prior declines. Deliberately simple: it is an example of the
+ * interfaces, not a reference estimator; but it keeps the rules lblcheck's
+ * conformance battery checks: one reply more than the unknowns, bad reply
+ * times refused, replies that do not fit declined.
  *
  * Frame: x east, y north, z depth (positive down), metres.
  */
@@ -38,8 +42,9 @@ typedef struct simple_lbl_problem {
 /*
  * twtt_s[i] is the round-trip time to beacon i, NaN for no reply; an
  * infinite time, or one not beyond the turnaround, is bad input. depth_m
- * fixes z (NULL: declined, SIMPLE_LBL_TOO_FEW). start (may be NULL) is where the iteration begins;
- * otherwise below the beacons' centroid. Writes a short reason either way.
+ * fixes z (NULL: declined, SIMPLE_LBL_TOO_FEW). start (may be NULL) is the
+ * prior: one more place to start from, and what picks between two roots
+ * that fit equally well. Writes a short reason either way.
  */
 simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const double* twtt_s,
                                    const double* depth_m, const simple_lbl_point* start,

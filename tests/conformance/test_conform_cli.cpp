@@ -69,6 +69,19 @@ TEST(ConformCli, TheCExamplePluginConforms) {
   expect_conforms(conform("example", std::string("--estimator ") + LBLCHECK_TEST_EXAMPLE_PLUGIN));
 }
 
+// Beyond the default run: the example is the template plugins start from,
+// so it must hold on other cases too. Gauss-Newton from the beacons'
+// centroid or the prior alone (the example's first solver) stopped in local
+// minima and took mirror roots on these seeds' layouts (3 failing checks).
+TEST(ConformCli, TheCExamplePluginConformsOnOtherSeedsToo) {
+  for (const char* seed : {"2", "3"}) {
+    SCOPED_TRACE(std::string("seed ") + seed);
+    expect_conforms(conform(std::string("example-seed-") + seed,
+                            std::string("--estimator ") + LBLCHECK_TEST_EXAMPLE_PLUGIN +
+                                " --property-cases 50 --seed " + seed));
+  }
+}
+
 TEST(ConformCli, TheExampleThatForgetsTheTurnaroundFailsThatCheckByName) {
   const Certificate c =
       conform("turnaround", std::string("--estimator ") + test_plugins::kExampleIgnoresTurnaround);
