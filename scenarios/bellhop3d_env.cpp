@@ -58,12 +58,6 @@ std::vector<double> linspace(double lo, double hi, int n) {
   return v;
 }
 
-std::string list_line(const std::vector<double>& values, const char* comment) {
-  std::string t = std::to_string(values.size()) + " ! N" + comment + "\n ";
-  for (const double v : values) t += " " + format_g9(v);
-  return t + " / ! " + comment + "\n";
-}
-
 }  // namespace
 
 BellhopEnvironment bellhop3d_environment(const Scenario& s, const Beacon& beacon) {
@@ -72,23 +66,16 @@ BellhopEnvironment bellhop3d_environment(const Scenario& s, const Beacon& beacon
 
   BellhopEnvironment env;
   env.three_d = true;
+  env.receivers = bellhop_text::grid_receivers(s, beacon);
   double r_min_m = INFINITY, r_max_m = 0.0, reach_x_m = 0.0, reach_y_m = 0.0;
   std::vector<double> bearings;
-  for (int i = 0; i < s.grid.size(); ++i) {
-    const Vec3 p = s.grid.point(i);
-    const double dx = p.x() - sx_m, dy = p.y() - sy_m, r_m = std::hypot(dx, dy);
-    BellhopReceiver receiver;
-    receiver.index = i;
-    receiver.x_m = p.x();
-    receiver.y_m = p.y();
-    receiver.range_km = r_m / 1000.0;
-    receiver.bearing_deg = r_m > 0.0 ? wrap_deg(std::atan2(dy, dx) * kDegPerRad) : 0.0;
-    if (r_m > 0.0) bearings.push_back(receiver.bearing_deg);
-    env.receivers.push_back(receiver);
+  for (const BellhopReceiver& r : env.receivers) {
+    const double r_m = r.range_km * 1000.0;
+    if (r_m > 0.0) bearings.push_back(r.bearing_deg);
     r_min_m = std::min(r_min_m, r_m);
     r_max_m = std::max(r_max_m, r_m);
-    reach_x_m = std::max(reach_x_m, std::abs(dx));
-    reach_y_m = std::max(reach_y_m, std::abs(dy));
+    reach_x_m = std::max(reach_x_m, std::abs(r.x_m - sx_m));
+    reach_y_m = std::max(reach_y_m, std::abs(r.y_m - sy_m));
   }
 
   // Ranges every `spacing_m` or finer, bearings whose arc at the farthest
@@ -161,8 +148,8 @@ BellhopEnvironment bellhop3d_environment(const Scenario& s, const Beacon& beacon
   t += "1 ! NSy\n  " + format_g9(sy_m / 1000.0) + " / ! Sy (km)\n";
   t += "1 ! NSz\n  " + format_g9(beacon.pos_end_m.z()) + " / ! Sz (m)\n";
   t += "1 ! NRz\n  " + format_g9(s.grid.depth_m) + " / ! Rz (m)\n";
-  t += list_line(env.ranges_km, "Rr (km)");
-  t += list_line(env.bearings_deg, "theta (degrees from +x, counter-clockwise)");
+  t += bellhop_text::counted_list(env.ranges_km, "Rr", "km");
+  t += bellhop_text::counted_list(env.bearings_deg, "theta", "degrees counter-clockwise from +x");
   // A: arrivals (ASCII); G: geometric beams; R: point source; R:
   // rectilinear receivers; 3: full 3-D, rays leave their vertical plane.
   t += "'AG RR3' ! Run type: arrivals, ASCII; point source; 3-D\n";

@@ -1,7 +1,6 @@
 #include "scenarios/bellhop_env.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "core/errors.h"
@@ -28,17 +27,8 @@ const Beacon& source_beacon(const Scenario& s, const std::string& beacon_id) {
 // its horizontal range alone.
 BellhopEnvironment range_symmetric_environment(const Scenario& s, const Beacon& beacon) {
   BellhopEnvironment env;
-  for (int i = 0; i < s.grid.size(); ++i) {
-    const Vec3 p = s.grid.point(i);
-    const double r_m = std::hypot(p.x() - beacon.pos_end_m.x(), p.y() - beacon.pos_end_m.y());
-    BellhopReceiver receiver;
-    receiver.index = i;
-    receiver.x_m = p.x();
-    receiver.y_m = p.y();
-    receiver.range_km = r_m / 1000.0;
-    env.receivers.push_back(receiver);
-    env.ranges_km.push_back(r_m / 1000.0);
-  }
+  env.receivers = bellhop_text::grid_receivers(s, beacon);
+  for (const BellhopReceiver& r : env.receivers) env.ranges_km.push_back(r.range_km);
   std::sort(env.ranges_km.begin(), env.ranges_km.end());
   env.ranges_km.erase(std::unique(env.ranges_km.begin(), env.ranges_km.end()), env.ranges_km.end());
 
@@ -47,9 +37,7 @@ BellhopEnvironment range_symmetric_environment(const Scenario& s, const Beacon& 
   t += std::string("'") + bellhop_text::bottom_option(s) + "' 0.0 ! Bottom option, sigma\n";
   t += "1 ! NSz\n  " + format_g9(beacon.pos_end_m.z()) + " / ! Sz (m)\n";
   t += "1 ! NRz\n  " + format_g9(s.grid.depth_m) + " / ! Rz (m)\n";
-  t += std::to_string(env.ranges_km.size()) + " ! NRr\n ";
-  for (const double r : env.ranges_km) t += " " + format_g9(r);
-  t += " / ! Rr (km)\n";
+  t += bellhop_text::counted_list(env.ranges_km, "Rr", "km");
   t += "'A' ! Run type: arrivals, ASCII (the .arr file)\n";
   t += bellhop_text::elevation_fan();
   const double box_r_km = 1.1 * env.ranges_km.back() + 0.001;

@@ -1,6 +1,8 @@
 #include "scenarios/internal/bellhop_env_text.h"
 
+#include <cmath>
 #include <cstddef>
+#include <numbers>
 
 #include "core/errors.h"
 #include "core/number_text.h"
@@ -56,6 +58,33 @@ char bottom_option(const Scenario& s) {
 
 std::string elevation_fan() {
   return "0 ! NBeams (0: Bellhop chooses)\n-89 89 / ! launch angles (degrees)\n";
+}
+
+std::string counted_list(const std::vector<double>& values, const char* name, const char* unit) {
+  std::string t = std::to_string(values.size()) + " ! N" + name + "\n ";
+  for (const double v : values) t += " " + format_g9(v);
+  return t + " / ! " + name + " (" + unit + ")\n";
+}
+
+std::vector<BellhopReceiver> grid_receivers(const Scenario& s, const Beacon& source) {
+  std::vector<BellhopReceiver> receivers;
+  receivers.reserve(s.grid.size());
+  for (int i = 0; i < s.grid.size(); ++i) {
+    const Vec3 p = s.grid.point(i);
+    const double dx = p.x() - source.pos_end_m.x(), dy = p.y() - source.pos_end_m.y();
+    const double r_m = std::hypot(dx, dy);
+    BellhopReceiver r;
+    r.index = i;
+    r.x_m = p.x();
+    r.y_m = p.y();
+    r.range_km = r_m / 1000.0;
+    if (r_m > 0.0) {
+      const double deg = std::atan2(dy, dx) * 180.0 / std::numbers::pi;
+      r.bearing_deg = deg < 0.0 ? deg + 360.0 : deg;
+    }
+    receivers.push_back(r);
+  }
+  return receivers;
 }
 
 }  // namespace lblcheck::bellhop_text

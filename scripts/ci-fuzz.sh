@@ -24,12 +24,13 @@ fi
 # The flags of scripts/test.sh --sanitize under clang, so that a folder that
 # stage built (LBLCHECK_FUZZ_BUILD_DIR=build-asan, as .ci/run does) only adds
 # the fuzz targets; its tests stay configured. A folder of its own skips them.
-own_dir=$([[ -z ${LBLCHECK_FUZZ_BUILD_DIR:-} ]] && echo 1 || echo 0)
+own_dir_args=()
+if [[ -z ${LBLCHECK_FUZZ_BUILD_DIR:-} ]]; then own_dir_args=(-DLBLCHECK_BUILD_TESTS=OFF); fi
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DLBLCHECK_BUILD_FUZZERS=ON -DLBLCHECK_SANITIZE=ON -DLBLCHECK_BUILD_BENCH=OFF \
-  $( ((own_dir)) && echo -DLBLCHECK_BUILD_TESTS=OFF) >/dev/null
+  "${own_dir_args[@]}" >/dev/null
 cmake --build "$build" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}

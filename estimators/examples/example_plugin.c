@@ -108,8 +108,8 @@ static void example_destroy(lblcheck_estimator* self) {
 }
 
 /* What it promises (docs/estimators.md, "Flags and capabilities"): no state
- * between pings; it starts from the prior, so of two mirror roots it lands on
- * the one nearer the prior. It declines pings without a depth, gives no
+ * between pings; it uses the prior, to take of two roots that fit equally
+ * well the one nearer it. It declines pings without a depth, gives no
  * covariance and raises no flags, so it declares none of those. */
 #define EXAMPLE_CAPABILITIES (LBLCHECK_CAP_STATELESS | LBLCHECK_CAP_USES_PRIOR)
 

@@ -225,7 +225,7 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   int used[SIMPLE_LBL_MAX_BEACONS];
   int i, k, replies = 0, best = -1;
   const int unknowns = 2; /* x and y: z is the depth reading */
-  double centre[2], starts[3][3], max_rms_m;
+  double centre[2], line_m[2], line_u[2], starts[3][3], max_rms_m;
   int n_starts = 0;
   attempt tries[3];
 
@@ -267,9 +267,12 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
   }
   /* Where to start: the closed form, and the prior when there is one (of
    * two roots that both fit, the one nearer the prior is taken, as
-   * declared). Beacons nearly on a line have no closed form; without a
-   * prior the search then starts on both sides of that line, so that two
-   * roots that both fit are seen, and declined: nothing tells them apart. */
+   * declared). Beacons nearly on a line have no closed form: without a prior
+   * the search then starts off that line, as far as the vehicle is from the
+   * beacons on average. The first start's mirror image across the line is
+   * tried too, where a second root lies when the beacons are close to one:
+   * two roots that both fit are then seen, and without a prior declined. */
+  beacon_line(problem, used, centre, line_m, line_u);
   if (closed_form_start(problem, used, range_m, centre, *depth_m, starts[n_starts])) ++n_starts;
   if (start != NULL) {
     starts[n_starts][0] = start->x_m - centre[0];
@@ -277,31 +280,21 @@ simple_lbl_result simple_lbl_solve(const simple_lbl_problem* problem, const doub
     starts[n_starts][2] = *depth_m;
     ++n_starts;
   } else if (n_starts == 0) {
-    double m[2], u[2], offset_m = 0.0;
-    int side;
-    beacon_line(problem, used, centre, m, u);
-    /* as far off the line as the vehicle is from the beacons, on average */
+    double offset_m = 0.0;
     for (i = 0; i < problem->num_beacons; ++i) {
       const double dz = *depth_m - problem->beacons[i].z_m;
       if (used[i]) offset_m += sqrt(fmax(range_m[i] * range_m[i] - dz * dz, 1.0)) / replies;
     }
-    for (side = -1; side <= 1; side += 2) {
-      starts[n_starts][0] = m[0] - side * u[1] * offset_m;
-      starts[n_starts][1] = m[1] + side * u[0] * offset_m;
-      starts[n_starts][2] = *depth_m;
-      ++n_starts;
-    }
+    starts[n_starts][0] = line_m[0] - line_u[1] * offset_m;
+    starts[n_starts][1] = line_m[1] + line_u[0] * offset_m;
+    starts[n_starts][2] = *depth_m;
+    ++n_starts;
   }
-  if (n_starts < 3) {
-    /* the first start's mirror image across the beacons' line: where a
-     * second root lies when they are close to one */
-    double m[2], u[2], dx, dy, along;
-    beacon_line(problem, used, centre, m, u);
-    dx = starts[0][0] - m[0];
-    dy = starts[0][1] - m[1];
-    along = dx * u[0] + dy * u[1];
-    starts[n_starts][0] = m[0] + 2.0 * along * u[0] - dx;
-    starts[n_starts][1] = m[1] + 2.0 * along * u[1] - dy;
+  {
+    const double dx = starts[0][0] - line_m[0], dy = starts[0][1] - line_m[1];
+    const double along = dx * line_u[0] + dy * line_u[1];
+    starts[n_starts][0] = line_m[0] + 2.0 * along * line_u[0] - dx;
+    starts[n_starts][1] = line_m[1] + 2.0 * along * line_u[1] - dy;
     starts[n_starts][2] = *depth_m;
     ++n_starts;
   }
