@@ -32,8 +32,12 @@ find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   # Paths are hashed relative to the source root, so that a fresh clone in
   # another folder (CI) reuses what an earlier build on this machine compiled.
+  # The sloppiness is what ccache needs to cache compiles that use the tests'
+  # precompiled header (without it they would all miss).
   set(LBLCHECK_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
-                      CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+                      CCACHE_NOHASHDIR=1
+                      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+                      ${CCACHE_PROGRAM})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${LBLCHECK_CCACHE})
   set(CMAKE_C_COMPILER_LAUNCHER ${LBLCHECK_CCACHE})
 endif()

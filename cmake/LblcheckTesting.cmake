@@ -1,5 +1,6 @@
-# lblcheck_add_test(NAME name SOURCES a.cpp ... LIBS lib ...)
-# One GoogleTest (+ RapidCheck) executable, registered with ctest test by test.
+# lblcheck_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS label ...])
+# One GoogleTest (+ RapidCheck) executable, registered with ctest test by test
+# (each test carrying LABELS, for ctest -L / -LE).
 # RapidCheck gets a fixed seed so that a ctest run is reproducible; run a test
 # binary by hand (without RC_PARAMS) to explore with a fresh random seed.
 # Tests run from the source root so they can open scenarios/... by path; the
@@ -11,11 +12,16 @@ if(LBLCHECK_BUILD_TESTS)
 endif()
 
 function(lblcheck_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   # GoogleTest and RapidCheck are heavy to compile: a test's files are built
   # in batches, each batch parsing them once.
   set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # ...and the headers themselves are parsed once for all tests.
+  if(TARGET lblcheck_test_pch)
+    target_precompile_headers(${T_NAME} REUSE_FROM lblcheck_test_pch)
+    target_compile_options(${T_NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch>)
+  endif()
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} rapidcheck GTest::gtest GTest::gmock
                                           GTest::gtest_main lblcheck_warnings)
   target_compile_definitions(${T_NAME} PRIVATE
@@ -26,7 +32,32 @@ function(lblcheck_add_test)
   if(LBLCHECK_SANITIZE)
     target_compile_definitions(${T_NAME} PRIVATE LBLCHECK_SANITIZED_BUILD)
   endif()
+  set(properties TIMEOUT 300 ENVIRONMENT "RC_PARAMS=seed=20261213")
+  if(T_LABELS)
+    list(APPEND properties LABELS "${T_LABELS}")
+  endif()
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=seed=20261213")
+                       DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+endfunction()
+
+# lblcheck_add_test_pch(): the precompiled GoogleTest, GoogleMock and
+# RapidCheck headers every lblcheck_add_test executable reuses. Parsing them
+# is about 2 of the 5-7 CPU seconds each test batch takes. The header is
+# built by an executable with the tests' own flags (-fPIE, warnings,
+# sanitizers), since GCC takes a precompiled header only under the flags it
+# was made with (and warns, -Winvalid-pch, when it falls back to parsing).
+# LBLCHECK_TEST_PCH=OFF parses the headers in every batch instead.
+function(lblcheck_add_test_pch)
+  option(LBLCHECK_TEST_PCH "Precompile GoogleTest and RapidCheck for the tests" ON)
+  if(NOT LBLCHECK_TEST_PCH)
+    return()
+  endif()
+  add_executable(lblcheck_test_pch ${PROJECT_SOURCE_DIR}/tests/support/pch_anchor.cpp)
+  target_link_libraries(lblcheck_test_pch PRIVATE rapidcheck GTest::gtest GTest::gmock
+                                                  GTest::gtest_main lblcheck_warnings)
+  target_precompile_headers(lblcheck_test_pch PRIVATE
+      "$<$<COMPILE_LANGUAGE:CXX>:<gtest/gtest.h$<ANGLE-R>>"
+      "$<$<COMPILE_LANGUAGE:CXX>:<gmock/gmock.h$<ANGLE-R>>"
+      "$<$<COMPILE_LANGUAGE:CXX>:<rapidcheck.h$<ANGLE-R>>"
+      "$<$<COMPILE_LANGUAGE:CXX>:<rapidcheck/gtest.h$<ANGLE-R>>")
 endfunction()

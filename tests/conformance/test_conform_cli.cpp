@@ -62,7 +62,15 @@ TEST(ConformCli, TheReferenceConformsWithOneVerdictPerCheck) {
 }
 
 TEST(ConformCli, CarefulLmThroughTheIsolatedHostConforms) {
-  expect_conforms(conform("careful", std::string("--estimator ") + test_plugins::kCarefulLm));
+#ifdef LBLCHECK_SANITIZED_BUILD
+  // Each of its Ceres solves is about 17 times slower there (40 s for the
+  // default 25 cases): the host's paths are the same with fewer.
+  const std::string cases = " --property-cases 8";
+#else
+  const std::string cases;
+#endif
+  expect_conforms(
+      conform("careful", std::string("--estimator ") + test_plugins::kCarefulLm + cases));
 }
 
 TEST(ConformCli, TheCExamplePluginConforms) {

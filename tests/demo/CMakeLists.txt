@@ -8,7 +8,8 @@ find_package(PNG QUIET)
 if(PNG_FOUND)
   lblcheck_add_test(NAME test_report_screenshots
       SOURCES test_report_screenshots.cpp ${PROJECT_SOURCE_DIR}/tests/reports/png_pixels.cpp
-      LIBS lblcheck_reports PNG::PNG)
+      LIBS lblcheck_reports PNG::PNG
+      LABELS browser)
   target_include_directories(test_report_screenshots PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(test_report_screenshots lblcheck)
 endif()
