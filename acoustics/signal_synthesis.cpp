@@ -40,6 +40,8 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
   time_s_.reserve(n);
   re_.reserve(n);
   im_.reserve(n);
+  end_c_ = std::cos(shape.pi_over_ramp * shape.duration_s);
+  end_s_ = std::sin(shape.pi_over_ramp * shape.duration_s);
   size_t m = 0;  // entries so far; order_[0, m) is rewritten in place
   for (size_t k = 0; k < n; ++k) {
     const int index = order_[k];
@@ -61,6 +63,9 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
     order_[m - 1] = index;  // the last of a tie is the latest begun
   }
   order_.resize(m);
+  if (shape.ramp_cycles > 0) {
+    ramps_.resize(m);
+  }
   abs_prefix_.assign(m + 1, 0.0);
   for (size_t k = 0; k < m; ++k) {
     const double magnitude = phased_[k] ? std::hypot(re_[k], im_[k]) : std::abs(re_[k]);
@@ -80,11 +85,47 @@ SignalEvaluator::SignalEvaluator(const Arrivals& arrivals, const ToneShape& shap
   }
 }
 
+namespace {
+
+// (c + i s)^n by squaring: about log2(n) complex products, each adding an
+// ulp or so of relative error (a carrier angle off by ~1e-15 rad).
+void complex_power(double c, double s, int n, double& out_c, double& out_s) {
+  double rc = 1.0, rs = 0.0;
+  while (n > 0) {
+    if (n & 1) {
+      const double t = rc * c - rs * s;
+      rs = rc * s + rs * c;
+      rc = t;
+    }
+    n >>= 1;
+    if (n > 0) {
+      const double t = c * c - s * s;
+      s = 2.0 * c * s;
+      c = t;
+    }
+  }
+  out_c = rc;
+  out_s = rs;
+}
+
+}  // namespace
+
 void SignalEvaluator::make_phasors(size_t upto) const {
+  if (upto <= phasors_) {
+    return;
+  }
   for (; phasors_ < upto; ++phasors_) {
     const double amp_sum = re_[phasors_];
-    const double c = std::cos(shape_.omega_rad_s * time_s_[phasors_]);
-    const double s = std::sin(shape_.omega_rad_s * time_s_[phasors_]);
+    double c = 0.0, s = 0.0;  // of w t_i
+    if (shape_.ramp_cycles > 0) {
+      const double theta = shape_.pi_over_ramp * time_s_[phasors_];
+      const double rc = std::cos(theta), rs = std::sin(theta);
+      ramps_[phasors_] = {rc, rs, rc * end_c_ - rs * end_s_, rs * end_c_ + rc * end_s_};
+      complex_power(rc, rs, 2 * shape_.ramp_cycles, c, s);
+    } else {
+      c = std::cos(shape_.omega_rad_s * time_s_[phasors_]);
+      s = std::sin(shape_.omega_rad_s * time_s_[phasors_]);
+    }
     if (!phased_[phasors_]) {
       re_[phasors_] = amp_sum * c;
       im_[phasors_] = -amp_sum * s;
@@ -96,13 +137,48 @@ void SignalEvaluator::make_phasors(size_t upto) const {
   }
 }
 
-void SignalEvaluator::phasor_sum(double t_s, const Range& range, double& zr, double& zi) const {
+void SignalEvaluator::know(RampAngle& angle) const {
+  if (!angle.known) {
+    const double theta = shape_.pi_over_ramp * angle.t_s;
+    angle.c = std::cos(theta);
+    angle.s = std::sin(theta);
+    angle.known = true;
+  }
+}
+
+void SignalEvaluator::carrier(double t_s, RampAngle& angle, double& sin_phase,
+                              double& cos_phase) const {
+  if (shape_.ramp_cycles > 0) {
+    know(angle);
+    complex_power(angle.c, angle.s, 2 * shape_.ramp_cycles, cos_phase, sin_phase);
+  } else {
+    sin_phase = std::sin(shape_.omega_rad_s * t_s);
+    cos_phase = std::cos(shape_.omega_rad_s * t_s);
+  }
+}
+
+void SignalEvaluator::phasor_sum(double t_s, const Range& range, RampAngle& angle, double& zr,
+                                 double& zi) const {
   make_phasors(range.last);
   zr = 0.0;
   zi = 0.0;
+  // The Hann envelope of ToneShape::envelope, its ramps' cosines as dot
+  // products (the header says why).
+  const double duration_s = shape_.duration_s, ramp_s = shape_.ramp_s;
   const auto add_enveloped = [&](size_t from, size_t to) {
     for (size_t k = from; k < to; ++k) {
-      const double w = shape_.envelope(t_s - time_s_[k]);
+      const double tau_s = t_s - time_s_[k];
+      if (!(tau_s > 0.0) || !(tau_s < duration_s)) {
+        continue;
+      }
+      double w = 1.0;
+      if (tau_s < ramp_s) {
+        know(angle);
+        w = 0.5 * (1.0 - (angle.c * ramps_[k].rise_c + angle.s * ramps_[k].rise_s));
+      } else if (duration_s - tau_s < ramp_s) {
+        know(angle);
+        w = 0.5 * (1.0 - (angle.c * ramps_[k].fall_c + angle.s * ramps_[k].fall_s));
+      }
       zr += re_[k] * w;
       zi += im_[k] * w;
     }
@@ -128,21 +204,47 @@ void SignalEvaluator::phasor_sum(double t_s, const Range& range, double& zr, dou
 }
 
 SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const {
+  RampAngle angle;
+  angle.t_s = t_s;
+  return at(t_s, range, angle);
+}
+
+SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range, double ramp_cos,
+                                           double ramp_sin) const {
+  RampAngle angle;
+  angle.t_s = t_s;
+  angle.known = shape_.ramp_cycles > 0;
+  angle.c = ramp_cos;
+  angle.s = ramp_sin;
+  return at(t_s, range, angle);
+}
+
+SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range, RampAngle& angle) const {
   double zr = 0.0, zi = 0.0;
-  phasor_sum(t_s, range, zr, zi);
-  const double phase = shape_.omega_rad_s * t_s;
-  return {std::sin(phase) * zr + std::cos(phase) * zi, std::hypot(zr, zi)};
+  phasor_sum(t_s, range, angle, zr, zi);
+  double sin_phase = 0.0, cos_phase = 1.0;
+  carrier(t_s, angle, sin_phase, cos_phase);
+  // |Z| by sqrt, not hypot: |Z| <= sum |a| is nowhere near overflow, and
+  // hypot's care for it cost 4 % of a reply time.
+  return {sin_phase * zr + cos_phase * zi, std::sqrt(zr * zr + zi * zi)};
 }
 
 double SignalEvaluator::voltage_at(double t_s, const Range& range) const {
-  const double phase = shape_.omega_rad_s * t_s;
-  return voltage_at(t_s, range, std::sin(phase), std::cos(phase));
+  RampAngle angle;
+  angle.t_s = t_s;
+  double zr = 0.0, zi = 0.0;
+  phasor_sum(t_s, range, angle, zr, zi);
+  double sin_phase = 0.0, cos_phase = 1.0;
+  carrier(t_s, angle, sin_phase, cos_phase);
+  return sin_phase * zr + cos_phase * zi;
 }
 
 double SignalEvaluator::voltage_at(double t_s, const Range& range, double sin_phase,
                                    double cos_phase) const {
+  RampAngle angle;
+  angle.t_s = t_s;
   double zr = 0.0, zi = 0.0;
-  phasor_sum(t_s, range, zr, zi);
+  phasor_sum(t_s, range, angle, zr, zi);
   return sin_phase * zr + cos_phase * zi;
 }
 

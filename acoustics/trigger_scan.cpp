@@ -14,6 +14,10 @@ namespace lblcheck::detail {
 namespace {
 
 constexpr double kTimeTolerance_s = 2e-13;
+// What the scan adds, relative to sum |a|, to its bounds on |V| between
+// samples: the samples' turned angles leave their |V| off by rounding, by
+// 1e-14 of sum |a| at most, far below this.
+constexpr double kSampleSlack = 1e-12;
 
 using Range = SignalEvaluator::Range;
 
@@ -56,8 +60,16 @@ struct Probe {
 
 // Golden-section search for the peak of |V| on [a, b], stopping at the first
 // probe that reaches the level. nullopt when the peak stays below it.
+// |V(a)| = fa and |V(b)| = fb are known, and |V''| <= curvature on [a, b]:
+// between two known points p < q, |V| <= max(|V(p)|, |V(q)|) + (q - p)^2 / 8
+// times that bound (plus the caller's slack for rounding), so once the known points' largest value
+// plus that margin over their widest gap is below the level, no probe can reach it and the search
+// ends there. It ends with nullopt exactly where the full search would (its probes are values of
+// |V|), without the iterations down to 2e-13 s that a near miss, a peak just under the level, used
+// to cost.
 std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, double level,
-                                 double a, double b) {
+                                 double a, double fa, double b, double fb, double curvature,
+                                 double slack) {
   constexpr double kGolden = 0.6180339887498949;
   double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
   double f1 = std::abs(ev.voltage_at(x1, range)), f2 = std::abs(ev.voltage_at(x2, range));
@@ -71,14 +83,21 @@ std::optional<Probe> probe_above(const SignalEvaluator& ev, const Range& range, 
     if (b - a <= kTimeTolerance_s) {
       break;
     }
+    const double widest_gap = std::max({x1 - a, x2 - x1, b - x2});
+    const double known_max = std::max({fa, f1, f2, fb});
+    if (known_max + widest_gap * widest_gap / 8.0 * curvature + slack < level) {
+      break;
+    }
     if (f1 < f2) {
       a = x1;
+      fa = f1;
       x1 = x2;
       f1 = f2;
       x2 = a + kGolden * (b - a);
       f2 = std::abs(ev.voltage_at(x2, range));
     } else {
       b = x2;
+      fb = f2;
       x2 = x1;
       f2 = f1;
       x1 = b - kGolden * (b - a);
@@ -113,6 +132,54 @@ std::optional<double> lone_entry_crossing(const SignalEvaluator& ev, size_t j, d
   return std::nullopt;
 }
 
+// The stretch [t_s, until_s] with one arrival i on a ramp and the others on
+// their plateaus (phasor sum F): there Z(t) = F + p w(t), w the ramp's
+// envelope, monotone over the stretch, so |Z|^2 = |p|^2 w^2 + 2 Re(conj(F) p) w
+// + |F|^2 is a quadratic in w and the first w (in the ramp's direction) at
+// which |Z| reaches `below` is one of its roots. How long from t_s |Z| stays
+// below it, from that root turned back into a time (w = (1 - cos)/2 inverted);
+// nullopt when the numbers do not bear the argument out (the caller's bounds
+// then decide). This is what spares the scan sample after sample up a ramp
+// that takes a later arrival towards, but not yet to, the level.
+std::optional<double> lone_ramp_safe_s(const SignalEvaluator& ev, size_t i, bool rises,
+                                       double fixed_re, double fixed_im, double t_s, double until_s,
+                                       double below) {
+  const ToneShape& shape = ev.shape();
+  const double pr = ev.phasor_re(i), pi = ev.phasor_im(i);
+  const double a = pr * pr + pi * pi;
+  const double b = fixed_re * pr + fixed_im * pi;
+  const double c = fixed_re * fixed_re + fixed_im * fixed_im - below * below;
+  const double t_i = ev.time_s(i);
+  // w at the stretch's two ends, from the arrival's own time (as phasor_sum has it)
+  const double w_now = shape.envelope(t_s - t_i);
+  const double w_end = shape.envelope(until_s - t_i);
+  if (!(a > 0.0) || !(a * w_now * w_now + 2.0 * b * w_now + c < 0.0)) {
+    return std::nullopt;
+  }
+  const double disc = b * b - a * c;
+  if (!(disc > 0.0)) {
+    return std::nullopt;
+  }
+  // The roots without cancellation: q / a and c / q.
+  const double q = -(b + std::copysign(std::sqrt(disc), b));
+  if (q == 0.0) {
+    return std::nullopt;
+  }
+  const double r1 = q / a, r2 = c / q;
+  const double w_hit = rises ? std::max(r1, r2) : std::min(r1, r2);
+  if (rises ? !(w_hit > w_now) : !(w_hit < w_now)) {
+    return std::nullopt;
+  }
+  if (rises ? w_hit >= w_end : w_hit <= w_end) {
+    return until_s - t_s;  // |Z| stays below all the way
+  }
+  const double ramp_angle = std::acos(std::clamp(1.0 - 2.0 * w_hit, -1.0, 1.0));
+  const double into_ramp_s = ramp_angle / shape.pi_over_ramp;
+  const double t_hit = rises ? t_i + into_ramp_s : t_i + shape.duration_s - into_ramp_s;
+  // (a relative margin: rounding in the root, the cosine and its inverse)
+  return std::max(0.0, (t_hit - t_s) * (1.0 - 1e-6));
+}
+
 // How long from t_s the envelope |Z| provably stays below `level`, given
 // |Z(t_s)| = envelope: the arrivals sounding at t_s keep their envelope
 // phase (rising ramp, plateau, falling ramp) until the earliest of their
@@ -122,7 +189,8 @@ std::optional<double> lone_entry_crossing(const SignalEvaluator& ev, size_t j, d
 // one's at its start), which bounds |Z| analytically; it is tried once per
 // stretch (`failed_until_s` remembers one where it did not hold), and
 // |Z'| <= max|w'| times the ramping arrivals' summed |a| gives a shorter
-// stretch otherwise. Where every sounding arrival is on its plateau |Z| is
+// stretch otherwise. With one arrival ramping, |Z| over the stretch is known
+// exactly (lone_ramp_safe_s). Where every sounding arrival is on its plateau |Z| is
 // constant, so none of the stretch's samples can cross: this is what spares
 // the scan the long plateaus of the overlapping bursts of later arrivals.
 double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s, double envelope,
@@ -139,6 +207,9 @@ double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s
       range.last < ev.size() ? ev.time_s(range.last) : std::numeric_limits<double>::infinity();
   double ramp_abs_sum = 0.0;
   double fixed_re = 0.0, fixed_im = 0.0;  // the plateau arrivals' phasor sum
+  int ramping = 0;                        // arrivals on a ramp, the last of them:
+  size_t ramp_i = 0;
+  bool ramp_rises = false;
   for (size_t i = range.first; i < range.last; ++i) {
     const double t_i = ev.time_s(i);
     const double tau_s = t_s - t_i;
@@ -149,6 +220,7 @@ double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s
     if (tau_s < shape.ramp_s) {
       phase_end_s = t_i + shape.ramp_s;
       ramp_abs_sum += ev.abs_sum(Range{i, i + 1});
+      ++ramping, ramp_i = i, ramp_rises = true;
     } else if (tau_s < shape.duration_s - shape.ramp_s) {
       phase_end_s = t_i + shape.duration_s - shape.ramp_s;
       fixed_re += ev.phasor_re(i);
@@ -156,6 +228,7 @@ double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s
     } else {
       phase_end_s = t_i + shape.duration_s;
       ramp_abs_sum += ev.abs_sum(Range{i, i + 1});
+      ++ramping, ramp_i = i, ramp_rises = false;
     }
     until_s = std::min(until_s, phase_end_s);
   }
@@ -165,6 +238,12 @@ double envelope_safe_s(const SignalEvaluator& ev, const Range& range, double t_s
   const double stretch_s = (until_s - t_s) * (1.0 - 1e-9);
   if (ramp_abs_sum == 0.0) {
     return stretch_s;
+  }
+  if (ramping == 1) {
+    if (const auto safe_s =
+            lone_ramp_safe_s(ev, ramp_i, ramp_rises, fixed_re, fixed_im, t_s, until_s, below)) {
+      return std::min(stretch_s, *safe_s);
+    }
   }
   const double slope_safe_s =
       std::min(stretch_s, (below - envelope) / (shape.max_envelope_slope() * ramp_abs_sum));
@@ -211,10 +290,38 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
   const double omega = shape.omega_rad_s;
   const double w1 = shape.max_envelope_slope(), w2 = shape.max_envelope_curvature();
 
+  // theta(t) = pi t / ramp_s at sample k (SignalEvaluator's one angle per
+  // evaluation): computed at every kExactEvery-th sample and turned by one
+  // step per sample from there, so that rounding cannot build up (~1e-16 rad
+  // a turn). Sample k's angle is the same whichever samples were evaluated
+  // before it (a skip only changes how many turns are done at once), so
+  // skipping samples leaves the others', and the reply, bit for bit as they were.
+  constexpr long kExactEvery = 16;
+  const double turn_rad = shape.pi_over_ramp * step_s;
+  const double turn_cos = std::cos(turn_rad), turn_sin = std::sin(turn_rad);
+  long angle_k = std::numeric_limits<long>::min();
+  double angle_cos = 1.0, angle_sin = 0.0;
+  const auto sample = [&](long k, const Range& r) {
+    const long anchor_k = k - k % kExactEvery;
+    if (!(angle_k >= anchor_k && angle_k <= k)) {
+      const double theta = shape.pi_over_ramp * (t_begin + static_cast<double>(anchor_k) * step_s);
+      const double c = std::cos(theta), s = std::sin(theta);  // (one local: one sincos call)
+      angle_cos = c;
+      angle_sin = s;
+      angle_k = anchor_k;
+    }
+    for (; angle_k < k; ++angle_k) {
+      const double c = angle_cos * turn_cos - angle_sin * turn_sin;
+      angle_sin = angle_sin * turn_cos + angle_cos * turn_sin;
+      angle_cos = c;
+    }
+    return ev.at(t_begin + static_cast<double>(k) * step_s, r, angle_cos, angle_sin);
+  };
+
   Range range;
   double failed_until_s = -std::numeric_limits<double>::infinity();
   ev.advance(range, t_begin, t_begin);
-  SignalEvaluator::Value prev = ev.at(t_begin, range);
+  SignalEvaluator::Value prev = sample(0, range);
   if (std::abs(prev.voltage) >= level) {
     return t_begin;
   }
@@ -245,17 +352,22 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
       continue;
     }
     if (!have_prev) {
-      prev = ev.at(t_prev, range);
+      prev = sample(k - 1, range);
     }
-    const SignalEvaluator::Value cur = ev.at(t, range);
+    const SignalEvaluator::Value cur = sample(k, range);
     if (std::abs(cur.voltage) >= level) {
       return refine_crossing(ev, range, level, t_prev, std::abs(prev.voltage) - level, t,
                              std::abs(cur.voltage) - level);
     }
     const double env_max = std::max(prev.envelope, cur.envelope) + h2_8 * w2 * abs_sum;
     const double curvature = omega * omega * env_max + (2.0 * omega * w1 + w2) * abs_sum;
-    if (std::max(std::abs(prev.voltage), std::abs(cur.voltage)) + h2_8 * curvature >= level) {
-      if (const auto probe = probe_above(ev, range, level, t_prev, t)) {
+    // (slack: the samples' carrier and ramp angles are turned, off by up to
+    // ~1e-14 rad, so their |V| may be off by as much relative to sum |a|)
+    const double slack = kSampleSlack * abs_sum;
+    if (std::max(std::abs(prev.voltage), std::abs(cur.voltage)) + h2_8 * curvature + slack >=
+        level) {
+      if (const auto probe = probe_above(ev, range, level, t_prev, std::abs(prev.voltage), t,
+                                         std::abs(cur.voltage), curvature, slack)) {
         return refine_crossing(ev, range, level, t_prev, std::abs(prev.voltage) - level, probe->t_s,
                                probe->abs_v - level);
       }

@@ -1,11 +1,18 @@
 // Arrivals prepared for many evaluations of V(t): sorted by time once, each
 // turned into a phasor p_i = Q R a_i exp(i (phase_i - w t_i)), so that
 //   V(t) = Im(exp(i w t) Z(t)),  Z(t) = sum_i p_i env(t - t_i).
-// Per arrival an evaluation costs one envelope (a cosine only on a ramp)
-// instead of a sine and a cosine, and |Z(t)| is the signal's envelope, which
+// Per arrival an evaluation costs one envelope (a dot product on a ramp,
+// below) instead of a sine and a cosine, and |Z(t)| is the signal's envelope, which
 // the trigger scan uses to bound V between samples. All bursts have the same
 // duration, so the arrivals sounding at any instant are a contiguous range.
 // Arrivals with exactly equal times are merged into one entry.
+//
+// One sine and cosine per evaluation, however many arrivals are on a ramp:
+// the ramp's angle pi (t - t_i) / ramp_s is theta(t) - theta_i with
+// theta(t) = pi t / ramp_s, so each ramp's cosine is a dot product of
+// (cos, sin) theta(t) with the arrival's (cos, sin) theta_i, kept from when
+// its phasor was made. The carrier's angle w t is 2 ramp_cycles theta(t),
+// so its (cos, sin) is that of theta(t) raised to that power.
 #pragma once
 
 #include <cstddef>
@@ -69,6 +76,10 @@ class SignalEvaluator {
 
   // V and |Z| at t, summing `range` (which must contain every arrival sounding at t).
   Value at(double t_s, const Range& range) const;
+  // The same with cos and sin of theta(t_s) = pi t_s / ramp_s given (a
+  // caller stepping through evenly spaced times turns them instead of
+  // computing them). Only for a ramped burst (ramp_cycles >= 1).
+  Value at(double t_s, const Range& range, double ramp_cos, double ramp_sin) const;
   // at(t_s, range).voltage without the envelope (its square root).
   double voltage_at(double t_s, const Range& range) const;
   // The same with sin and cos of the carrier's phase at t_s given (a caller
@@ -83,8 +94,19 @@ class SignalEvaluator {
   // Above this many arrivals in range, plateau arrivals are summed by prefix sums.
   static constexpr size_t kSplitAbove = 24;
 
+  // cos and sin of theta(t) = pi t / ramp_s, computed once per evaluation
+  // when some arrival is on a ramp (or the carrier needs them).
+  struct RampAngle {
+    double t_s = 0.0;
+    bool known = false;
+    double c = 1.0, s = 0.0;
+  };
+  void know(RampAngle& angle) const;
+  Value at(double t_s, const Range& range, RampAngle& angle) const;
   // Z(t) = zr + i zi over the range.
-  void phasor_sum(double t_s, const Range& range, double& zr, double& zi) const;
+  void phasor_sum(double t_s, const Range& range, RampAngle& angle, double& zr, double& zi) const;
+  // sin and cos of the carrier's phase w t.
+  void carrier(double t_s, RampAngle& angle, double& sin_phase, double& cos_phase) const;
 
   ToneShape shape_;
   // Turns entries [phasors_, upto) from summed amplitudes (in re_) into phasors.
@@ -92,6 +114,13 @@ class SignalEvaluator {
 
   std::vector<double> time_s_;
   mutable std::vector<double> re_, im_;  // phasors of entries [0, phasors_), then amplitudes
+  // Per entry with a phasor: cos and sin of theta at its start (rising ramp)
+  // and at its end, theta_i + pi duration_s / ramp_s (falling ramp).
+  struct RampStarts {
+    double rise_c, rise_s, fall_c, fall_s;
+  };
+  mutable std::vector<RampStarts> ramps_;
+  double end_c_ = 1.0, end_s_ = 0.0;  // cos and sin of pi duration_s / ramp_s
   mutable size_t phasors_ = 0;
   std::vector<double> re_prefix_, im_prefix_;  // prefix sums of the phasors
   std::vector<double> abs_prefix_;             // abs_prefix_[k] = sum of Q R |a| over the first k

@@ -114,6 +114,26 @@ RC_GTEST_PROP(SampleSignal, MatchesTheDirectSumAtEverySample, ()) {
   }
 }
 
+// The same for ramps of 1 to 8 cycles and carrier phases: the evaluator's
+// ramp cosines and carrier come from one angle per sample (raised to the
+// power 2 ramp_cycles), the direct sum's from each arrival's own delay.
+RC_GTEST_PROP(SampleSignal, MatchesTheDirectSumForAnyRampLengthAndPhase, ()) {
+  Arrivals arrivals = *gen_arrivals(40);
+  for (Arrival& a : arrivals) {
+    if (*rc::gen::arbitrary<bool>()) a.phase_rad = *test::gen_uniform(-kPi, kPi);
+  }
+  ToneBurst tone = test::paper_tone();
+  tone.ramp_cycles = *rc::gen::inRange(1, 9);
+  tone.sample_rate_hz = *test::gen_uniform(30000.0, 400000.0);
+  const double t0 = *test::gen_uniform(0.0, 0.03);
+  const double t1 = t0 + *test::gen_uniform(0.0, 0.03);
+  const SampledSignal s = sample_signal(arrivals, tone, t0, t1);
+  for (size_t k = 0; k < s.voltage.size(); ++k) {
+    const double t = t0 + static_cast<double>(k) * s.dt_s;
+    RC_ASSERT(std::abs(s.voltage[k] - received_voltage(arrivals, tone, t)) <= 1e-12);
+  }
+}
+
 TEST(SampleSignal, BadWindowsAreInputErrors) {
   const Arrivals a = {Arrival{0.02, 30.7, 0.03, 0, 0}};
   const ToneBurst tone = test::paper_tone();
