@@ -17,10 +17,9 @@ function(lblcheck_add_test)
   # GoogleTest and RapidCheck are heavy to compile: a test's files are built
   # in batches, each batch parsing them once.
   set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  # ...and the headers themselves are parsed once for all tests.
+  # ...and under clang the headers themselves are parsed once for all tests.
   if(TARGET lblcheck_test_pch)
     target_precompile_headers(${T_NAME} REUSE_FROM lblcheck_test_pch)
-    target_compile_options(${T_NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch>)
   endif()
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} rapidcheck GTest::gtest GTest::gmock
                                           GTest::gtest_main lblcheck_warnings)
@@ -41,15 +40,16 @@ function(lblcheck_add_test)
 endfunction()
 
 # lblcheck_add_test_pch(): the precompiled GoogleTest, GoogleMock and
-# RapidCheck headers every lblcheck_add_test executable reuses. Parsing them
-# is about 2 of the 5-7 CPU seconds each test batch takes. The header is
-# built by an executable with the tests' own flags (-fPIE, warnings,
-# sanitizers), since GCC takes a precompiled header only under the flags it
-# was made with (and warns, -Winvalid-pch, when it falls back to parsing).
-# LBLCHECK_TEST_PCH=OFF parses the headers in every batch instead.
+# RapidCheck headers every lblcheck_add_test executable reuses, under clang
+# only. From a cold cache the sanitizer stage's (clang's) test batches took
+# 481 s of CPU with it against 549 s without; GCC's Release batches took the
+# same with it as without (533 s and 535 s: its large .gch costs about what
+# it saves), so GCC parses the headers per batch. The header is built by an
+# executable with the tests' own flags (-fPIE, warnings, sanitizers).
+# LBLCHECK_TEST_PCH=OFF turns it off.
 function(lblcheck_add_test_pch)
-  option(LBLCHECK_TEST_PCH "Precompile GoogleTest and RapidCheck for the tests" ON)
-  if(NOT LBLCHECK_TEST_PCH)
+  option(LBLCHECK_TEST_PCH "Precompile GoogleTest and RapidCheck for the tests (clang)" ON)
+  if(NOT LBLCHECK_TEST_PCH OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     return()
   endif()
   add_executable(lblcheck_test_pch ${PROJECT_SOURCE_DIR}/tests/support/pch_anchor.cpp)
