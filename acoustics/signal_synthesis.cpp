@@ -2,6 +2,7 @@
 // shared with trigger detection, and sampling.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -111,9 +112,6 @@ void complex_power(double c, double s, int n, double& out_c, double& out_s) {
 }  // namespace
 
 void SignalEvaluator::make_phasors(size_t upto) const {
-  if (upto <= phasors_) {
-    return;
-  }
   for (; phasors_ < upto; ++phasors_) {
     const double amp_sum = re_[phasors_];
     double c = 0.0, s = 0.0;  // of w t_i
@@ -203,49 +201,61 @@ void SignalEvaluator::phasor_sum(double t_s, const Range& range, RampAngle& angl
   }
 }
 
+double SignalEvaluator::voltage(double t_s, const Range& range, RampAngle& angle, double& zr,
+                                double& zi) const {
+  phasor_sum(t_s, range, angle, zr, zi);
+  double sin_phase = 0.0, cos_phase = 1.0;
+  carrier(t_s, angle, sin_phase, cos_phase);
+  return sin_phase * zr + cos_phase * zi;
+}
+
 SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range) const {
-  RampAngle angle;
-  angle.t_s = t_s;
-  return at(t_s, range, angle);
+  RampAngle angle{t_s};
+  double zr = 0.0, zi = 0.0;
+  const double v = voltage(t_s, range, angle, zr, zi);
+  // |Z| by sqrt, not hypot: |Z| <= sum |a| is nowhere near overflow, and
+  // hypot's care for it cost 4 % of a reply time.
+  return {v, std::sqrt(zr * zr + zi * zi)};
 }
 
 SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range, double ramp_cos,
                                            double ramp_sin) const {
-  RampAngle angle;
-  angle.t_s = t_s;
-  angle.known = shape_.ramp_cycles > 0;
-  angle.c = ramp_cos;
-  angle.s = ramp_sin;
-  return at(t_s, range, angle);
-}
-
-SignalEvaluator::Value SignalEvaluator::at(double t_s, const Range& range, RampAngle& angle) const {
+  RampAngle angle{t_s, shape_.ramp_cycles > 0, ramp_cos, ramp_sin};
   double zr = 0.0, zi = 0.0;
-  phasor_sum(t_s, range, angle, zr, zi);
-  double sin_phase = 0.0, cos_phase = 1.0;
-  carrier(t_s, angle, sin_phase, cos_phase);
-  // |Z| by sqrt, not hypot: |Z| <= sum |a| is nowhere near overflow, and
-  // hypot's care for it cost 4 % of a reply time.
-  return {sin_phase * zr + cos_phase * zi, std::sqrt(zr * zr + zi * zi)};
+  const double v = voltage(t_s, range, angle, zr, zi);
+  return {v, std::sqrt(zr * zr + zi * zi)};
 }
 
 double SignalEvaluator::voltage_at(double t_s, const Range& range) const {
-  RampAngle angle;
-  angle.t_s = t_s;
+  RampAngle angle{t_s};
   double zr = 0.0, zi = 0.0;
-  phasor_sum(t_s, range, angle, zr, zi);
-  double sin_phase = 0.0, cos_phase = 1.0;
-  carrier(t_s, angle, sin_phase, cos_phase);
-  return sin_phase * zr + cos_phase * zi;
+  return voltage(t_s, range, angle, zr, zi);
 }
 
-double SignalEvaluator::voltage_at(double t_s, const Range& range, double sin_phase,
-                                   double cos_phase) const {
-  RampAngle angle;
-  angle.t_s = t_s;
-  double zr = 0.0, zi = 0.0;
-  phasor_sum(t_s, range, angle, zr, zi);
-  return sin_phase * zr + cos_phase * zi;
+SteppedRampAngle::SteppedRampAngle(const ToneShape& shape, double t0_s, double dt_s)
+    : pi_over_ramp_(shape.pi_over_ramp),
+      t0_s_(t0_s),
+      dt_s_(dt_s),
+      turn_cos_(std::cos(shape.pi_over_ramp * dt_s)),
+      turn_sin_(std::sin(shape.pi_over_ramp * dt_s)),
+      k_(std::numeric_limits<long>::min()) {}
+
+void SteppedRampAngle::at(long k, double& cos_theta, double& sin_theta) {
+  const long anchor_k = k - k % kExactEvery;
+  if (!(k_ >= anchor_k && k_ <= k)) {
+    const double theta = pi_over_ramp_ * (t0_s_ + static_cast<double>(anchor_k) * dt_s_);
+    const double c = std::cos(theta), s = std::sin(theta);  // (one local: one sincos call)
+    cos_ = c;
+    sin_ = s;
+    k_ = anchor_k;
+  }
+  for (; k_ < k; ++k_) {
+    const double c = cos_ * turn_cos_ - sin_ * turn_sin_;
+    sin_ = sin_ * turn_cos_ + cos_ * turn_sin_;
+    cos_ = c;
+  }
+  cos_theta = cos_;
+  sin_theta = sin_;
 }
 
 size_t SignalEvaluator::first_sounding_at(double t_s) const {
@@ -296,25 +306,13 @@ SampledSignal sample_signal(const Arrivals& arrivals, const ToneBurst& tone, dou
   const detail::ToneShape shape(tone);
   const detail::SignalEvaluator evaluator(arrivals, shape);
   detail::SignalEvaluator::Range range;
-  // The carrier's phase advances by the same step every sample: sin and cos
-  // are turned by it (one rotation), and computed afresh every kExactEvery
-  // samples so that rounding cannot build up (16 turns: ~1e-15 relative).
-  constexpr size_t kExactEvery = 16;
-  const double step_rad = shape.omega_rad_s * out.dt_s;
-  const double sin_step = std::sin(step_rad), cos_step = std::cos(step_rad);
-  double sin_phase = 0.0, cos_phase = 1.0;
+  detail::SteppedRampAngle angle(shape, t0_s, out.dt_s);
   for (size_t k = 0; k < n; ++k) {
     const double t_s = t0_s + static_cast<double>(k) * out.dt_s;
-    if (k % kExactEvery == 0) {
-      sin_phase = std::sin(shape.omega_rad_s * t_s);
-      cos_phase = std::cos(shape.omega_rad_s * t_s);
-    } else {
-      const double s = sin_phase * cos_step + cos_phase * sin_step;
-      cos_phase = cos_phase * cos_step - sin_phase * sin_step;
-      sin_phase = s;
-    }
+    double ramp_cos = 1.0, ramp_sin = 0.0;
+    angle.at(static_cast<long>(k), ramp_cos, ramp_sin);
     evaluator.advance(range, t_s, t_s);
-    out.voltage[k] = evaluator.voltage_at(t_s, range, sin_phase, cos_phase);
+    out.voltage[k] = evaluator.at(t_s, range, ramp_cos, ramp_sin).voltage;
   }
   return out;
 }

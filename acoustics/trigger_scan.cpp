@@ -15,8 +15,8 @@ namespace {
 
 constexpr double kTimeTolerance_s = 2e-13;
 // What the scan adds, relative to sum |a|, to its bounds on |V| between
-// samples: the samples' turned angles leave their |V| off by rounding, by
-// 1e-14 of sum |a| at most, far below this.
+// samples, whose turned angles leave their |V| off by rounding (1e-14 of
+// sum |a| at most).
 constexpr double kSampleSlack = 1e-12;
 
 using Range = SignalEvaluator::Range;
@@ -290,32 +290,12 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
   const double omega = shape.omega_rad_s;
   const double w1 = shape.max_envelope_slope(), w2 = shape.max_envelope_curvature();
 
-  // theta(t) = pi t / ramp_s at sample k (SignalEvaluator's one angle per
-  // evaluation): computed at every kExactEvery-th sample and turned by one
-  // step per sample from there, so that rounding cannot build up (~1e-16 rad
-  // a turn). Sample k's angle is the same whichever samples were evaluated
-  // before it (a skip only changes how many turns are done at once), so
-  // skipping samples leaves the others', and the reply, bit for bit as they were.
-  constexpr long kExactEvery = 16;
-  const double turn_rad = shape.pi_over_ramp * step_s;
-  const double turn_cos = std::cos(turn_rad), turn_sin = std::sin(turn_rad);
-  long angle_k = std::numeric_limits<long>::min();
-  double angle_cos = 1.0, angle_sin = 0.0;
+  // The samples' ramp angle, turned from sample to sample (SteppedRampAngle).
+  SteppedRampAngle angle(shape, t_begin, step_s);
   const auto sample = [&](long k, const Range& r) {
-    const long anchor_k = k - k % kExactEvery;
-    if (!(angle_k >= anchor_k && angle_k <= k)) {
-      const double theta = shape.pi_over_ramp * (t_begin + static_cast<double>(anchor_k) * step_s);
-      const double c = std::cos(theta), s = std::sin(theta);  // (one local: one sincos call)
-      angle_cos = c;
-      angle_sin = s;
-      angle_k = anchor_k;
-    }
-    for (; angle_k < k; ++angle_k) {
-      const double c = angle_cos * turn_cos - angle_sin * turn_sin;
-      angle_sin = angle_sin * turn_cos + angle_cos * turn_sin;
-      angle_cos = c;
-    }
-    return ev.at(t_begin + static_cast<double>(k) * step_s, r, angle_cos, angle_sin);
+    double ramp_cos = 1.0, ramp_sin = 0.0;
+    angle.at(k, ramp_cos, ramp_sin);
+    return ev.at(t_begin + static_cast<double>(k) * step_s, r, ramp_cos, ramp_sin);
   };
 
   Range range;
@@ -361,8 +341,6 @@ std::optional<double> scan_for_trigger(const SignalEvaluator& ev, double level, 
     }
     const double env_max = std::max(prev.envelope, cur.envelope) + h2_8 * w2 * abs_sum;
     const double curvature = omega * omega * env_max + (2.0 * omega * w1 + w2) * abs_sum;
-    // (slack: the samples' carrier and ramp angles are turned, off by up to
-    // ~1e-14 rad, so their |V| may be off by as much relative to sum |a|)
     const double slack = kSampleSlack * abs_sum;
     if (std::max(std::abs(prev.voltage), std::abs(cur.voltage)) + h2_8 * curvature + slack >=
         level) {

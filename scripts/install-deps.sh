@@ -11,8 +11,8 @@ packages=(
 )
 if [[ "${1:-}" == "--tests" ]]; then
   # clang + its runtime: the libFuzzer targets and the sanitizer stage; lld: that
-  # stage's linker (a third of the GNU linker's time per sanitized test); chromium: the report page check;
-  # libpng: pixel-level checks of rendered figures; libxml2: reading junit.xml back; Slurm, munge and GNU
+  # stage's linker (a third of the GNU linker's time per sanitized test);
+  # chromium: the report page check; libpng: pixel-level checks of rendered figures; libxml2: reading junit.xml back; Slurm, munge and GNU
   # parallel: the sharded runs' batch engines (scripts/test-slurm.sh); python3: the
   # layering check (tests/architecture) and the Slurm test's JSON reading; python3-pandas:
   # reading every CSV lblcheck writes as a user would (tests/formats).

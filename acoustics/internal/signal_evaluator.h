@@ -82,9 +82,6 @@ class SignalEvaluator {
   Value at(double t_s, const Range& range, double ramp_cos, double ramp_sin) const;
   // at(t_s, range).voltage without the envelope (its square root).
   double voltage_at(double t_s, const Range& range) const;
-  // The same with sin and cos of the carrier's phase at t_s given (a caller
-  // stepping through evenly spaced times turns them instead of computing them).
-  double voltage_at(double t_s, const Range& range, double sin_phase, double cos_phase) const;
   // First entry (time order) still sounding at t (its burst ends after t).
   size_t first_sounding_at(double t_s) const;
   // Index (time order) of the latest arrival that has begun by t, or -1.
@@ -97,12 +94,13 @@ class SignalEvaluator {
   // cos and sin of theta(t) = pi t / ramp_s, computed once per evaluation
   // when some arrival is on a ramp (or the carrier needs them).
   struct RampAngle {
-    double t_s = 0.0;
+    double t_s;
     bool known = false;
     double c = 1.0, s = 0.0;
   };
   void know(RampAngle& angle) const;
-  Value at(double t_s, const Range& range, RampAngle& angle) const;
+  // V(t), leaving Z(t) = zr + i zi.
+  double voltage(double t_s, const Range& range, RampAngle& angle, double& zr, double& zi) const;
   // Z(t) = zr + i zi over the range.
   void phasor_sum(double t_s, const Range& range, RampAngle& angle, double& zr, double& zi) const;
   // sin and cos of the carrier's phase w t.
@@ -126,6 +124,25 @@ class SignalEvaluator {
   std::vector<double> abs_prefix_;             // abs_prefix_[k] = sum of Q R |a| over the first k
   std::vector<int> order_;                     // original index of each sorted arrival
   std::vector<bool> phased_;                   // per entry: some arrival has a phase
+};
+
+// cos and sin of theta(t) = pi t / ramp_s at evenly spaced times t0 + k dt
+// (k = 0, 1, ...), for SignalEvaluator::at: computed at every kExactEvery-th
+// sample and turned one step per sample from there, so that rounding cannot
+// build up (~1e-16 rad a turn). Sample k's angle is the same whichever
+// samples were asked for before it (skipping samples changes only how many
+// turns are done at once), so a scan that skips samples evaluates the others
+// bit for bit as one that does not.
+class SteppedRampAngle {
+ public:
+  SteppedRampAngle(const ToneShape& shape, double t0_s, double dt_s);
+  void at(long k, double& cos_theta, double& sin_theta);
+
+ private:
+  static constexpr long kExactEvery = 16;
+  double pi_over_ramp_, t0_s_, dt_s_, turn_cos_, turn_sin_;
+  long k_;  // the sample cos_ and sin_ are of (none yet: below any k)
+  double cos_ = 1.0, sin_ = 0.0;
 };
 
 }  // namespace lblcheck::detail
