@@ -14,4 +14,11 @@ inline std::string format_g9(double v) {
   return buf;
 }
 
+// A duration in messages: "0.5 s", "10 s" ("%g": six significant digits).
+inline std::string seconds_text(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", seconds);
+  return buf;
+}
+
 }  // namespace lblcheck

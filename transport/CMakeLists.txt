@@ -13,6 +13,7 @@ add_library(lblcheck_transport STATIC
     option_blame.cpp  # a refused create(): the options or the estimator
     sandbox_limits.cpp  # what the isolated plugin host's sandbox allows
     # out-of-process transports:
+    fork_server_channel.cpp fork_server_client.cpp  # sessions forked from a waiting plugin host
     host_port.cpp process_client.cpp spawn_thread.cpp tcp_client.cpp wire_channel.cpp wire_checksum.cpp wire_client.cpp
     wire_messages.cpp wire_server.cpp wire_text.cpp
 )
@@ -36,7 +37,10 @@ target_compile_definitions(lblcheck_transport PRIVATE
 # The host enters a sandbox (rlimits, seccomp) before loading the plugin.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
-add_executable(lblcheck-plugin-host plugin_host_main.cpp sandbox.cpp)
+add_executable(lblcheck-plugin-host plugin_host_main.cpp fork_server_host.cpp sandbox.cpp)
 target_compile_definitions(lblcheck-plugin-host PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
+# Bound at load: the fork server resolves the host's symbols once, instead of
+# every forked session resolving them again on first call.
+target_link_options(lblcheck-plugin-host PRIVATE LINKER:-z,now)
 target_link_libraries(lblcheck-plugin-host
     PRIVATE lblcheck_transport PkgConfig::SECCOMP Threads::Threads lblcheck_warnings)

@@ -15,6 +15,11 @@
 // an idle or slow client cannot hold the others off.
 // --sandbox SPEC (transport/sandbox_limits.h; the harness passes it) enters
 // the sandbox of transport/sandbox.h before the plugin is loaded.
+//   lblcheck-plugin-host --fork-server [--sandbox SPEC] [--] SPEC
+// serves session starts on stdin, a socket from the harness
+// (transport/internal/fork_server_protocol.h): each session is a fork of this
+// process that enters the sandbox, loads the plugin and serves the wire
+// protocol on the stdin and stdout the harness passed for it.
 // It speaks protocol version 2 (and 1 to a harness that offers 1): READY
 // carries what the estimator's table declared, FIX its flags and used beacons.
 #include <fcntl.h>
@@ -32,6 +37,8 @@
 #include "core/errors.h"
 #include "transport/estimator_client.h"
 #include "transport/host_port.h"
+#include "transport/internal/fork_server_host.h"
+#include "transport/internal/fork_server_protocol.h"
 #include "transport/internal/sandbox.h"
 #include "transport/internal/wire_server.h"
 #include "transport/tcp_client.h"
@@ -52,7 +59,7 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "lblcheck-plugin-host: %s\n"
                "usage: lblcheck-plugin-host [--listen HOST:PORT [--idle-timeout-s S] "
-               "[--max-clients N] | --connect HOST:PORT] [--sandbox SPEC|off] [--] "
+               "[--max-clients N] | --connect HOST:PORT | --fork-server] [--sandbox SPEC|off] [--] "
                "PLUGIN.so|builtin:NAME\n",
                why);
   return kExitUsage;
@@ -97,7 +104,9 @@ bool take_stdio(int* in_fd, int* out_fd) {
 void reap_sessions(int* running, bool block) {
   while (*running > 0) {
     const pid_t pid = waitpid(-1, nullptr, block ? 0 : WNOHANG);
-    if (pid <= 0) return;
+    if (pid <= 0) {
+      return;
+    }
     --*running;
     block = false;
   }
@@ -127,13 +136,17 @@ int serve_tcp(wire::WireServer& server, const std::string& host, uint16_t port, 
     const pid_t child = fork();
     if (child == 0) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);  // sessions end with the listener
-      if (getppid() != listener) _exit(0);
+      if (getppid() != listener) {
+        _exit(0);
+      }
       const int flags = fcntl(link->read_fd(), F_GETFL);
       fcntl(link->read_fd(), F_SETFL, flags & ~O_NONBLOCK);
       server.serve(link->read_fd(), link->write_fd(), true);
       _exit(0);
     }
-    if (child > 0) ++running;
+    if (child > 0) {
+      ++running;
+    }
   }
 }
 
@@ -159,9 +172,12 @@ int main(int argc, char** argv) {
   std::string sandbox_spec;
   double idle_timeout_s = kDefaultIdleTimeout_s;
   int max_clients = kDefaultMaxClients;
+  bool fork_server = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg == "--listen" && i + 1 < argc) {
+    if (arg == fork_server::kOption) {
+      fork_server = true;
+    } else if (arg == "--listen" && i + 1 < argc) {
       listen = argv[++i];
     } else if (arg == "--connect" && i + 1 < argc) {
       connect = argv[++i];
@@ -196,6 +212,10 @@ int main(int argc, char** argv) {
   if (!listen.empty() && !connect.empty()) {
     return usage("give --listen or --connect, not both");
   }
+  if (fork_server && (!listen.empty() || !connect.empty())) {
+    return usage(
+        "--fork-server serves sessions the harness starts, not with --listen or --connect");
+  }
   if (spec.starts_with("exec:") || spec.starts_with("tcp://")) {
     return usage("only a plugin file or builtin:NAME can be hosted");
   }
@@ -215,8 +235,29 @@ int main(int argc, char** argv) {
     std::string why;
     const std::optional<wire::HostPort> at =
         wire::parse_host_port(listen.empty() ? connect : listen, !listen.empty(), &why);
-    if (!at) return usage(((listen.empty() ? "--connect: " : "--listen: ") + why).c_str());
+    if (!at) {
+      return usage(((listen.empty() ? "--connect: " : "--listen: ") + why).c_str());
+    }
     host = at->host, port = at->port;
+  }
+  if (fork_server) {
+    // A helper of the harness's, never left behind by it.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (limits.harness_pid != 0 && getppid() != limits.harness_pid) {
+      return 0;
+    }
+    const int control_fd = fcntl(STDIN_FILENO, F_DUPFD_CLOEXEC, 3);
+    if (control_fd < 0) {
+      return usage("--fork-server: cannot take the control channel on stdin");
+    }
+    pid_t server_pid = 0;
+    if (!fork_server::serve_session_starts(control_fd, &server_pid)) {
+      return 0;
+    }
+    // Here in a session: its parent is the fork server, not the harness.
+    if (limits.harness_pid != 0) {
+      limits.harness_pid = server_pid;
+    }
   }
   // Before the plugin is loaded: what it prints at load time goes to stderr.
   int in_fd = -1;
@@ -228,18 +269,26 @@ int main(int argc, char** argv) {
   identity.software = "lblcheck-plugin-host";
   identity.software_version = LBLCHECK_VERSION;
   // Serving over TCP is this process's own use of the network.
-  if (networked) limits.network = true;
+  if (networked) {
+    limits.network = true;
+  }
   if (const std::string why = enter_sandbox(limits); !why.empty()) {
     identity.setup_error = "cannot enter the plugin sandbox: " + why;
   }
   const wire::EstimatorFactory factory =
       make_factory(spec, limits.enabled ? limits.cpu_s_per_call : 0);
-  if (identity.setup_error.empty()) identity.setup_error = setup_error_of(factory);
+  if (identity.setup_error.empty()) {
+    identity.setup_error = setup_error_of(factory);
+  }
   wire::WireServer server(factory, identity);
   server.set_idle_timeout(listen.empty() ? 0.0 : idle_timeout_s);
   try {
-    if (!listen.empty()) return serve_tcp(server, host, port, out_fd, max_clients);
-    if (!connect.empty()) return serve_connected(server, host, port);
+    if (!listen.empty()) {
+      return serve_tcp(server, host, port, out_fd, max_clients);
+    }
+    if (!connect.empty()) {
+      return serve_connected(server, host, port);
+    }
     const wire::SessionEnd end = server.serve(in_fd, out_fd, false);
     return end == wire::SessionEnd::kRefused ? kExitUsage : 0;
   } catch (const std::exception& e) {

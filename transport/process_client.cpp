@@ -13,9 +13,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include "core/errors.h"
+#include "transport/fork_server_client.h"
+#include "transport/internal/child_process.h"
 #include "transport/internal/spawn_thread.h"
 #include "transport/out_of_process.h"
 #include "transport/sandbox_limits.h"
@@ -24,19 +27,6 @@ extern char** environ;
 
 namespace lblcheck {
 namespace {
-
-// The harness writes to children that may die at any moment: a vanished
-// reader must be an EPIPE status, never a SIGPIPE that kills the harness.
-void ignore_sigpipe_once() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    struct sigaction current {};
-    sigaction(SIGPIPE, nullptr, &current);
-    if (current.sa_handler == SIG_DFL) {
-      signal(SIGPIPE, SIG_IGN);
-    }
-  });
-}
 
 std::string signal_text(int sig) {
   std::string text = "signal " + std::to_string(sig);
@@ -106,24 +96,57 @@ std::string find_plugin_host() {
 
 namespace wire {
 
-ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell)
-    : role_(std::move(role)), shell_(shell) {
-  ignore_sigpipe_once();
+void ignore_sigpipe_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction current {};
+    sigaction(SIGPIPE, nullptr, &current);
+    if (current.sa_handler == SIG_DFL) {
+      signal(SIGPIPE, SIG_IGN);
+    }
+  });
+}
+
+void ChildPipes::close_child_ends() {
+  for (int* fd : {&child_stdin, &child_stdout}) {
+    if (*fd >= 0) {
+      close(*fd);
+    }
+    *fd = -1;
+  }
+}
+
+void ChildPipes::close_all() {
+  close_child_ends();
+  for (int* fd : {&to_child, &from_child}) {
+    if (*fd >= 0) {
+      close(*fd);
+    }
+    *fd = -1;
+  }
+}
+
+ChildPipes make_child_pipes(const std::string& role) {
   int to_child[2];
   int from_child[2];
   if (pipe2(to_child, O_CLOEXEC) != 0) {
-    throw SetupError(role_ + ": pipe: " + strerror(errno));
+    throw SetupError(role + ": pipe: " + strerror(errno));
   }
   if (pipe2(from_child, O_CLOEXEC) != 0) {
     const int err = errno;
     close(to_child[0]);
     close(to_child[1]);
-    throw SetupError(role_ + ": pipe: " + strerror(err));
+    throw SetupError(role + ": pipe: " + strerror(err));
   }
+  return ChildPipes{to_child[0], to_child[1], from_child[0], from_child[1]};
+}
+
+pid_t spawn_child(const std::vector<std::string>& argv, int stdin_fd, int stdout_fd,
+                  const std::string& role) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, to_child[0], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, from_child[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, stdout_fd, STDOUT_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   // Own session and process group: a hang is ended with one kill of the
@@ -146,20 +169,60 @@ ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role,
     args.push_back(const_cast<char*>(a.c_str()));
   }
   args.push_back(nullptr);
+  pid_t pid = -1;
   int rc = 0;
   run_on_spawn_thread(
-      [&] { rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ); });
+      [&] { rc = posix_spawn(&pid, args[0], &actions, &attr, args.data(), environ); });
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  close(to_child[0]);
-  close(from_child[1]);
   if (rc != 0) {
-    close(to_child[1]);
-    close(from_child[0]);
-    throw SetupError("cannot start the " + role_ + " " + argv[0] + ": " + strerror(rc));
+    throw SetupError("cannot start the " + role + " " + argv[0] + ": " + strerror(rc));
   }
-  to_child_fd_ = to_child[1];
-  from_child_fd_ = from_child[0];
+  return pid;
+}
+
+std::string describe_wait_status(int wait_status, const std::string& role, bool shell) {
+  if (wait_status == -1) {
+    return "the " + role + " ended (exit status unknown)";
+  }
+  if (WIFSIGNALED(wait_status)) {
+    std::string text = "the " + role + " was killed by " + signal_text(WTERMSIG(wait_status));
+    if (!shell) {
+      text += sandbox_hint(WTERMSIG(wait_status));
+    }
+    return text;
+  }
+  const int code = WEXITSTATUS(wait_status);
+  std::string text = "the " + role + " exited with status " + std::to_string(code);
+  if (shell && code == 127) {
+    text += " (command not found)";
+  }
+  if (shell && code == 126) {
+    text += " (command not executable)";
+  }
+  if (shell && code > 128 && code < 128 + 65) {
+    text += " (the shell reports its command was killed by " + signal_text(code - 128) + ")";
+  }
+  return text;
+}
+
+bool ended_by_sandbox_signal(int wait_status) {
+  return wait_status != -1 && WIFSIGNALED(wait_status) && WTERMSIG(wait_status) == SIGSYS;
+}
+
+ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell)
+    : role_(std::move(role)), shell_(shell) {
+  ignore_sigpipe_once();
+  ChildPipes pipes = make_child_pipes(role_);
+  try {
+    pid_ = spawn_child(argv, pipes.child_stdin, pipes.child_stdout, role_);
+  } catch (...) {
+    pipes.close_all();
+    throw;
+  }
+  pipes.close_child_ends();
+  to_child_fd_ = pipes.to_child;
+  from_child_fd_ = pipes.from_child;
   pidfd_ = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));  // -1 on old kernels: EOF only
 }
 
@@ -220,7 +283,9 @@ void ProcessLink::kill_and_reap() {
   while (!reaped_) {
     const pid_t rc = waitpid(pid_, &wait_status_, 0);
     if (rc == pid_ || (rc < 0 && errno != EINTR)) {
-      if (rc < 0) wait_status_ = -1;
+      if (rc < 0) {
+        wait_status_ = -1;
+      }
       reaped_ = true;
     }
   }
@@ -228,31 +293,11 @@ void ProcessLink::kill_and_reap() {
 
 bool ProcessLink::ended_by_sandbox() const {
   // Only the plugin host has a sandbox (an exec: command's SIGSYS is its own).
-  return !shell_ && reaped_ && wait_status_ != -1 && WIFSIGNALED(wait_status_) &&
-         WTERMSIG(wait_status_) == SIGSYS;
+  return !shell_ && reaped_ && ended_by_sandbox_signal(wait_status_);
 }
 
 std::string ProcessLink::describe_status() const {
-  if (wait_status_ == -1) {
-    return "the " + role_ + " ended (exit status unknown)";
-  }
-  if (WIFSIGNALED(wait_status_)) {
-    std::string text = "the " + role_ + " was killed by " + signal_text(WTERMSIG(wait_status_));
-    if (!shell_) text += sandbox_hint(WTERMSIG(wait_status_));
-    return text;
-  }
-  const int code = WEXITSTATUS(wait_status_);
-  std::string text = "the " + role_ + " exited with status " + std::to_string(code);
-  if (shell_ && code == 127) {
-    text += " (command not found)";
-  }
-  if (shell_ && code == 126) {
-    text += " (command not executable)";
-  }
-  if (shell_ && code > 128 && code < 128 + 65) {
-    text += " (the shell reports its command was killed by " + signal_text(code - 128) + ")";
-  }
-  return text;
+  return describe_wait_status(wait_status_, role_, shell_);
 }
 
 std::string ProcessLink::closed_reason() {
@@ -288,9 +333,14 @@ std::unique_ptr<EstimatorClient> open_isolated_plugin(const std::string& path,
   // The plugin is untrusted code: the host sandboxes it (transport/sandbox.h).
   // "--" so that a plugin path starting with '-' is not read as an option.
   const SandboxLimits limits = sandbox_limits_for_harness();
-  settings.open_link = wire::process_opener(
-      {find_plugin_host(), "--sandbox", format_sandbox_spec(limits), "--", path}, "plugin host",
-      false);
+  std::vector<std::string> host_argv = {find_plugin_host(), "--sandbox",
+                                        format_sandbox_spec(limits), "--", path};
+  // Sessions are forks of one waiting host, unless the user asks for a new
+  // process each ($LBLCHECK_FORK_SERVER=0, to trace or debug one host).
+  const char* fork_server = std::getenv("LBLCHECK_FORK_SERVER");
+  settings.open_link = fork_server != nullptr && std::string_view(fork_server) == "0"
+                           ? wire::process_opener(std::move(host_argv), "plugin host", false)
+                           : wire::fork_server_opener(std::move(host_argv), "plugin host");
   settings.options = options;
   settings.start_spare = true;
   return std::make_unique<wire::WireClient>(std::move(settings));

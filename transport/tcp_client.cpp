@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "transport/out_of_process.h"
 
 #include "transport/host_port.h"
@@ -34,12 +35,6 @@ std::string numeric_text(const sockaddr* addr, socklen_t len) {
   char serv[NI_MAXSERV] = "?";
   getnameinfo(addr, len, host, sizeof host, serv, sizeof serv, NI_NUMERICHOST | NI_NUMERICSERV);
   return host_port_text(host, static_cast<uint16_t>(std::atoi(serv)));
-}
-
-std::string seconds_text(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g s", seconds);
-  return text;
 }
 
 // Waits for fd to become ready for `events`; false on timeout.

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "core/number_text.h"
 #include "lblcheck/estimator_abi.h"
 #include "transport/abi_convert.h"
 #include "transport/internal/process_tree.h"
@@ -43,12 +44,6 @@ FixOutcome link_failure(LinkStatus link, std::string reason) {
   FixOutcome out = failure(FixKind::kError, std::move(reason));
   out.link = link;
   return out;
-}
-
-std::string seconds_text(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g s", seconds);
-  return text;
 }
 
 int32_t abi_status(FixKind kind) {

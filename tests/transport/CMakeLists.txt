@@ -37,7 +37,7 @@ target_include_directories(test_late_fixes PRIVATE ${PROJECT_SOURCE_DIR})
 lblcheck_add_test(NAME test_out_of_process
     SOURCES test_transport_equivalence.cpp test_isolation.cpp test_transport_setup_errors.cpp
             test_tcp_faults.cpp test_vehicle_client.cpp test_flags_and_capabilities.cpp
-            test_beacon_turnarounds.cpp
+            test_beacon_turnarounds.cpp test_fork_server.cpp
     LIBS lblcheck_transport_test_support lblcheck_test_plugins)
 target_compile_definitions(test_out_of_process PRIVATE LBLCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
