@@ -1,4 +1,4 @@
-# lblcheck_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS label ...])
+# lblcheck_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS label ...] [OPTIMIZED])
 # One GoogleTest (+ RapidCheck) executable, registered with ctest test by test
 # (each test carrying LABELS, for ctest -L / -LE).
 # RapidCheck gets a fixed seed so that a ctest run is reproducible; run a test
@@ -11,14 +11,28 @@ if(LBLCHECK_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+# lblcheck_test_optimization(TARGET): a test's own code is compiled for
+# compile time, not speed: -O1 where a Release build asks for -O3. The code
+# under test is the libraries', which keep their flags; what a test computes
+# itself (references, generators, checks) is light, except in the tests
+# marked OPTIMIZED (a dense brute-force search, say), which keep -O3.
+function(lblcheck_test_optimization target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
+
 function(lblcheck_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "OPTIMIZED" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   # GoogleTest and RapidCheck are heavy to compile: a test's files are built
   # in batches, each batch parsing them once.
   set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  # ...and under clang the headers themselves are parsed once for all tests.
-  if(TARGET lblcheck_test_pch)
+  if(NOT T_OPTIMIZED)
+    lblcheck_test_optimization(${T_NAME})
+  endif()
+  # ...and under clang the headers themselves are parsed once for all tests
+  # (not by an OPTIMIZED test of a Release build, whose flags differ from the
+  # header's).
+  if(TARGET lblcheck_test_pch AND (NOT T_OPTIMIZED OR NOT CMAKE_BUILD_TYPE STREQUAL "Release"))
     target_precompile_headers(${T_NAME} REUSE_FROM lblcheck_test_pch)
   endif()
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} rapidcheck GTest::gtest GTest::gmock
@@ -53,6 +67,7 @@ function(lblcheck_add_test_pch)
     return()
   endif()
   add_executable(lblcheck_test_pch ${PROJECT_SOURCE_DIR}/tests/support/pch_anchor.cpp)
+  lblcheck_test_optimization(lblcheck_test_pch)  # the header's flags must be the tests'
   target_link_libraries(lblcheck_test_pch PRIVATE rapidcheck GTest::gtest GTest::gmock
                                                   GTest::gtest_main lblcheck_warnings)
   target_precompile_headers(lblcheck_test_pch PRIVATE

@@ -9,11 +9,12 @@ lblcheck_add_test(NAME test_multilateration_cli
     SOURCES test_multilateration_cli.cpp
     LIBS lblcheck_oracle nlohmann_json::nlohmann_json)
 add_dependencies(test_multilateration_cli lblcheck)
-# The oracle's fix against a dense brute-force least-squares search.
+# The oracle's fix against a dense brute-force least-squares search (the
+# search is the test's own code, and heavy: OPTIMIZED).
 lblcheck_add_test(NAME test_multilateration_global
     SOURCES test_multilateration_global.cpp test_multilateration_local_minimum.cpp
             dense_least_squares.cpp oracle_cases.cpp
-    LIBS lblcheck_oracle)
+    LIBS lblcheck_oracle OPTIMIZED)
 # The fast path (ceres::TinySolver) against the reference (ceres::Problem).
 lblcheck_add_test(NAME test_multilateration_fast_path
     SOURCES test_multilateration_fast_path.cpp oracle_cases.cpp
