@@ -20,6 +20,7 @@
 #include "core/errors.h"
 #include "transport/internal/child_process.h"
 #include "transport/internal/fork_server_protocol.h"
+#include "transport/process_client.h"
 
 namespace lblcheck::wire {
 namespace {
@@ -256,10 +257,10 @@ class ForkServer {
 // A session whose start may still be under way: its pipes exist at once,
 // its pid and pidfd once the server has answered (the first call that
 // needs them waits for that).
-class ForkedLink final : public WireLink {
+class ForkedLink final : public ChildLink {
  public:
   ForkedLink(std::shared_ptr<ForkServer> server, std::string role)
-      : server_(std::move(server)), role_(std::move(role)) {
+      : ChildLink(std::move(role), false), server_(std::move(server)) {
     ChildPipes pipes = make_child_pipes(role_);
     try {
       ticket_ = server_->request_session(pipes);
@@ -267,15 +268,11 @@ class ForkedLink final : public WireLink {
       pipes.close_all();
       throw;
     }
-    to_child_ = pipes.to_child;
-    from_child_ = pipes.from_child;
+    to_child_fd_ = pipes.to_child;
+    from_child_fd_ = pipes.from_child;
   }
   ~ForkedLink() override {
-    for (const int fd : {to_child_, from_child_}) {
-      if (fd >= 0) {
-        ::close(fd);
-      }
-    }
+    close_pipes();
     kill_and_reap();
     if (started().pidfd >= 0) {
       ::close(started().pidfd);
@@ -284,33 +281,14 @@ class ForkedLink final : public WireLink {
   ForkedLink(const ForkedLink&) = delete;
   ForkedLink& operator=(const ForkedLink&) = delete;
 
-  int read_fd() const override { return from_child_; }
-  int write_fd() const override { return to_child_; }
-  bool is_socket() const override { return false; }
   std::string closed_reason() override {
     if (started().pid < 0) {
       return started().why;
     }
-    // The session closed its output: usually it is dying. Give it a moment.
-    if (reap_within(2.0)) {
-      return describe_wait_status(wait_status_, role_, false);
-    }
-    kill_and_reap();
-    return "the " + role_ + " closed its output but kept running (killed)";
-  }
-  void close_gracefully() override {
-    if (to_child_ >= 0) {
-      ::close(to_child_);  // EOF: the session ends
-    }
-    to_child_ = -1;
-    reap_within(1.0);
-    kill_and_reap();
+    return ChildLink::closed_reason();
   }
   pid_t process_id() const override { return reaped_ ? -1 : started().pid; }
   int exit_fd() const override { return started().pidfd; }
-  bool ended_by_sandbox() const override {
-    return reaped_ && ended_by_sandbox_signal(wait_status_);
-  }
 
  private:
   const Started& started() const {
@@ -319,7 +297,7 @@ class ForkedLink final : public WireLink {
     }
     return *started_;
   }
-  bool reap_within(double timeout_s) {
+  bool reap_within(double timeout_s) override {
     if (reaped_) {
       return true;
     }
@@ -335,7 +313,7 @@ class ForkedLink final : public WireLink {
     reaped_ = true;
     return true;
   }
-  void kill_and_reap() {
+  void kill_and_reap() override {
     if (reaped_) {
       return;
     }
@@ -349,13 +327,8 @@ class ForkedLink final : public WireLink {
   }
 
   std::shared_ptr<ForkServer> server_;
-  std::string role_;
   uint64_t ticket_ = 0;
-  int to_child_ = -1;
-  int from_child_ = -1;
   mutable std::optional<Started> started_;
-  bool reaped_ = false;
-  int wait_status_ = -1;
 };
 
 }  // namespace

@@ -210,8 +210,40 @@ bool ended_by_sandbox_signal(int wait_status) {
   return wait_status != -1 && WIFSIGNALED(wait_status) && WTERMSIG(wait_status) == SIGSYS;
 }
 
+void ChildLink::close_pipes() {
+  for (int* fd : {&to_child_fd_, &from_child_fd_}) {
+    if (*fd >= 0) {
+      close(*fd);
+    }
+    *fd = -1;
+  }
+}
+
+std::string ChildLink::closed_reason() {
+  // The child closed its output: usually it is dying. Give it a moment.
+  if (reap_within(2.0)) {
+    return describe_wait_status(wait_status_, role_, shell_);
+  }
+  kill_and_reap();
+  return "the " + role_ + " closed its output but kept running (killed)";
+}
+
+void ChildLink::close_gracefully() {
+  if (to_child_fd_ >= 0) {
+    close(to_child_fd_);  // EOF: the child ends its session
+  }
+  to_child_fd_ = -1;
+  reap_within(1.0);
+  kill_and_reap();
+}
+
+bool ChildLink::ended_by_sandbox() const {
+  // Only the plugin host has a sandbox (an exec: command's SIGSYS is its own).
+  return !shell_ && reaped_ && ended_by_sandbox_signal(wait_status_);
+}
+
 ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell)
-    : role_(std::move(role)), shell_(shell) {
+    : ChildLink(std::move(role), shell) {
   ignore_sigpipe_once();
   ChildPipes pipes = make_child_pipes(role_);
   try {
@@ -227,12 +259,7 @@ ProcessLink::ProcessLink(const std::vector<std::string>& argv, std::string role,
 }
 
 ProcessLink::~ProcessLink() {
-  if (to_child_fd_ >= 0) {
-    close(to_child_fd_);
-  }
-  if (from_child_fd_ >= 0) {
-    close(from_child_fd_);
-  }
+  close_pipes();
   kill_and_reap();
   if (pidfd_ >= 0) {
     close(pidfd_);
@@ -289,33 +316,6 @@ void ProcessLink::kill_and_reap() {
       reaped_ = true;
     }
   }
-}
-
-bool ProcessLink::ended_by_sandbox() const {
-  // Only the plugin host has a sandbox (an exec: command's SIGSYS is its own).
-  return !shell_ && reaped_ && ended_by_sandbox_signal(wait_status_);
-}
-
-std::string ProcessLink::describe_status() const {
-  return describe_wait_status(wait_status_, role_, shell_);
-}
-
-std::string ProcessLink::closed_reason() {
-  // The child closed its output: usually it is dying. Give it a moment.
-  if (reap_within(2.0)) {
-    return describe_status();
-  }
-  kill_and_reap();
-  return "the " + role_ + " closed its output but kept running (killed)";
-}
-
-void ProcessLink::close_gracefully() {
-  if (to_child_fd_ >= 0) {
-    close(to_child_fd_);  // EOF: the child ends its session
-  }
-  to_child_fd_ = -1;
-  reap_within(1.0);
-  kill_and_reap();
 }
 
 WireLinkOpener process_opener(std::vector<std::string> argv, std::string role, bool shell) {

@@ -22,42 +22,59 @@ std::string find_plugin_host();
 
 namespace wire {
 
-class ProcessLink final : public WireLink {
+// A link to a child process over two pipes, however it was started: how the
+// end of its output is explained and how it is closed are the same for all.
+// Subclasses reap the child (and must, in their destructors).
+class ChildLink : public WireLink {
  public:
-  // Starts argv (argv[0] is a path, not searched in PATH) with pipes on its
-  // stdin and stdout. `role` names the child in reasons ("plugin host",
-  // "command"). `shell` says argv runs a /bin/sh -c command, whose exit
-  // statuses 126, 127 and 128+N carry meaning. Throws SetupError.
-  ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell);
-  ~ProcessLink() override;  // kills the process group and reaps the child
-  ProcessLink(const ProcessLink&) = delete;
-  ProcessLink& operator=(const ProcessLink&) = delete;
-
   int read_fd() const override { return from_child_fd_; }
   int write_fd() const override { return to_child_fd_; }
   bool is_socket() const override { return false; }
   std::string closed_reason() override;
   void close_gracefully() override;
+  bool ended_by_sandbox() const override;
+
+ protected:
+  // `role` names the child in reasons ("plugin host", "command"). `shell`
+  // says it runs a /bin/sh -c command, whose exit statuses 126, 127 and
+  // 128+N carry meaning (and whose SIGSYS is its own, not a sandbox's).
+  ChildLink(std::string role, bool shell) : role_(std::move(role)), shell_(shell) {}
+  // Waits up to timeout_s for the child to end; true once it was reaped,
+  // with wait_status_ set (-1: unknown).
+  virtual bool reap_within(double timeout_s) = 0;
+  // Kills the child's process group and reaps the child.
+  virtual void kill_and_reap() = 0;
+  // The harness's ends of the pipes, closed before the destructor reaps.
+  void close_pipes();
+
+  std::string role_;
+  bool shell_;
+  int to_child_fd_ = -1;
+  int from_child_fd_ = -1;
+  bool reaped_ = false;
+  int wait_status_ = -1;
+};
+
+class ProcessLink final : public ChildLink {
+ public:
+  // Starts argv (argv[0] is a path, not searched in PATH) with pipes on its
+  // stdin and stdout (see ChildLink for role and shell). Throws SetupError.
+  ProcessLink(const std::vector<std::string>& argv, std::string role, bool shell);
+  ~ProcessLink() override;  // kills the process group and reaps the child
+  ProcessLink(const ProcessLink&) = delete;
+  ProcessLink& operator=(const ProcessLink&) = delete;
+
   pid_t process_id() const override { return reaped_ ? -1 : pid_; }
   int exit_fd() const override { return pidfd_; }
-  bool ended_by_sandbox() const override;
 
   pid_t pid() const { return pid_; }
 
  private:
-  // Waits up to timeout_s for the child to end; true when it was reaped.
-  bool reap_within(double timeout_s);
-  void kill_and_reap();
-  std::string describe_status() const;
+  bool reap_within(double timeout_s) override;
+  void kill_and_reap() override;
 
-  std::string role_;
-  bool shell_;
   pid_t pid_ = -1;
-  int to_child_fd_ = -1;
-  int from_child_fd_ = -1;
   int pidfd_ = -1;
-  bool reaped_ = false;
-  int wait_status_ = 0;
 };
 
 // A WireLinkOpener for a child process (started again after every crash).
