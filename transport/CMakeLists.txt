@@ -39,8 +39,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 add_executable(lblcheck-plugin-host plugin_host_main.cpp fork_server_host.cpp sandbox.cpp)
 target_compile_definitions(lblcheck-plugin-host PRIVATE LBLCHECK_VERSION="${PROJECT_VERSION}")
-# Bound at load: the fork server resolves the host's symbols once, instead of
-# every forked session resolving them again on first call.
-target_link_options(lblcheck-plugin-host PRIVATE LINKER:-z,now)
 target_link_libraries(lblcheck-plugin-host
     PRIVATE lblcheck_transport PkgConfig::SECCOMP Threads::Threads lblcheck_warnings)
